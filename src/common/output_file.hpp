@@ -1,0 +1,18 @@
+#pragma once
+// Outputs are written under a temporary name and renamed into place only when complete, so a
+// failed or interrupted run never leaves a half-written file behind.
+#include <filesystem>
+#include <functional>
+
+namespace tpms {
+
+// Checks that `target` can be created (its directory exists and is writable); throws Error
+// naming the path otherwise. Call before long work so a bad path fails fast.
+void check_writable(const std::filesystem::path& target);
+
+// Calls write(tmp_path), then renames tmp_path to target; on any exception the temporary
+// file is removed and the exception propagates.
+void write_atomically(const std::filesystem::path& target,
+                      const std::function<void(const std::filesystem::path&)>& write);
+
+}  // namespace tpms

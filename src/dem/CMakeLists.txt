@@ -1,0 +1,1 @@
+# The DEM engine (issue 3).

@@ -1,0 +1,54 @@
+#include "surface/shell.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "surface/level_set_distance.hpp"
+
+namespace tpms::surface {
+
+std::string_view shell_kind_name(ShellKind kind) {
+  return kind == ShellKind::LevelSet ? "levelset" : "distance";
+}
+
+ShellKind parse_shell_kind(const std::string& name) {
+  if (name == "levelset") return ShellKind::LevelSet;
+  if (name == "distance") return ShellKind::Distance;
+  throw Error("unknown shell kind '" + name + "' (valid: levelset, distance)");
+}
+
+Shell Shell::level_set(const Tpms& tpms, double c2, double c3, double nominal_thickness) {
+  if (!(c2 * c3 < 0.0) || !std::isfinite(c2) || !std::isfinite(c3)) {
+    throw Error("level-set band needs C2 and C3 of opposite signs, got C2 = " +
+                std::to_string(c2) + ", C3 = " + std::to_string(c3));
+  }
+  return Shell(tpms, ShellKind::LevelSet, c2, c3, nominal_thickness);
+}
+
+Shell Shell::distance(const Tpms& tpms, double thickness) {
+  if (!(thickness > 0.0) || !std::isfinite(thickness)) {
+    throw Error("shell thickness must be positive, got " + std::to_string(thickness) + " m");
+  }
+  return Shell(tpms, ShellKind::Distance, 0.0, 0.0, thickness);
+}
+
+double Shell::wall_field(const Vec3& x, Hint* hint) const {
+  if (kind_ == ShellKind::LevelSet) {
+    // Scaled by 1/max|∇f| so that |g| is a lower bound on the distance to the band's edge.
+    const double f = tpms_.value(x);
+    return std::max(std::min(c2_, c3_) - f, f - std::max(c2_, c3_)) / tpms_.lipschitz();
+  }
+  const double half = 0.5 * thickness_;
+  const Vec3* start = hint && hint->valid ? &hint->foot : nullptr;
+  const LevelSetDistance d = distance_to_level_set(tpms_, 0.0, x, thickness_, start);
+  if (hint && d.exact) *hint = {d.foot, true};
+  return std::abs(d.distance) - half;
+}
+
+Region Shell::classify(const Vec3& x) const {
+  if (wall_field(x) < 0.0) return Region::Wall;
+  return tpms_.value(x) < 0.0 ? Region::SideA : Region::SideB;
+}
+
+}  // namespace tpms::surface

@@ -1,0 +1,92 @@
+#include "surface/shell_spec.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <regex>
+
+#include "common/error.hpp"
+
+namespace tpms::surface {
+
+namespace {
+std::string mm(double metres) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g mm", metres * 1e3);
+  return buf;
+}
+}  // namespace
+
+double max_thickness(double cell_size) { return cell_size / 8.0; }
+
+void validate(const ShellSpec& spec) {
+  if (!(spec.cell_size > 0.0) || !std::isfinite(spec.cell_size) || spec.cell_size > 1.0) {
+    throw Error("cell size " + mm(spec.cell_size) + " is not allowed (allowed: 0 < L <= 1000 mm)");
+  }
+  const double t_max = max_thickness(spec.cell_size);
+  if (!(spec.thickness > 0.0) || !std::isfinite(spec.thickness)) {
+    throw Error("thickness " + mm(spec.thickness) + " must be positive");
+  }
+  if (spec.thickness > t_max) {
+    throw Error("thickness " + mm(spec.thickness) + " is too large for a " + mm(spec.cell_size) +
+                " cell (allowed: 0 < t <= L/8 = " + mm(t_max) + ")");
+  }
+  for (int c : spec.cells) {
+    if (c < 1 || c > 16) {
+      throw Error("cell count " + std::to_string(c) + " is not allowed (allowed: 1 to 16 per axis)");
+    }
+  }
+  if (spec.kind == ShellKind::Distance && spec.calibration) {
+    throw Error("a calibration applies to the level-set shell only, not to --shell distance");
+  }
+  if (spec.calibration == Calibration::Paper &&
+      !paper_levels(spec.type, spec.cell_size, spec.thickness)) {
+    throw Error("the paper gives closed-form levels for schwarz_p and gyroid only, not " +
+                std::string(type_name(spec.type)) + " (use --calibration mean-thickness)");
+  }
+}
+
+Calibration resolved_calibration(const ShellSpec& spec) {
+  if (spec.calibration) return *spec.calibration;
+  return paper_levels(spec.type, spec.cell_size, spec.thickness) ? Calibration::Paper
+                                                                 : Calibration::MeanThickness;
+}
+
+Shell make_shell(const ShellSpec& spec) {
+  validate(spec);
+  const Tpms tpms(spec.type, spec.cell_size);
+  if (spec.kind == ShellKind::Distance) return Shell::distance(tpms, spec.thickness);
+  LevelSetLevels levels{};
+  if (resolved_calibration(spec) == Calibration::Paper) {
+    levels = *paper_levels(spec.type, spec.cell_size, spec.thickness);
+  } else {
+    // One period holds every orientation of the surface; 64 lines per cell edge.
+    levels = mean_thickness_levels(tpms, spec.thickness, cell_array_box(spec.cell_size, {1, 1, 1}),
+                                   spec.cell_size / 64.0);
+  }
+  return Shell::level_set(tpms, levels.c2, levels.c3, spec.thickness);
+}
+
+Box clip_box(const ShellSpec& spec) { return cell_array_box(spec.cell_size, spec.cells); }
+
+std::array<int, 3> parse_cells(const std::string& text) {
+  static const std::regex pattern(R"((\d{1,3})x(\d{1,3})x(\d{1,3}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, pattern)) {
+    throw Error("cells '" + text + "' is malformed (expected NxMxK, e.g. 2x2x1)");
+  }
+  return {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3])};
+}
+
+std::string describe(const ShellSpec& spec) {
+  std::string s = std::string(type_label(spec.type)) + ", cell " + mm(spec.cell_size) +
+                  ", thickness " + mm(spec.thickness) + ", " +
+                  std::string(shell_kind_name(spec.kind)) + " shell";
+  if (spec.kind == ShellKind::LevelSet) {
+    s += " (" + std::string(calibration_name(resolved_calibration(spec))) + " levels)";
+  }
+  s += ", " + std::to_string(spec.cells[0]) + "x" + std::to_string(spec.cells[1]) + "x" +
+       std::to_string(spec.cells[2]) + " cells";
+  return s;
+}
+
+}  // namespace tpms::surface

@@ -1,0 +1,42 @@
+#pragma once
+// What a user asks for (type, cell, thickness, kind, calibration, array of cells), checked,
+// and turned into a Shell and the box it is clipped to.
+#include <array>
+#include <optional>
+#include <string>
+
+#include "surface/box.hpp"
+#include "surface/level_set_calibration.hpp"
+#include "surface/shell.hpp"
+
+namespace tpms::surface {
+
+struct ShellSpec {
+  TpmsType type = TpmsType::IWP;
+  double cell_size = 4.5e-3;   // L = 100 d_p (paper)
+  double thickness = 180e-6;   // 4 d_p (paper)
+  ShellKind kind = ShellKind::LevelSet;
+  std::optional<Calibration> calibration;  // level-set only; default: paper where it exists
+  std::array<int, 3> cells{1, 1, 1};
+};
+
+// The largest thickness accepted: L/8, well inside the range where both sides of every type
+// stay open and the distance band is still thinner than the surface's curvature radius.
+double max_thickness(double cell_size);
+
+// Throws Error naming the bad value and what is allowed.
+void validate(const ShellSpec& spec);
+
+// The calibration a spec resolves to (paper for Schwarz-P and Gyroid, else mean-thickness).
+Calibration resolved_calibration(const ShellSpec& spec);
+
+Shell make_shell(const ShellSpec& spec);
+
+Box clip_box(const ShellSpec& spec);
+
+// "NxMxK" → {N, M, K}; throws Error on anything else.
+std::array<int, 3> parse_cells(const std::string& text);
+
+std::string describe(const ShellSpec& spec);  // one line, units included
+
+}  // namespace tpms::surface

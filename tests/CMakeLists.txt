@@ -1,0 +1,3 @@
+add_subdirectory(surface)
+add_subdirectory(dem)
+add_subdirectory(cli)

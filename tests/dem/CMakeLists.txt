@@ -1,0 +1,1 @@
+# DEM engine tests (issue 3).
