@@ -1,0 +1,40 @@
+#pragma once
+// Everything the force kernels read and write, in one place so the compiled kernels stay
+// small and the simulation owns the time loop.
+#include <memory>
+#include <vector>
+
+#include "common/vec3.hpp"
+#include "dem/contact_constants.hpp"
+#include "dem/pair_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/wall_contact_list.hpp"
+#include "dem/wall_field.hpp"
+
+namespace tpms::dem {
+
+// Below this many mobile particles a loop runs on one thread: forking costs more than it saves.
+inline constexpr int kParallelMin = 512;
+
+struct EngineState {
+  ContactConstants law;
+  double dt = 0.0;
+  Vec3 gravity = Vec3::Zero();
+  double skin = 0.0;
+  double max_overlap_fraction = 0.0;
+  int threads = 1;
+  Particles particles;
+  PairList pairs;
+  std::vector<std::shared_ptr<const WallField>> walls;
+  WallContactList wall_contacts;
+  WallSamplers samplers;  // [thread][wall]
+};
+
+// Where the last force evaluation found an overlap beyond max_overlap_fraction of the
+// smaller radius: the lowest such pair and wall-contact index, or −1.
+struct OverlapBreach {
+  long long pair = -1;
+  long long wall_contact = -1;
+};
+
+}  // namespace tpms::dem

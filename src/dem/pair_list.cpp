@@ -1,0 +1,138 @@
+#include "dem/pair_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+
+#include "dem/engine_state.hpp"
+
+namespace tpms::dem {
+
+namespace {
+// Histories of the previous list keyed by current indices: bucket[a] holds (b, ξ) for a < b.
+struct CarriedHistory {
+  std::vector<int> start, partner;
+  std::vector<Vec3> shear;
+
+  void build(const PairList& old, const std::vector<int>& map, int n_mobile) {
+    start.assign(n_mobile + 1, 0);
+    partner.clear();
+    shear.clear();
+    if (map.empty()) return;
+    struct Entry {
+      int a, b;
+      Vec3 s;
+    };
+    std::vector<Entry> kept;
+    for (std::size_t p = 0; p < old.size(); ++p) {
+      if (old.shear[p].isZero(0.0)) continue;  // open contacts have no history (SPEC §2)
+      int a = map[old.first[p]], b = map[old.second[p]];
+      if (a < 0 || b < 0) continue;
+      Vec3 s = old.shear[p];
+      if (a > b) {
+        std::swap(a, b);
+        s = -s;  // ξ is the displacement of first relative to second
+      }
+      if (a >= n_mobile) continue;
+      kept.push_back({a, b, s});
+      ++start[a + 1];
+    }
+    for (int i = 0; i < n_mobile; ++i) start[i + 1] += start[i];
+    partner.resize(kept.size());
+    shear.resize(kept.size());
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const Entry& e : kept) {
+      partner[fill[e.a]] = e.b;
+      shear[fill[e.a]++] = e.s;
+    }
+  }
+
+  Vec3 find(int a, int b) const {
+    for (int k = start[a]; k < start[a + 1]; ++k)
+      if (partner[k] == b) return shear[k];
+    return Vec3::Zero();
+  }
+};
+}  // namespace
+
+void PairList::build(const Particles& p, const CellGrid& grid, double skin,
+                     const std::vector<int>& old_to_new, int threads) {
+  const int n_mobile = static_cast<int>(p.mobile_count());
+  CarriedHistory carried;
+  carried.build(*this, old_to_new, n_mobile);
+
+  std::vector<int> row_count(n_mobile, 0);
+  std::vector<std::vector<int>> part_second(threads);
+  std::vector<std::vector<Vec3>> part_shear(threads);
+  std::vector<int> part_begin(threads + 1, n_mobile);
+  const auto dims = grid.dims();
+
+#pragma omp parallel num_threads(threads) if (n_mobile >= kParallelMin)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const int lo = static_cast<int>(static_cast<long long>(n_mobile) * t / nt);
+    const int hi = static_cast<int>(static_cast<long long>(n_mobile) * (t + 1) / nt);
+    part_begin[t] = lo;
+    std::vector<int>& out_j = part_second[t];
+    std::vector<Vec3>& out_s = part_shear[t];
+    std::vector<int> row;
+    for (int i = lo; i < hi; ++i) {
+      row.clear();
+      const Vec3 xi = p.x[i];
+      const double ri = p.radius[i];
+      const auto c = grid.coords(grid.cell_of_item(i));
+      for (int cz = std::max(c[2] - 1, 0); cz <= std::min(c[2] + 1, dims[2] - 1); ++cz)
+        for (int cy = std::max(c[1] - 1, 0); cy <= std::min(c[1] + 1, dims[1] - 1); ++cy)
+          for (int cx = std::max(c[0] - 1, 0); cx <= std::min(c[0] + 1, dims[0] - 1); ++cx) {
+            const int cell = grid.index(cx, cy, cz);
+            for (const int* it = grid.begin(cell); it != grid.end(cell); ++it) {
+              const int j = *it;
+              if (j <= i) continue;
+              const double cut = ri + p.radius[j] + skin;
+              if ((xi - p.x[j]).squaredNorm() < cut * cut) row.push_back(j);
+            }
+          }
+      std::sort(row.begin(), row.end());
+      for (int j : row) {
+        out_j.push_back(j);
+        out_s.push_back(carried.find(i, j));
+      }
+      row_count[i] = static_cast<int>(row.size());
+    }
+  }
+
+  std::vector<int> row_begin(n_mobile + 1, 0);
+  for (int i = 0; i < n_mobile; ++i) row_begin[i + 1] = row_begin[i] + row_count[i];
+  const std::size_t n_pairs = row_begin[n_mobile];
+  first.resize(n_pairs);
+  second.resize(n_pairs);
+  shear.resize(n_pairs);
+  for (int t = 0; t < threads; ++t) {
+    if (part_second[t].empty()) continue;
+    const int offset = row_begin[part_begin[t]];
+    std::copy(part_second[t].begin(), part_second[t].end(), second.begin() + offset);
+    std::copy(part_shear[t].begin(), part_shear[t].end(), shear.begin() + offset);
+  }
+  for (int i = 0; i < n_mobile; ++i)
+    std::fill(first.begin() + row_begin[i], first.begin() + row_begin[i + 1], i);
+  force_j.assign(n_pairs, Vec3::Zero());
+  torque_j.assign(n_pairs, Vec3::Zero());
+  index(n_mobile);
+}
+
+void PairList::index(int n_mobile) {
+  const std::size_t n_pairs = first.size();
+  row_start.assign(n_mobile + 1, 0);
+  for (std::size_t k = 0; k < n_pairs; ++k) ++row_start[first[k] + 1];
+  for (int i = 0; i < n_mobile; ++i) row_start[i + 1] += row_start[i];
+  incident_start.assign(n_mobile + 1, 0);
+  for (std::size_t k = 0; k < n_pairs; ++k)
+    if (second[k] < n_mobile) ++incident_start[second[k] + 1];
+  for (int i = 0; i < n_mobile; ++i) incident_start[i + 1] += incident_start[i];
+  incident.resize(incident_start[n_mobile]);
+  std::vector<int> fill(incident_start.begin(), incident_start.end() - 1);
+  for (std::size_t k = 0; k < n_pairs; ++k)
+    if (second[k] < n_mobile) incident[fill[second[k]]++] = static_cast<int>(k);
+}
+
+}  // namespace tpms::dem

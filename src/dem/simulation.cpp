@@ -1,0 +1,274 @@
+#include "dem/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+
+#include "common/error.hpp"
+#include "dem/force_kernel.hpp"
+#include "dem/time_step_guard.hpp"
+
+namespace tpms::dem {
+
+namespace {
+std::string id_text(std::int64_t id) { return "id " + std::to_string(id); }
+}  // namespace
+
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+Simulation::Simulation(const std::vector<ParticleInit>& particles, const SimulationConfig& config,
+                       std::vector<std::shared_ptr<const WallField>> walls)
+    : config_(config) {
+  validate(config_.material);
+  if (!(config_.skin > 0.0)) throw Error("the neighbour skin must be > 0 m");
+  if (!(config_.max_overlap_fraction > 0.0))
+    throw Error("the overlap guard fraction must be > 0");
+  if (!config_.gravity.allFinite()) throw Error("gravity must be finite");
+  if (particles.empty()) throw Error("a simulation needs at least one particle");
+  for (const auto& w : walls)
+    if (!w) throw Error("a wall of the simulation is missing (null)");
+  state_.particles = Particles(particles, config_.material.density);
+  state_.walls = std::move(walls);
+  start(true);
+}
+
+void Simulation::start(bool fresh) {
+  EngineState& s = state_;
+  const Particles& p = s.particles;
+  s.law = ContactConstants::from(config_.material);
+  s.dt = config_.time_step;
+  s.gravity = config_.gravity;
+  s.skin = config_.skin;
+  s.max_overlap_fraction = config_.max_overlap_fraction;
+  s.threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
+
+  double r_min = p.radius.empty() ? 0.0 : *std::min_element(p.radius.begin(), p.radius.end());
+  double r_max = p.radius.empty() ? 0.0 : *std::max_element(p.radius.begin(), p.radius.end());
+  std::string warning;
+  check_time_step(s.dt, config_.material, r_min, warning);
+  warnings_.clear();
+  if (!warning.empty()) {
+    warnings_.push_back(warning);
+    std::cerr << warning << "\n";
+  }
+  for (const auto& w : s.walls)
+    if (!(w->reach() > r_max + s.skin))
+      throw Error("wall '" + w->description() + "' resolves distances only up to " +
+                  std::to_string(w->reach() * 1e6) + " um, less than the largest radius plus skin (" +
+                  std::to_string((r_max + s.skin) * 1e6) + " um): build its grid with a wider band");
+
+  s.samplers.clear();
+  s.samplers.resize(s.threads);
+  for (auto& per_thread : s.samplers)
+    for (const auto& w : s.walls) per_thread.push_back(w->sampler());
+
+  kernel_ = make_force_kernel(s.law.cohesion > 0.0, s.law.rolling_friction > 0.0, !s.walls.empty());
+  if (fresh) {
+    removed_.assign(p.mobile_count(), 0);
+    rebuild();
+    compute_forces(false);  // the set-up evaluation: histories are not advanced (LIGGGHTS setup)
+  }
+}
+
+std::string Simulation::kernel_name() const { return kernel_->name(); }
+
+void Simulation::set_gravity(const Vec3& g) {
+  if (!g.allFinite()) throw Error("gravity must be finite");
+  config_.gravity = g;
+  state_.gravity = g;
+}
+
+void Simulation::rebuild() {
+  EngineState& s = state_;
+  Particles& p = s.particles;
+  const bool carry = rebuilds_ > 0;
+  std::vector<int> map;
+  if (carry) {
+    map.resize(p.size());
+    std::iota(map.begin(), map.end(), 0);
+  }
+  if (removed_pending_ > 0) {
+    std::vector<std::uint8_t> keep(p.size(), 1);
+    for (std::size_t i = 0; i < p.mobile_count(); ++i) keep[i] = !removed_[i];
+    const std::vector<int> compacted = p.compact(keep);
+    for (int& m : map) m = compacted[m];
+    removed_.assign(p.mobile_count(), 0);
+    removed_pending_ = 0;
+  }
+  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  const double cell = 2.0 * r_max + s.skin;
+  if (config_.reorder_every > 0 && rebuilds_ % config_.reorder_every == 0) {
+    // Spatial storage order (cells in index order), mobile before frozen: neighbours in
+    // memory are neighbours in space, which is what the pair loop's cache wants.
+    grid_.build(p.x, p.size(), cell);
+    std::vector<int> order;
+    order.reserve(p.size());
+    for (int pass = 0; pass < 2; ++pass)
+      for (int c = 0; c < grid_.cell_count(); ++c)
+        for (const int* it = grid_.begin(c); it != grid_.end(c); ++it)
+          if (p.is_frozen(*it) == (pass == 1)) order.push_back(*it);
+    std::vector<int> position(p.size());
+    for (std::size_t k = 0; k < order.size(); ++k) position[order[k]] = static_cast<int>(k);
+    p.permute(order);
+    for (int& m : map)
+      if (m >= 0) m = position[m];
+  }
+  grid_.build(p.x, p.size(), cell);
+  s.pairs.build(p, grid_, s.skin, map, s.threads);
+  s.wall_contacts.build(p, s.samplers, s.skin, map, s.threads, step_ + 1);
+  x_at_build_.assign(p.x.begin(), p.x.begin() + p.mobile_count());
+  ++rebuilds_;
+}
+
+void Simulation::compute_forces(bool update_history) {
+  const OverlapBreach breach = kernel_->compute(state_, update_history);
+  if (breach.pair < 0 && breach.wall_contact < 0) return;
+  const Particles& p = state_.particles;
+  char text[200];
+  std::string who;
+  double ratio;
+  if (breach.pair >= 0) {
+    const int i = state_.pairs.first[breach.pair], j = state_.pairs.second[breach.pair];
+    const double overlap = p.radius[i] + p.radius[j] - (p.x[i] - p.x[j]).norm();
+    ratio = overlap / std::min(p.radius[i], p.radius[j]);
+    who = "particles " + id_text(p.id[i]) + " and " + id_text(p.id[j]) + " overlap";
+  } else {
+    const int k = static_cast<int>(breach.wall_contact);
+    const int i = state_.wall_contacts.particle[k];
+    ratio = state_.wall_contacts.overlap[k] / p.radius[i];
+    who = "particle " + id_text(p.id[i]) + " overlaps wall " +
+          std::to_string(state_.wall_contacts.wall[k]);
+  }
+  std::snprintf(text, sizeof text,
+                " by %.3g of the smaller radius, beyond the limit %.3g (max_overlap_fraction): the "
+                "time step is too large for the impact speeds, or the packing starts too dense",
+                ratio, config_.max_overlap_fraction);
+  throw Error("step " + std::to_string(step_ + (update_history ? 1 : 0)) + ": " + who + text);
+}
+
+void Simulation::step(std::int64_t n) {
+  EngineState& s = state_;
+  Particles& p = s.particles;
+  const double dt = s.dt, dtf = 0.5 * s.dt;
+  const double trigger = 0.25 * s.skin * s.skin;  // moved more than half the skin
+  for (std::int64_t k = 0; k < n; ++k) {
+    const int n_mobile = static_cast<int>(p.mobile_count());
+    const bool have_box = config_.removal_box.has_value();
+    const RemovalBox box = have_box ? *config_.removal_box : RemovalBox{};
+    double max_d2 = 0.0;
+    int bad = n_mobile;
+    long long newly_removed = 0;
+#pragma omp parallel for num_threads(s.threads) if (n_mobile >= kParallelMin) schedule(static) \
+    reduction(max : max_d2) reduction(min : bad) reduction(+ : newly_removed)
+    for (int i = 0; i < n_mobile; ++i) {
+      p.v[i] += dtf * p.inv_mass[i] * p.force[i];
+      p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
+      p.x[i] += dt * p.v[i];
+      if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite()) bad = std::min(bad, i);
+      max_d2 = std::max(max_d2, (p.x[i] - x_at_build_[i]).squaredNorm());
+      if (have_box && !removed_[i] && !box.contains(p.x[i])) {
+        removed_[i] = 1;
+        ++newly_removed;
+      }
+    }
+    if (bad < n_mobile)
+      throw Error("step " + std::to_string(step_ + 1) + ": particle " + id_text(p.id[bad]) +
+                  " has a non-finite position or velocity (the run diverged)");
+    removed_total_ += newly_removed;
+    removed_pending_ += newly_removed;
+    if (max_d2 > trigger) rebuild();
+    compute_forces(true);
+    const int n_now = static_cast<int>(p.mobile_count());
+#pragma omp parallel for num_threads(s.threads) if (n_now >= kParallelMin) schedule(static)
+    for (int i = 0; i < n_now; ++i) {
+      p.v[i] += dtf * p.inv_mass[i] * p.force[i];
+      p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
+    }
+    ++step_;
+  }
+}
+
+void Simulation::run(std::int64_t n, std::int64_t every,
+                     const std::function<void(const Simulation&)>& observe) {
+  if (every <= 0) throw Error("the observation interval must be at least one step");
+  for (std::int64_t done = 0; done < n;) {
+    const std::int64_t chunk = std::min(every, n - done);
+    step(chunk);
+    done += chunk;
+    observe(*this);
+  }
+}
+
+std::int64_t Simulation::present_mobile_count() const {
+  return static_cast<std::int64_t>(state_.particles.mobile_count()) - removed_pending_;
+}
+
+Snapshot Simulation::snapshot() const {
+  const Particles& p = state_.particles;
+  Snapshot out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (is_removed(i)) continue;
+    out.id.push_back(p.id[i]);
+    out.x.push_back(p.x[i]);
+    out.v.push_back(p.v[i]);
+    out.omega.push_back(p.omega[i]);
+    out.radius.push_back(p.radius[i]);
+    out.frozen.push_back(p.is_frozen(i));
+  }
+  return out;
+}
+
+double Simulation::kinetic_energy() const {
+  const Particles& p = state_.particles;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.mobile_count(); ++i) {
+    if (is_removed(i)) continue;
+    const double inertia = 0.4 * p.mass[i] * p.radius[i] * p.radius[i];
+    e += 0.5 * p.mass[i] * p.v[i].squaredNorm() + 0.5 * inertia * p.omega[i].squaredNorm();
+  }
+  return e;
+}
+
+std::optional<Vec3> Simulation::pair_history(std::int64_t id_a, std::int64_t id_b) const {
+  const Particles& p = state_.particles;
+  const PairList& L = state_.pairs;
+  for (std::size_t k = 0; k < L.size(); ++k) {
+    const std::int64_t a = p.id[L.first[k]], b = p.id[L.second[k]];
+    if (a == id_a && b == id_b) return L.shear[k];
+    if (a == id_b && b == id_a) return Vec3(-L.shear[k]);
+  }
+  return std::nullopt;
+}
+
+std::vector<Contact> Simulation::contacts() const {
+  const Particles& p = state_.particles;
+  const PairList& L = state_.pairs;
+  std::vector<Contact> out;
+  for (std::size_t k = 0; k < L.size(); ++k) {
+    const int i = L.first[k], j = L.second[k];
+    if (is_removed(i) || is_removed(j)) continue;
+    const Vec3 delta = p.x[i] - p.x[j];
+    const double r = delta.norm();
+    const double overlap = p.radius[i] + p.radius[j] - r;
+    if (!(overlap > 0.0)) continue;
+    const Vec3 n = delta / r;
+    const Vec3 f = -L.force_j[k];
+    out.push_back({p.id[i], p.id[j], p.is_frozen(j), overlap, n, f, f.dot(n)});
+  }
+  const WallContactList& W = state_.wall_contacts;
+  for (std::size_t k = 0; k < W.size(); ++k) {
+    const int i = W.particle[k];
+    if (is_removed(i) || !(W.overlap[k] > 0.0)) continue;
+    out.push_back({p.id[i], -1 - W.wall[k], false, W.overlap[k], W.normal[k], W.force[k],
+                   W.force[k].dot(W.normal[k])});
+  }
+  return out;
+}
+
+}  // namespace tpms::dem

@@ -1,0 +1,134 @@
+#pragma once
+// The DEM engine's public face (issue 3): a Simulation is built once from particles, a
+// material and walls, then stepped. Between calls its state is at a full step (positions and
+// velocities at the same time). Everything a run needs to continue is in its checkpoint, and
+// a restored run continues bit for bit.
+//
+//   Simulation sim(particles, config, {wall});
+//   sim.run(250000, 5000, [](const Simulation& s) { /* retention, histograms, ... */ });
+//
+// Threads: OpenMP, results bit-identical for any thread count and from run to run.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/vec3.hpp"
+#include "dem/cell_grid.hpp"
+#include "dem/engine_state.hpp"
+#include "dem/material.hpp"
+#include "dem/particles.hpp"
+#include "dem/removal_box.hpp"
+#include "dem/wall_field.hpp"
+
+namespace tpms::dem {
+
+class ForceKernel;
+
+struct SimulationConfig {
+  Material material = paper_material();
+  double time_step = 1e-6;                // Δt (s), SPEC §1
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);   // (m/s²), SPEC §1
+  double skin = 5e-6;                     // neighbour-list skin (m), SPEC §1
+  std::optional<RemovalBox> removal_box;  // none: particles are never removed
+  // An overlap beyond this fraction of the smaller radius stops the run with an Error. The
+  // paper's flows stay below 0.06 (3 % of d_p) and even a 1 m/s impact on a frozen sphere
+  // peaks at 0.27 (scaled-down E), so 0.5 only catches a contact that has blown up.
+  double max_overlap_fraction = 0.5;
+  int threads = 0;         // 0: OpenMP's default
+  int reorder_every = 50;  // neighbour rebuilds between spatial re-sorts of the storage; 0: never
+};
+
+// One touching contact at the current state (SPEC §6 histograms).
+struct Contact {
+  std::int64_t id_i;       // the mobile particle
+  std::int64_t id_j;       // the partner particle, or −1 − w for wall w
+  bool partner_frozen;     // a frozen particle (false for walls)
+  double overlap;          // δ (m)
+  Vec3 normal;             // unit, from the partner to i
+  Vec3 force;              // total contact force on i (N): Hertz, damping, cohesion, friction
+  double normal_force;     // force·normal (N), repulsive positive
+};
+
+// The particles still present, in storage order.
+struct Snapshot {
+  std::vector<std::int64_t> id;
+  std::vector<Vec3> x, v, omega;
+  std::vector<double> radius;
+  std::vector<std::uint8_t> frozen;
+};
+
+class Simulation {
+ public:
+  // Throws Error for an invalid material, a time step beyond the Rayleigh guard, an initial
+  // overlap beyond the guard, or a wall whose band is narrower than R + skin.
+  Simulation(const std::vector<ParticleInit>& particles, const SimulationConfig& config,
+             std::vector<std::shared_ptr<const WallField>> walls = {});
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+
+  // Velocity Verlet (LIGGGHTS nve/sphere) for n steps. Throws Error naming the particle and
+  // step on a non-finite state or an overlap beyond the guard.
+  void step(std::int64_t n = 1);
+  // n steps, calling observe after every `every` steps (and after the last).
+  void run(std::int64_t n, std::int64_t every, const std::function<void(const Simulation&)>& observe);
+
+  // Gravity may change between steps (a tilt, gravity switched on after packing); the
+  // checkpoint records the current value.
+  void set_gravity(const Vec3& g);
+
+  std::int64_t step_count() const { return step_; }
+  double time() const { return static_cast<double>(step_) * config_.time_step; }
+  const SimulationConfig& config() const { return config_; }
+  std::string kernel_name() const;
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // Raw storage. Mobile particles that left the removal box stay in it, flagged, until the
+  // next neighbour rebuild compacts them away (LIGGGHTS drops lost atoms the same way).
+  const Particles& particles() const { return state_.particles; }
+  bool is_removed(std::size_t i) const { return i < removed_.size() && removed_[i]; }
+  Snapshot snapshot() const;
+  std::int64_t removed_count() const { return removed_total_; }  // ever removed by the box
+  std::int64_t present_mobile_count() const;                     // mobile, not removed
+  double kinetic_energy() const;  // translation + rotation of present mobile particles (J)
+
+  std::vector<Contact> contacts() const;
+  // ξ of the listed pair of these two particles (either order, sign as from a to b); nullopt
+  // if the pair is not in the neighbour list.
+  std::optional<Vec3> pair_history(std::int64_t id_a, std::int64_t id_b) const;
+  // The neighbour list as it stands (diagnostics and tests).
+  const PairList& pairs() const { return state_.pairs; }
+  std::size_t pair_count() const { return state_.pairs.size(); }
+  std::int64_t neighbor_rebuilds() const { return rebuilds_; }
+
+  // Binary, complete (particles, histories, neighbour lists, forces, counters); written to a
+  // temporary name and renamed. Walls are not stored: restore() takes them again and checks
+  // their descriptions. threads may differ from the saved run's.
+  void save_checkpoint(const std::filesystem::path& path) const;
+  static Simulation restore(const std::filesystem::path& path,
+                            std::vector<std::shared_ptr<const WallField>> walls, int threads = 0);
+
+ private:
+  Simulation() = default;
+  void start(bool fresh);
+  void rebuild();
+  void compute_forces(bool update_history);
+
+  SimulationConfig config_;
+  EngineState state_;
+  std::unique_ptr<ForceKernel> kernel_;
+  CellGrid grid_;
+  std::vector<Vec3> x_at_build_;
+  std::vector<std::uint8_t> removed_;  // per mobile particle
+  std::int64_t step_ = 0;
+  std::int64_t removed_total_ = 0;
+  std::int64_t removed_pending_ = 0;  // flagged, not compacted yet
+  std::int64_t rebuilds_ = 0;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace tpms::dem

@@ -1,0 +1,54 @@
+#pragma once
+// Shared by the DEM tests: the SPEC §2 theory the tests compare against (written out again
+// here, independently of src/dem), an SDF plane, and running LIGGGHTS.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/vec3.hpp"
+#include "dem/material.hpp"
+#include "dem/particles.hpp"
+#include "dem/sdf_wall.hpp"
+
+namespace tpms::dem::test {
+
+inline constexpr double kRadius = 22.5e-6;  // d_p / 2, SPEC §1
+
+double sphere_mass(double radius, double density = 7980.0);
+double effective_modulus(const Material& m);  // E*
+
+// The SPEC §2 normal law m* δ'' = −(k_n δ + γ_n δ') for an impact at speed v0, solved with
+// RK4 at 1/20000 of the contact time: restitution and contact duration.
+struct ImpactTheory {
+  double restitution;
+  double duration;  // s
+};
+ImpactTheory normal_impact_theory(const Material& m, double reff, double meff, double v0);
+// Hertz (1882): the undamped contact time 2.868 (m*² / (R* E*² v0))^(1/5).
+double hertz_contact_time(const Material& m, double reff, double meff, double v0);
+
+// The equilibrium of two equal spheres where Hertz balances SJKR (SPEC §2 check): the root of
+// 4/3 E* √R* δ^{3/2} = k_c π (2R*δ − δ²/4) (bisection), and the force there.
+struct CohesiveEquilibrium {
+  double overlap;  // m
+  double force;    // N
+};
+CohesiveEquilibrium cohesive_equilibrium(const Material& m, double radius);
+
+// An SDF wall whose surface is the plane z = z_top over |x|, |y| < half_size: the grid of a
+// closed slab mesh (solid below z_top). Trilinear interpolation of a planar distance is exact,
+// so any voxel gives the plane away from the slab's edges.
+std::shared_ptr<const SdfWall> sdf_plane(double z_top, double half_size, double voxel,
+                                         double band, double offset = 0.0);
+
+// A fresh empty directory under the system temp directory.
+std::filesystem::path scratch_dir(const std::string& name);
+
+// Runs LIGGGHTS on `input` in `dir` (argument -var pairs appended); returns its log text.
+// Fails the calling test (ADD_FAILURE) with the reason if LIGGGHTS cannot be run or errs.
+std::string run_liggghts(const std::filesystem::path& dir, const std::string& input,
+                         const std::vector<std::pair<std::string, std::string>>& vars = {},
+                         int processes = 1);
+
+}  // namespace tpms::dem::test
