@@ -158,8 +158,8 @@ int run_info(const Options& o) {
   std::printf("volume fraction wall = %.4f\nvolume fraction side A (f < 0) = %.4f\n"
               "volume fraction side B (f > 0) = %.4f\n",
               v.wall, v.side_a, v.side_b);
-  // The wall's boundary is about twice the surface, plus its cuts by the box faces.
-  const double boundary = 2.0 * area;
+  // The wall's boundary is about twice the surface, plus ~8 % for its cuts by the box faces.
+  const double boundary = 2.16 * area;
   std::printf("mesh at resolution %.4g um: about %.0f triangles\n", mesh_options.facet_size * 1e6,
               expected_triangles(boundary, mesh_options));
   const double band_volume = boundary * band;

@@ -1,6 +1,10 @@
 #include "common/output_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <system_error>
 
@@ -21,10 +25,15 @@ void check_writable(const fs::path& target) {
   if (fs::is_directory(target, ec)) {
     throw Error("cannot write '" + target.string() + "': it is a directory");
   }
-  if (::access(dir.c_str(), W_OK) != 0) {
-    throw Error("cannot write '" + target.string() + "': directory '" + dir.string() +
-                "' is not writable");
+  // Try it for real (permission bits alone say nothing to root or on read-only mounts).
+  fs::path probe = target;
+  probe += ".probe" + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0) {
+    throw Error("cannot write '" + target.string() + "': " + std::strerror(errno));
   }
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 void write_atomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {

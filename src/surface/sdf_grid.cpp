@@ -19,6 +19,9 @@ void initialize_openvdb() {
   std::call_once(once, [] { openvdb::initialize(); });
 }
 constexpr const char* kGridName = "shell_sdf";
+// The grid is stored in millimetres: OpenVDB refuses transforms whose scale determinant is
+// below its tolerance (a 10 µm voxel in metres has 1e-15), and slicers/viewers expect mm.
+constexpr double kMillimetresPerMetre = 1e3;
 }  // namespace
 
 struct SdfGrid::Impl {
@@ -42,11 +45,15 @@ SdfGrid SdfGrid::from_mesh(const TriangleMesh& mesh, double voxel_size, double h
   initialize_openvdb();
   std::vector<openvdb::Vec3s> points;
   points.reserve(mesh.vertices.size());
-  for (const Vec3& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
+  for (const Vec3& v : mesh.vertices) {
+    const Vec3 mm = v * kMillimetresPerMetre;
+    points.emplace_back(mm.x(), mm.y(), mm.z());
+  }
   std::vector<openvdb::Vec3I> triangles;
   triangles.reserve(mesh.triangles.size());
   for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
-  const auto xform = openvdb::math::Transform::createLinearTransform(voxel_size);
+  const auto xform =
+      openvdb::math::Transform::createLinearTransform(voxel_size * kMillimetresPerMetre);
   // One extra voxel beyond the requested band so that every trilinear stencil within
   // half_width of the surface has all eight corners active.
   const float band_voxels = static_cast<float>(half_width / voxel_size + 1.0);
@@ -74,7 +81,7 @@ SdfGrid SdfGrid::read(const std::filesystem::path& path) {
     throw Error("'" + path.string() + "' is not a shell SDF grid: " + e.what());
   }
   if (!impl->grid) throw Error("'" + path.string() + "' holds no float grid '" + kGridName + "'");
-  impl->voxel = impl->grid->voxelSize()[0];
+  impl->voxel = impl->grid->voxelSize()[0] / kMillimetresPerMetre;
   const auto meta = impl->grid->getMetadata<openvdb::DoubleMetadata>("half_width_m");
   if (!meta) throw Error("'" + path.string() + "' lacks the half_width_m metadata");
   impl->half_width = meta->value();
@@ -108,7 +115,7 @@ SdfGrid::Accessor SdfGrid::accessor() const {
 
 SdfSample SdfGrid::Accessor::sample(const Vec3& x) {
   // Voxel values sit at integer index coordinates (OpenVDB's cell-centred convention).
-  const Vec3 u = x / impl_->voxel;
+  const Vec3 u = x / impl_->voxel;  // index space: the same in metres and millimetres
   const Vec3 base = u.array().floor();
   const Vec3 w = u - base;
   const openvdb::Coord c0(static_cast<int>(base.x()), static_cast<int>(base.y()),
@@ -128,7 +135,7 @@ SdfSample SdfGrid::Accessor::sample(const Vec3& x) {
     for (int j = 0; j < 2; ++j)
       for (int k = 0; k < 2; ++k) {
         const double wx = i ? w.x() : x0, wy = j ? w.y() : y0, wz = k ? w.z() : z0;
-        const double s = v[i][j][k];
+        const double s = v[i][j][k] / kMillimetresPerMetre;
         value += wx * wy * wz * s;
         grad.x() += (i ? 1.0 : -1.0) * wy * wz * s;
         grad.y() += (j ? 1.0 : -1.0) * wx * wz * s;

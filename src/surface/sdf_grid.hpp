@@ -1,6 +1,7 @@
 #pragma once
 // A narrow-band signed-distance grid (OpenVDB) of a closed triangle mesh: the wall the DEM
-// sees with --wall sdf. Distance is positive outside the solid, in metres.
+// sees with --wall sdf. Distance is positive outside the solid; the API is in metres, the
+// stored grid (.vdb) in millimetres.
 #include <filesystem>
 #include <memory>
 #include <string>

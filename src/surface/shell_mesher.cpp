@@ -163,9 +163,8 @@ MeshOptions default_mesh_options(double thickness) {
 }
 
 double expected_triangles(double boundary_area, const MeshOptions& options) {
-  // Mesh_3 facets at a size bound r have edges of about r·√3 / 1.3 on average (measured).
-  const double edge = options.facet_size * std::sqrt(3.0) / 1.3;
-  return boundary_area / (std::sqrt(3.0) / 4.0 * edge * edge);
+  // Measured on the six types at the default options: one triangle per 0.58 r² of boundary.
+  return boundary_area / (0.58 * options.facet_size * options.facet_size);
 }
 
 TriangleMesh mesh_shell(const Shell& shell, const Box& clip, const MeshOptions& options,

@@ -2,7 +2,7 @@
 # Real tools accept the STL: admesh finds no disconnected facets, and PrusaSlicer slices the
 # I-WP and Gyroid shells headless to G-code.
 set -eu
-bin="$1"
+bin=$(realpath "$1")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Bad input to tpms_mesh: a one-line error naming the bad value, exit != 0, no file left.
 set -u
-bin="$1"
+bin=$(realpath "$1")
 work=$(mktemp -d)
 trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT
 cd "$work"
@@ -35,7 +35,8 @@ expect_error "cell count 0" build --type p --cells 0x1x1
 expect_error "blob" build --type p --shell blob
 expect_error "mean-thickness" build --type iwp --calibration paper
 expect_error "does not exist" build --type p --out nowhere/p.stl
-expect_error "not writable" build --type p --out readonly/p.stl
+expect_error "cannot write '/proc/p.stl'" build --type p --out /proc/p.stl
+[ "$(id -u)" -eq 0 ] || expect_error "Permission denied" build --type p --out readonly/p.stl
 expect_error "--voxel" build --type p --vdb --voxel 0
 expect_error "octet" info --type octet
 

@@ -53,9 +53,8 @@ Exact exact_wall_distance(const Shell& shell, const Vec3& x, double tie) {
   if (shell.kind() == ShellKind::Distance) {
     const LevelSetDistance d = distance_to_level_set(t, 0.0, x, 1.0);
     const double half = 0.5 * shell.nominal_thickness();
-    const Vec3 away = (x - d.foot).normalized();
-    const double g = std::abs(d.distance) - half;
-    return {g, g > 0 ? away : Vec3(-away), std::abs(d.distance) < tie};
+    // Inside or outside, the nearest wall boundary lies away from the mid-surface f = 0.
+    return {std::abs(d.distance) - half, (x - d.foot).normalized(), std::abs(d.distance) < tie};
   }
   const double hi = std::max(shell.c2(), shell.c3()), lo = std::min(shell.c2(), shell.c3());
   const LevelSetDistance dh = distance_to_level_set(t, hi, x, 1.0);
@@ -102,6 +101,7 @@ TEST_P(ShellMesh, StlIsClosedMatchesBandVolumeAndSdfMatchesDistance) {
       << "mesh " << read.volume() * 1e9 << " mm3, Monte Carlo " << band_volume * 1e9 << " mm3";
 
   const double voxel = 10e-6, half_width = kDp;
+  const double clip_margin = std::max(half_width, 2 * options.facet_size);
   const SdfGrid grid = SdfGrid::from_mesh(mesh, voxel, half_width);
   SdfGrid::Accessor acc = grid.accessor();
   std::mt19937 rng(5);
@@ -112,9 +112,10 @@ TEST_P(ShellMesh, StlIsClosedMatchesBandVolumeAndSdfMatchesDistance) {
     const Vec3 x(u(rng), u(rng), u(rng));
     if (std::abs(shell.wall_field(x)) > half_width) continue;  // |g| ≤ true distance
     const Exact e = exact_wall_distance(shell, x, 3 * voxel);
-    // Away from the clip: the cell's faces are farther than the wall surface and the band.
+    // Away from the clip: the cell's faces are farther than the wall surface by more than the
+    // band and two facets (the clip's sharp edges are cut through facets of that size).
     if (std::abs(e.distance) > half_width - voxel) continue;
-    if (-cell.signed_distance(x) < std::abs(e.distance) + half_width) continue;
+    if (-cell.signed_distance(x) < std::abs(e.distance) + clip_margin) continue;
     const SdfSample s = acc.sample(x);
     ASSERT_TRUE(s.in_band);
     worst_distance = std::max(worst_distance, std::abs(s.distance - e.distance));
