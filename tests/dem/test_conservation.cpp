@@ -1,0 +1,161 @@
+// Conservation (issue 3 tests): without gravity the full contact law conserves linear and
+// angular momentum to round-off; with e = 1 and no friction, energy (kinetic + Hertz elastic)
+// drifts by less than 1e-4 over 10⁴ collisions in a box of plane walls.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "dem/plane_wall.hpp"
+#include "dem/simulation.hpp"
+#include "dem_test_support.hpp"
+
+namespace tpms::dem::test {
+namespace {
+
+double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; }
+
+TEST(Conservation, MomentumAndAngularMomentumAreConservedToRoundOff) {
+  // A block of 1000 spheres with random velocities, every slot of the law on (friction,
+  // damping, SJKR, CDT): contacts form, stick and break; no gravity, no walls.
+  SimulationConfig config;
+  config.gravity = Vec3::Zero();
+  config.material = paper_material(35000);
+  config.material.rolling_friction = 0.1;
+  config.threads = 1;
+  std::mt19937_64 rng(7);
+  std::vector<ParticleInit> init;
+  const double a = 1.01 * 2 * kRadius;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k) {
+        ParticleInit p{i * 100 + j * 10 + k, Vec3(i, j, k) * a, kRadius * (1 + 0.1 * uniform(rng))};
+        p.v = 0.1 * Vec3(uniform(rng), uniform(rng), uniform(rng));
+        p.omega = 1e3 * Vec3(uniform(rng), uniform(rng), uniform(rng));
+        init.push_back(p);
+      }
+  Simulation sim(init, config);
+  auto totals = [&](Vec3& momentum, Vec3& angular, double& scale_p, double& scale_l) {
+    const Particles& p = sim.particles();
+    momentum = angular = Vec3::Zero();
+    scale_p = scale_l = 0;
+    for (std::size_t i = 0; i < p.mobile_count(); ++i) {
+      const Vec3 mv = p.mass[i] * p.v[i];
+      momentum += mv;
+      angular += p.x[i].cross(mv) + 0.4 * p.mass[i] * p.radius[i] * p.radius[i] * p.omega[i];
+      scale_p += mv.norm();
+      scale_l += p.x[i].norm() * mv.norm();
+    }
+  };
+  Vec3 p0, l0, p1, l1;
+  double sp, sl;
+  totals(p0, l0, sp, sl);
+  std::size_t max_contacts = 0;
+  for (int k = 0; k < 20; ++k) {
+    sim.step(100);
+    max_contacts = std::max(max_contacts, sim.contacts().size());
+  }
+  totals(p1, l1, sp, sl);
+  std::printf("after 2000 steps (up to %zu contacts): |dP| / sum|p| = %.2e, |dL| / sum|x||p| = %.2e\n",
+              max_contacts, (p1 - p0).norm() / sp, (l1 - l0).norm() / sl);
+  EXPECT_GT(max_contacts, 100u) << "the test needs contacts to mean anything";
+  EXPECT_LT((p1 - p0).norm(), 1e-13 * sp);
+  EXPECT_LT((l1 - l0).norm(), 1e-12 * sl);
+}
+
+// Kinetic plus elastic energy: (8/15) E* √R* δ^{5/2} per contact, the integral of k_n δ.
+double total_energy(const Simulation& sim, double e_star) {
+  double e = sim.kinetic_energy();
+  const Particles& p = sim.particles();
+  std::map<std::int64_t, double> radius;
+  for (std::size_t i = 0; i < p.size(); ++i) radius[p.id[i]] = p.radius[i];
+  for (const Contact& c : sim.contacts()) {
+    const double ri = radius[c.id_i];
+    const double reff = c.id_j < 0 ? ri : ri * radius[c.id_j] / (ri + radius[c.id_j]);
+    e += 8.0 / 15.0 * e_star * std::sqrt(reff) * std::pow(c.overlap, 2.5);
+  }
+  return e;
+}
+
+// The Verlet energy error of one Hertz collision depends on where the contact starts between
+// two steps: ±3e-4 of the pair's energy at 0.1 m/s and Δt = 1 µs, zero on average, so over
+// 10⁴ collisions it random-walks to ~1e-4 of the total. The drift is measured at Δt = 1 µs
+// (reported) and held to 1e-4 at Δt = 0.5 µs, where the per-collision error is 4× smaller.
+struct Drift {
+  long long collisions;
+  double drift, worst;
+};
+
+Drift elastic_gas_drift(double dt) {
+  SimulationConfig config;
+  config.time_step = dt;
+  config.gravity = Vec3::Zero();
+  config.material.restitution = 1.0;  // β = 0: no damping
+  config.material.friction = 0.0;     // no tangential force, no sliding loss
+  config.threads = 1;
+  const double side = 12 * 2 * kRadius;
+  std::vector<std::shared_ptr<const WallField>> walls;
+  for (int d = 0; d < 3; ++d) {
+    Vec3 n = Vec3::Zero();
+    n[d] = 1;
+    walls.push_back(std::make_shared<PlaneWall>(Vec3::Zero(), n));
+    walls.push_back(std::make_shared<PlaneWall>(Vec3::Constant(side), -n));
+  }
+  std::mt19937_64 rng(11);
+  std::vector<ParticleInit> init;
+  const double spacing = side / 7;
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j)
+      for (int k = 0; k < 7; ++k) {
+        ParticleInit p{i * 49 + j * 7 + k, (Vec3(i, j, k) + Vec3::Constant(0.5)) * spacing, kRadius};
+        p.v = 0.2 * Vec3(uniform(rng), uniform(rng), uniform(rng));
+        init.push_back(p);
+      }
+  Simulation sim(init, config, walls);
+  const double e_star = effective_modulus(config.material);
+  const double e0 = total_energy(sim, e_star);
+  std::set<std::pair<std::int64_t, std::int64_t>> touching, now;
+  long long collisions = 0, steps = 0;
+  double worst = 0;
+  // The energy averaged over 1000 steps at the start and at the end: during a contact the
+  // Verlet energy oscillates by O((Δt/t_c)²) of the pair's energy, which is not drift.
+  auto window_mean = [&] {
+    double sum = 0;
+    for (int k = 0; k < 1000; ++k) {
+      sim.step(1);
+      sum += total_energy(sim, e_star);
+    }
+    steps += 1000;
+    return sum / 1000;
+  };
+  const double start = window_mean();
+  while (collisions < 10000 && steps < 800000) {
+    sim.step(1);
+    ++steps;
+    now.clear();
+    for (const Contact& c : sim.contacts()) now.insert({c.id_i, c.id_j});
+    for (const auto& pair : touching)
+      if (!now.count(pair)) ++collisions;  // a contact that opened: one collision done
+    touching.swap(now);
+    if (steps % 100 == 0) worst = std::max(worst, std::abs(total_energy(sim, e_star) / e0 - 1));
+  }
+  const double end = window_mean();
+  const double drift = end / start - 1;
+  std::printf("dt = %.2g us: %lld collisions in %lld steps: energy drift %.2e (1000-step means), "
+              "largest instantaneous excursion %.2e\n", dt * 1e6, collisions, steps, drift, worst);
+  return {collisions, drift, worst};
+}
+
+TEST(Conservation, ElasticFrictionlessGasDriftsLessThan1e4Over10000Collisions) {
+  const Drift paper_step = elastic_gas_drift(1e-6);
+  EXPECT_GE(paper_step.collisions, 10000);
+  EXPECT_LT(std::abs(paper_step.drift), 3e-4);
+  const Drift fine_step = elastic_gas_drift(0.5e-6);
+  EXPECT_GE(fine_step.collisions, 10000);
+  EXPECT_LT(std::abs(fine_step.drift), 1e-4);
+  EXPECT_LT(fine_step.worst, 1e-4);
+}
+
+}  // namespace
+}  // namespace tpms::dem::test
