@@ -10,7 +10,7 @@
 #include "common/error.hpp"
 #include "common/output_file.hpp"
 #include "common/units.hpp"
-#include "surface/sdf_grid.hpp"
+#include "surface/shell_sdf.hpp"
 #include "surface/shell_mesher.hpp"
 #include "surface/shell_spec.hpp"
 #include "surface/shell_thickness.hpp"
@@ -32,8 +32,8 @@ struct Options {
   std::string calibration;
   std::string cells = "1x1x1";
   std::string resolution;  // default: a third of the thickness
-  std::string voxel = "10um";
-  std::string band = "45um";
+  std::string voxel = "15um";
+  std::string band = "30um";
   std::string out;
   std::optional<std::string> vdb;
 };
@@ -126,11 +126,16 @@ int run_build(const Options& o) {
               mesh.connected_parts(), mesh.volume() * 1e9, mesh.area() * 1e6);
   if (vdb_path) {
     std::fprintf(stderr, "tpms_mesh: building SDF grid (%.1f s)\n", seconds_since(start));
-    const SdfGrid grid = SdfGrid::from_mesh(mesh, voxel, band);
+    ShellSdfOptions sdf;
+    sdf.voxel = voxel;
+    sdf.half_width = band;
+    RefinementStats refined;
+    const SdfGrid grid = shell_sdf(mesh, shell, clip_box(spec), sdf, &refined);
     grid.write(*vdb_path, describe(spec));
-    std::printf("wrote %s: voxel %.4g um, band +-%.4g um, %zu active voxels, %.1f MiB\n",
+    std::printf("wrote %s: voxel %.4g um, band +-%.4g um, %zu active voxels, %.1f MiB "
+                "(mesh refined %d level(s), %zu edges split)\n",
                 vdb_path->c_str(), voxel * 1e6, band * 1e6, grid.active_voxels(),
-                grid.memory_bytes() / 1048576.0);
+                grid.memory_bytes() / 1048576.0, refined.levels, refined.split_edges);
   }
   std::printf("time %.2f s\n", seconds_since(start));
   return 0;

@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "common/output_file.hpp"
+#include "surface/mesh_distance.hpp"
 
 namespace tpms::surface {
 
@@ -43,23 +44,42 @@ SdfGrid SdfGrid::from_mesh(const TriangleMesh& mesh, double voxel_size, double h
                 std::to_string(half_width * 1e6) + " um");
   }
   initialize_openvdb();
+  // OpenVDB's mesh adapter takes points in index space (mm / voxel in mm).
+  const double voxel_mm = voxel_size * kMillimetresPerMetre;
   std::vector<openvdb::Vec3s> points;
   points.reserve(mesh.vertices.size());
   for (const Vec3& v : mesh.vertices) {
-    const Vec3 mm = v * kMillimetresPerMetre;
-    points.emplace_back(mm.x(), mm.y(), mm.z());
+    const Vec3 index = v * (kMillimetresPerMetre / voxel_mm);
+    points.emplace_back(index.x(), index.y(), index.z());
   }
   std::vector<openvdb::Vec3I> triangles;
   triangles.reserve(mesh.triangles.size());
   for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
-  const auto xform =
-      openvdb::math::Transform::createLinearTransform(voxel_size * kMillimetresPerMetre);
-  // One extra voxel beyond the requested band so that every trilinear stencil within
-  // half_width of the surface has all eight corners active.
-  const float band_voxels = static_cast<float>(half_width / voxel_size + 1.0);
+  const auto xform = openvdb::math::Transform::createLinearTransform(voxel_mm);
+  // Two extra voxels beyond the requested band so that every sampling stencil (trilinear
+  // corners and their central differences) within half_width of the surface is active.
+  const float band_voxels = static_cast<float>(half_width / voxel_size + 2.0);
+  // No renormalisation: it smooths bumps from self-intersecting input (ours is checked free
+  // of them) by an eikonal update that leaves interior values up to ~1.5 µm off the exact
+  // distance, enough to tilt the wall normal by several degrees.
+  const openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec3I> adapter(
+      points, triangles);
   auto impl = std::make_shared<Impl>();
-  impl->grid = openvdb::tools::meshToSignedDistanceField<openvdb::FloatGrid>(
-      *xform, points, triangles, {}, band_voxels, band_voxels);
+  impl->grid = openvdb::tools::meshToVolume<openvdb::FloatGrid>(
+      adapter, *xform, band_voxels, band_voxels, openvdb::tools::DISABLE_RENORMALIZATION);
+  // Exact magnitudes: OpenVDB's band expansion gives far voxels the distance to a nearby
+  // triangle, not always the nearest; its signs (inside/outside) are kept.
+  const MeshDistance distance(mesh);
+  std::vector<openvdb::FloatTree::LeafNodeType*> leaves;
+  impl->grid->tree().getNodes(leaves);
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    for (auto it = leaves[i]->beginValueOn(); it; ++it) {
+      const openvdb::Vec3d mm = xform->indexToWorld(it.getCoord());
+      const double exact = distance(Vec3(mm.x(), mm.y(), mm.z()) / kMillimetresPerMetre);
+      it.setValue(static_cast<float>(std::copysign(exact * kMillimetresPerMetre, *it)));
+    }
+  }
   impl->grid->setName(kGridName);
   impl->grid->setGridClass(openvdb::GRID_LEVEL_SET);
   impl->voxel = voxel_size;
@@ -120,27 +140,30 @@ SdfSample SdfGrid::Accessor::sample(const Vec3& x) {
   const Vec3 w = u - base;
   const openvdb::Coord c0(static_cast<int>(base.x()), static_cast<int>(base.y()),
                           static_cast<int>(base.z()));
-  float v[2][2][2];
+  // The 4×4×4 block around the cell: its inner 2×2×2 corners give the distance, and their
+  // central differences the gradient (second-order, continuous across voxels, unlike the
+  // gradient of the trilinear interpolant).
+  float v[4][4][4];
   bool active = true;
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j)
-      for (int k = 0; k < 2; ++k) {
-        active &= impl_->accessor.probeValue(c0.offsetBy(i, j, k), v[i][j][k]);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) {
+        const bool corner = (i == 0 || i == 3) + (j == 0 || j == 3) + (k == 0 || k == 3) >= 2;
+        if (corner) continue;  // no central difference needs these
+        active &= impl_->accessor.probeValue(c0.offsetBy(i - 1, j - 1, k - 1), v[i][j][k]);
       }
-  // Trilinear interpolant and its exact gradient.
-  const double x0 = 1.0 - w.x(), y0 = 1.0 - w.y(), z0 = 1.0 - w.z();
   double value = 0.0;
   Vec3 grad = Vec3::Zero();
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j)
-      for (int k = 0; k < 2; ++k) {
-        const double wx = i ? w.x() : x0, wy = j ? w.y() : y0, wz = k ? w.z() : z0;
-        const double s = v[i][j][k] / kMillimetresPerMetre;
-        value += wx * wy * wz * s;
-        grad.x() += (i ? 1.0 : -1.0) * wy * wz * s;
-        grad.y() += (j ? 1.0 : -1.0) * wx * wz * s;
-        grad.z() += (k ? 1.0 : -1.0) * wx * wy * s;
+  for (int i = 1; i < 3; ++i)
+    for (int j = 1; j < 3; ++j)
+      for (int k = 1; k < 3; ++k) {
+        const double weight = (i == 2 ? w.x() : 1.0 - w.x()) * (j == 2 ? w.y() : 1.0 - w.y()) *
+                              (k == 2 ? w.z() : 1.0 - w.z());
+        value += weight * v[i][j][k];
+        grad += weight * Vec3(v[i + 1][j][k] - v[i - 1][j][k], v[i][j + 1][k] - v[i][j - 1][k],
+                              v[i][j][k + 1] - v[i][j][k - 1]);
       }
+  value /= kMillimetresPerMetre;
   if (!active || grad.squaredNorm() == 0.0) {
     return {value < 0.0 ? -impl_->half_width : impl_->half_width, Vec3::Zero(), false};
   }

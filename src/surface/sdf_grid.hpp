@@ -13,7 +13,8 @@ namespace tpms::surface {
 
 struct SdfSample {
   double distance;  // trilinear interpolation of the voxel values (m)
-  Vec3 normal;      // unit gradient of that interpolant, pointing away from the solid
+  Vec3 normal;      // unit gradient, pointing away from the solid: central differences at
+                    // the voxel corners, interpolated trilinearly (continuous)
   bool in_band;     // false: a corner voxel lies outside the narrow band; then distance is
                     // ±half_width (the sign tells the side) and normal is zero
 };

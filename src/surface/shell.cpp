@@ -34,15 +34,36 @@ Shell Shell::distance(const Tpms& tpms, double thickness) {
 }
 
 double Shell::wall_field(const Vec3& x, Hint* hint) const {
+  return field(x, nullptr, hint);
+}
+
+double Shell::wall_field(const Vec3& x, Vec3& gradient, Hint* hint) const {
+  return field(x, &gradient, hint);
+}
+
+double Shell::field(const Vec3& x, Vec3* gradient, Hint* hint) const {
   if (kind_ == ShellKind::LevelSet) {
     // Scaled by 1/max|∇f| so that |g| is a lower bound on the distance to the band's edge.
-    const double f = tpms_.value(x);
-    return std::max(std::min(c2_, c3_) - f, f - std::max(c2_, c3_)) / tpms_.lipschitz();
+    Vec3 g;
+    const double f = tpms_.value_and_gradient(x, g);
+    const double below = std::min(c2_, c3_) - f, above = f - std::max(c2_, c3_);
+    if (gradient) *gradient = (above > below ? g : Vec3(-g)) / tpms_.lipschitz();
+    return std::max(below, above) / tpms_.lipschitz();
   }
   const double half = 0.5 * thickness_;
   const Vec3* start = hint && hint->valid ? &hint->foot : nullptr;
   const LevelSetDistance d = distance_to_level_set(tpms_, 0.0, x, thickness_, start);
   if (hint && d.exact) *hint = {d.foot, true};
+  if (gradient) {
+    const Vec3 away = x - d.foot;
+    if (d.exact && away.norm() > 0.0) {
+      *gradient = away.normalized();
+    } else {  // far from the surface (or on it): the direction of steepest |f|
+      Vec3 g;
+      const double f = tpms_.value_and_gradient(x, g);
+      *gradient = (f < 0.0 ? Vec3(-g) : g).normalized();
+    }
+  }
   return std::abs(d.distance) - half;
 }
 

@@ -41,9 +41,13 @@ class Shell {
     bool valid = false;
   };
   double wall_field(const Vec3& x, Hint* hint = nullptr) const;
+  // g and its gradient: the unit normal of the nearest wall boundary for the distance band
+  // (where g is exact), ∇f/max|∇f| towards the nearer level for the level-set band.
+  double wall_field(const Vec3& x, Vec3& gradient, Hint* hint = nullptr) const;
   Region classify(const Vec3& x) const;
 
  private:
+  double field(const Vec3& x, Vec3* gradient, Hint* hint) const;
   Shell(const Tpms& tpms, ShellKind kind, double c2, double c3, double thickness)
       : tpms_(tpms), kind_(kind), c2_(c2), c3_(c3), thickness_(thickness) {}
   Tpms tpms_;

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "surface/level_set_distance.hpp"
-#include "surface/sdf_grid.hpp"
+#include "surface/shell_sdf.hpp"
 #include "surface/shell_mesher.hpp"
 #include "surface/shell_spec.hpp"
 #include "surface/stl.hpp"
@@ -100,9 +100,16 @@ TEST_P(ShellMesh, StlIsClosedMatchesBandVolumeAndSdfMatchesDistance) {
   EXPECT_NEAR(read.volume() / band_volume, 1.0, 0.01)
       << "mesh " << read.volume() * 1e9 << " mm3, Monte Carlo " << band_volume * 1e9 << " mm3";
 
-  const double voxel = 10e-6, half_width = kDp;
+  const ShellSdfOptions sdf_options;  // the defaults: 10 µm voxels, band ±d_p
+  const double voxel = sdf_options.voxel, half_width = sdf_options.half_width;
   const double clip_margin = std::max(half_width, 2 * options.facet_size);
-  const SdfGrid grid = SdfGrid::from_mesh(mesh, voxel, half_width);
+  // The refinement the SDF is built from stays closed and oriented, and bounds the band too.
+  const TriangleMesh fine = refine_towards_shell(mesh, shell, cell, sdf_options.max_turn,
+                                                 sdf_options.max_levels);
+  EXPECT_TRUE(closed_and_consistently_oriented(fine));
+  EXPECT_NEAR(fine.volume() / band_volume, 1.0, 0.01);
+  RefinementStats refinement;
+  const SdfGrid grid = shell_sdf(mesh, shell, cell, sdf_options, &refinement);
   SdfGrid::Accessor acc = grid.accessor();
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(cell.lo.x(), cell.hi.x());
@@ -126,6 +133,11 @@ TEST_P(ShellMesh, StlIsClosedMatchesBandVolumeAndSdfMatchesDistance) {
     }
     ++tested;
   }
+  std::printf("%s: %zu triangles, volume %.5f of Monte Carlo; SDF (%zu voxels, mesh refined "
+              "%d level(s)): worst distance error %.2f um, worst normal error %.2f deg over %d\n",
+              case_name({GetParam(), 0}).c_str(), mesh.triangles.size(),
+              read.volume() / band_volume, grid.active_voxels(), refinement.levels,
+              worst_distance * 1e6, worst_angle, normals);
   EXPECT_LT(worst_distance, voxel / 2) << "worst distance error " << worst_distance * 1e6 << " um";
   EXPECT_GT(normals, 1000);
   EXPECT_LT(worst_angle, 5.0) << "worst normal error " << worst_angle << " deg";
