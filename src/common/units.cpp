@@ -19,15 +19,16 @@ double parse_length(const std::string& text, const std::string& what) {
   }
   std::string unit(rest, end);
   while (!unit.empty() && std::isspace(static_cast<unsigned char>(unit.front()))) unit.erase(0, 1);
-  double scale = 0.0;
-  if (unit.empty() || unit == "mm") scale = 1e-3;
-  else if (unit == "m") scale = 1.0;
-  else if (unit == "cm") scale = 1e-2;
-  else if (unit == "um" || unit == "\u00b5m" || unit == "micron") scale = 1e-6;
+  // Divide by an exact integer: "4.5mm" then gives the same double as the literal 4.5e-3.
+  double divisor = 0.0;
+  if (unit.empty() || unit == "mm") divisor = 1e3;
+  else if (unit == "m") divisor = 1.0;
+  else if (unit == "cm") divisor = 1e2;
+  else if (unit == "um" || unit == "\u00b5m" || unit == "micron") divisor = 1e6;
   else {
     throw Error(what + ": unknown unit '" + unit + "' in '" + text + "' (allowed: m, cm, mm, um)");
   }
-  return value * scale;
+  return value / divisor;
 }
 
 }  // namespace tpms

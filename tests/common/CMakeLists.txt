@@ -1,0 +1,4 @@
+include(GoogleTest)
+add_executable(test_common test_units.cpp)
+target_link_libraries(test_common PRIVATE tpms_common GTest::gtest_main)
+gtest_discover_tests(test_common)
