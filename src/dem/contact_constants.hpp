@@ -15,18 +15,26 @@ struct ContactConstants {
   double friction;          // μ
   double rolling_friction;  // μ_r
   double cohesion;          // k_c (J/m³)
+  // γ_n = −2√(5/6) β √(S_n m*) = damp_n √m* (R*δ)^{1/4} with damp_n = −2√(5/6) β √(2E*),
+  // and γ_t likewise with √(8G*): the same law with two square roots fewer per contact.
+  double damp_n;
+  double damp_t;
 
   static ContactConstants from(const Material& m) {
     const double e = m.youngs_modulus, nu = m.poisson_ratio;
     const double ln_e = std::log(m.restitution);
     const double pi = std::numbers::pi;
-    return ContactConstants{
-        1.0 / ((1.0 - nu * nu) / e + (1.0 - nu * nu) / e),
-        1.0 / (2.0 * (2.0 - nu) * (1.0 + nu) / e + 2.0 * (2.0 - nu) * (1.0 + nu) / e),
-        ln_e / std::sqrt(ln_e * ln_e + pi * pi),
-        m.friction,
-        m.rolling_friction,
-        m.cohesion_energy_density};
+    constexpr double kSqrtFiveSixths = 0.91287092917527685576;
+    ContactConstants c;
+    c.e_star = 1.0 / ((1.0 - nu * nu) / e + (1.0 - nu * nu) / e);
+    c.g_star = 1.0 / (2.0 * (2.0 - nu) * (1.0 + nu) / e + 2.0 * (2.0 - nu) * (1.0 + nu) / e);
+    c.beta = ln_e / std::sqrt(ln_e * ln_e + pi * pi);
+    c.friction = m.friction;
+    c.rolling_friction = m.rolling_friction;
+    c.cohesion = m.cohesion_energy_density;
+    c.damp_n = -2.0 * kSqrtFiveSixths * c.beta * std::sqrt(2.0 * c.e_star);
+    c.damp_t = -2.0 * kSqrtFiveSixths * c.beta * std::sqrt(8.0 * c.g_star);
+    return c;
   }
 };
 

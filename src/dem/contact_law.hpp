@@ -3,6 +3,8 @@
 // cohesion slot and a rolling slot chosen at compile time, so an absent effect costs nothing.
 // One function for a sphere–sphere contact, one for a sphere–wall contact; a frozen particle
 // is a sphere partner with zero velocity and infinite mass (LIGGGHTS `fix freeze`).
+#include <cmath>
+
 #include "common/vec3.hpp"
 #include "dem/cdt_rolling.hpp"
 #include "dem/contact_constants.hpp"
@@ -28,9 +30,10 @@ struct ContactLaw {
   using cohesion = Cohesion;
   using rolling = Rolling;
 
-  // delta = x_i − x_j, r = |delta| < R_i + R_j; reff = R*, meff = m* (m_i if j is frozen).
+  // delta = x_i − x_j, r = |delta| < R_i + R_j; reff = R*, sqrt_meff = √m* (m* = m_i if j is
+  // frozen).
   static ContactForce sphere(const ContactConstants& c, double dt, bool update, const Vec3& delta,
-                             double r, double ri, double rj, double reff, double meff,
+                             double r, double ri, double rj, double reff, double sqrt_meff,
                              const Vec3& vi, const Vec3& vj, const Vec3& wi, const Vec3& wj,
                              Vec3& shear) {
     const double rinv = 1.0 / r;
@@ -44,7 +47,7 @@ struct ContactLaw {
     const double crj = rj - 0.5 * overlap;
     const Vec3 wr = (cri * wi + crj * wj) * rinv;
     const Vec3 vtr = vt - wr.cross(delta);
-    const HertzNormal hn = hertz_normal(c, overlap, reff, meff, vn);
+    const HertzNormal hn = hertz_normal(c, overlap, reff, sqrt_meff, vn);
     ContactForce out;
     out.force = hn.force * n;
     if constexpr (Cohesion::active) out.force += (-c.cohesion * Cohesion::pair_area(r, ri, rj)) * n;
@@ -76,7 +79,7 @@ struct ContactLaw {
     const double cr = ri - 0.5 * overlap;
     const Vec3 wr = cr * wi * rinv;
     const Vec3 vtr = vt - wr.cross(delta);
-    const HertzNormal hn = hertz_normal(c, overlap, ri, mi, vn);
+    const HertzNormal hn = hertz_normal(c, overlap, ri, std::sqrt(mi), vn);
     ContactForce out;
     out.force = hn.force * n;
     if constexpr (Cohesion::active) out.force += (-c.cohesion * Cohesion::wall_area(r, ri)) * n;

@@ -53,7 +53,7 @@ class ContactForces final : public ForceKernel {
 #pragma omp for schedule(static)
       for (int i = 0; i < n_mobile; ++i) {
         const Vec3 xi = P.x[i], vi = P.v[i], wi = P.omega[i];
-        const double ri = P.radius[i], inv_mi = P.inv_mass[i];
+        const double ri = P.radius[i];
         Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
         for (int p = L.row_start[i]; p < L.row_start[i + 1]; ++p) {
           const int j = L.second[p];
@@ -68,10 +68,9 @@ class ContactForces final : public ForceKernel {
             continue;
           }
           const double r = std::sqrt(rsq);
-          const double reff = ri * rj / radsum;
-          const double meff = 1.0 / (inv_mi + P.inv_mass[j]);  // m_i if j is frozen
-          const ContactForce cf = Law::sphere(c, dt, update, delta, r, ri, rj, reff, meff, vi,
-                                              P.v[j], wi, P.omega[j], L.shear[p]);
+          const PairList::Geometry g = L.geometry[p];
+          const ContactForce cf = Law::sphere(c, dt, update, delta, r, ri, rj, g.reff, g.sqrt_meff,
+                                              vi, P.v[j], wi, P.omega[j], L.shear[p]);
           fi += cf.force;
           ti += cf.torque_i;
           L.force_j[p] = -cf.force;

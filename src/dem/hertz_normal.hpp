@@ -15,17 +15,16 @@ struct HertzNormal {
 };
 
 // vn = (v_i − v_j)·n with n pointing from j to i: negative while the spheres approach, so the
-// damping term resists approach and separation alike.
+// damping term resists approach and separation alike. sqrt_meff = √m*.
 inline HertzNormal hertz_normal(const ContactConstants& c, double overlap, double reff,
-                                double meff, double vn) {
-  constexpr double kSqrtFiveSixths = 0.91287092917527685576;
+                                double sqrt_meff, double vn) {
   const double sqrtval = std::sqrt(reff * overlap);
-  const double sn = 2.0 * c.e_star * sqrtval;
-  const double st = 8.0 * c.g_star * sqrtval;
+  const double quarter = std::sqrt(sqrtval);  // (R*δ)^{1/4}: √(S m*) = √(2E* or 8G*) √m* quarter
   const double kn = 4.0 / 3.0 * c.e_star * sqrtval;
-  const double gamma_n = -2.0 * kSqrtFiveSixths * c.beta * std::sqrt(sn * meff);
-  const double gamma_t = -2.0 * kSqrtFiveSixths * c.beta * std::sqrt(st * meff);
-  return HertzNormal{kn, st, gamma_t, -gamma_n * vn + kn * overlap};
+  const double kt = 8.0 * c.g_star * sqrtval;  // S_t
+  const double gamma_n = c.damp_n * sqrt_meff * quarter;
+  const double gamma_t = c.damp_t * sqrt_meff * quarter;
+  return HertzNormal{kn, kt, gamma_t, -gamma_n * vn + kn * overlap};
 }
 
 }  // namespace tpms::dem

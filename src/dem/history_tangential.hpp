@@ -18,15 +18,16 @@ inline Vec3 history_tangential(Vec3& shear, const Vec3& vtr, const Vec3& n, doub
     const double along_normal = shear.dot(n);  // project back onto the current tangent plane
     shear -= along_normal * n;
   }
-  const double shear_length = shear.norm();
-  Vec3 ft = -kt * shear;
-  const double ft_spring = kt * shear_length;
+  // |k_t ξ| > μ|F_n| compared squared: the square root is needed only while sliding.
+  const double shear_squared = shear.squaredNorm();
   const double ft_cap = mu * std::abs(cap_force);
-  if (ft_spring > ft_cap) {
+  Vec3 ft = -kt * shear;
+  if (kt * kt * shear_squared > ft_cap * ft_cap) {
     // Sliding: the force is the cap, no damping, and ξ is reset to match it.
-    if (shear_length != 0.0) {
-      ft *= ft_cap / ft_spring;
-      if (update) shear = -ft / kt;
+    if (shear_squared != 0.0) {
+      const double ratio = ft_cap / (kt * std::sqrt(shear_squared));
+      ft *= ratio;
+      if (update) shear *= ratio;
     } else {
       ft.setZero();
     }

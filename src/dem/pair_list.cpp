@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "dem/engine_state.hpp"
 
@@ -117,11 +118,18 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
     std::fill(first.begin() + row_begin[i], first.begin() + row_begin[i + 1], i);
   force_j.assign(n_pairs, Vec3::Zero());
   torque_j.assign(n_pairs, Vec3::Zero());
-  index(n_mobile);
+  index(p);
 }
 
-void PairList::index(int n_mobile) {
+void PairList::index(const Particles& p) {
+  const int n_mobile = static_cast<int>(p.mobile_count());
   const std::size_t n_pairs = first.size();
+  geometry.resize(n_pairs);
+  for (std::size_t k = 0; k < n_pairs; ++k) {
+    const int i = first[k], j = second[k];
+    geometry[k] = {p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
+                   std::sqrt(1.0 / (p.inv_mass[i] + p.inv_mass[j]))};
+  }
   row_start.assign(n_mobile + 1, 0);
   for (std::size_t k = 0; k < n_pairs; ++k) ++row_start[first[k] + 1];
   for (int i = 0; i < n_mobile; ++i) row_start[i + 1] += row_start[i];

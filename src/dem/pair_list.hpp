@@ -19,14 +19,20 @@ class PairList {
              const std::vector<int>& old_to_new, int threads);
 
   std::size_t size() const { return first.size(); }
-  // Recomputes row_start and incident from first and second (after build or a restore).
-  void index(int n_mobile);
+  // Recomputes row_start, incident and geometry from first and second (after build or a
+  // restore).
+  void index(const Particles& p);
   // Pairs [row_start[i], row_start[i+1]) have first == i (i < mobile count).
   std::vector<int> first, second, row_start;
   // For a mobile particle j, incident[incident_start[j] .. incident_start[j+1]) lists the
   // pairs with second == j, in increasing pair order.
   std::vector<int> incident_start, incident;
   std::vector<Vec3> shear;              // ξ, the tangential spring of the pair (SPEC §2)
+  // Per pair, fixed while listed: R* = R_i R_j / (R_i + R_j) and √m* (m* = m_i for a frozen j).
+  struct Geometry {
+    double reff, sqrt_meff;
+  };
+  std::vector<Geometry> geometry;
   std::vector<Vec3> force_j, torque_j;  // j's share from the last force evaluation
 };
 

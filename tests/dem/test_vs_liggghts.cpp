@@ -108,7 +108,7 @@ TEST(SjkrCoulombCapVsLiggghts, TheCapSeesTheHertzForceButNotTheCohesion) {
   Vec3 shear = Vec3::Zero(), force = Vec3::Zero();
   for (int k = 0; k < 2000; ++k)  // LIGGGHTS' set-up evaluation does not advance ξ
     force = ContactLaw<SjkrCohesion, NoRolling>::sphere(c, 1e-6, true, delta, delta.norm(), kRadius,
-                                                        kRadius, kRadius / 2, m / 2, Vec3(0.01, 0, 0),
+                                                        kRadius, kRadius / 2, std::sqrt(m / 2), Vec3(0.01, 0, 0),
                                                         Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), shear)
                 .force;
   std::printf("tangential force: engine %.10e N, LIGGGHTS default %.10e N, tangential_reduce on %.10e N\n",
