@@ -167,10 +167,10 @@ int run_info(const Options& o) {
   const double boundary = 2.16 * area;
   std::printf("mesh at resolution %.4g um: about %.0f triangles\n", mesh_options.facet_size * 1e6,
               expected_triangles(boundary, mesh_options));
-  const double band_volume = boundary * band;
+  // Active voxels: the band on both sides of the boundary, plus the two stencil voxels.
+  const double voxels = boundary * 2.0 * (band + 2.0 * voxel) / (voxel * voxel * voxel);
   std::printf("SDF grid at voxel %.4g um, band +-%.4g um: about %.3g active voxels (%.0f MiB)\n",
-              voxel * 1e6, band * 1e6, band_volume / (voxel * voxel * voxel),
-              band_volume / (voxel * voxel * voxel) * 4.4 / 1048576.0);
+              voxel * 1e6, band * 1e6, voxels, voxels * 8.5 / 1048576.0);
   return 0;
 }
 
