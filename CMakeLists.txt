@@ -26,6 +26,10 @@ find_package(tomlplusplus REQUIRED)
 find_package(GTest REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 warns falsely about std::string concatenation at -O2 (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 add_subdirectory(src)
 add_subdirectory(tools)

@@ -1,3 +1,5 @@
 add_subdirectory(common)
 add_subdirectory(surface)
 add_subdirectory(dem)
+add_subdirectory(packing)
+add_subdirectory(evacuation)

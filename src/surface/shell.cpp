@@ -72,4 +72,17 @@ Region Shell::classify(const Vec3& x) const {
   return tpms_.value(x) < 0.0 ? Region::SideA : Region::SideB;
 }
 
+double Shell::side_distance(const Vec3& x, Region side, double cutoff) const {
+  if (side == Region::Wall) throw Error("side_distance: the wall is not a side");
+  const double sign = side == Region::SideA ? 1.0 : -1.0;  // side A lies where f is low
+  if (kind_ == ShellKind::LevelSet) {
+    const double face = side == Region::SideA ? std::min(c2_, c3_) : std::max(c2_, c3_);
+    return std::max(0.0, sign * distance_to_level_set(tpms_, face, x, cutoff).distance);
+  }
+  // The side's face is the offset surface at −t/2 (side A) or +t/2 (side B) of {f = 0}.
+  const double half = 0.5 * thickness_;
+  const LevelSetDistance d = distance_to_level_set(tpms_, 0.0, x, cutoff + half);
+  return std::max(0.0, sign * d.distance + half);
+}
+
 }  // namespace tpms::surface

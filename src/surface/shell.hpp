@@ -45,6 +45,9 @@ class Shell {
   // (where g is exact), ∇f/max|∇f| towards the nearer level for the level-set band.
   double wall_field(const Vec3& x, Vec3& gradient, Hint* hint = nullptr) const;
   Region classify(const Vec3& x) const;
+  // True distance (m) from x to the closed region of `side` (0 inside it): a wall point's
+  // depth below that side's face of the band. Beyond `cutoff` only a lower bound ≥ cutoff.
+  double side_distance(const Vec3& x, Region side, double cutoff) const;
 
  private:
   double field(const Vec3& x, Vec3* gradient, Hint* hint) const;

@@ -16,7 +16,7 @@ std::string mm(double metres) {
 }
 }  // namespace
 
-double max_thickness(double cell_size) { return cell_size / 8.0; }
+double max_thickness(double cell_size) { return cell_size / 6.0; }
 
 void validate(const ShellSpec& spec) {
   if (!(spec.cell_size > 0.0) || !std::isfinite(spec.cell_size) || spec.cell_size > 1.0) {
@@ -28,7 +28,7 @@ void validate(const ShellSpec& spec) {
   }
   if (spec.thickness > t_max) {
     throw Error("thickness " + mm(spec.thickness) + " is too large for a " + mm(spec.cell_size) +
-                " cell (allowed: 0 < t <= L/8 = " + mm(t_max) + ")");
+                " cell (allowed: 0 < t <= L/6 = " + mm(t_max) + ")");
   }
   for (int c : spec.cells) {
     if (c < 1 || c > 16) {

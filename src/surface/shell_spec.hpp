@@ -20,7 +20,7 @@ struct ShellSpec {
   std::array<int, 3> cells{1, 1, 1};
 };
 
-// The largest thickness accepted: L/8, well inside the range where both sides of every type
+// The largest thickness accepted: L/6 (4 d_p in a 30 d_p cell), inside the range where both sides of every type
 // stay open and the distance band is still thinner than the surface's curvature radius.
 double max_thickness(double cell_size);
 

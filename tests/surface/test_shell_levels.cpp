@@ -85,7 +85,7 @@ TEST(ShellSpec, RefusesThicknessesOutsideTheAllowedRange) {
   EXPECT_THROW(validate(spec), Error);
   spec.thickness = spec.cell_size / 4;
   EXPECT_THROW(validate(spec), Error);
-  spec.thickness = spec.cell_size / 8;
+  spec.thickness = spec.cell_size / 6;
   EXPECT_NO_THROW(validate(spec));
   EXPECT_THROW(parse_cells("2x2"), Error);
   EXPECT_EQ(parse_cells("2x3x1"), (std::array<int, 3>{2, 3, 1}));

@@ -1,0 +1,286 @@
+#include "evacuation/evacuation_run.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+
+#include "common/error.hpp"
+#include "common/output_file.hpp"
+#include "evacuation/diagnostics.hpp"
+#include "evacuation/evacuation_setup.hpp"
+#include "evacuation/progress_bar.hpp"
+#include "evacuation/retention.hpp"
+#include "evacuation/scales.hpp"
+#include "evacuation/snapshots.hpp"
+
+namespace tpms::evacuation {
+namespace fs = std::filesystem;
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+// Steps between looks at the clock and the signal flag.
+constexpr std::int64_t kChunk = 100;
+
+void write_text(const fs::path& path, const std::string& text) {
+  write_atomically(path, [&](const fs::path& tmp) {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out.flush()) throw Error("cannot write '" + tmp.string() + "'");
+  });
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out + "\"";
+}
+
+// What a run carries from one segment to the next besides the engine's checkpoint.
+struct Totals {
+  double wall_seconds = 0.0;
+  double particle_steps = 0.0;
+  int segments = 0;
+};
+
+Totals read_totals(const fs::path& path) {
+  Totals t;
+  std::ifstream in(path);
+  if (!(in >> t.wall_seconds >> t.particle_steps >> t.segments))
+    throw Error("cannot resume: '" + path.string() + "' is missing or damaged");
+  return t;
+}
+
+class Run {
+ public:
+  Run(const fs::path& dir, const packing::SceneConfig& config, int threads)
+      : dir_(dir), config_(config), threads_(threads),
+        scales_{config.shell.cell_size, 9.81} {}
+
+  RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
+    write_text(dir_ / "config.toml", "# scene: " + fs::absolute(scene_path).string() + "\n" +
+                                         packing::to_toml(config_));
+    packing::Scene s = scene;
+    s.config = config_;
+    EvacuationSetup setup = make_evacuation(s, threads_, [](const std::string& stage) {
+      std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str());
+    });
+    sdf_start_contacts_ = setup.sdf_start_contacts;
+    wall_description_ = setup.wall_description;
+    sim_.emplace(setup.particles, setup.config, setup.walls);
+    initial_ = sim_->present_mobile_count();
+    write_wall(dir_, *sim_);
+    write_text(dir_ / "run_info.txt", "initial_trapped " + std::to_string(initial_) + "\nsdf_start_contacts " +
+                                          std::to_string(sdf_start_contacts_) + "\nwall " + wall_description_ + "\n");
+    output();
+    return loop();
+  }
+
+  RunResult resume() {
+    auto walls = make_walls(config_, [](const std::string& stage) {
+      std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str());
+    });
+    sim_.emplace(dem::Simulation::restore(dir_ / "checkpoint.bin", walls, threads_));
+    totals_ = read_totals(dir_ / "checkpoint.state");
+    read_info();
+    const std::int64_t at = sim_->step_count();
+    for (const RetentionRow& r : read_retention(dir_ / "retention.csv")) {
+      if (r.step > at) break;
+      rows_.push_back(r);
+      snapshots_.push_back({r.step, r.time, static_cast<std::size_t>(r.count)});
+    }
+    if (rows_.empty()) throw Error("cannot resume: '" + (dir_ / "retention.csv").string() + "' has no rows");
+    initial_ = rows_.front().count;
+    for (int k = 0; k < static_cast<int>(kPaperTimes.size()); ++k)
+      if (paper_step(k) <= at) paper_.push_back(read_paper_time(dir_ / "paper_times", k + 1));
+    std::fprintf(stderr, "tpms_dem: resuming %s at step %lld\n", dir_.c_str(), static_cast<long long>(at));
+    return loop();
+  }
+
+ private:
+  std::int64_t paper_step(int k) const {
+    return std::llround(kPaperTimes[k] * scales_.time() / config_.run.time_step);
+  }
+
+  void read_info() {
+    std::ifstream in(dir_ / "run_info.txt");
+    std::string key;
+    in >> key >> initial_ >> key >> sdf_start_contacts_ >> key;
+    std::getline(in >> std::ws, wall_description_);
+    if (!in) throw Error("cannot resume: '" + (dir_ / "run_info.txt").string() + "' is missing or damaged");
+  }
+
+  void output() {
+    const dem::Simulation& s = *sim_;
+    const std::int64_t count = s.present_mobile_count();
+    rows_.push_back({s.step_count(), s.time(), s.time() / scales_.time(), count,
+                     initial_ > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(initial_) : 0.0});
+    write_retention(dir_ / "retention.csv", rows_);
+    snapshots_.push_back(write_snapshot(dir_, s));
+    write_snapshot_index(dir_, snapshots_);
+  }
+
+  void checkpoint() {
+    sim_->save_checkpoint(dir_ / "checkpoint.bin");
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %d\n", totals_.wall_seconds + segment_seconds(),
+                  totals_.particle_steps + segment_particle_steps_, totals_.segments + 1);
+    write_text(dir_ / "checkpoint.state", buf);
+    last_checkpoint_ = std::chrono::steady_clock::now();
+  }
+
+  double segment_seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  RunResult loop() {
+    const std::int64_t total = config_.run.steps, every = config_.run.output_every;
+    fs::create_directories(dir_ / "paper_times");
+    g_stop_signal = 0;
+    auto old_int = std::signal(SIGINT, on_stop_signal);
+    auto old_term = std::signal(SIGTERM, on_stop_signal);
+    start_ = last_checkpoint_ = std::chrono::steady_clock::now();
+    ProgressBar bar("evacuate");
+    RunResult result;
+    result.run_dir = dir_;
+    while (sim_->step_count() < total) {
+      const std::int64_t now = sim_->step_count();
+      std::int64_t next = std::min(total, (now / every + 1) * every);
+      for (int k = 0; k < static_cast<int>(kPaperTimes.size()); ++k)
+        if (paper_step(k) > now) next = std::min(next, paper_step(k));
+      next = std::min(next, now + kChunk);
+      const double present = static_cast<double>(sim_->present_mobile_count());
+      sim_->step(next - now);
+      segment_particle_steps_ += present * static_cast<double>(next - now);
+      for (int k = 0; k < static_cast<int>(kPaperTimes.size()); ++k)
+        if (paper_step(k) == next)
+          paper_.push_back(observe_paper_time(*sim_, k + 1, scales_, config_.diameter, dir_ / "paper_times"));
+      if (next % every == 0 || next == total) output();
+      const double rate = segment_particle_steps_ / std::max(1e-9, segment_seconds());
+      char text[160];
+      std::snprintf(text, sizeof text, "step %lld/%lld t=%.4f s (t*=%.3f) retention %.2f%% %.3g p-steps/s",
+                    static_cast<long long>(next), static_cast<long long>(total), sim_->time(),
+                    sim_->time() / scales_.time(), rows_.back().percent, rate);
+      bar.update(static_cast<double>(next) / static_cast<double>(total), text);
+      const bool stop = g_stop_signal != 0;
+      if (stop || std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_).count() >=
+                      config_.run.checkpoint_every) {
+        checkpoint();
+      }
+      if (stop) {
+        bar.finish();
+        std::signal(SIGINT, old_int);
+        std::signal(SIGTERM, old_term);
+        std::fprintf(stderr, "tpms_dem: stopped by signal %d at step %lld; checkpoint saved, continue with "
+                             "'tpms_dem evacuate --resume %s'\n",
+                     static_cast<int>(g_stop_signal), static_cast<long long>(sim_->step_count()), dir_.c_str());
+        return result;
+      }
+    }
+    bar.finish();
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+    checkpoint();
+    write_summary();
+    result.complete = true;
+    result.final_retention = rows_.back().percent;
+    return result;
+  }
+
+  void write_summary() {
+    const Totals t = read_totals(dir_ / "checkpoint.state");
+    const RetentionRow& last = rows_.back();
+    std::string peaks, times;
+    for (const PaperTimeRecord& r : paper_) {
+      peaks += (peaks.empty() ? "" : ", ") + std::to_string(r.peak_speed);
+      times += (times.empty() ? "" : ", ") + std::to_string(r.t_norm);
+    }
+    char buf[2048];
+    std::snprintf(
+        buf, sizeof buf,
+        "{\n  \"type\": %s,\n  \"cell_size_m\": %.9g,\n  \"shell\": %s,\n  \"kept_side\": %s,\n"
+        "  \"wall\": %s,\n  \"wall_description\": %s,\n  \"cohesion_kJ_per_m3\": %.9g,\n"
+        "  \"time_step_s\": %.9g,\n  \"steps\": %lld,\n  \"t_norm_end\": %.6f,\n"
+        "  \"trapped_initial\": %lld,\n  \"trapped_final\": %lld,\n  \"final_retention_percent\": %.6f,\n"
+        "  \"sdf_start_contacts\": %zu,\n  \"kernel\": %s,\n  \"threads\": %d,\n"
+        "  \"wall_time_s\": %.3f,\n  \"particle_steps_per_s\": %.6g,\n  \"segments\": %d,\n"
+        "  \"paper_times_t_norm\": [%s],\n  \"peak_speed_norm\": [%s],\n  \"version\": \"tpms_dem %s\"\n}\n",
+        json_string(std::string(surface::type_name(config_.shell.type))).c_str(), config_.shell.cell_size,
+        json_string(std::string(surface::shell_kind_name(config_.shell.kind))).c_str(),
+        json_string(packing::side_name(config_.kept_side)).c_str(),
+        json_string(packing::wall_kind_name(config_.run.wall)).c_str(), json_string(wall_description_).c_str(),
+        config_.material.cohesion_energy_density / 1e3, config_.run.time_step,
+        static_cast<long long>(config_.run.steps), last.t_norm, static_cast<long long>(initial_),
+        static_cast<long long>(last.count), last.percent, sdf_start_contacts_,
+        json_string(sim_->kernel_name()).c_str(), threads_, t.wall_seconds,
+        t.particle_steps / std::max(1e-9, t.wall_seconds), t.segments, times.c_str(), peaks.c_str(),
+        TPMS_VERSION);
+    write_text(dir_ / "summary.json", buf);
+  }
+
+  fs::path dir_;
+  packing::SceneConfig config_;
+  int threads_;
+  Scales scales_;
+  std::optional<dem::Simulation> sim_;
+  std::int64_t initial_ = 0;
+  std::size_t sdf_start_contacts_ = 0;
+  std::string wall_description_;
+  std::vector<RetentionRow> rows_;
+  std::vector<SnapshotEntry> snapshots_;
+  std::vector<PaperTimeRecord> paper_;
+  Totals totals_;
+  double segment_particle_steps_ = 0.0;
+  std::chrono::steady_clock::time_point start_, last_checkpoint_;
+};
+
+void prepare_run_dir(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw Error("run directory '" + dir.string() + "' is a file");
+    if (!fs::is_empty(dir, ec))
+      throw Error("run directory '" + dir.string() +
+                  "' exists and is not empty (choose another --out, or continue it with --resume)");
+    check_writable(dir / "config.toml");
+    return;
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw Error("cannot create run directory '" + dir.string() + "': " + ec.message());
+}
+
+}  // namespace
+
+RunResult run_evacuation(const packing::Scene& scene, const packing::SceneConfig& config,
+                         const fs::path& scene_path, const fs::path& run_dir, int threads) {
+  packing::validate(config);
+  prepare_run_dir(run_dir);
+  try {
+    return Run(run_dir, config, threads).fresh(scene, scene_path);
+  } catch (...) {
+    // A run that failed before its first checkpoint leaves nothing behind.
+    std::error_code ec;
+    if (!fs::exists(run_dir / "checkpoint.bin", ec)) fs::remove_all(run_dir, ec);
+    throw;
+  }
+}
+
+RunResult resume_evacuation(const fs::path& run_dir, int threads) {
+  if (!fs::exists(run_dir / "checkpoint.bin"))
+    throw Error("cannot resume '" + run_dir.string() + "': no checkpoint.bin in it (not a run directory, or "
+                "stopped before its first checkpoint)");
+  if (fs::exists(run_dir / "summary.json"))
+    throw Error("cannot resume '" + run_dir.string() + "': the run is complete (summary.json exists)");
+  const packing::SceneConfig config = packing::read_scene_config(run_dir / "config.toml");
+  return Run(run_dir, config, threads).resume();
+}
+
+}  // namespace tpms::evacuation

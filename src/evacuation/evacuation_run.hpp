@@ -1,0 +1,33 @@
+#pragma once
+// One evacuation run into a run directory (DESIGN "One data path"):
+//   config.toml        the resolved scene config (overrides applied)
+//   retention.csv      one row per output (retention.hpp)
+//   snapshots/, snapshots.xdmf, wall.h5, wall.xdmf   (snapshots.hpp)
+//   paper_times/slice_<k>.csv, histogram_<k>.csv    at the paper's six times (diagnostics.hpp)
+//   checkpoint.bin, checkpoint.state   written every run.checkpoint_every seconds of wall
+//                                      time and on SIGINT/SIGTERM
+//   summary.json       at the end
+// A run stopped in any way (even kill -9) continues with resume_evacuation from its last
+// checkpoint and writes the same retention.csv, bit for bit, as an uninterrupted run.
+#include <filesystem>
+#include <string>
+
+#include "packing/scene.hpp"
+
+namespace tpms::evacuation {
+
+struct RunResult {
+  bool complete = false;     // false: stopped by a signal, checkpoint saved
+  double final_retention = 0.0;
+  std::filesystem::path run_dir;
+};
+
+// The scene's config may differ from the one stored in it only in [run] and the cohesion
+// (the command-line overrides). Throws Error if run_dir exists and is not empty, or cannot
+// be written.
+RunResult run_evacuation(const packing::Scene& scene, const packing::SceneConfig& config,
+                         const std::filesystem::path& scene_path, const std::filesystem::path& run_dir,
+                         int threads);
+RunResult resume_evacuation(const std::filesystem::path& run_dir, int threads);
+
+}  // namespace tpms::evacuation

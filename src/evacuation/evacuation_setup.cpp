@@ -1,0 +1,57 @@
+#include "evacuation/evacuation_setup.hpp"
+
+#include "dem/sdf_wall.hpp"
+#include "surface/shell_mesher.hpp"
+#include "surface/shell_sdf.hpp"
+
+namespace tpms::evacuation {
+
+using packing::Role;
+using packing::WallKind;
+
+std::vector<std::shared_ptr<const dem::WallField>> make_walls(
+    const packing::SceneConfig& c, const std::function<void(const std::string&)>& progress) {
+  if (c.run.wall != WallKind::Sdf) return {};
+  const surface::Shell shell = surface::make_shell(c.shell);
+  const surface::Box clip = surface::clip_box(c.shell);
+  if (progress) progress("meshing the shell");
+  const surface::TriangleMesh mesh =
+      surface::mesh_shell(shell, clip, surface::default_mesh_options(c.shell.thickness));
+  if (progress) progress("building the SDF grid");
+  surface::ShellSdfOptions o;
+  o.voxel = c.run.voxel;
+  // Shrunk by R, the wall touches a sphere once its centre reaches the mesh (φ_grid < 0):
+  // the default band (±30 µm) resolves everything from there to R + skin beyond it.
+  auto grid = std::make_shared<const surface::SdfGrid>(surface::shell_sdf(mesh, shell, clip, o));
+  return {std::make_shared<const dem::SdfWall>(grid, 0.5 * c.diameter, surface::describe(c.shell))};
+}
+
+EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
+                                const std::function<void(const std::string&)>& progress) {
+  const packing::SceneConfig& c = scene.config;
+  EvacuationSetup s;
+  s.config.material = c.material;
+  s.config.time_step = c.run.time_step;
+  s.config.skin = c.run.skin;
+  s.config.threads = threads;
+  const surface::Box cube = surface::clip_box(c.shell);
+  s.config.removal_box = dem::RemovalBox{cube.lo, cube.hi};
+  const bool particle_wall = c.run.wall == WallKind::Particles;
+  for (std::size_t i = 0; i < scene.x.size(); ++i) {
+    const bool wall = scene.role[i] == Role::Wall;
+    if (wall && !particle_wall) continue;
+    s.particles.push_back(dem::ParticleInit{scene.id[i], scene.x[i], scene.radius[i], wall});
+  }
+  s.walls = make_walls(c, progress);
+  if (particle_wall) {
+    s.wall_description = std::to_string(scene.counts.wall) + " frozen wall particles";
+  } else {
+    s.wall_description = s.walls.front()->description();
+    auto sampler = s.walls.front()->sampler();
+    for (const dem::ParticleInit& p : s.particles)
+      s.sdf_start_contacts += sampler->sample(p.x).distance < p.radius;
+  }
+  return s;
+}
+
+}  // namespace tpms::evacuation

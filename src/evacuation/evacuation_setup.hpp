@@ -1,0 +1,32 @@
+#pragma once
+// A scene turned into what the engine runs (SPEC §5.3–5.4): the trapped spheres mobile; with
+// --wall particles the wall spheres frozen, with --wall sdf no wall spheres and the shell's
+// mesh as a signed-distance wall shrunk by one radius; gravity on; the cube's faces open
+// (a centre that leaves the cube is removed for good).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dem/simulation.hpp"
+#include "packing/scene.hpp"
+
+namespace tpms::evacuation {
+
+struct EvacuationSetup {
+  std::vector<dem::ParticleInit> particles;
+  dem::SimulationConfig config;
+  std::vector<std::shared_ptr<const dem::WallField>> walls;
+  std::string wall_description;         // one line for the summary
+  std::size_t sdf_start_contacts = 0;   // trapped spheres touching the SDF wall at t = 0
+};
+
+// The walls of a config alone (a restore needs them again); progress(stage) reports the
+// SDF build.
+std::vector<std::shared_ptr<const dem::WallField>> make_walls(
+    const packing::SceneConfig& c, const std::function<void(const std::string&)>& progress = {});
+
+EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
+                                const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace tpms::evacuation

@@ -1,0 +1,76 @@
+#include "evacuation/liggghts_export.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "common/output_file.hpp"
+#include "dem/lammps_data.hpp"
+
+namespace tpms::evacuation {
+
+void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
+                     const std::filesystem::path& dir) {
+  const surface::Box cube = surface::clip_box(c.shell);
+  dem::LammpsData data;
+  data.density = c.material.density;
+  data.box_lo = cube.lo;
+  data.box_hi = cube.hi;
+  for (std::size_t i = 0; i < scene.x.size(); ++i)
+    data.particles.push_back({scene.id[i], scene.x[i], scene.radius[i], scene.role[i] == packing::Role::Wall});
+  const std::string what = surface::describe(c.shell) + ", kept side " + packing::side_name(c.kept_side);
+  write_lammps_data(dir / "data.liggghts", data, what);
+
+  const dem::Material& m = c.material;
+  const auto pair = [](double v) {  // a per-type-pair table of 2 types, all equal
+    std::ostringstream s;
+    s.precision(17);
+    s << "peratomtypepair 2 " << v << " " << v << " " << v << " " << v;
+    return s.str();
+  };
+  std::ostringstream s;
+  s.precision(17);
+  s << "# The paper's in.evacuate for: " << what << "\n"
+    << "# Written by tpms_dem export --liggghts; run with: liggghts -in in.evacuate\n"
+    << "atom_style granular\natom_modify map array\n"
+    << "# The cube's faces are open: a particle whose centre leaves it is lost for good.\n"
+    << "boundary f f f\nnewton off\ncommunicate single vel yes\n"
+    << "# SI units; E below 5 MPa needs soft_particles (the paper used units micro instead).\n"
+    << "units si\nsoft_particles yes\n"
+    << "read_data data.liggghts\n"
+    << "neighbor " << c.run.skin << " bin\n"
+    << "# A contact distance factor above 1 makes LIGGGHTS 3.8.0 clear the tangential history when a\n"
+    << "# contact opens (SPEC 2), as tpms_dem does; with 1.0 it keeps it until the next rebuild.\n"
+    << "neigh_modify delay 0 contact_distance_factor 1.1\n"
+    << "fix m1 all property/global youngsModulus peratomtype " << m.youngs_modulus << " " << m.youngs_modulus << "\n"
+    << "fix m2 all property/global poissonsRatio peratomtype " << m.poisson_ratio << " " << m.poisson_ratio << "\n"
+    << "fix m3 all property/global coefficientRestitution " << pair(m.restitution) << "\n"
+    << "fix m4 all property/global coefficientFriction " << pair(m.friction) << "\n";
+  std::string model = "pair_style gran model hertz tangential history";
+  if (m.cohesion_energy_density > 0.0) {
+    s << "fix m5 all property/global cohesionEnergyDensity " << pair(m.cohesion_energy_density) << "\n";
+    model += " cohesion sjkr";
+  }
+  if (m.rolling_friction > 0.0) {
+    s << "fix m6 all property/global coefficientRollingFriction " << pair(m.rolling_friction) << "\n";
+    model += " rolling_friction cdt";
+  }
+  s << model << "\npair_coeff * *\n"
+    << "timestep " << c.run.time_step << "\n"
+    << "fix gravi all gravity 9.81 vector 0.0 0.0 -1.0\n"
+    << "group powder type 1\ngroup wall type 2\n"
+    << "fix freeze wall freeze\nfix integr powder nve/sphere\n"
+    << "variable s equal step\nvariable n equal count(powder)\n"
+    << "fix retention all print " << c.run.output_every << " \"${s} ${n}\" file retention_liggghts.txt screen no\n"
+    << "thermo " << c.run.output_every << "\nthermo_style custom step atoms ke cpu\n"
+    << "thermo_modify lost ignore norm no\n"
+    << "run " << c.run.steps << "\n";
+  const std::string script = s.str();
+  write_atomically(dir / "in.evacuate", [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp);
+    out << script;
+    if (!out.flush()) throw Error("cannot write '" + tmp.string() + "'");
+  });
+}
+
+}  // namespace tpms::evacuation

@@ -1,0 +1,117 @@
+#include "packing/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "common/hdf5_file.hpp"
+#include "common/output_file.hpp"
+
+namespace tpms::packing {
+namespace {
+constexpr const char* kFormat = "tpms-evacuation scene 1";
+}
+
+Scene make_scene(const SceneConfig& config, const std::string& provenance,
+                 const std::function<void(const std::string&, double)>& progress) {
+  validate(config);
+  const surface::Shell shell = surface::make_shell(config.shell);
+  BedOptions o;
+  o.box = surface::clip_box(config.shell);
+  o.diameter = config.diameter;
+  o.packing_fraction = config.packing_fraction;
+  o.max_overlap = config.max_overlap;
+  o.seed = config.seed;
+  const Bed bed = pack_random_bed(o, [&](int, double deepest) {
+    // Overlaps fall roughly geometrically from ~0.5 d_p to the target.
+    if (progress)
+      progress("packing", std::clamp(std::log(0.5 / deepest) / std::log(0.5 / (0.9 * o.max_overlap)), 0.0, 1.0));
+  });
+  if (progress) progress("carving", 0.0);
+  const CarvedBed carved = carve(bed.centres, bed.diameter, shell, config.kept_side);
+  Scene s;
+  s.config = config;
+  if (shell.kind() == surface::ShellKind::LevelSet) s.c2 = shell.c2(), s.c3 = shell.c3();
+  s.id = carved.ids;
+  s.x = carved.centres;
+  s.radius.assign(s.x.size(), 0.5 * config.diameter);
+  s.role = carved.roles;
+  s.bed = bed.stats;
+  s.counts = carved.counts;
+  s.provenance = provenance;
+  if (progress) progress("carving", 1.0);
+  return s;
+}
+
+void write_scene(const std::filesystem::path& path, const Scene& s) {
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    Hdf5File f = Hdf5File::create(tmp);
+    f.set("format", std::string(kFormat));
+    f.set("config_toml", to_toml(s.config));
+    f.set("provenance", s.provenance);
+    f.set("c2", s.c2);
+    f.set("c3", s.c3);
+    f.set("kept_side", side_name(s.config.kept_side));
+    f.set("bed_packing_fraction", s.bed.packing_fraction);
+    f.set("bed_deepest_overlap_over_d", s.bed.deepest_overlap);
+    f.set("bed_mean_coordination", s.bed.mean_coordination);
+    f.set("bed_count", static_cast<std::int64_t>(s.bed.count));
+    f.set("bed_iterations", static_cast<std::int64_t>(s.bed.iterations));
+    f.set("bed_seconds", s.bed.seconds);
+    f.set("count_trapped", static_cast<std::int64_t>(s.counts.trapped));
+    f.set("count_wall", static_cast<std::int64_t>(s.counts.wall));
+    f.set("count_wall_dropped", static_cast<std::int64_t>(s.counts.wall_dropped));
+    f.set("count_deleted", static_cast<std::int64_t>(s.counts.deleted));
+    f.write("particles/id", s.id);
+    f.write("particles/x", s.x);
+    f.write("particles/radius", s.radius);
+    std::vector<std::uint8_t> role(s.role.size());
+    for (std::size_t i = 0; i < role.size(); ++i) role[i] = static_cast<std::uint8_t>(s.role[i]);
+    f.write("particles/role", role);
+  });
+}
+
+Scene read_scene(const std::filesystem::path& path) {
+  Hdf5File f = [&] {
+    try {
+      return Hdf5File::open(path);
+    } catch (const Error&) {
+      throw Error("'" + path.string() + "' is not a scene file (not HDF5)");
+    }
+  }();
+  if (!f.has_attribute("format") || f.get_string("format") != kFormat)
+    throw Error("'" + path.string() + "' is not a scene file (no '" + kFormat + "' format tag)");
+  Scene s;
+  s.config = parse_scene_config(f.get_string("config_toml"), path.string() + " (config)");
+  s.provenance = f.get_string("provenance");
+  s.c2 = f.get_double("c2");
+  s.c3 = f.get_double("c3");
+  s.bed.packing_fraction = f.get_double("bed_packing_fraction");
+  s.bed.deepest_overlap = f.get_double("bed_deepest_overlap_over_d");
+  s.bed.mean_coordination = f.get_double("bed_mean_coordination");
+  s.bed.count = static_cast<std::size_t>(f.get_int("bed_count"));
+  s.bed.iterations = static_cast<int>(f.get_int("bed_iterations"));
+  s.bed.seconds = f.get_double("bed_seconds");
+  s.counts.trapped = static_cast<std::size_t>(f.get_int("count_trapped"));
+  s.counts.wall = static_cast<std::size_t>(f.get_int("count_wall"));
+  s.counts.wall_dropped = static_cast<std::size_t>(f.get_int("count_wall_dropped"));
+  s.counts.deleted = static_cast<std::size_t>(f.get_int("count_deleted"));
+  s.id = f.read_int64("particles/id");
+  s.x = f.read_vec3("particles/x");
+  s.radius = f.read_doubles("particles/radius");
+  const std::vector<std::uint8_t> role = f.read_uint8("particles/role");
+  const std::size_t n = s.id.size();
+  if (s.x.size() != n || s.radius.size() != n || role.size() != n ||
+      n != s.counts.trapped + s.counts.wall)
+    throw Error("'" + path.string() + "' is not a consistent scene file (particle arrays and counts differ)");
+  s.role.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (role[i] > 1) throw Error("'" + path.string() + "': particle role " + std::to_string(role[i]) + " is unknown");
+    s.role[i] = static_cast<Role>(role[i]);
+    if ((i < s.counts.trapped) != (s.role[i] == Role::Trapped))
+      throw Error("'" + path.string() + "': trapped particles must come first");
+  }
+  return s;
+}
+
+}  // namespace tpms::packing

@@ -1,0 +1,40 @@
+#pragma once
+// A scene (DESIGN "One data path"): the carved bed, the config it was made from, the shell's
+// resolved levels and provenance. It is the only thing that passes from packing to the
+// engine, and it is a file (HDF5) as well as a struct.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "packing/carve.hpp"
+#include "packing/random_bed.hpp"
+#include "packing/scene_config.hpp"
+
+namespace tpms::packing {
+
+struct Scene {
+  SceneConfig config;
+  double c2 = 0.0, c3 = 0.0;  // the level-set band's levels (0 for a distance shell)
+  std::vector<std::int64_t> id;
+  std::vector<Vec3> x;         // trapped spheres first, then wall spheres (m)
+  std::vector<double> radius;  // (m)
+  std::vector<Role> role;
+  BedStats bed;
+  CarveCounts counts;
+  std::string provenance;      // tool, version, date, command line
+
+  std::size_t trapped_count() const { return counts.trapped; }
+};
+
+// Packs the bed of the config and carves it with its shell. progress(stage, fraction done).
+Scene make_scene(const SceneConfig& config, const std::string& provenance,
+                 const std::function<void(const std::string&, double)>& progress = {});
+
+// Written under a temporary name, renamed when complete.
+void write_scene(const std::filesystem::path& path, const Scene& scene);
+// Throws Error "'path' is not a scene file" (or names what is missing or inconsistent).
+Scene read_scene(const std::filesystem::path& path);
+
+}  // namespace tpms::packing

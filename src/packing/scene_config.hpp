@@ -1,0 +1,51 @@
+#pragma once
+// A scene config (TOML, data/scenes/*.toml): the cell and shell, the bed, the material and
+// the run. Every key a run depends on is required in its table (cells, kept_side,
+// max_overlap, voxel, skin and checkpoint_every have defaults); unknown keys are errors, so
+// a typo never silently falls back to a default. Lengths are strings with a unit ("45um",
+// "1.35mm") or bare numbers in millimetres; times are seconds.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "dem/material.hpp"
+#include "surface/shell_spec.hpp"
+
+namespace tpms::packing {
+
+enum class WallKind { Particles, Sdf };
+std::string wall_kind_name(WallKind kind);  // "particles" | "sdf"
+WallKind parse_wall_kind(const std::string& name);
+std::string side_name(surface::Region side);  // "A" | "B"
+surface::Region parse_side(const std::string& name);
+
+struct RunSettings {
+  double time_step = 1e-6;            // Δt (s)
+  std::int64_t steps = 250000;
+  std::int64_t output_every = 5000;   // steps between outputs
+  WallKind wall = WallKind::Particles;
+  double voxel = 15e-6;               // SDF grid voxel (m), --wall sdf
+  double skin = 5e-6;                 // neighbour skin (m)
+  double checkpoint_every = 600.0;    // wall-clock seconds between checkpoints
+};
+
+struct SceneConfig {
+  surface::ShellSpec shell;
+  surface::Region kept_side = surface::Region::SideA;  // SPEC §5.2: below the band
+  double diameter = 45e-6;
+  double packing_fraction = 0.62;
+  double max_overlap = 0.005;  // fraction of d_p
+  std::uint64_t seed = 1;
+  dem::Material material = dem::paper_material();
+  RunSettings run;
+};
+
+// Throws Error naming the source, the key and what is allowed.
+SceneConfig parse_scene_config(const std::string& text, const std::string& source);
+SceneConfig read_scene_config(const std::filesystem::path& path);
+// The config with every value resolved, as TOML that parse_scene_config reads back exactly.
+std::string to_toml(const SceneConfig& config);
+// Throws Error for a value out of range (also used after command-line overrides).
+void validate(const SceneConfig& config);
+
+}  // namespace tpms::packing

@@ -1,0 +1,312 @@
+// tpms_dem: pack a bed and carve it with a TPMS shell (a scene), run the evacuation, sweep
+// types × cohesion, export a scene to LIGGGHTS, and check the cohesive contact law.
+#include <CLI/CLI.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include "common/error.hpp"
+#include "common/output_file.hpp"
+#include "evacuation/contact_curve.hpp"
+#include "evacuation/evacuation_run.hpp"
+#include "evacuation/liggghts_export.hpp"
+#include "evacuation/progress_bar.hpp"
+#include "packing/scene.hpp"
+
+namespace fs = std::filesystem;
+using namespace tpms;
+
+namespace {
+
+std::string command_line(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+
+std::string provenance(int argc, char** argv) {
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return std::string("tpms_dem ") + TPMS_VERSION + ", " + date + ", " + command_line(argc, argv);
+}
+
+// Command-line overrides of a config's [run] and cohesion.
+struct Overrides {
+  std::optional<double> kc;  // kJ/m³
+  std::optional<long long> steps, output_every;
+  std::optional<std::string> wall;
+  std::optional<double> checkpoint_every;
+  void add(CLI::App& cmd) {
+    cmd.add_option("--kc", kc, "cohesion energy density k_c (kJ/m^3), e.g. 35");
+    cmd.add_option("--steps", steps, "steps to run");
+    cmd.add_option("--output-every", output_every, "steps between outputs");
+    cmd.add_option("--wall", wall, "particles (frozen wall particles) or sdf (the meshed shell)");
+    cmd.add_option("--checkpoint-every", checkpoint_every, "wall-clock seconds between checkpoints");
+  }
+  packing::SceneConfig apply(packing::SceneConfig c) const {
+    if (kc) c.material.cohesion_energy_density = 1e3 * *kc;
+    if (steps) c.run.steps = *steps;
+    if (output_every) c.run.output_every = *output_every;
+    if (wall) c.run.wall = packing::parse_wall_kind(*wall);
+    if (checkpoint_every) c.run.checkpoint_every = *checkpoint_every;
+    packing::validate(c);
+    return c;
+  }
+};
+
+packing::Scene pack(const packing::SceneConfig& config, const std::string& prov) {
+  evacuation::ProgressBar bar("pack");
+  packing::Scene scene = packing::make_scene(config, prov, [&](const std::string& stage, double f) {
+    bar.update(f, stage);
+  });
+  bar.finish();
+  const packing::BedStats& b = scene.bed;
+  std::printf("bed: %zu spheres, phi = %.4f, mean coordination %.2f, deepest overlap %.4f%% of d_p, "
+              "%d relaxation steps, %.1f s\n",
+              b.count, b.packing_fraction, b.mean_coordination, 100.0 * b.deepest_overlap, b.iterations, b.seconds);
+  const packing::CarveCounts& n = scene.counts;
+  std::printf("carved: %zu trapped (side %s), %zu wall, %zu wall dropped (out of reach), %zu deleted\n",
+              n.trapped, packing::side_name(config.kept_side).c_str(), n.wall, n.wall_dropped, n.deleted);
+  return scene;
+}
+
+int run_pack(const std::string& config_path, const std::string& out, std::optional<long long> seed,
+             const std::string& prov) {
+  packing::SceneConfig config = packing::read_scene_config(config_path);
+  if (seed) {
+    if (*seed < 0) throw Error("--seed " + std::to_string(*seed) + " must be >= 0");
+    config.seed = static_cast<std::uint64_t>(*seed);
+  }
+  check_writable(out);
+  const packing::Scene scene = pack(config, prov);
+  packing::write_scene(out, scene);
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
+
+int report(const evacuation::RunResult& r) {
+  if (!r.complete) return 130;
+  std::printf("final retention: %.3f %%\nrun directory: %s (summary.json, retention.csv, snapshots.xdmf)\n",
+              r.final_retention, r.run_dir.c_str());
+  return 0;
+}
+
+int run_evacuate(const std::string& scene_path, const std::string& out, const Overrides& o, int threads) {
+  const packing::Scene scene = packing::read_scene(scene_path);
+  const packing::SceneConfig config = o.apply(scene.config);
+  std::printf("scene %s: %zu trapped, %zu wall particles; wall %s, k_c = %g kJ/m^3, %lld steps\n",
+              scene_path.c_str(), scene.counts.trapped, scene.counts.wall,
+              packing::wall_kind_name(config.run.wall).c_str(), config.material.cohesion_energy_density / 1e3,
+              static_cast<long long>(config.run.steps));
+  return report(evacuation::run_evacuation(scene, config, scene_path, out, threads));
+}
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream s(list);
+  for (std::string item; std::getline(s, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// Packs one scene per type, then runs every type × k_c as its own tpms_dem process, as many
+// at once as there are cores (each with one thread), and prints the final retentions.
+int run_sweep(const std::string& config_path, const std::string& types, const std::string& kcs,
+              const std::string& out, const Overrides& o, int jobs, const char* self, const std::string& prov) {
+  const packing::SceneConfig base = packing::read_scene_config(config_path);
+  std::vector<double> kc_values;
+  for (const std::string& k : split(kcs)) {
+    char* end = nullptr;
+    const double v = std::strtod(k.c_str(), &end);
+    if (end == k.c_str() || *end != '\0' || !(v >= 0.0) || !std::isfinite(v))
+      throw Error("--kc list: '" + k + "' is not a cohesion energy density >= 0 (kJ/m^3)");
+    kc_values.push_back(v);
+  }
+  std::vector<surface::TpmsType> type_values;
+  for (const std::string& t : split(types)) type_values.push_back(surface::parse_type(t));
+  if (kc_values.empty() || type_values.empty()) throw Error("sweep needs at least one type and one k_c");
+  fs::create_directories(out);
+  check_writable(fs::path(out) / "sweep.csv");
+  struct Job {
+    std::string scene, run, type;
+    double kc;
+  };
+  std::vector<Job> todo;
+  for (surface::TpmsType t : type_values) {
+    packing::SceneConfig c = base;
+    c.shell.type = t;
+    const std::string name(surface::type_name(t));
+    const std::string scene_path = (fs::path(out) / (name + ".h5")).string();
+    if (!fs::exists(scene_path)) packing::write_scene(scene_path, pack(c, prov));
+    for (double kc : kc_values) {
+      char run[64];
+      std::snprintf(run, sizeof run, "%s_kc%g", name.c_str(), kc);
+      todo.push_back({scene_path, (fs::path(out) / run).string(), name, kc});
+    }
+  }
+  if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::printf("sweep: %zu runs, %d at a time\n", todo.size(), jobs);
+  std::size_t next = 0, running = 0;
+  int failures = 0;
+  std::vector<std::pair<pid_t, std::size_t>> children;
+  while (next < todo.size() || running > 0) {
+    while (running < static_cast<std::size_t>(jobs) && next < todo.size()) {
+      const Job& j = todo[next];
+      std::vector<std::string> args = {self, "evacuate", "--scene", j.scene, "--out", j.run, "--threads", "1",
+                                       "--kc", std::to_string(j.kc)};
+      if (o.steps) args.insert(args.end(), {"--steps", std::to_string(*o.steps)});
+      if (o.output_every) args.insert(args.end(), {"--output-every", std::to_string(*o.output_every)});
+      if (o.wall) args.insert(args.end(), {"--wall", *o.wall});
+      const pid_t pid = fork();
+      if (pid == 0) {
+        std::vector<char*> argv;
+        for (std::string& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        const std::string log = j.run + ".log";
+        std::freopen(log.c_str(), "w", stdout);
+        std::freopen(log.c_str(), "a", stderr);
+        execv(self, argv.data());
+        _exit(127);
+      }
+      children.push_back({pid, next});
+      std::printf("started %s (k_c = %g)\n", j.run.c_str(), j.kc);
+      std::fflush(stdout);
+      ++next, ++running;
+    }
+    int status = 0;
+    const pid_t done = wait(&status);
+    if (done < 0) break;
+    --running;
+    for (const auto& [pid, k] : children)
+      if (pid == done && !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+        ++failures;
+        std::fprintf(stderr, "tpms_dem: sweep run %s failed (see %s.log)\n", todo[k].run.c_str(), todo[k].run.c_str());
+      }
+  }
+  write_atomically(fs::path(out) / "sweep.csv", [&](const fs::path& tmp) {
+    std::FILE* f = std::fopen(tmp.c_str(), "w");
+    std::fprintf(f, "type,kc_kJ_per_m3,run_dir,final_retention_percent\n");
+    for (const Job& j : todo) {
+      double final = NAN;
+      std::FILE* s = std::fopen((fs::path(j.run) / "summary.json").c_str(), "r");
+      if (s) {
+        char line[512];
+        while (std::fgets(line, sizeof line, s))
+          std::sscanf(line, " \"final_retention_percent\": %lf", &final);
+        std::fclose(s);
+      }
+      std::fprintf(f, "%s,%g,%s,%.6f\n", j.type.c_str(), j.kc, j.run.c_str(), final);
+      std::printf("%-10s k_c = %5g kJ/m^3  final retention %.3f %%\n", j.type.c_str(), j.kc, final);
+    }
+    std::fclose(f);
+  });
+  std::printf("wrote %s\n", (fs::path(out) / "sweep.csv").c_str());
+  return failures == 0 ? 0 : 1;
+}
+
+int run_export(const std::string& scene_path, const std::string& out, const Overrides& o) {
+  const packing::Scene scene = packing::read_scene(scene_path);
+  const packing::SceneConfig config = o.apply(scene.config);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw Error("cannot create '" + out + "': " + ec.message());
+  evacuation::export_liggghts(scene, config, out);
+  std::printf("wrote %s/data.liggghts and %s/in.evacuate (run: cd %s && liggghts -in in.evacuate)\n",
+              out.c_str(), out.c_str(), out.c_str());
+  return 0;
+}
+
+int run_contact_curve(const std::string& kcs, const std::string& config_path) {
+  const packing::SceneConfig c =
+      config_path.empty() ? packing::SceneConfig{} : packing::read_scene_config(config_path);
+  std::printf("kc_kJ_per_m3 overlap_over_d force_over_weight\n");
+  for (const std::string& k : split(kcs)) {
+    char* end = nullptr;
+    const double v = std::strtod(k.c_str(), &end);
+    if (end == k.c_str() || *end != '\0' || !(v > 0.0) || !std::isfinite(v))
+      throw Error("--kc list: '" + k + "' is not a cohesion energy density > 0 (kJ/m^3)");
+    dem::Material m = c.material;
+    m.cohesion_energy_density = 1e3 * v;
+    dem::validate(m);
+    const evacuation::ContactCurvePoint p = evacuation::settle_cohesive_pair(m, c.diameter);
+    std::printf("%g %.6e %.4f\n", v, p.overlap_over_d, p.force_over_weight);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tpms_dem: powder evacuation from TPMS cells (DEM)"};
+  app.require_subcommand(1);
+  const std::string prov = provenance(argc, argv);
+
+  std::string config, out, scene, resume, types = "schwarz_p,gyroid", kcs = "0,35";
+  std::optional<long long> seed;
+  int threads = 0, jobs = 0;
+  bool liggghts = false;
+  Overrides o;
+
+  CLI::App* pack = app.add_subcommand("pack", "pack and carve a bed: scene config (TOML) -> scene file (HDF5)");
+  pack->add_option("--config", config, "scene config, e.g. data/scenes/default.toml")->required();
+  pack->add_option("--out", out, "scene file to write")->required();
+  pack->add_option("--seed", seed, "random seed (overrides the config's)");
+
+  CLI::App* evac = app.add_subcommand("evacuate", "run the evacuation of a scene into a run directory");
+  evac->add_option("--scene", scene, "scene file from 'tpms_dem pack'");
+  evac->add_option("--out", out, "run directory to create");
+  evac->add_option("--resume", resume, "continue a stopped run from its run directory");
+  evac->add_option("--threads", threads, "threads (default: all cores)");
+  o.add(*evac);
+
+  CLI::App* sweep = app.add_subcommand("sweep", "types x k_c, independent runs in parallel");
+  sweep->add_option("--config", config, "scene config the runs share")->required();
+  sweep->add_option("--types", types, "comma-separated types")->capture_default_str();
+  sweep->add_option("--kc", kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
+  sweep->add_option("--out", out, "directory for the scenes and run directories")->required();
+  sweep->add_option("--jobs", jobs, "runs at once (default: the core count)");
+  sweep->add_option("--steps", o.steps, "steps to run");
+  sweep->add_option("--output-every", o.output_every, "steps between outputs");
+  sweep->add_option("--wall", o.wall, "particles or sdf");
+
+  CLI::App* exp = app.add_subcommand("export", "write a scene as a LIGGGHTS case");
+  exp->add_flag("--liggghts", liggghts, "a LIGGGHTS 3.8.0 data file and in.evacuate script")->required();
+  exp->add_option("--scene", scene, "scene file")->required();
+  exp->add_option("--out", out, "directory to write into")->required();
+  o.add(*exp);
+
+  std::string curve_kcs = "10,20,25,30,35,37,38,39,40,45";
+  CLI::App* curve = app.add_subcommand("contact-curve", "SPEC 2 check: equilibrium overlap and force against k_c");
+  curve->add_option("--kc", curve_kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
+  curve->add_option("--config", config, "take the material from this scene config (default: the paper's)");
+
+  try {
+    app.parse(argc, argv);
+    if (threads < 0) throw Error("--threads " + std::to_string(threads) + " must be >= 0");
+    if (pack->parsed()) return run_pack(config, out, seed, prov);
+    if (evac->parsed()) {
+      if (!resume.empty()) {
+        if (!scene.empty() || !out.empty()) throw Error("--resume takes the run directory alone (no --scene/--out)");
+        return report(evacuation::resume_evacuation(resume, threads));
+      }
+      if (scene.empty() || out.empty()) throw Error("evacuate needs --scene and --out (or --resume RUN_DIR)");
+      return run_evacuate(scene, out, o, threads);
+    }
+    if (sweep->parsed()) return run_sweep(config, types, kcs, out, o, jobs, argv[0], prov);
+    if (exp->parsed()) return run_export(scene, out, o);
+    return run_contact_curve(curve_kcs, config);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tpms_dem: error: %s\n", e.what());
+    return 1;
+  }
+}
