@@ -72,6 +72,8 @@ void write_scene(const std::filesystem::path& path, const Scene& s) {
 }
 
 Scene read_scene(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error("scene file '" + path.string() + "' does not exist");
   Hdf5File f = [&] {
     try {
       return Hdf5File::open(path);

@@ -3,3 +3,11 @@ add_test(NAME tpms_mesh_bad_input
 add_test(NAME tpms_mesh_stl_accepted_by_admesh_and_prusa_slicer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/real_tools_accept_stl.sh $<TARGET_FILE:tpms_mesh>)
 set_tests_properties(tpms_mesh_stl_accepted_by_admesh_and_prusa_slicer PROPERTIES TIMEOUT 600)
+set(TEST_SCENE ${PROJECT_SOURCE_DIR}/data/scenes/test_small.toml)
+add_test(NAME tpms_dem_bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_errors.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+add_test(NAME tpms_dem_kill_and_resume_gives_the_same_retention
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_resume.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(tpms_dem_kill_and_resume_gives_the_same_retention PROPERTIES TIMEOUT 600)
+add_test(NAME xdmf_snapshots_open_in_paraview
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_opens_in_paraview.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Bad configs and arguments to tpms_dem: a one-line error naming the problem, exit != 0, and
+# no output left behind (issue 4).
+set -u
+bin=$(realpath "$1"); good=$(realpath "$2")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+failures=0
+"$bin" pack --config "$good" --out scene.h5 >/dev/null || { echo "FAIL: cannot pack the good config"; exit 1; }
+
+# expect_error <text that must appear> <args...>: also checks nothing new appeared here.
+expect_error() {
+  local needle="$1"; shift
+  local before after err rc lines
+  before=$(find . | sort)
+  err=$("$bin" "$@" 2>&1 >/dev/null); rc=$?
+  lines=$(printf '%s\n' "$err" | grep -c .)
+  if [ "$rc" -eq 0 ] || [ "$lines" -ne 1 ] || ! grep -qF -- "$needle" <<<"$err"; then
+    echo "FAIL: tpms_dem $* -> rc=$rc, message: $err"; failures=$((failures + 1))
+  fi
+  after=$(find . | sort)
+  if [ "$before" != "$after" ]; then
+    echo "FAIL: tpms_dem $* left output: $(comm -13 <(echo "$before") <(echo "$after") | tr '\n' ' ')"
+    failures=$((failures + 1))
+  fi
+}
+
+# A config with one line changed: bad <name> <sed expression>
+bad() { sed -e "$2" "$good" > "$1.toml"; }
+bad missing_key '/^youngs_modulus/d';          expect_error "missing key material.youngs_modulus" pack --config missing_key.toml --out s.h5
+bad missing_table '/^\[run\]/,$d';             expect_error "missing table [run]" pack --config missing_table.toml --out s.h5
+bad negative 's/^density = .*/density = -7980.0/'; expect_error "density" pack --config negative.toml --out s.h5
+bad text 's/^friction = .*/friction = "lots"/'; expect_error "material.friction must be a number" pack --config text.toml --out s.h5
+bad type 's/^type = .*/type = "octet"/';       expect_error "octet" pack --config type.toml --out s.h5
+bad wall 's/^wall = .*/wall = "glass"/';       expect_error "glass" pack --config wall.toml --out s.h5
+bad steps 's/^steps = .*/steps = -5/';         expect_error "run.steps" pack --config steps.toml --out s.h5
+bad unknown 's/^seed = 1/seed = 1\nsede = 2/'; expect_error "unknown key bed.sede" pack --config unknown.toml --out s.h5
+bad size 's/^size = .*/size = "abc"/';         expect_error "abc" pack --config size.toml --out s.h5
+bad thick 's/^thickness = .*/thickness = "1mm"/'; expect_error "too large" pack --config thick.toml --out s.h5
+bad syntax 's/^seed = 1/seed = = 1/';          expect_error "syntax.toml:" pack --config syntax.toml --out s.h5
+rm -f ./*.toml
+expect_error "cannot read scene config" pack --config nowhere.toml --out s.h5
+expect_error "does not exist" pack --config "$good" --out nowhere/s.h5
+echo "not hdf5" > fake.h5
+expect_error "is not a scene file" evacuate --scene fake.h5 --out run
+expect_error "scene file 'missing.h5' does not exist" evacuate --scene missing.h5 --out run
+expect_error "unknown wall kind 'glass'" evacuate --scene scene.h5 --out run --wall glass
+expect_error "run.steps" evacuate --scene scene.h5 --out run --steps 0
+expect_error "cohesion" evacuate --scene scene.h5 --out run --kc -3
+expect_error "cannot create run directory '/proc/run'" evacuate --scene scene.h5 --out /proc/run
+mkdir full && touch full/x
+expect_error "is not empty" evacuate --scene scene.h5 --out full
+expect_error "no checkpoint.bin" evacuate --resume full
+expect_error "--kc list" contact-curve --kc 10,abc
+expect_error "octet" sweep --config "$good" --types p,octet --kc 0 --out sweep
+[ "$failures" -eq 0 ] && echo "PASS: every bad input refused cleanly"
+exit "$failures"

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Kill -9 during an evacuation, then --resume: retention.csv must equal, byte for byte, the
+# one of an uninterrupted run of the same scene (issue 4).
+set -euo pipefail
+bin=$(realpath "$1"); config=$(realpath "$2")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+"$bin" pack --config "$config" --out scene.h5 >/dev/null
+"$bin" evacuate --scene scene.h5 --out whole --threads 1 >/dev/null
+
+# Checkpoints every 0.2 s of wall time; killed without warning once a few exist.
+"$bin" evacuate --scene scene.h5 --out cut --threads 2 --checkpoint-every 0.2 >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 200); do
+  [ -f cut/checkpoint.state ] && [ "$(awk '{print $3}' cut/checkpoint.state)" -ge 3 ] && break
+  sleep 0.05
+done
+kill -9 "$pid" 2>/dev/null || { echo "FAIL: the run ended before it could be killed"; exit 1; }
+wait "$pid" 2>/dev/null || true
+[ ! -f cut/summary.json ] || { echo "FAIL: the killed run completed"; exit 1; }
+at=$(tail -n 1 cut/retention.csv | cut -d, -f1)
+echo "killed after step $at of $(tail -n 1 whole/retention.csv | cut -d, -f1)"
+"$bin" evacuate --resume cut --threads 1 >/dev/null
+if cmp -s whole/retention.csv cut/retention.csv; then
+  echo "PASS: resumed retention.csv is identical ($(wc -l < cut/retention.csv) lines)"
+else
+  echo "FAIL: retention.csv differs after resume"; diff whole/retention.csv cut/retention.csv | head; exit 1
+fi
+for k in 1 2 3 4 5 6; do
+  [ -f whole/paper_times/slice_$k.csv ] || continue
+  cmp -s whole/paper_times/slice_$k.csv cut/paper_times/slice_$k.csv || { echo "FAIL: slice_$k.csv differs"; exit 1; }
+done
