@@ -1,0 +1,67 @@
+// Scene configs (TOML) and scene files (HDF5): what is written is read back exactly.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "common/error.hpp"
+#include "packing/scene.hpp"
+
+namespace tpms::packing {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("tpms_scene_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+TEST(SceneConfig, BundledConfigsParseAndRoundTrip) {
+  for (const char* name : {"default.toml", "test_small.toml", "paper_schwarz_p.toml", "paper_gyroid.toml",
+                           "schwarz_p_L50.toml", "gyroid_L50.toml"}) {
+    const SceneConfig c = read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes" / name);
+    const SceneConfig back = parse_scene_config(to_toml(c), "round trip");
+    EXPECT_EQ(to_toml(back), to_toml(c)) << name;
+    EXPECT_EQ(back.shell.cell_size, c.shell.cell_size) << name;
+    EXPECT_EQ(back.material.cohesion_energy_density, c.material.cohesion_energy_density) << name;
+  }
+  const SceneConfig paper = read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes/paper_schwarz_p.toml");
+  EXPECT_EQ(paper.shell.cell_size, 4.5e-3);  // L = 100 d_p
+  EXPECT_EQ(paper.diameter, 45e-6);
+  EXPECT_EQ(paper.run.steps, 250000);
+  EXPECT_EQ(paper.run.output_every, 5000);
+  EXPECT_EQ(paper.material.youngs_modulus, 2.11e6);
+}
+
+TEST(Scene, WrittenAndReadBackExactly) {
+  SceneConfig c = read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes/test_small.toml");
+  const Scene s = make_scene(c, "test");
+  const fs::path path = scratch("s.h5");
+  write_scene(path, s);
+  const Scene r = read_scene(path);
+  EXPECT_EQ(to_toml(r.config), to_toml(s.config));
+  EXPECT_EQ(r.id, s.id);
+  EXPECT_EQ(r.x, s.x);
+  EXPECT_EQ(r.radius, s.radius);
+  EXPECT_EQ(r.role, s.role);
+  EXPECT_EQ(r.c2, s.c2);
+  EXPECT_EQ(r.counts.trapped, s.counts.trapped);
+  EXPECT_EQ(r.counts.wall_dropped, s.counts.wall_dropped);
+  EXPECT_EQ(r.bed.packing_fraction, s.bed.packing_fraction);
+  EXPECT_EQ(r.provenance, "test");
+  fs::remove_all(path.parent_path());
+}
+
+TEST(Scene, RefusesFilesThatAreNotScenes) {
+  const fs::path text = scratch("text.h5");
+  std::ofstream(text) << "not hdf5";
+  EXPECT_THROW(read_scene(text), Error);
+  EXPECT_THROW(read_scene(scratch("missing.h5")), Error);
+  fs::remove_all(text.parent_path());
+}
+
+}  // namespace
+}  // namespace tpms::packing
