@@ -11,3 +11,6 @@ add_test(NAME tpms_dem_kill_and_resume_gives_the_same_retention
 set_tests_properties(tpms_dem_kill_and_resume_gives_the_same_retention PROPERTIES TIMEOUT 600)
 add_test(NAME xdmf_snapshots_open_in_paraview
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_opens_in_paraview.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+add_test(NAME figures_cli
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh ${PROJECT_SOURCE_DIR}/tools/figures.py)
+set_tests_properties(figures_cli PROPERTIES TIMEOUT 120)

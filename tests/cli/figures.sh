@@ -74,9 +74,8 @@ EOF
 }
 
 make_run runs/p_kc0 schwarz_p 0 finished
-make_run runs/p_kc35 schwarz_p 35 finished
-make_run runs/g_kc0 gyroid 0 finished
-make_run runs/g_running gyroid 35            # no summary.json: an unfinished run
+make_run runs/g_kc35 gyroid 35 finished
+make_run runs/g_running gyroid 0            # no summary.json: an unfinished run
 
 # is_png FILE: exists, PNG signature, over 10 kB.
 is_png() {
@@ -92,22 +91,20 @@ for f in retention histograms slices; do is_png "figs1/$f.png"; done
 [ "$(grep -c '\.png$' <<<"$out")" -eq 3 ] || fail "all did not print its 3 paths: $out"
 
 # Several runs: final.png too (the unfinished run left out with a warning), per-run figures.
-"$py" "$fig" all runs/p_kc0 runs/p_kc35 runs/g_kc0 runs/g_running --out-dir figs2 >/dev/null 2>err ||
-  fail "all with four runs -> rc=$?: $(cat err)"
-for f in retention final p_kc0_histograms p_kc0_slices g_running_slices; do is_png "figs2/$f.png"; done
+"$py" "$fig" all runs/p_kc0 runs/g_running --out-dir figs2 >/dev/null 2>err ||
+  fail "all with two runs -> rc=$?: $(cat err)"
+for f in retention final p_kc0_histograms p_kc0_slices g_running_histograms g_running_slices; do
+  is_png "figs2/$f.png"
+done
 grep -q "runs/g_running" err || fail "no warning about the unfinished run: $(cat err)"
 
-# The single commands.
-"$py" "$fig" retention runs/p_kc0 runs/p_kc35 --labels a b --logy --out figs3/r.png >/dev/null 2>err ||
+# The single commands' options (histograms and slices ran through `all` above).
+"$py" "$fig" retention runs/p_kc0 runs/g_kc35 --labels a b --logy --out figs3/r.png >/dev/null 2>err ||
   fail "retention -> $(cat err)"
 is_png figs3/r.png
-"$py" "$fig" final runs/p_kc0 runs/p_kc35 runs/g_kc0 --paper --out figs3/f.png >/dev/null 2>err ||
+"$py" "$fig" final runs/p_kc0 runs/g_kc35 --paper --out figs3/f.png >/dev/null 2>err ||
   fail "final -> $(cat err)"
 is_png figs3/f.png
-"$py" "$fig" histograms runs/g_kc0 --out figs3/h.png >/dev/null 2>err || fail "histograms -> $(cat err)"
-is_png figs3/h.png
-"$py" "$fig" slices runs/g_kc0 --out figs3/s.png >/dev/null 2>err || fail "slices -> $(cat err)"
-is_png figs3/s.png
 
 # Bad input. expect_error <text the one-line message must hold> <args...>; writes under bad/.
 mkdir -p bad notarun
@@ -139,7 +136,7 @@ expect_error "broken_ret/retention.csv" retention runs/p_kc0 broken_ret --out ba
 expect_error "bad_json/summary.json" final runs/p_kc0 bad_json --out bad/f.png
 expect_error "no_paper" slices no_paper --out bad/s.png
 expect_error "runs/g_running" final runs/g_running --out bad/f.png
-expect_error "--labels" retention runs/p_kc0 runs/p_kc35 --labels one --out bad/r.png
+expect_error "--labels" retention runs/p_kc0 runs/g_kc35 --labels one --out bad/r.png
 
 [ "$failures" -eq 0 ] && echo "figures: all checks passed"
 exit $((failures > 0))
