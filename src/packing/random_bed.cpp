@@ -7,18 +7,10 @@
 #include <numbers>
 
 #include "common/error.hpp"
+#include "common/splitmix.hpp"
 
 namespace tpms::packing {
 namespace {
-
-// SplitMix64: each sphere's start depends on the seed and its index only.
-std::uint64_t mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-double unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 // Sums in fixed blocks, then the blocks in order: the same bits for any thread count.
 template <class F>
@@ -190,8 +182,7 @@ Bed pack_random_bed(const BedOptions& o, const std::function<void(int, double)>&
   const auto count = static_cast<std::size_t>(std::llround(o.packing_fraction * box.prod() / sphere));
   std::vector<Vec3> start(count);
   for (std::size_t i = 0; i < count; ++i) {
-    const std::uint64_t r = mix(o.seed ^ mix(3 * i + 1));
-    start[i] = box.cwiseProduct(Vec3(unit(r), unit(mix(r)), unit(mix(mix(r)))));
+    start[i] = box.cwiseProduct(unit_cube_point(o.seed, 3 * i + 1));
   }
   // Stored in slabs of one diameter (z, then y, then x) so that neighbours sit close in
   // memory; spheres move less than a diameter while relaxing, so once is enough.

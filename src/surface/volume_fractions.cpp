@@ -2,20 +2,9 @@
 
 #include <vector>
 
+#include "common/splitmix.hpp"
+
 namespace tpms::surface {
-namespace {
-
-// SplitMix64: a counter-based generator, so each sub-cube's point depends on its index only.
-std::uint64_t mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-double unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
-
-}  // namespace
 
 VolumeFractions volume_fractions(const Shell& shell, const Box& box, int n, std::uint64_t seed) {
   const Vec3 h = box.size() / n;
@@ -25,8 +14,7 @@ VolumeFractions volume_fractions(const Shell& shell, const Box& box, int n, std:
     for (int j = 0; j < n; ++j) {
       for (int k = 0; k < n; ++k) {
         const std::uint64_t index = (static_cast<std::uint64_t>(i) * n + j) * n + k;
-        const std::uint64_t r = mix(seed ^ mix(3 * index));
-        const Vec3 jitter(unit(r), unit(mix(r)), unit(mix(mix(r))));
+        const Vec3 jitter = unit_cube_point(seed, 3 * index);
         const Vec3 x = box.lo + h.cwiseProduct(Vec3(i, j, k) + jitter);
         switch (shell.classify(x)) {
           case Region::Wall: ++wall[i]; break;
