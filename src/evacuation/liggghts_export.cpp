@@ -1,5 +1,6 @@
 #include "evacuation/liggghts_export.hpp"
 
+#include <charconv>
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +9,15 @@
 #include "dem/lammps_data.hpp"
 
 namespace tpms::evacuation {
+namespace {
+
+// The shortest text that reads back as the same double: 1e-06, not 9.9999999999999995e-07.
+std::string exact(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+}  // namespace
 
 void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
                      const std::filesystem::path& dir) {
@@ -23,13 +33,11 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
 
   const dem::Material& m = c.material;
   const auto pair = [](double v) {  // a per-type-pair table of 2 types, all equal
-    std::ostringstream s;
-    s.precision(17);
-    s << "peratomtypepair 2 " << v << " " << v << " " << v << " " << v;
-    return s.str();
+    const std::string x = exact(v);
+    return "peratomtypepair 2 " + x + " " + x + " " + x + " " + x;
   };
+  const auto both = [](double v) { return exact(v) + " " + exact(v); };  // per atom type
   std::ostringstream s;
-  s.precision(17);
   s << "# The paper's in.evacuate for: " << what << "\n"
     << "# Written by tpms_dem export --liggghts; run with: liggghts -in in.evacuate\n"
     << "atom_style granular\natom_modify map array\n"
@@ -38,12 +46,12 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
     << "# SI units; E below 5 MPa needs soft_particles (the paper used units micro instead).\n"
     << "units si\nsoft_particles yes\n"
     << "read_data data.liggghts\n"
-    << "neighbor " << c.run.skin << " bin\n"
+    << "neighbor " << exact(c.run.skin) << " bin\n"
     << "# A contact distance factor above 1 makes LIGGGHTS 3.8.0 clear the tangential history when a\n"
     << "# contact opens (SPEC 2), as tpms_dem does; with 1.0 it keeps it until the next rebuild.\n"
     << "neigh_modify delay 0 contact_distance_factor 1.1\n"
-    << "fix m1 all property/global youngsModulus peratomtype " << m.youngs_modulus << " " << m.youngs_modulus << "\n"
-    << "fix m2 all property/global poissonsRatio peratomtype " << m.poisson_ratio << " " << m.poisson_ratio << "\n"
+    << "fix m1 all property/global youngsModulus peratomtype " << both(m.youngs_modulus) << "\n"
+    << "fix m2 all property/global poissonsRatio peratomtype " << both(m.poisson_ratio) << "\n"
     << "fix m3 all property/global coefficientRestitution " << pair(m.restitution) << "\n"
     << "fix m4 all property/global coefficientFriction " << pair(m.friction) << "\n";
   std::string model = "pair_style gran model hertz tangential history";
@@ -56,7 +64,7 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
     model += " rolling_friction cdt";
   }
   s << model << "\npair_coeff * *\n"
-    << "timestep " << c.run.time_step << "\n"
+    << "timestep " << exact(c.run.time_step) << "\n"
     << "fix gravi all gravity 9.81 vector 0.0 0.0 -1.0\n"
     << "group powder type 1\ngroup wall type 2\n"
     << "fix freeze wall freeze\nfix integr powder nve/sphere\n"
