@@ -101,7 +101,8 @@ void Simulation::rebuild() {
     removed_.assign(p.mobile_count(), 0);
     removed_pending_ = 0;
   }
-  const double r_max = *std::max_element(p.radius.begin(), p.radius.end());
+  // Every particle may have left (an SDF-walled cell that drained): nothing to bin then.
+  const double r_max = p.size() > 0 ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   const double cell = 2.0 * r_max + s.skin;
   if (config_.reorder_every > 0 && rebuilds_ % config_.reorder_every == 0) {
     // Spatial storage order (cells in index order), mobile before frozen: neighbours in

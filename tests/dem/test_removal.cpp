@@ -52,3 +52,23 @@ TEST(Removal, ParticlesLeavingTheBoxAreCountedAndCompactedAway) {
 
 }  // namespace
 }  // namespace tpms::dem::test
+
+namespace tpms::dem::test {
+namespace {
+
+TEST(Removal, ARunGoesOnAfterEveryParticleHasLeft) {
+  // An SDF-walled cell has no frozen particles: once the last sphere leaves, storage is
+  // empty and the neighbour rebuild must still work.
+  SimulationConfig config;
+  config.threads = 1;
+  config.removal_box = RemovalBox{Vec3(-1e-3, -1e-3, -1e-3), Vec3(1e-3, 1e-3, 1e-3)};
+  Simulation sim({{1, Vec3(0, 0, -0.99e-3), kRadius}}, config);
+  sim.step(20000);
+  EXPECT_EQ(sim.present_mobile_count(), 0);
+  EXPECT_EQ(sim.removed_count(), 1);
+  EXPECT_EQ(sim.particles().size(), 0u);
+  EXPECT_EQ(sim.step_count(), 20000);
+}
+
+}  // namespace
+}  // namespace tpms::dem::test
