@@ -38,13 +38,37 @@ TEST(LammpsData, RoundTripsToTheBit) {
 
 TEST(LammpsData, AMalformedFileIsRefusedWithItsLine) {
   const auto path = scratch_dir("data_bad") / "b.data";
-  std::ofstream(path) << "comment\n\n1 atoms\n2 atom types\n\nAtoms\n\n1 3 4.5e-5 7980 0 0 0\n";
+  std::ofstream(path) << "comment\n1 atoms\n2 atom types\n-1 1 xlo xhi\n-1 1 ylo yhi\n-1 1 zlo zhi\nAtoms\n"
+                          "1 3 4.5e-5 7980 0 0 0\n";
   try {
     read_lammps_data(path);
     ADD_FAILURE() << "accepted atom type 3";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("line 8"), std::string::npos) << e.what();
   }
+}
+
+// Which type is frozen is the caller's: the source study's files (and tpms_dem export) use
+// 1 frozen, 2 mobile; these tests' files the reverse, the default.
+TEST(LammpsData, TypesAreMappedAsAsked) {
+  LammpsData data;
+  data.density = 7980;
+  data.box_lo = Vec3(-1e-3, -1e-3, -1e-3);
+  data.box_hi = Vec3(1e-3, 1e-3, 1e-3);
+  data.particles.push_back({1, Vec3(0, 0, 0), 22.5e-6, false});
+  data.particles.push_back({2, Vec3(1e-4, 0, 0), 22.5e-6, true});
+  const auto path = scratch_dir("data_types") / "c.data";
+  write_lammps_data(path, data, "study types", LammpsWriteTypes{2, 1});
+  LammpsReadOptions study;
+  study.frozen_types = {1};
+  study.mobile_types = {};  // every other type
+  const LammpsData back = read_lammps_data(path, study);
+  EXPECT_EQ(back.type, (std::vector<int>{2, 1}));
+  EXPECT_FALSE(back.particles[0].frozen);
+  EXPECT_TRUE(back.particles[1].frozen);
+  const LammpsData reversed = read_lammps_data(path);
+  EXPECT_TRUE(reversed.particles[0].frozen);
+  EXPECT_FALSE(reversed.particles[1].frozen);
 }
 
 }  // namespace
