@@ -40,7 +40,9 @@ EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
   for (std::size_t i = 0; i < scene.x.size(); ++i) {
     const bool wall = scene.role[i] == Role::Wall;
     if (wall && !particle_wall) continue;
-    s.particles.push_back(dem::ParticleInit{scene.id[i], scene.x[i], scene.radius[i], wall});
+    dem::ParticleInit p{scene.id[i], scene.x[i], scene.radius[i], wall};
+    if (!scene.v.empty() && !wall) p.v = scene.v[i], p.omega = scene.omega[i];
+    s.particles.push_back(p);
   }
   s.walls = make_walls(c, progress);
   if (particle_wall) {

@@ -26,10 +26,13 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
   data.density = c.material.density;
   data.box_lo = cube.lo;
   data.box_hi = cube.hi;
-  for (std::size_t i = 0; i < scene.x.size(); ++i)
-    data.particles.push_back({scene.id[i], scene.x[i], scene.radius[i], scene.role[i] == packing::Role::Wall});
+  for (std::size_t i = 0; i < scene.x.size(); ++i) {
+    dem::ParticleInit p{scene.id[i], scene.x[i], scene.radius[i], scene.role[i] == packing::Role::Wall};
+    if (!scene.v.empty()) p.v = scene.v[i], p.omega = scene.omega[i];
+    data.particles.push_back(p);
+  }
   const std::string what = surface::describe(c.shell) + ", kept side " + packing::side_name(c.kept_side);
-  write_lammps_data(dir / "data.liggghts", data, what);
+  write_lammps_data(dir / "data.liggghts", data, what, kStudyTypes);
 
   const dem::Material& m = c.material;
   const auto pair = [](double v) {  // a per-type-pair table of 2 types, all equal
@@ -66,7 +69,7 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
   s << model << "\npair_coeff * *\n"
     << "timestep " << exact(c.run.time_step) << "\n"
     << "fix gravi all gravity 9.81 vector 0.0 0.0 -1.0\n"
-    << "group powder type 1\ngroup wall type 2\n"
+    << "group wall type " << kStudyTypes.frozen << "\ngroup powder type " << kStudyTypes.mobile << "\n"
     << "fix freeze wall freeze\nfix integr powder nve/sphere\n"
     << "variable s equal step\nvariable n equal count(powder)\n"
     << "fix retention all print " << c.run.output_every << " \"${s} ${n}\" file retention_liggghts.txt screen no\n"

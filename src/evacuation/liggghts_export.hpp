@@ -1,13 +1,18 @@
 #pragma once
-// A scene as a LIGGGHTS 3.8.0 case (issue 4): the data file (atom type 1 trapped, type 2
-// wall, SI units) and an input script that runs the paper's in.evacuate protocol on it with
-// this scene's material, time step, output interval and run length, printing the trapped
-// count at every output to retention_liggghts.txt.
+// A scene as a LIGGGHTS 3.8.0 case (issue 4): the data file (SI units; atom type 1 the frozen
+// wall, type 2 the trapped powder, as in the source study's files, so `tpms_dem import
+// --liggghts` reads it back with its defaults) and an input script that runs the paper's
+// in.evacuate protocol on it with this scene's material, time step, output interval and run
+// length, printing the trapped count at every output to retention_liggghts.txt.
 #include <filesystem>
 
+#include "dem/lammps_data.hpp"
 #include "packing/scene.hpp"
 
 namespace tpms::evacuation {
+
+// The source study's atom types: 1 frozen wall particles, 2 mobile powder.
+inline constexpr dem::LammpsWriteTypes kStudyTypes{2, 1};
 
 // Writes dir/data.liggghts and dir/in.evacuate (dir must exist). The script uses the config
 // given (overrides applied), which may differ from the scene's in [run] and cohesion.

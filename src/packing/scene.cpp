@@ -68,6 +68,10 @@ void write_scene(const std::filesystem::path& path, const Scene& s) {
     std::vector<std::uint8_t> role(s.role.size());
     for (std::size_t i = 0; i < role.size(); ++i) role[i] = static_cast<std::uint8_t>(s.role[i]);
     f.write("particles/role", role);
+    if (!s.v.empty()) {
+      f.write("particles/v", s.v);
+      f.write("particles/omega", s.omega);
+    }
   });
 }
 
@@ -106,6 +110,12 @@ Scene read_scene(const std::filesystem::path& path) {
   if (s.x.size() != n || s.radius.size() != n || role.size() != n ||
       n != s.counts.trapped + s.counts.wall)
     throw Error("'" + path.string() + "' is not a consistent scene file (particle arrays and counts differ)");
+  if (f.has_dataset("particles/v")) {
+    s.v = f.read_vec3("particles/v");
+    s.omega = f.read_vec3("particles/omega");
+    if (s.v.size() != n || s.omega.size() != n)
+      throw Error("'" + path.string() + "' is not a consistent scene file (velocity and particle arrays differ)");
+  }
   s.role.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (role[i] > 1) throw Error("'" + path.string() + "': particle role " + std::to_string(role[i]) + " is unknown");

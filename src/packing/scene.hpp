@@ -21,6 +21,10 @@ struct Scene {
   std::vector<Vec3> x;         // trapped spheres first, then wall spheres (m)
   std::vector<double> radius;  // (m)
   std::vector<Role> role;
+  // Initial velocities (m/s) and angular velocities (rad/s), parallel to x; empty: all at
+  // rest, as a packed scene is. An imported data file's Velocities section lands here (wall
+  // spheres stay at rest whatever the file says).
+  std::vector<Vec3> v, omega;
   BedStats bed;
   CarveCounts counts;
   std::string provenance;      // tool, version, date, command line
