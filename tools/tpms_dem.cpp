@@ -1,5 +1,6 @@
 // tpms_dem: pack a bed and carve it with a TPMS shell (a scene), run the evacuation, sweep
-// types × cohesion, export a scene to LIGGGHTS, and check the cohesive contact law.
+// types × cohesion, export a scene to LIGGGHTS or import a LIGGGHTS data file as one, and
+// check the cohesive contact law.
 #include <CLI/CLI.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,6 +19,7 @@
 #include "evacuation/evacuation_run.hpp"
 #include "evacuation/liggghts_export.hpp"
 #include "evacuation/progress_bar.hpp"
+#include "packing/liggghts_import.hpp"
 #include "packing/scene.hpp"
 
 namespace fs = std::filesystem;
@@ -224,6 +226,63 @@ int run_export(const std::string& scene_path, const std::string& out, const Over
   return 0;
 }
 
+std::vector<int> atom_types(const std::string& list, const std::string& option) {
+  std::vector<int> types;
+  for (const std::string& item : split(list)) {
+    char* end = nullptr;
+    const long t = std::strtol(item.c_str(), &end, 10);
+    if (end == item.c_str() || *end != '\0' || t < 1 || t > 1000000)
+      throw Error(option + ": '" + item + "' is not an atom type (an integer >= 1)");
+    types.push_back(static_cast<int>(t));
+  }
+  return types;
+}
+
+std::string type_set(const packing::ImportedScene& in, bool frozen) {
+  std::vector<int> seen;
+  for (std::size_t i = 0; i < in.data.particles.size(); ++i)
+    if (in.data.particles[i].frozen == frozen && std::find(seen.begin(), seen.end(), in.data.type[i]) == seen.end())
+      seen.push_back(in.data.type[i]);
+  std::sort(seen.begin(), seen.end());
+  std::string s;
+  for (int t : seen) s += (s.empty() ? "" : ",") + std::to_string(t);
+  return s.empty() ? "none" : s;
+}
+
+int run_import(const std::string& file, const std::string& out, const std::string& frozen,
+               const std::string& mobile, const std::string& units, const std::string& config_path,
+               const std::string& prov) {
+  packing::LiggghtsImportOptions o;
+  o.frozen_types = atom_types(frozen, "--frozen-types");
+  o.mobile_types = atom_types(mobile, "--mobile-types");
+  try {
+    o.units = dem::parse_lammps_units(units);
+  } catch (const Error& e) {
+    throw Error(std::string("--units: ") + e.what());
+  }
+  if (!config_path.empty()) o.config = packing::read_scene_config(config_path);
+  check_writable(out);
+  const packing::ImportedScene in = packing::import_liggghts(file, o, prov);
+  const packing::Scene& s = in.scene;
+  const packing::SceneConfig& c = s.config;
+  std::printf("read %s (units %s): %zu atoms, %zu trapped (types %s), %zu wall (types %s)%s\n", file.c_str(),
+              units.c_str(), in.data.particles.size(), s.counts.trapped, type_set(in, false).c_str(), s.counts.wall,
+              type_set(in, true).c_str(), s.v.empty() ? "" : ", trapped spheres moving");
+  std::printf("cell: %s (the data file's box), d_p = %.6g um; %s\n", surface::describe(c.shell).c_str(),
+              1e6 * c.diameter,
+              o.config ? ("material and run from " + config_path).c_str()
+                       : "the study's defaults (paper material, Schwarz-P, 4 d_p level-set shell, side A, "
+                         "t/sqrt(2L/g) = 8.25 in 50 outputs)");
+  std::printf("spheres: volume fraction %.4f of the box, mean coordination %.2f, deepest overlap %.4f%% of d_p\n",
+              s.bed.packing_fraction, s.bed.mean_coordination, 100.0 * s.bed.deepest_overlap);
+  if (in.frozen_with_velocity > 0)
+    std::printf("note: %zu wall atoms have a velocity in the file; wall particles are at rest here\n",
+                in.frozen_with_velocity);
+  packing::write_scene(out, s);
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
+
 int run_contact_curve(const std::string& kcs, const std::string& config_path) {
   const packing::SceneConfig c =
       config_path.empty() ? packing::SceneConfig{} : packing::read_scene_config(config_path);
@@ -283,6 +342,17 @@ int main(int argc, char** argv) {
   exp->add_option("--out", out, "directory to write into")->required();
   o.add(*exp);
 
+  std::string data_file, frozen_types = "1", mobile_types, units = "si";
+  CLI::App* imp = app.add_subcommand("import", "read a LIGGGHTS data file (atom_style granular) as a scene file");
+  imp->add_option("--liggghts", data_file, "the LIGGGHTS data file")->required();
+  imp->add_option("--out", out, "scene file to write")->required();
+  imp->add_option("--frozen-types", frozen_types, "comma-separated atom types of the frozen wall particles")
+      ->capture_default_str();
+  imp->add_option("--mobile-types", mobile_types, "comma-separated atom types of the trapped powder (default: all others)");
+  imp->add_option("--units", units, "the file's LIGGGHTS units: si or micro")->capture_default_str();
+  imp->add_option("--config", config,
+                  "scene config for the material, shell and run (default: the study's, the cell from the box)");
+
   std::string curve_kcs = "10,20,25,30,35,37,38,39,40,45";
   CLI::App* curve = app.add_subcommand("contact-curve", "SPEC 2 check: equilibrium overlap and force against k_c");
   curve->add_option("--kc", curve_kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
@@ -302,6 +372,7 @@ int main(int argc, char** argv) {
     }
     if (sweep->parsed()) return run_sweep(config, types, kcs, out, o, jobs, argv[0], prov);
     if (exp->parsed()) return run_export(scene, out, o);
+    if (imp->parsed()) return run_import(data_file, out, frozen_types, mobile_types, units, config, prov);
     return run_contact_curve(curve_kcs, config);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

@@ -16,3 +16,6 @@ add_test(NAME figures_cli
 set_tests_properties(figures_cli PROPERTIES TIMEOUT 120)
 add_test(NAME tpms_dem_contact_curve_matches_spec
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/contact_curve.sh $<TARGET_FILE:tpms_dem_cli>)
+add_test(NAME tpms_dem_import_liggghts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_import.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(tpms_dem_import_liggghts PROPERTIES TIMEOUT 300)

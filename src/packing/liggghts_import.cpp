@@ -1,0 +1,218 @@
+#include "packing/liggghts_import.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "common/error.hpp"
+
+namespace tpms::packing {
+namespace {
+
+bool agree(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
+
+std::string mm(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g mm", 1e3 * v);
+  return buf;
+}
+
+std::string um(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g um", 1e6 * v);
+  return buf;
+}
+
+std::string number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// A hint when a file value is 1000 or 10^6 times what was expected: the other units.
+std::string units_hint(double file_value, double expected, dem::LammpsUnits units) {
+  const double ratio = file_value / expected;
+  for (double factor : {1e-3, 1e3, 1e-6, 1e6})
+    if (std::abs(ratio / factor - 1.0) < 0.05)
+      return units == dem::LammpsUnits::Si ? " (is the file in LIGGGHTS units micro? then import it with --units micro)"
+                                           : " (is the file in SI units? then import it with --units si)";
+  return "";
+}
+
+// Overlaps and coordination of the imported spheres (all of them), by a cell list: the
+// deepest overlap as a fraction of d_p and the mean number of neighbours closer than
+// 1.01 (R_i + R_j), the same measures pack reports for its bed.
+void measure_contacts(const std::vector<Vec3>& x, const std::vector<double>& radius, const Vec3& lo,
+                      const Vec3& size, double diameter, BedStats& stats) {
+  const std::size_t n = x.size();
+  if (n == 0) return;
+  const double reach = 1.01 * 2.0 * *std::max_element(radius.begin(), radius.end());
+  long long dims[3];
+  for (int a = 0; a < 3; ++a)
+    dims[a] = std::clamp<long long>(static_cast<long long>(size[a] / reach), 1, 256);
+  const auto cell_of = [&](const Vec3& p, int a) {
+    return std::clamp<long long>(static_cast<long long>((p[a] - lo[a]) / size[a] * dims[a]), 0, dims[a] - 1);
+  };
+  const std::size_t cells = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
+  std::vector<std::size_t> start(cells + 1, 0), cell(n), order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell[i] = static_cast<std::size_t>((cell_of(x[i], 0) * dims[1] + cell_of(x[i], 1)) * dims[2] + cell_of(x[i], 2));
+    ++start[cell[i] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order[fill[cell[i]]++] = i;
+  double deepest = 0.0;
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const long long ci[3] = {cell_of(x[i], 0), cell_of(x[i], 1), cell_of(x[i], 2)};
+    for (long long u = std::max(0LL, ci[0] - 1); u <= std::min(dims[0] - 1, ci[0] + 1); ++u)
+      for (long long v = std::max(0LL, ci[1] - 1); v <= std::min(dims[1] - 1, ci[1] + 1); ++v)
+        for (long long w = std::max(0LL, ci[2] - 1); w <= std::min(dims[2] - 1, ci[2] + 1); ++w) {
+          const std::size_t c = static_cast<std::size_t>((u * dims[1] + v) * dims[2] + w);
+          for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
+            const std::size_t j = order[k];
+            if (j <= i) continue;
+            const double r = (x[i] - x[j]).norm(), touch = radius[i] + radius[j];
+            if (r < 1.01 * touch) ++pairs;
+            deepest = std::max(deepest, touch - r);
+          }
+        }
+  }
+  stats.deepest_overlap = deepest / diameter;
+  stats.mean_coordination = 2.0 * static_cast<double>(pairs) / static_cast<double>(n);
+}
+
+}  // namespace
+
+SceneConfig study_config(double cell_size, double diameter) {
+  SceneConfig c;  // the paper's material, bed and run settings (SPEC 1)
+  c.shell.type = surface::TpmsType::SchwarzP;
+  c.shell.cell_size = cell_size;
+  c.shell.thickness = 4.0 * diameter;
+  c.shell.kind = surface::ShellKind::LevelSet;
+  c.shell.calibration.reset();
+  c.shell.cells = {1, 1, 1};
+  c.kept_side = surface::Region::SideA;
+  c.diameter = diameter;
+  c.material = dem::paper_material();
+  c.run = RunSettings{};
+  c.run.time_step = 1e-6;
+  const double time_scale = std::sqrt(2.0 * cell_size / 9.81);  // √(2L/g), as evacuation/scales
+  c.run.output_every = std::max<std::int64_t>(1, std::llround(0.165 * time_scale / c.run.time_step));
+  c.run.steps = 50 * c.run.output_every;
+  return c;
+}
+
+ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsImportOptions& o,
+                              const std::string& provenance) {
+  dem::LammpsReadOptions read;
+  read.units = o.units;
+  read.frozen_types = o.frozen_types;
+  read.mobile_types = o.mobile_types;
+  ImportedScene out;
+  out.data = dem::read_lammps_data(file, read);
+  const dem::LammpsData& d = out.data;
+  const std::string where = "data file '" + file.string() + "'";
+  const auto at_line = [&](int line) { return where + " line " + std::to_string(line) + ": "; };
+
+  // The trapped spheres: one diameter (SPEC 1); the wall spheres keep theirs.
+  std::size_t first = d.particles.size();
+  for (std::size_t i = 0; i < d.particles.size(); ++i) {
+    if (d.particles[i].frozen) continue;
+    if (first == d.particles.size()) {
+      first = i;
+    } else if (!agree(d.particles[i].radius, d.particles[first].radius)) {
+      throw Error(at_line(d.line[i]) + "diameter " + um(2.0 * d.particles[i].radius) + " differs from " +
+                  um(2.0 * d.particles[first].radius) + " on line " + std::to_string(d.line[first]) +
+                  ": the mobile spheres must share one diameter (the scene's d_p)");
+    }
+  }
+  if (first == d.particles.size())
+    throw Error(where + ": no atom is of a mobile type, so nothing would be trapped (check the frozen and mobile types)");
+  const double diameter = 2.0 * d.particles[first].radius;
+
+  // The cell: the data file's box.
+  const Vec3 size = d.box_hi - d.box_lo;
+  const std::string box_text = mm(size.x()) + " x " + mm(size.y()) + " x " + mm(size.z());
+  SceneConfig c;
+  if (o.config) {
+    c = *o.config;
+    const std::array<int, 3>& n = c.shell.cells;
+    const Vec3 cells = c.shell.cell_size * Vec3(n[0], n[1], n[2]);
+    for (int a = 0; a < 3; ++a)
+      if (!agree(size[a], cells[a]))
+        throw Error(where + ": the box is " + box_text + ", but the config's cells (" + std::to_string(n[0]) + "x" +
+                    std::to_string(n[1]) + "x" + std::to_string(n[2]) + " of " + mm(c.shell.cell_size) + ") are " +
+                    mm(cells.x()) + " x " + mm(cells.y()) + " x " + mm(cells.z()) +
+                    ": the cell must be the data file's box" + units_hint(size[a], cells[a], o.units));
+    if (!agree(c.diameter, diameter))
+      throw Error(at_line(d.line[first]) + "the mobile spheres' diameter " + um(diameter) +
+                  " differs from the config's bed diameter " + um(c.diameter) + units_hint(diameter, c.diameter, o.units));
+  } else {
+    if (!agree(size.x(), size.y()) || !agree(size.x(), size.z()))
+      throw Error(where + ": the box is " + box_text +
+                  ", not a cube: with the study's defaults the cell is the data file's box, one cubic cell (for an "
+                  "array of cells give a scene config whose [cell] cells match the box)");
+    c = study_config(size.x(), diameter);
+  }
+  if (!agree(d.density, c.material.density))
+    throw Error(at_line(d.line.front()) + "density " + number(d.density) + " kg/m^3 differs from the material's " +
+                number(c.material.density) + " kg/m^3" +
+                (o.config ? std::string(" (the config's [material] density)") : std::string(" (the study's, SPEC 1)")) +
+                units_hint(d.density, c.material.density, o.units));
+  try {
+    validate(c);
+  } catch (const Error& e) {
+    if (o.config) throw;
+    throw Error(where + ": the study's defaults do not fit this file (give a scene config): " + e.what());
+  }
+
+  // The box moves onto the scene's cell array, whose first cell is [-a, a]^3.
+  const surface::Box cube = surface::clip_box(c.shell);
+  const Vec3 shift = cube.lo - d.box_lo;
+  const auto moved = [&](const Vec3& x) {  // inside the file's box, so inside the cube but for rounding
+    const Vec3 y = x + shift;
+    return Vec3(std::clamp(y.x(), cube.lo.x(), cube.hi.x()), std::clamp(y.y(), cube.lo.y(), cube.hi.y()),
+                std::clamp(y.z(), cube.lo.z(), cube.hi.z()));
+  };
+
+  Scene& s = out.scene;
+  s.config = c;
+  if (c.shell.kind == surface::ShellKind::LevelSet) {
+    const surface::Shell shell = surface::make_shell(c.shell);
+    s.c2 = shell.c2(), s.c3 = shell.c3();
+  }
+  bool moving = false;
+  for (const dem::ParticleInit& p : d.particles) {
+    const bool has_velocity = p.v != Vec3::Zero() || p.omega != Vec3::Zero();
+    if (p.frozen) out.frozen_with_velocity += has_velocity;
+    else moving = moving || has_velocity;
+  }
+  for (bool wall : {false, true})
+    for (const dem::ParticleInit& p : d.particles) {
+      if (p.frozen != wall) continue;
+      s.id.push_back(p.id);
+      s.x.push_back(moved(p.x));
+      s.radius.push_back(p.radius);
+      s.role.push_back(wall ? Role::Wall : Role::Trapped);
+      if (moving) {
+        s.v.push_back(wall ? Vec3::Zero() : p.v);
+        s.omega.push_back(wall ? Vec3::Zero() : p.omega);
+      }
+      ++(wall ? s.counts.wall : s.counts.trapped);
+    }
+
+  double volume = 0.0;
+  for (double r : s.radius) volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  s.bed.count = s.x.size();
+  s.bed.packing_fraction = volume / (size.x() * size.y() * size.z());  // of the imported spheres, in the box
+  measure_contacts(s.x, s.radius, cube.lo, cube.hi - cube.lo, diameter, s.bed);
+  s.provenance = provenance + "; imported from LIGGGHTS data file '" + std::filesystem::absolute(file).string() +
+                 "' (units " + dem::lammps_units_name(o.units) + "): " + d.title;
+  return out;
+}
+
+}  // namespace tpms::packing
