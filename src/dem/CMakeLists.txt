@@ -5,3 +5,10 @@ add_library(tpms_dem STATIC
   plane_wall.cpp sdf_wall.cpp kernel_selection.cpp time_step_guard.cpp simulation.cpp
   checkpoint.cpp lammps_data.cpp)
 target_link_libraries(tpms_dem PUBLIC tpms_common tpms_surface OpenMP::OpenMP_CXX)
+# Lanes (lanes.hpp) are only ever passed between functions inlined into the kernels, so GCC's
+# note that AVX vectors cross calls differently does not apply to them.
+target_compile_options(tpms_dem PUBLIC -Wno-psabi)
+# The compiled kernels: lane square roots need no errno (lanes.hpp), and no multiply-add may
+# be fused, so every instruction set the kernels are built for gives the same bits.
+set_source_files_properties(kernel_selection.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")

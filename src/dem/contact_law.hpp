@@ -2,22 +2,22 @@
 // The contact law assembled from its slots (SPEC §2): Hertz normal, history tangential, a
 // cohesion slot and a rolling slot chosen at compile time, so an absent effect costs nothing.
 // One function for a sphere–sphere contact, one for a sphere–wall contact; a frozen particle
-// is a sphere partner with zero velocity and infinite mass (LIGGGHTS `fix freeze`).
-#include <cmath>
-
-#include "common/vec3.hpp"
+// is a sphere partner with zero velocity and infinite mass (LIGGGHTS `fix freeze`). Written
+// once over the number type T: double for one contact, Lanes for several side by side.
 #include "dem/cdt_rolling.hpp"
 #include "dem/contact_constants.hpp"
 #include "dem/hertz_normal.hpp"
 #include "dem/history_tangential.hpp"
+#include "dem/lane_vec3.hpp"
 #include "dem/sjkr_cohesion.hpp"
 
 namespace tpms::dem {
 
+template <class T>
 struct ContactForce {
-  Vec3 force;     // on i; j receives −force
-  Vec3 torque_i;
-  Vec3 torque_j;  // zero for a wall
+  V3<T> force;     // on i; j receives −force
+  V3<T> torque_i;
+  V3<T> torque_j;  // zero for a wall
 };
 
 // The Coulomb cap sees the Hertz force with its damping and NOT the SJKR force: LIGGGHTS
@@ -32,33 +32,34 @@ struct ContactLaw {
 
   // delta = x_i − x_j, r = |delta| < R_i + R_j; reff = R*, sqrt_meff = √m* (m* = m_i if j is
   // frozen).
-  static ContactForce sphere(const ContactConstants& c, double dt, bool update, const Vec3& delta,
-                             double r, double ri, double rj, double reff, double sqrt_meff,
-                             const Vec3& vi, const Vec3& vj, const Vec3& wi, const Vec3& wj,
-                             Vec3& shear) {
-    const double rinv = 1.0 / r;
-    const Vec3 n = delta * rinv;
-    const Vec3 vr = vi - vj;
-    const double vn = vr.dot(n);
-    const Vec3 vt = vr - vn * n;
-    const double overlap = (ri + rj) - r;
+  template <class T>
+  static ContactForce<T> sphere(const ContactConstants& c, double dt, bool update,
+                                const V3<T>& delta, T r, T ri, T rj, T reff, T sqrt_meff,
+                                const V3<T>& vi, const V3<T>& vj, const V3<T>& wi,
+                                const V3<T>& wj, V3<T>& shear) {
+    const T rinv = 1.0 / r;
+    const V3<T> n = delta * rinv;
+    const V3<T> vr = vi - vj;
+    const T vn = dot(vr, n);
+    const V3<T> vt = vr - vn * n;
+    const T overlap = (ri + rj) - r;
     // Lever arms to the contact point, R − δ/2 as in LIGGGHTS surface_model_default.h.
-    const double cri = ri - 0.5 * overlap;
-    const double crj = rj - 0.5 * overlap;
-    const Vec3 wr = (cri * wi + crj * wj) * rinv;
-    const Vec3 vtr = vt - wr.cross(delta);
-    const HertzNormal hn = hertz_normal(c, overlap, reff, sqrt_meff, vn);
-    ContactForce out;
+    const T cri = ri - 0.5 * overlap;
+    const T crj = rj - 0.5 * overlap;
+    const V3<T> wr = (cri * wi + crj * wj) * rinv;
+    const V3<T> vtr = vt - cross(wr, delta);
+    const HertzNormal<T> hn = hertz_normal(c, overlap, reff, sqrt_meff, vn);
+    ContactForce<T> out;
     out.force = hn.force * n;
     if constexpr (Cohesion::active) out.force += (-c.cohesion * Cohesion::pair_area(r, ri, rj)) * n;
-    const Vec3 ft =
+    const V3<T> ft =
         history_tangential(shear, vtr, n, hn.kt, hn.gamma_t, hn.force, c.friction, dt, update);
     out.force += ft;
-    const Vec3 tor = n.cross(ft);
+    const V3<T> tor = cross(n, ft);
     out.torque_i = -cri * tor;
     out.torque_j = -crj * tor;
     if constexpr (Rolling::active) {
-      const Vec3 t = Rolling::torque(wi - wj, n, c.rolling_friction, hn.kn, overlap, reff);
+      const V3<T> t = Rolling::torque(wi - wj, n, c.rolling_friction, hn.kn, overlap, reff);
       out.torque_i -= t;
       out.torque_j += t;
     }
@@ -67,27 +68,29 @@ struct ContactLaw {
 
   // A static wall of the particle's material, infinite radius and mass (SPEC §2): n the unit
   // wall normal at the particle, pointing from the wall to the centre; distance φ < R_i.
-  static ContactForce wall(const ContactConstants& c, double dt, bool update, const Vec3& n,
-                           double distance, double ri, double mi, const Vec3& vi, const Vec3& wi,
-                           Vec3& shear) {
-    const double r = distance;
-    const double rinv = 1.0 / r;
-    const Vec3 delta = n * r;
-    const double vn = vi.dot(n);
-    const Vec3 vt = vi - vn * n;
-    const double overlap = ri - r;
-    const double cr = ri - 0.5 * overlap;
-    const Vec3 wr = cr * wi * rinv;
-    const Vec3 vtr = vt - wr.cross(delta);
-    const HertzNormal hn = hertz_normal(c, overlap, ri, std::sqrt(mi), vn);
-    ContactForce out;
+  template <class T>
+  static ContactForce<T> wall(const ContactConstants& c, double dt, bool update, const V3<T>& n,
+                              T distance, T ri, T sqrt_mi, const V3<T>& vi, const V3<T>& wi,
+                              V3<T>& shear) {
+    const T r = distance;
+    const T rinv = 1.0 / r;
+    const V3<T> delta = n * r;
+    const T vn = dot(vi, n);
+    const V3<T> vt = vi - vn * n;
+    const T overlap = ri - r;
+    const T cr = ri - 0.5 * overlap;
+    const V3<T> wr = cr * wi * rinv;
+    const V3<T> vtr = vt - cross(wr, delta);
+    const HertzNormal<T> hn = hertz_normal(c, overlap, ri, sqrt_mi, vn);
+    ContactForce<T> out;
     out.force = hn.force * n;
     if constexpr (Cohesion::active) out.force += (-c.cohesion * Cohesion::wall_area(r, ri)) * n;
-    const Vec3 ft =
+    const V3<T> ft =
         history_tangential(shear, vtr, n, hn.kt, hn.gamma_t, hn.force, c.friction, dt, update);
     out.force += ft;
-    out.torque_i = -cr * n.cross(ft);
-    out.torque_j = Vec3::Zero();
+    out.torque_i = -cr * cross(n, ft);
+    const T zero = broadcast<T>(0.0);
+    out.torque_j = V3<T>{zero, zero, zero};
     if constexpr (Rolling::active) {
       out.torque_i -= Rolling::torque(wi, n, c.rolling_friction, hn.kn, overlap, ri);
     }

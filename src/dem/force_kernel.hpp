@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "dem/contact_law.hpp"
 #include "dem/engine_state.hpp"
@@ -37,86 +38,157 @@ class ContactForces final : public ForceKernel {
   }
 
   OverlapBreach compute(EngineState& s, bool update) override {
-    Particles& P = s.particles;
-    PairList& L = s.pairs;
-    WallContactList& W = s.wall_contacts;
-    const ContactConstants& c = s.law;
-    const int n_mobile = static_cast<int>(P.mobile_count());
-    const double dt = s.dt, frac = s.max_overlap_fraction;
+    const int n_mobile = static_cast<int>(s.particles.mobile_count());
     long long bad_pair = LLONG_MAX, bad_wall = LLONG_MAX;
 
 #pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
     reduction(min : bad_pair, bad_wall)
     {
-      // Each pair once, from its first particle: that particle's share is summed here in
-      // pair order, the second's share is stored for the gather below.
-#pragma omp for schedule(static)
-      for (int i = 0; i < n_mobile; ++i) {
-        const Vec3 xi = P.x[i], vi = P.v[i], wi = P.omega[i];
-        const double ri = P.radius[i];
-        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-        for (int p = L.row_start[i]; p < L.row_start[i + 1]; ++p) {
-          const int j = L.second[p];
-          const Vec3 delta = xi - P.x[j];
-          const double rsq = delta.squaredNorm();
-          const double rj = P.radius[j];
-          const double radsum = ri + rj;
-          if (rsq >= radsum * radsum) {
-            L.shear[p].setZero();  // the contact is open: its history is cleared (SPEC §2)
-            L.force_j[p].setZero();
-            L.torque_j[p].setZero();
-            continue;
-          }
-          const double r = std::sqrt(rsq);
-          const PairList::Geometry g = L.geometry[p];
-          const ContactForce cf = Law::sphere(c, dt, update, delta, r, ri, rj, g.reff, g.sqrt_meff,
-                                              vi, P.v[j], wi, P.omega[j], L.shear[p]);
-          fi += cf.force;
-          ti += cf.torque_i;
-          L.force_j[p] = -cf.force;
-          L.torque_j[p] = cf.torque_j;
-          if (radsum - r > frac * std::min(ri, rj)) bad_pair = std::min<long long>(bad_pair, p);
-        }
-        P.force[i] = fi;
-        P.torque[i] = ti;
-      }
-
-#pragma omp for schedule(static)
-      for (int i = 0; i < n_mobile; ++i) {
-        Vec3 f = P.force[i], t = P.torque[i];
-        for (int k = L.incident_start[i]; k < L.incident_start[i + 1]; ++k) {
-          const int p = L.incident[k];
-          f += L.force_j[p];
-          t += L.torque_j[p];
-        }
-        if constexpr (kWalls) {
-          auto& samplers = s.samplers[omp_get_thread_num()];
-          const double ri = P.radius[i];
-          for (int k = W.row_start[i]; k < W.row_start[i + 1]; ++k) {
-            const WallSample ws = samplers[W.wall[k]]->sample(P.x[i]);
-            const double overlap = ws.resolved ? ri - ws.distance : -1.0;
-            W.overlap[k] = overlap;
-            if (!(overlap > 0.0)) {
-              W.shear[k].setZero();
-              W.force[k].setZero();
-              continue;
-            }
-            const ContactForce cf = Law::wall(c, dt, update, ws.normal, ws.distance, ri, P.mass[i],
-                                              P.v[i], P.omega[i], W.shear[k]);
-            f += cf.force;
-            t += cf.torque_i;
-            W.force[k] = cf.force;
-            W.normal[k] = ws.normal;
-            if (overlap > frac * ri) bad_wall = std::min<long long>(bad_wall, k);
-          }
-        }
-        f += P.mass[i] * s.gravity;
-        P.force[i] = f;
-        P.torque[i] = t;
-      }
+      // Each pair once, from its first particle. Each thread takes a contiguous range of
+      // mobile particles: the pairs whose first particle is in it (so it alone sums their
+      // first-particle shares) and their wall contacts; once every thread is done, it adds
+      // the second-particle shares to its particles.
+      const int thread = omp_get_thread_num(), nt = omp_get_num_threads();
+      const int lo = static_cast<int>(static_cast<long long>(n_mobile) * thread / nt);
+      const int hi = static_cast<int>(static_cast<long long>(n_mobile) * (thread + 1) / nt);
+      pair_forces(s, lo, hi, update, bad_pair);
+      if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
+#pragma omp barrier
+      for (int i = lo; i < hi; ++i) complete(s, i);
     }
     return OverlapBreach{bad_pair == LLONG_MAX ? -1 : bad_pair,
                          bad_wall == LLONG_MAX ? -1 : bad_wall};
+  }
+
+ private:
+  // Particle i's force and torque: its first-particle share (already in P.force, P.torque),
+  // then the second-particle shares of its pairs in pair order, its wall contacts and
+  // gravity. The order of the sums is fixed, so the bits do not depend on the thread count.
+  static void complete(EngineState& s, int i) {
+    Particles& P = s.particles;
+    const PairList& L = s.pairs;
+    Vec3 f = P.force[i], t = P.torque[i];
+    for (int k = L.incident_start[i]; k < L.incident_start[i + 1]; ++k) {
+      const int p = L.incident[k];
+      f += L.force_j[p];
+      t += L.torque_j[p];
+    }
+    if constexpr (kWalls) {
+      const WallContactList& W = s.wall_contacts;
+      for (int k = W.row_start[i]; k < W.row_start[i + 1]; ++k) {
+        f += W.force[k];
+        t += W.torque[k];
+      }
+    }
+    f += P.mass[i] * s.gravity;
+    P.force[i] = f;
+    P.torque[i] = t;
+  }
+
+  // The pairs of first particles [lo, hi), kLanes pairs at a time (a lane's result does not
+  // depend on which pairs share its call, so neither does any bit of the run). Sets force
+  // and torque of lo..hi−1 to their first-particle shares; a pair not touching gets its
+  // history cleared (SPEC §2) and zero shares. Compiled for AVX2 and for any x86-64, chosen
+  // when the program starts: the same bits either way. Flattened: every call in it is inlined,
+  // so no lanes cross a call between code built for different instruction sets (their ABIs
+  // differ).
+  __attribute__((target_clones("avx2", "default"), flatten)) static void pair_forces(
+      EngineState& s, int lo, int hi, bool update, long long& bad_pair) {
+    Particles& P = s.particles;
+    PairList& L = s.pairs;
+    const ContactConstants& c = s.law;
+    const double dt = s.dt, frac = s.max_overlap_fraction;
+    for (int i = lo; i < hi; ++i) {
+      P.force[i].setZero();
+      P.torque[i].setZero();
+    }
+    const V3<Lanes> zero{};
+    const int end = L.row_start[hi];
+    for (int p = L.row_start[lo]; p < end; p += kLanes) {
+      const int valid = std::min(kLanes, end - p);
+      int q[kLanes], ii[kLanes], jj[kLanes];  // the last pair repeats in the unused lanes
+      for (int l = 0; l < kLanes; ++l) {
+        q[l] = p + std::min(l, valid - 1);
+        ii[l] = L.first[q[l]];
+        jj[l] = L.second[q[l]];
+      }
+      const V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
+      const Lanes rsq = squared_norm(delta);
+      const Lanes ri = gather(P.radius.data(), ii), rj = gather(P.radius.data(), jj);
+      const Lanes radsum = ri + rj;
+      const LaneMask touching = rsq < radsum * radsum;
+      const Lanes reff = gather<2>(&L.geometry[0].reff, q);
+      const Lanes sqrt_meff = gather<2>(&L.geometry[0].sqrt_meff, q);
+      const Lanes r = sqrt_of(rsq);
+      V3<Lanes> shear = gather(L.shear.data(), q);
+      const ContactForce<Lanes> cf =
+          Law::sphere(c, dt, update, delta, r, ri, rj, reff, sqrt_meff, gather(P.v.data(), ii),
+                      gather(P.v.data(), jj), gather(P.omega.data(), ii),
+                      gather(P.omega.data(), jj), shear);
+      shear = select(touching, shear, zero);
+      const V3<Lanes> force = select(touching, cf.force, zero);
+      const V3<Lanes> force_j = select(touching, -cf.force, zero);
+      const V3<Lanes> torque_i = select(touching, cf.torque_i, zero);
+      const V3<Lanes> torque_j = select(touching, cf.torque_j, zero);
+      const LaneMask breach = touching & (radsum - r > frac * select(rj < ri, rj, ri));
+      for (int l = 0; l < valid; ++l) {
+        const int k = p + l;
+        L.shear[k] = lane(shear, l);
+        L.force_j[k] = lane(force_j, l);
+        L.torque_j[k] = lane(torque_j, l);
+        P.force[ii[l]] += lane(force, l);
+        P.torque[ii[l]] += lane(torque_i, l);
+        if (breach[l]) bad_pair = std::min<long long>(bad_pair, k);
+      }
+    }
+  }
+
+  // The wall contacts of particles [lo, hi), kLanes at a time, like pair_forces: each
+  // contact's force and torque on its particle, zero (and its history cleared) when it does
+  // not touch.
+  __attribute__((target_clones("avx2", "default"), flatten)) static void wall_forces(
+      EngineState& s, int lo, int hi, bool update, long long& bad_wall) {
+    const Particles& P = s.particles;
+    WallContactList& W = s.wall_contacts;
+    auto& samplers = s.samplers[omp_get_thread_num()];
+    const V3<Lanes> zero{};
+    const int end = W.row_start[hi];
+    for (int k0 = W.row_start[lo]; k0 < end; k0 += kLanes) {
+      const int valid = std::min(kLanes, end - k0);
+      int q[kLanes], ii[kLanes];
+      double distance[kLanes], overlap[kLanes], nx[kLanes], ny[kLanes], nz[kLanes];
+      for (int l = 0; l < kLanes; ++l) {
+        q[l] = k0 + std::min(l, valid - 1);
+        ii[l] = W.particle[q[l]];
+        const WallSample ws = samplers[W.wall[q[l]]]->sample(P.x[ii[l]]);
+        distance[l] = ws.distance;
+        overlap[l] = ws.resolved ? P.radius[ii[l]] - ws.distance : -1.0;
+        nx[l] = ws.normal.x();
+        ny[l] = ws.normal.y();
+        nz[l] = ws.normal.z();
+      }
+      const V3<Lanes> n{lanes_of(nx), lanes_of(ny), lanes_of(nz)};
+      const LaneMask touching = lanes_of(overlap) > 0.0;
+      const Lanes ri = gather(P.radius.data(), ii);
+      V3<Lanes> shear = gather(W.shear.data(), q);
+      const ContactForce<Lanes> cf =
+          Law::wall(s.law, s.dt, update, n, lanes_of(distance), ri,
+                    sqrt_of(gather(P.mass.data(), ii)), gather(P.v.data(), ii),
+                    gather(P.omega.data(), ii), shear);
+      shear = select(touching, shear, zero);
+      const V3<Lanes> force = select(touching, cf.force, zero);
+      const V3<Lanes> torque = select(touching, cf.torque_i, zero);
+      const LaneMask breach = touching & (lanes_of(overlap) > s.max_overlap_fraction * ri);
+      for (int l = 0; l < valid; ++l) {
+        const int k = k0 + l;
+        W.overlap[k] = overlap[l];
+        W.normal[k] = Vec3(nx[l], ny[l], nz[l]);
+        W.shear[k] = lane(shear, l);
+        W.force[k] = lane(force, l);
+        W.torque[k] = lane(torque, l);
+        if (breach[l]) bad_wall = std::min<long long>(bad_wall, k);
+      }
+    }
   }
 };
 

@@ -1,40 +1,31 @@
 #pragma once
 // Tangential slot: a spring displacement stored per contact with a Coulomb cap (SPEC §2; the
-// update order is that of LIGGGHTS 3.8.0 tangential_model_history.h).
-#include <cmath>
-
-#include "common/vec3.hpp"
+// update order is that of LIGGGHTS 3.8.0 tangential_model_history.h). T: double or Lanes.
+#include "dem/lane_vec3.hpp"
 
 namespace tpms::dem {
 
 // shear: the stored displacement ξ of this contact; vtr: relative tangential velocity of the
 // contact point; n: unit normal. cap_force: the normal force the cap sees (|F| ≤ μ|cap_force|).
 // update is false for the set-up force evaluation before the first step, as in LIGGGHTS.
-inline Vec3 history_tangential(Vec3& shear, const Vec3& vtr, const Vec3& n, double kt,
-                               double gamma_t, double cap_force, double mu, double dt,
-                               bool update) {
+template <class T>
+V3<T> history_tangential(V3<T>& shear, const V3<T>& vtr, const V3<T>& n, T kt, T gamma_t,
+                         T cap_force, double mu, double dt, bool update) {
   if (update) {
     shear += vtr * dt;
-    const double along_normal = shear.dot(n);  // project back onto the current tangent plane
+    const T along_normal = dot(shear, n);  // project back onto the current tangent plane
     shear -= along_normal * n;
   }
-  // |k_t ξ| > μ|F_n| compared squared: the square root is needed only while sliding.
-  const double shear_squared = shear.squaredNorm();
-  const double ft_cap = mu * std::abs(cap_force);
-  Vec3 ft = -kt * shear;
-  if (kt * kt * shear_squared > ft_cap * ft_cap) {
-    // Sliding: the force is the cap, no damping, and ξ is reset to match it.
-    if (shear_squared != 0.0) {
-      const double ratio = ft_cap / (kt * std::sqrt(shear_squared));
-      ft *= ratio;
-      if (update) shear *= ratio;
-    } else {
-      ft.setZero();
-    }
-  } else {
-    ft -= gamma_t * vtr;
-  }
-  return ft;
+  // |k_t ξ| > μ|F_n| compared squared (false for ξ = 0, so the ratio below is finite where
+  // it is used). Both outcomes are computed and one is selected, so lanes need no branch.
+  const T shear_squared = squared_norm(shear);
+  const T ft_cap = mu * abs_of(cap_force);
+  const auto sliding = kt * kt * shear_squared > ft_cap * ft_cap;
+  const V3<T> ft = -kt * shear;
+  // Sliding: the force is the cap, no damping, and ξ is reset to match it.
+  const T ratio = ft_cap / (kt * sqrt_of(shear_squared));
+  if (update) shear = select(sliding, shear * ratio, shear);
+  return select(sliding, ft * ratio, ft - gamma_t * vtr);
 }
 
 }  // namespace tpms::dem

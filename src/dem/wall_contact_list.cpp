@@ -87,6 +87,7 @@ void WallContactList::build(const Particles& p, WallSamplers& samplers, double s
 }
 
 void WallContactList::index(int n_mobile) {
+  torque.assign(particle.size(), Vec3::Zero());
   row_start.assign(n_mobile + 1, 0);
   for (int i : particle) ++row_start[i + 1];
   for (int i = 0; i < n_mobile; ++i) row_start[i + 1] += row_start[i];

@@ -23,11 +23,12 @@ class WallContactList {
              const std::vector<int>& old_to_new, int threads, long long step);
 
   std::size_t size() const { return particle.size(); }
-  // Recomputes row_start from particle (after build or a restore).
+  // Recomputes row_start from particle and sizes torque (after build or a restore).
   void index(int n_mobile);
   std::vector<int> particle, wall, row_start;  // row_start: per mobile particle
   std::vector<Vec3> shear;                     // ξ of this particle against this wall
   std::vector<Vec3> force;                     // on the particle, last evaluation
+  std::vector<Vec3> torque;                    // on the particle, last evaluation
   std::vector<double> overlap;                 // R − φ at the last evaluation (≤ 0: open)
   std::vector<Vec3> normal;                    // wall normal at the last touching evaluation
 };

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "common/error.hpp"
+#include "dem/contact_law.hpp"
 #include "dem/simulation.hpp"
 #include "dem_test_support.hpp"
 
@@ -118,6 +119,68 @@ INSTANTIATE_TEST_SUITE_P(EveryKernel, Determinism,
                                            Kernel{35e3, 0.1, false}, Kernel{0, 0, true}, Kernel{35e3, 0, true},
                                            Kernel{0, 0.1, true}, Kernel{35e3, 0.1, true}),
                          kernel_name);
+
+// The kernels run the law on kLanes contacts at once (lanes.hpp); a lane must give the bits
+// of the same contact computed alone, or results would depend on which contacts share a
+// call and on the instruction set. Sticking and sliding contacts, every slot, both kinds.
+template <class Law>
+void expect_lanes_equal_scalar() {
+  std::mt19937_64 rng(11);
+  auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; };
+  const ContactConstants c = ContactConstants::from(paper_material(35e3));
+  auto vec = [&](double scale) { return V3<double>{scale * u(), scale * u(), scale * u()}; };
+  auto bits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (int round = 0; round < 50; ++round) {
+    V3<double> delta[kLanes], vi[kLanes], vj[kLanes], wi[kLanes], wj[kLanes], shear[kLanes];
+    double r[kLanes], ri[kLanes], rj[kLanes], reff[kLanes], sm[kLanes];
+    V3<Lanes> D, VI, VJ, WI, WJ, SH;
+    Lanes R, RI, RJ, RE, SM;
+    for (int l = 0; l < kLanes; ++l) {
+      ri[l] = kRadius * (1 + 0.2 * u());
+      rj[l] = kRadius * (1 + 0.2 * u());
+      delta[l] = vec(1.0);
+      const double dist = (ri[l] + rj[l]) * (1 - 0.02 * (u() + 0.5));
+      delta[l] = std::sqrt(dist * dist / squared_norm(delta[l])) * delta[l];
+      r[l] = std::sqrt(squared_norm(delta[l]));
+      reff[l] = ri[l] * rj[l] / (ri[l] + rj[l]);
+      sm[l] = std::sqrt(sphere_mass(ri[l]) / 2);
+      vi[l] = vec(0.1), vj[l] = vec(0.1), wi[l] = vec(1e3), wj[l] = vec(1e3);
+      shear[l] = vec(l % 2 ? 1e-6 : 1e-9);  // sliding and sticking
+      for (auto [lanes, one] : {std::pair{&D, &delta[l]}, {&VI, &vi[l]}, {&VJ, &vj[l]}, {&WI, &wi[l]},
+                                {&WJ, &wj[l]}, {&SH, &shear[l]}}) {
+        lanes->x[l] = one->x, lanes->y[l] = one->y, lanes->z[l] = one->z;
+      }
+      R[l] = r[l], RI[l] = ri[l], RJ[l] = rj[l], RE[l] = reff[l], SM[l] = sm[l];
+    }
+    V3<Lanes> SW = SH;
+    V3<double> shear_wall[kLanes];
+    std::copy(shear, shear + kLanes, shear_wall);
+    const ContactForce<Lanes> all = Law::sphere(c, 1e-6, true, D, R, RI, RJ, RE, SM, VI, VJ, WI, WJ, SH);
+    const ContactForce<Lanes> all_wall = Law::wall(c, 1e-6, true, D * (1.0 / R), RI - 1e-7, RI, SM, VI, WI, SW);
+    for (int l = 0; l < kLanes; ++l) {
+      const ContactForce<double> one =
+          Law::sphere(c, 1e-6, true, delta[l], r[l], ri[l], rj[l], reff[l], sm[l], vi[l], vj[l], wi[l], wj[l], shear[l]);
+      const ContactForce<double> one_wall = Law::wall(c, 1e-6, true, delta[l] * (1.0 / r[l]), ri[l] - 1e-7,
+                                                      ri[l], sm[l], vi[l], wi[l], shear_wall[l]);
+      const std::pair<const V3<Lanes>*, const V3<double>*> pairs[] = {
+          {&all.force, &one.force},         {&all.torque_i, &one.torque_i},
+          {&all.torque_j, &one.torque_j},   {&SH, &shear[l]},
+          {&all_wall.force, &one_wall.force}, {&all_wall.torque_i, &one_wall.torque_i},
+          {&SW, &shear_wall[l]}};
+      for (auto [lanes, one_value] : pairs)
+        EXPECT_TRUE(bits(lanes->x[l], one_value->x) && bits(lanes->y[l], one_value->y) &&
+                    bits(lanes->z[l], one_value->z))
+            << "lane " << l << " round " << round;
+    }
+  }
+}
+
+TEST(Lanes, EveryLaneGivesTheBitsOfItsContactComputedAlone) {
+  expect_lanes_equal_scalar<ContactLaw<NoCohesion, NoRolling>>();
+  expect_lanes_equal_scalar<ContactLaw<SjkrCohesion, NoRolling>>();
+  expect_lanes_equal_scalar<ContactLaw<NoCohesion, CdtRolling>>();
+  expect_lanes_equal_scalar<ContactLaw<SjkrCohesion, CdtRolling>>();
+}
 
 TEST(Checkpoint, ARestoredRunContinuesBitForBit) {
   const Scene scene = rain(true);

@@ -104,13 +104,14 @@ TEST(SjkrCoulombCapVsLiggghts, TheCapSeesTheHertzForceButNotTheCohesion) {
 
   const ContactConstants c = ContactConstants::from(paper_material(45000));
   const double m = sphere_mass(kRadius);
-  const Vec3 delta(0, 0, 4.45e-5);
-  Vec3 shear = Vec3::Zero(), force = Vec3::Zero();
+  const V3<double> delta{0, 0, 4.45e-5}, zero{0, 0, 0};
+  V3<double> shear = zero, f = zero;
   for (int k = 0; k < 2000; ++k)  // LIGGGHTS' set-up evaluation does not advance ξ
-    force = ContactLaw<SjkrCohesion, NoRolling>::sphere(c, 1e-6, true, delta, delta.norm(), kRadius,
-                                                        kRadius, kRadius / 2, std::sqrt(m / 2), Vec3(0.01, 0, 0),
-                                                        Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), shear)
-                .force;
+    f = ContactLaw<SjkrCohesion, NoRolling>::sphere(c, 1e-6, true, delta, std::sqrt(squared_norm(delta)),
+                                                    kRadius, kRadius, kRadius / 2, std::sqrt(m / 2),
+                                                    V3<double>{0.01, 0, 0}, zero, zero, zero, shear)
+            .force;
+  const Vec3 force = to_vec3(f);
   std::printf("tangential force: engine %.10e N, LIGGGHTS default %.10e N, tangential_reduce on %.10e N\n",
               force.x(), lig_default.f.x(), lig_reduce.f.x());
   std::printf("normal force: engine %.10e N, LIGGGHTS %.10e N\n", force.z(), lig_default.f.z());
