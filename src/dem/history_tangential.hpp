@@ -17,11 +17,12 @@ V3<T> history_tangential(V3<T>& shear, const V3<T>& vtr, const V3<T>& n, T kt, T
     shear -= along_normal * n;
   }
   // |k_t ξ| > μ|F_n| compared squared (false for ξ = 0, so the ratio below is finite where
-  // it is used). Both outcomes are computed and one is selected, so lanes need no branch.
+  // it is used). Where lanes differ, both outcomes are computed and one is selected.
   const T shear_squared = squared_norm(shear);
   const T ft_cap = mu * abs_of(cap_force);
   const auto sliding = kt * kt * shear_squared > ft_cap * ft_cap;
   const V3<T> ft = -kt * shear;
+  if (!any(sliding)) return ft - gamma_t * vtr;  // most contacts stick: skip a √ and a ÷
   // Sliding: the force is the cap, no damping, and ξ is reset to match it.
   const T ratio = ft_cap / (kt * sqrt_of(shear_squared));
   if (update) shear = select(sliding, shear * ratio, shear);

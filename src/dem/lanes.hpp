@@ -48,6 +48,14 @@ inline Lanes abs_of(Lanes a) {  // clears the sign bit, as fabs does
   return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(a) & INT64_MAX);
 }
 
+// Whether m holds in any lane.
+inline bool any(bool m) { return m; }
+inline bool any(LaneMask m) {
+  for (int l = 0; l < kLanes; ++l)
+    if (m[l]) return true;
+  return false;
+}
+
 // m ? a : b, per lane for Lanes (m from a lane comparison).
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline Lanes select(LaneMask m, Lanes a, Lanes b) { return m ? a : b; }
