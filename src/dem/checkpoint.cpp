@@ -12,7 +12,7 @@
 namespace tpms::dem {
 
 namespace {
-constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '1'};
+constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '2'};
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 
 // Plain data written as its bytes; Vec3 is three packed doubles (checked above).
@@ -139,8 +139,7 @@ void Simulation::save_checkpoint(const std::filesystem::path& path) const {
     w.array(l.first);
     w.array(l.second);
     w.array(l.shear);
-    w.array(l.force_j);
-    w.array(l.torque_j);
+    w.array(l.force);
     const WallContactList& c = state_.wall_contacts;
     w.array(c.particle);
     w.array(c.wall);
@@ -200,8 +199,7 @@ Simulation Simulation::restore(const std::filesystem::path& path,
   r.array(l.first);
   r.array(l.second);
   r.array(l.shear);
-  r.array(l.force_j);
-  r.array(l.torque_j);
+  r.array(l.force);
   WallContactList& c = sim.state_.wall_contacts;
   r.array(c.particle);
   r.array(c.wall);
@@ -212,6 +210,7 @@ Simulation Simulation::restore(const std::filesystem::path& path,
   const std::size_t n = p.x.size();
   if (p.n_mobile > n || p.v.size() != n || p.id.size() != n || sim.removed_.size() != p.n_mobile ||
       sim.x_at_build_.size() != p.n_mobile || l.second.size() != l.first.size() ||
+      l.shear.size() != l.first.size() || l.force.size() != l.first.size() ||
       c.wall.size() != c.particle.size())
     r.fail();
   for (std::size_t k = 0; k < l.first.size(); ++k)

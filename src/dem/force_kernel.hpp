@@ -21,8 +21,11 @@ class ForceKernel {
  public:
   virtual ~ForceKernel() = default;
   // Sets force and torque of every mobile particle: contacts, walls and gravity.
-  // update_history is false only for the set-up evaluation before the first step.
-  virtual OverlapBreach compute(EngineState& s, bool update_history) = 0;
+  // update_history is false only for the set-up evaluation before the first step; record:
+  // also store every pair's contact force (PairList::force); kick: then apply the closing
+  // half kick of velocity Verlet, v += Δt/2 F/m and ω += Δt/2 T/I, to each particle as its
+  // force is complete (while it is in cache: one pass over the particles fewer).
+  virtual OverlapBreach compute(EngineState& s, bool update_history, bool record, bool kick) = 0;
   virtual std::string name() const = 0;
 };
 
@@ -37,39 +40,42 @@ class ContactForces final : public ForceKernel {
            (Law::rolling::active ? "/cdt" : "") + (kWalls ? " + wall fields" : " (particles only)");
   }
 
-  OverlapBreach compute(EngineState& s, bool update) override {
+  OverlapBreach compute(EngineState& s, bool update, bool record, bool kick) override {
     const int n_mobile = static_cast<int>(s.particles.mobile_count());
+    const int block = s.pairs.block_size;
+    const int n_blocks = (n_mobile + block - 1) / block;
     long long bad_pair = LLONG_MAX, bad_wall = LLONG_MAX;
 
 #pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
     reduction(min : bad_pair, bad_wall)
     {
       // Each pair once, from its first particle. Each thread takes a contiguous range of
-      // mobile particles: the pairs whose first particle is in it (so it alone sums their
-      // first-particle shares) and their wall contacts; once every thread is done, it adds
-      // the second-particle shares to its particles.
+      // blocks (pair_list.hpp): their pairs and wall contacts; once every thread is done, it
+      // adds the shares of crossing pairs to its particles.
       const int thread = omp_get_thread_num(), nt = omp_get_num_threads();
-      const int lo = static_cast<int>(static_cast<long long>(n_mobile) * thread / nt);
-      const int hi = static_cast<int>(static_cast<long long>(n_mobile) * (thread + 1) / nt);
-      pair_forces(s, lo, hi, update, bad_pair);
+      const int lo = std::min(n_mobile, n_blocks * thread / nt * block);
+      const int hi = std::min(n_mobile, n_blocks * (thread + 1) / nt * block);
+      for (int a = lo; a < hi; a += block)
+        pair_forces(s, a, std::min(a + block, hi), update, record, bad_pair);
       if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
 #pragma omp barrier
-      for (int i = lo; i < hi; ++i) complete(s, i);
+      for (int i = lo; i < hi; ++i) complete(s, i, kick);
     }
     return OverlapBreach{bad_pair == LLONG_MAX ? -1 : bad_pair,
                          bad_wall == LLONG_MAX ? -1 : bad_wall};
   }
 
  private:
-  // Particle i's force and torque: its first-particle share (already in P.force, P.torque),
-  // then the second-particle shares of its pairs in pair order, its wall contacts and
-  // gravity. The order of the sums is fixed, so the bits do not depend on the thread count.
-  static void complete(EngineState& s, int i) {
+  // Particle i's force and torque: the shares of the pairs within its block (already in
+  // P.force, P.torque, summed in pair order), then those of its crossing pairs in pair order,
+  // its wall contacts and gravity. The blocks do not depend on the thread count, nor does
+  // the order of any sum, nor, so, any bit.
+  static void complete(EngineState& s, int i, bool kick) {
     Particles& P = s.particles;
     const PairList& L = s.pairs;
     Vec3 f = P.force[i], t = P.torque[i];
-    for (int k = L.incident_start[i]; k < L.incident_start[i + 1]; ++k) {
-      const int p = L.incident[k];
+    for (int k = L.crossing_start[i]; k < L.crossing_start[i + 1]; ++k) {
+      const int p = L.crossing[k];
       f += L.force_j[p];
       t += L.torque_j[p];
     }
@@ -83,20 +89,26 @@ class ContactForces final : public ForceKernel {
     f += P.mass[i] * s.gravity;
     P.force[i] = f;
     P.torque[i] = t;
+    if (kick) {
+      const double dtf = 0.5 * s.dt;
+      P.v[i] += dtf * P.inv_mass[i] * f;
+      P.omega[i] += dtf * P.inv_inertia[i] * t;
+    }
   }
 
-  // The pairs of first particles [lo, hi), kLanes pairs at a time (a lane's result does not
-  // depend on which pairs share its call, so neither does any bit of the run). Sets force
-  // and torque of lo..hi−1 to their first-particle shares; a pair not touching gets its
-  // history cleared (SPEC §2) and zero shares. Compiled for AVX2 and for any x86-64, chosen
-  // when the program starts: the same bits either way. Flattened: every call in it is inlined,
-  // so no lanes cross a call between code built for different instruction sets (their ABIs
-  // differ).
-  __attribute__((target_clones("avx2", "default"), flatten)) static void pair_forces(
-      EngineState& s, int lo, int hi, bool update, long long& bad_pair) {
+  // The pairs of the block of first particles [lo, hi), kLanes pairs at a time (a lane's
+  // result does not depend on which pairs share its call, so neither does any bit of the
+  // run). Sets force and torque of lo..hi−1 to the shares of the pairs within the block, in
+  // pair order; a pair not touching gets its history cleared (SPEC §2) and zero shares.
+  // Compiled for AVX2 and for any x86-64, chosen when the program starts: the same bits
+  // either way. Flattened: every call in it is inlined, so no lanes cross a call between
+  // code built for different instruction sets (their ABIs differ).
+  __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void pair_forces(
+      EngineState& s, int lo, int hi, bool update, bool record, long long& bad_pair) {
     Particles& P = s.particles;
     PairList& L = s.pairs;
     const ContactConstants& c = s.law;
+    const int n_mobile = static_cast<int>(P.mobile_count());
     const double dt = s.dt, frac = s.max_overlap_fraction;
     for (int i = lo; i < hi; ++i) {
       P.force[i].setZero();
@@ -127,17 +139,23 @@ class ContactForces final : public ForceKernel {
                       gather(P.omega.data(), jj), shear);
       shear = select(touching, shear, zero);
       const V3<Lanes> force = select(touching, cf.force, zero);
-      const V3<Lanes> force_j = select(touching, -cf.force, zero);
       const V3<Lanes> torque_i = select(touching, cf.torque_i, zero);
       const V3<Lanes> torque_j = select(touching, cf.torque_j, zero);
       const LaneMask breach = touching & (radsum - r > frac * select(rj < ri, rj, ri));
       for (int l = 0; l < valid; ++l) {
-        const int k = p + l;
+        const int k = p + l, i = ii[l], j = jj[l];
+        const Vec3 f = lane(force, l);
         L.shear[k] = lane(shear, l);
-        L.force_j[k] = lane(force_j, l);
-        L.torque_j[k] = lane(torque_j, l);
-        P.force[ii[l]] += lane(force, l);
-        P.torque[ii[l]] += lane(torque_i, l);
+        P.force[i] += f;
+        P.torque[i] += lane(torque_i, l);
+        if (j < hi) {
+          P.force[j] -= f;
+          P.torque[j] += lane(torque_j, l);
+        } else if (j < n_mobile) {  // a crossing pair; a frozen j needs no share
+          L.force_j[k] = -f;
+          L.torque_j[k] = lane(torque_j, l);
+        }
+        if (record) L.force[k] = f;
         if (breach[l]) bad_pair = std::min<long long>(bad_pair, k);
       }
     }
@@ -146,7 +164,7 @@ class ContactForces final : public ForceKernel {
   // The wall contacts of particles [lo, hi), kLanes at a time, like pair_forces: each
   // contact's force and torque on its particle, zero (and its history cleared) when it does
   // not touch.
-  __attribute__((target_clones("avx2", "default"), flatten)) static void wall_forces(
+  __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void wall_forces(
       EngineState& s, int lo, int hi, bool update, long long& bad_wall) {
     const Particles& P = s.particles;
     WallContactList& W = s.wall_contacts;

@@ -116,8 +116,7 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
   }
   for (int i = 0; i < n_mobile; ++i)
     std::fill(first.begin() + row_begin[i], first.begin() + row_begin[i + 1], i);
-  force_j.assign(n_pairs, Vec3::Zero());
-  torque_j.assign(n_pairs, Vec3::Zero());
+  force.clear();
   index(p);
 }
 
@@ -133,14 +132,22 @@ void PairList::index(const Particles& p) {
   row_start.assign(n_mobile + 1, 0);
   for (std::size_t k = 0; k < n_pairs; ++k) ++row_start[first[k] + 1];
   for (int i = 0; i < n_mobile; ++i) row_start[i + 1] += row_start[i];
-  incident_start.assign(n_mobile + 1, 0);
+  const int n_blocks = 2 * ((n_mobile + 2 * kMaxPairBlock - 1) / (2 * kMaxPairBlock));
+  block_size = std::max(1, (n_mobile + n_blocks - 1) / n_blocks);
+  auto crosses = [&](std::size_t k) {
+    return second[k] < n_mobile && second[k] / block_size != first[k] / block_size;
+  };
+  crossing_start.assign(n_mobile + 1, 0);
   for (std::size_t k = 0; k < n_pairs; ++k)
-    if (second[k] < n_mobile) ++incident_start[second[k] + 1];
-  for (int i = 0; i < n_mobile; ++i) incident_start[i + 1] += incident_start[i];
-  incident.resize(incident_start[n_mobile]);
-  std::vector<int> fill(incident_start.begin(), incident_start.end() - 1);
+    if (crosses(k)) ++crossing_start[second[k] + 1];
+  for (int i = 0; i < n_mobile; ++i) crossing_start[i + 1] += crossing_start[i];
+  crossing.resize(crossing_start[n_mobile]);
+  std::vector<int> fill(crossing_start.begin(), crossing_start.end() - 1);
   for (std::size_t k = 0; k < n_pairs; ++k)
-    if (second[k] < n_mobile) incident[fill[second[k]]++] = static_cast<int>(k);
+    if (crosses(k)) crossing[fill[second[k]]++] = static_cast<int>(k);
+  force_j.assign(n_pairs, Vec3::Zero());
+  torque_j.assign(n_pairs, Vec3::Zero());
+  if (force.size() != n_pairs) force.assign(n_pairs, Vec3::Zero());
 }
 
 }  // namespace tpms::dem

@@ -11,6 +11,13 @@
 
 namespace tpms::dem {
 
+// The force kernels go through the first particles in blocks of equal size, an even number
+// of them (for two threads) of at most kMaxPairBlock particles: a pair whose second particle
+// lies in the same block adds its share straight to that particle; one reaching into a later
+// block is a crossing pair and leaves its share for a gather after all blocks. The blocks
+// depend on the particle count only, never on the thread count.
+inline constexpr int kMaxPairBlock = 8192;
+
 class PairList {
  public:
   // old_to_new maps the particle indices of the previous build to the current ones (−1: the
@@ -19,21 +26,27 @@ class PairList {
              const std::vector<int>& old_to_new, int threads);
 
   std::size_t size() const { return first.size(); }
-  // Recomputes row_start, incident and geometry from first and second (after build or a
-  // restore).
+  // Recomputes row_start, crossing and geometry from first and second and sizes the force
+  // arrays (after build or a restore; force keeps its values if its size is right).
   void index(const Particles& p);
   // Pairs [row_start[i], row_start[i+1]) have first == i (i < mobile count).
   std::vector<int> first, second, row_start;
-  // For a mobile particle j, incident[incident_start[j] .. incident_start[j+1]) lists the
-  // pairs with second == j, in increasing pair order.
-  std::vector<int> incident_start, incident;
-  std::vector<Vec3> shear;              // ξ, the tangential spring of the pair (SPEC §2)
+  int block_size = 1;  // first particles per block
+  // For a mobile particle j, crossing[crossing_start[j] .. crossing_start[j+1]) lists the
+  // crossing pairs with second == j, in increasing pair order.
+  std::vector<int> crossing_start, crossing;
+  std::vector<Vec3> shear;  // ξ, the tangential spring of the pair (SPEC §2)
   // Per pair, fixed while listed: R* = R_i R_j / (R_i + R_j) and √m* (m* = m_i for a frozen j).
   struct Geometry {
     double reff, sqrt_meff;
   };
   std::vector<Geometry> geometry;
-  std::vector<Vec3> force_j, torque_j;  // j's share from the last force evaluation
+  // The second particle's share of a crossing pair, from the last force evaluation (other
+  // entries unused).
+  std::vector<Vec3> force_j, torque_j;
+  // The contact force on the first particle at the last evaluation that recorded it (the
+  // last of every Simulation::step call): what Simulation::contacts() reports.
+  std::vector<Vec3> force;
 };
 
 }  // namespace tpms::dem

@@ -72,7 +72,7 @@ void Simulation::start(bool fresh) {
   if (fresh) {
     removed_.assign(p.mobile_count(), 0);
     rebuild();
-    compute_forces(false);  // the set-up evaluation: histories are not advanced (LIGGGHTS setup)
+    compute_forces(false, true, false);  // the set-up evaluation: histories are not advanced (LIGGGHTS setup)
   }
 }
 
@@ -126,8 +126,8 @@ void Simulation::rebuild() {
   ++rebuilds_;
 }
 
-void Simulation::compute_forces(bool update_history) {
-  const OverlapBreach breach = kernel_->compute(state_, update_history);
+void Simulation::compute_forces(bool update_history, bool record, bool kick) {
+  const OverlapBreach breach = kernel_->compute(state_, update_history, record, kick);
   if (breach.pair < 0 && breach.wall_contact < 0) return;
   const Particles& p = state_.particles;
   char text[200];
@@ -162,34 +162,31 @@ void Simulation::step(std::int64_t n) {
     const bool have_box = config_.removal_box.has_value();
     const RemovalBox box = have_box ? *config_.removal_box : RemovalBox{};
     double max_d2 = 0.0;
-    int bad = n_mobile;
+    double probe = 0.0;  // stays 0 while every coordinate is finite, NaN otherwise
     long long newly_removed = 0;
 #pragma omp parallel for num_threads(s.threads) if (n_mobile >= kParallelMin) schedule(static) \
-    reduction(max : max_d2) reduction(min : bad) reduction(+ : newly_removed)
+    reduction(max : max_d2) reduction(+ : probe, newly_removed)
     for (int i = 0; i < n_mobile; ++i) {
       p.v[i] += dtf * p.inv_mass[i] * p.force[i];
       p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
       p.x[i] += dt * p.v[i];
-      if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite()) bad = std::min(bad, i);
+      probe += (p.x[i].sum() + p.v[i].sum() + p.omega[i].sum()) * 0.0;
       max_d2 = std::max(max_d2, (p.x[i] - x_at_build_[i]).squaredNorm());
       if (have_box && !removed_[i] && !box.contains(p.x[i])) {
         removed_[i] = 1;
         ++newly_removed;
       }
     }
-    if (bad < n_mobile)
-      throw Error("step " + std::to_string(step_ + 1) + ": particle " + id_text(p.id[bad]) +
-                  " has a non-finite position or velocity (the run diverged)");
+    if (!(probe == 0.0))  // some sum is not finite (or overflowed): find the first particle
+      for (int i = 0; i < n_mobile; ++i)
+        if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite())
+          throw Error("step " + std::to_string(step_ + 1) + ": particle " + id_text(p.id[i]) +
+                      " has a non-finite position or velocity (the run diverged)");
     removed_total_ += newly_removed;
     removed_pending_ += newly_removed;
     if (max_d2 > trigger) rebuild();
-    compute_forces(true);
-    const int n_now = static_cast<int>(p.mobile_count());
-#pragma omp parallel for num_threads(s.threads) if (n_now >= kParallelMin) schedule(static)
-    for (int i = 0; i < n_now; ++i) {
-      p.v[i] += dtf * p.inv_mass[i] * p.force[i];
-      p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
-    }
+    // The closing half kick is applied by the kernel as it completes each force.
+    compute_forces(true, k == n - 1, true);  // contacts() reports a call's last step
     ++step_;
   }
 }
@@ -258,7 +255,7 @@ std::vector<Contact> Simulation::contacts() const {
     const double overlap = p.radius[i] + p.radius[j] - r;
     if (!(overlap > 0.0)) continue;
     const Vec3 n = delta / r;
-    const Vec3 f = -L.force_j[k];
+    const Vec3 f = L.force[k];
     out.push_back({p.id[i], p.id[j], p.is_frozen(j), overlap, n, f, f.dot(n)});
   }
   const WallContactList& W = state_.wall_contacts;

@@ -116,7 +116,7 @@ class Simulation {
   Simulation() = default;
   void start(bool fresh);
   void rebuild();
-  void compute_forces(bool update_history);
+  void compute_forces(bool update_history, bool record, bool kick);
 
   SimulationConfig config_;
   EngineState state_;
