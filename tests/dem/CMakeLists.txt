@@ -12,3 +12,8 @@ target_link_libraries(test_dem PRIVATE dem_test_support GTest::gtest_main)
 # then stall behind each other, so the tests ask OpenMP to sleep instead.
 gtest_discover_tests(test_dem DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+# The engine's side of tools/bench/vs_liggghts.sh (a benchmark, not a test; it lives beside
+# the DEM tests because it is built from the same library and nothing else uses it).
+add_executable(dem_bench ${PROJECT_SOURCE_DIR}/tools/bench/dem_bench.cpp)
+target_link_libraries(dem_bench PRIVATE tpms_dem CLI11::CLI11)

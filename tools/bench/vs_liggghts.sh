@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# The DEM engine against LIGGGHTS 3.8.0 (issue 3 benchmark; not a test).
+#
+# Builds, once, a dense settled bed of 45 000 spheres of the paper's material (SPEC §1) in a
+# 30 d_p × 30 d_p box with a floor and four side walls (dem_bench bed: seeded, and the engine
+# gives the same bits for any thread count, so the file is the same on every run; its
+# sha256 is printed), written as a LIGGGHTS data file both codes read. Then runs STEPS steps
+# of it in both codes with the same contact law (Hertz, tangential history, SJKR cohesion
+# when k_c > 0, the same law on the five plane walls) for k_c = 0 and 35 kJ/m³, on 1 and 2
+# threads (LIGGGHTS 3.8.0 as packaged has no OpenMP package: 2 MPI processes, the box cut
+# in two along x), REPEATS times with the runs of both codes interleaved so that other load
+# on the machine falls on both, and prints the medians as particle-steps per second.
+# "engine, sjkr kernel" runs k_c = 0 through the cohesion kernel (k_c = 1e-200 J/m³: a force
+# below the last bit of any contact force, the same trajectory): its difference to the
+# k_c = 0 row is what computing an absent effect would cost.
+#
+# The last line: speedup_vs_liggghts_1thread=<x> speedup_2threads_vs_1=<y>, each the
+# smaller of its k_c = 0 and k_c = 35 kJ/m³ values.
+#
+# Environment: BUILD (build directory, default build-dem), STEPS (2000), REPEATS (3).
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=${BUILD:-$root/build-dem}
+steps=${STEPS:-2000}
+repeats=${REPEATS:-3}
+out=$build/bench
+mkdir -p "$out"
+
+command -v liggghts >/dev/null || { echo "vs_liggghts.sh: liggghts not found (Debian package 'liggghts')" >&2; exit 1; }
+command -v mpirun >/dev/null || { echo "vs_liggghts.sh: mpirun not found (LIGGGHTS' 2-process runs)" >&2; exit 1; }
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" --target dem_bench >/dev/null
+bench=$build/tests/dem/dem_bench
+
+bed=$out/bed_45k.data
+if [[ ! -f $bed ]]; then
+  echo "building the bed (once; minutes): $bed"
+  "$bench" bed --out "$bed.tmp" && mv "$bed.tmp" "$bed"
+fi
+n=$(awk '/ atoms$/ {print $1; exit}' "$bed")
+
+# LIGGGHTS: the same bed, material and law; the paper's skin; default neighbour settings
+# (its contact_distance_factor 1.0 is the faster choice, so the comparison is not flattered).
+cat >"$out/in.vs_liggghts" <<'EOF'
+atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+soft_particles yes
+processors ${PX} 1 1
+read_data ${BED}
+neighbor 5e-6 bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 2.11e6 2.11e6
+fix m2 all property/global poissonsRatio peratomtype 0.3 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 2 0.64 0.64 0.64 0.64
+fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
+fix m5 all property/global cohesionEnergyDensity peratomtypepair 2 ${KC} ${KC} ${KC} ${KC}
+pair_style gran model hertz tangential history ${COH}
+pair_coeff * *
+timestep 1e-6
+fix grav all gravity 9.81 vector 0 0 -1
+fix w1 all wall/gran model hertz tangential history ${COH} primitive type 1 zplane 0
+fix w2 all wall/gran model hertz tangential history ${COH} primitive type 1 xplane 0
+fix w3 all wall/gran model hertz tangential history ${COH} primitive type 1 xplane 0.00135
+fix w4 all wall/gran model hertz tangential history ${COH} primitive type 1 yplane 0
+fix w5 all wall/gran model hertz tangential history ${COH} primitive type 1 yplane 0.00135
+fix int all nve/sphere
+thermo 1000
+run ${STEPS}
+EOF
+
+engine() {  # kc threads [--sjkr-kernel] → loop seconds
+  "$bench" run --data "$bed" --kc "$1" --threads "$2" --steps "$steps" ${3:-} |
+    sed -E 's/.* seconds ([0-9.]+) .*/\1/'
+}
+liggghts_run() {  # kc processes → loop seconds
+  local coh="" launch=(liggghts)
+  [[ $1 != 0 ]] && coh="cohesion sjkr"
+  [[ $2 -gt 1 ]] && launch=(mpirun --allow-run-as-root -np "$2" liggghts)
+  (cd "$out" && "${launch[@]}" -in in.vs_liggghts -log none -var BED "$bed" -var KC "$1" \
+    -var COH "$coh" -var PX "$2" -var STEPS "$steps") |
+    awk '/^Loop time of/ {print $4; found = 1} END {if (!found) exit 1}'
+}
+
+echo "bed: $bed ($n spheres, sha256 $(sha256sum "$bed" | cut -c1-16)...), $steps steps, $repeats repeats"
+echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'); load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+declare -A times
+configs=("engine 0 1" "liggghts 0 1" "engine 0 1 sjkr" "engine 35000 1" "liggghts 35000 1"
+         "engine 0 2" "liggghts 0 2" "engine 0 2 sjkr" "engine 35000 2" "liggghts 35000 2")
+for ((r = 1; r <= repeats; ++r)); do
+  for c in "${configs[@]}"; do
+    read -r code kc threads kernel <<<"$c"
+    if [[ $code == engine ]]; then
+      t=$(engine "$kc" "$threads" ${kernel:+--sjkr-kernel})
+    else
+      t=$(liggghts_run "$kc" "$threads")
+    fi
+    times[$c]="${times[$c]:-} $t"
+  done
+  echo "repeat $r of $repeats done (load average $(cut -d' ' -f1-3 /proc/loadavg))"
+done
+
+median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+rate() { awk -v n="$n" -v s="$steps" -v t="$1" 'BEGIN {printf "%.4g", n * s / t}'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
+
+declare -A rates
+printf "\n%-28s %6s %7s  %-30s %10s %18s %12s\n" code "k_c" threads "loop seconds (each repeat)" median particle-steps/s "vs LIGGGHTS"
+for c in "${configs[@]}"; do
+  read -r code kc threads kernel <<<"$c"
+  med=$(echo "${times[$c]}" | median)
+  rates[$c]=$(rate "$med")
+  name=$code
+  [[ -n ${kernel:-} ]] && name="engine, sjkr kernel"
+  [[ $code == engine ]] && rel=$(ratio "${rates[$c]}" "$(rate "$(echo "${times["liggghts $kc $threads"]}" | median)")") || rel=1
+  printf "%-28s %6s %7s  %-30s %10s %18s %12s\n" "$name" "$kc" "$threads" "${times[$c]# }" "$med" "${rates[$c]}" "$rel"
+done
+echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
+
+x=1e300 y=1e300
+for kc in 0 35000; do
+  x=$(awk -v a="$x" -v b="$(ratio "${rates["engine $kc 1"]}" "${rates["liggghts $kc 1"]}")" 'BEGIN {print (b < a) ? b : a}')
+  y=$(awk -v a="$y" -v b="$(ratio "${rates["engine $kc 2"]}" "${rates["engine $kc 1"]}")" 'BEGIN {print (b < a) ? b : a}')
+done
+echo "speedup_vs_liggghts_1thread=$x speedup_2threads_vs_1=$y"
