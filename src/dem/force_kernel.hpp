@@ -96,13 +96,15 @@ class ContactForces final : public ForceKernel {
     }
   }
 
-  // The pairs of the block of first particles [lo, hi), kLanes pairs at a time (a lane's
-  // result does not depend on which pairs share its call, so neither does any bit of the
-  // run). Sets force and torque of lo..hi−1 to the shares of the pairs within the block, in
-  // pair order; a pair not touching gets its history cleared (SPEC §2) and zero shares.
-  // Compiled for AVX2 and for any x86-64, chosen when the program starts: the same bits
-  // either way. Flattened: every call in it is inlined, so no lanes cross a call between
-  // code built for different instruction sets (their ABIs differ).
+  // The pairs of the block of first particles [lo, hi). Sets force and torque of lo..hi−1
+  // to the shares of the pairs within the block, in pair order. First the pairs are sorted
+  // into touching and open ones (about a third of the listed pairs are open in a dense bed):
+  // an open pair gets its history cleared (SPEC §2) and zero shares, and the touching ones
+  // go through the law kLanes at a time, every lane a contact (a lane's result does not
+  // depend on which pairs share its call, so neither does any bit of the run).
+  // Compiled for AVX-512, AVX2 and any x86-64, chosen when the program starts: the same bits
+  // each way. Flattened: every call in it is inlined, so no lanes cross a call between code
+  // built for different instruction sets (their ABIs differ).
   __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void pair_forces(
       EngineState& s, int lo, int hi, bool update, bool record, long long& bad_pair) {
     Particles& P = s.particles;
@@ -114,46 +116,60 @@ class ContactForces final : public ForceKernel {
       P.force[i].setZero();
       P.torque[i].setZero();
     }
-    const V3<Lanes> zero{};
-    const int end = L.row_start[hi];
-    for (int p = L.row_start[lo]; p < end; p += kLanes) {
-      const int valid = std::min(kLanes, end - p);
+    const int begin = L.row_start[lo], end = L.row_start[hi];
+    thread_local std::vector<int> touching, open;
+    touching.resize(end - begin);
+    open.resize(end - begin);
+    int n_touching = 0, n_open = 0;
+    for (int p = begin; p < end; ++p) {  // the same arithmetic as the lanes' below
+      const Vec3& xi = P.x[L.first[p]];
+      const Vec3& xj = P.x[L.second[p]];
+      const double dx = xi.x() - xj.x(), dy = xi.y() - xj.y(), dz = xi.z() - xj.z();
+      const double radsum = P.radius[L.first[p]] + P.radius[L.second[p]];
+      const bool t = dx * dx + dy * dy + dz * dz < radsum * radsum;
+      touching[n_touching] = p;
+      open[n_open] = p;
+      n_touching += t;
+      n_open += !t;
+    }
+    for (int k = 0; k < n_open; ++k) {
+      const int p = open[k], j = L.second[p];
+      if (!L.shear[p].isZero(0.0)) L.shear[p].setZero();
+      if (j >= hi && j < n_mobile) {
+        L.force_j[p].setZero();
+        L.torque_j[p].setZero();
+      }
+      if (record) L.force[p].setZero();
+    }
+    for (int t = 0; t < n_touching; t += kLanes) {
+      const int valid = std::min(kLanes, n_touching - t);
       int q[kLanes], ii[kLanes], jj[kLanes];  // the last pair repeats in the unused lanes
       for (int l = 0; l < kLanes; ++l) {
-        q[l] = p + std::min(l, valid - 1);
+        q[l] = touching[t + std::min(l, valid - 1)];
         ii[l] = L.first[q[l]];
         jj[l] = L.second[q[l]];
       }
       const V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
-      const Lanes rsq = squared_norm(delta);
       const Lanes ri = gather(P.radius.data(), ii), rj = gather(P.radius.data(), jj);
-      const Lanes radsum = ri + rj;
-      const LaneMask touching = rsq < radsum * radsum;
-      const Lanes reff = gather<2>(&L.geometry[0].reff, q);
-      const Lanes sqrt_meff = gather<2>(&L.geometry[0].sqrt_meff, q);
-      const Lanes r = sqrt_of(rsq);
+      const Lanes r = sqrt_of(squared_norm(delta));
       V3<Lanes> shear = gather(L.shear.data(), q);
-      const ContactForce<Lanes> cf =
-          Law::sphere(c, dt, update, delta, r, ri, rj, reff, sqrt_meff, gather(P.v.data(), ii),
-                      gather(P.v.data(), jj), gather(P.omega.data(), ii),
-                      gather(P.omega.data(), jj), shear);
-      shear = select(touching, shear, zero);
-      const V3<Lanes> force = select(touching, cf.force, zero);
-      const V3<Lanes> torque_i = select(touching, cf.torque_i, zero);
-      const V3<Lanes> torque_j = select(touching, cf.torque_j, zero);
-      const LaneMask breach = touching & (radsum - r > frac * select(rj < ri, rj, ri));
+      const ContactForce<Lanes> cf = Law::sphere(
+          c, dt, update, delta, r, ri, rj, gather<2>(&L.geometry[0].reff, q),
+          gather<2>(&L.geometry[0].sqrt_meff, q), gather(P.v.data(), ii), gather(P.v.data(), jj),
+          gather(P.omega.data(), ii), gather(P.omega.data(), jj), shear);
+      const LaneMask breach = (ri + rj) - r > frac * select(rj < ri, rj, ri);
       for (int l = 0; l < valid; ++l) {
-        const int k = p + l, i = ii[l], j = jj[l];
-        const Vec3 f = lane(force, l);
+        const int k = q[l], i = ii[l], j = jj[l];
+        const Vec3 f = lane(cf.force, l);
         L.shear[k] = lane(shear, l);
         P.force[i] += f;
-        P.torque[i] += lane(torque_i, l);
+        P.torque[i] += lane(cf.torque_i, l);
         if (j < hi) {
           P.force[j] -= f;
-          P.torque[j] += lane(torque_j, l);
+          P.torque[j] += lane(cf.torque_j, l);
         } else if (j < n_mobile) {  // a crossing pair; a frozen j needs no share
           L.force_j[k] = -f;
-          L.torque_j[k] = lane(torque_j, l);
+          L.torque_j[k] = lane(cf.torque_j, l);
         }
         if (record) L.force[k] = f;
         if (breach[l]) bad_pair = std::min<long long>(bad_pair, k);
