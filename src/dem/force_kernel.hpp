@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "dem/contact_law.hpp"
 #include "dem/engine_state.hpp"
@@ -20,8 +21,11 @@ class ForceKernel {
  public:
   virtual ~ForceKernel() = default;
   // Sets force and torque of every mobile particle: contacts, walls and gravity.
-  // update_history is false only for the set-up evaluation before the first step.
-  virtual OverlapBreach compute(EngineState& s, bool update_history) = 0;
+  // update_history is false only for the set-up evaluation before the first step; record:
+  // also store every pair's contact force (PairList::force); kick: then apply the closing
+  // half kick of velocity Verlet, v += Δt/2 F/m and ω += Δt/2 T/I, to each particle as its
+  // force is complete (while it is in cache: one pass over the particles fewer).
+  virtual OverlapBreach compute(EngineState& s, bool update_history, bool record, bool kick) = 0;
   virtual std::string name() const = 0;
 };
 
@@ -36,87 +40,189 @@ class ContactForces final : public ForceKernel {
            (Law::rolling::active ? "/cdt" : "") + (kWalls ? " + wall fields" : " (particles only)");
   }
 
-  OverlapBreach compute(EngineState& s, bool update) override {
-    Particles& P = s.particles;
-    PairList& L = s.pairs;
-    WallContactList& W = s.wall_contacts;
-    const ContactConstants& c = s.law;
-    const int n_mobile = static_cast<int>(P.mobile_count());
-    const double dt = s.dt, frac = s.max_overlap_fraction;
+  OverlapBreach compute(EngineState& s, bool update, bool record, bool kick) override {
+    const int n_mobile = static_cast<int>(s.particles.mobile_count());
+    const int block = s.pairs.block_size;
+    const int n_blocks = (n_mobile + block - 1) / block;
     long long bad_pair = LLONG_MAX, bad_wall = LLONG_MAX;
 
 #pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
     reduction(min : bad_pair, bad_wall)
     {
-      // Each pair once, from its first particle: that particle's share is summed here in
-      // pair order, the second's share is stored for the gather below.
-#pragma omp for schedule(static)
-      for (int i = 0; i < n_mobile; ++i) {
-        const Vec3 xi = P.x[i], vi = P.v[i], wi = P.omega[i];
-        const double ri = P.radius[i];
-        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
-        for (int p = L.row_start[i]; p < L.row_start[i + 1]; ++p) {
-          const int j = L.second[p];
-          const Vec3 delta = xi - P.x[j];
-          const double rsq = delta.squaredNorm();
-          const double rj = P.radius[j];
-          const double radsum = ri + rj;
-          if (rsq >= radsum * radsum) {
-            L.shear[p].setZero();  // the contact is open: its history is cleared (SPEC §2)
-            L.force_j[p].setZero();
-            L.torque_j[p].setZero();
-            continue;
-          }
-          const double r = std::sqrt(rsq);
-          const PairList::Geometry g = L.geometry[p];
-          const ContactForce cf = Law::sphere(c, dt, update, delta, r, ri, rj, g.reff, g.sqrt_meff,
-                                              vi, P.v[j], wi, P.omega[j], L.shear[p]);
-          fi += cf.force;
-          ti += cf.torque_i;
-          L.force_j[p] = -cf.force;
-          L.torque_j[p] = cf.torque_j;
-          if (radsum - r > frac * std::min(ri, rj)) bad_pair = std::min<long long>(bad_pair, p);
-        }
-        P.force[i] = fi;
-        P.torque[i] = ti;
-      }
-
-#pragma omp for schedule(static)
-      for (int i = 0; i < n_mobile; ++i) {
-        Vec3 f = P.force[i], t = P.torque[i];
-        for (int k = L.incident_start[i]; k < L.incident_start[i + 1]; ++k) {
-          const int p = L.incident[k];
-          f += L.force_j[p];
-          t += L.torque_j[p];
-        }
-        if constexpr (kWalls) {
-          auto& samplers = s.samplers[omp_get_thread_num()];
-          const double ri = P.radius[i];
-          for (int k = W.row_start[i]; k < W.row_start[i + 1]; ++k) {
-            const WallSample ws = samplers[W.wall[k]]->sample(P.x[i]);
-            const double overlap = ws.resolved ? ri - ws.distance : -1.0;
-            W.overlap[k] = overlap;
-            if (!(overlap > 0.0)) {
-              W.shear[k].setZero();
-              W.force[k].setZero();
-              continue;
-            }
-            const ContactForce cf = Law::wall(c, dt, update, ws.normal, ws.distance, ri, P.mass[i],
-                                              P.v[i], P.omega[i], W.shear[k]);
-            f += cf.force;
-            t += cf.torque_i;
-            W.force[k] = cf.force;
-            W.normal[k] = ws.normal;
-            if (overlap > frac * ri) bad_wall = std::min<long long>(bad_wall, k);
-          }
-        }
-        f += P.mass[i] * s.gravity;
-        P.force[i] = f;
-        P.torque[i] = t;
-      }
+      // Each pair once, from its first particle. Each thread takes a contiguous range of
+      // blocks (pair_list.hpp): their pairs and wall contacts; once every thread is done, it
+      // adds the shares of crossing pairs to its particles.
+      const int thread = omp_get_thread_num(), nt = omp_get_num_threads();
+      const int lo = std::min(n_mobile, n_blocks * thread / nt * block);
+      const int hi = std::min(n_mobile, n_blocks * (thread + 1) / nt * block);
+      for (int a = lo; a < hi; a += block)
+        pair_forces(s, a, std::min(a + block, hi), update, record, bad_pair);
+      if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
+#pragma omp barrier
+      for (int i = lo; i < hi; ++i) complete(s, i, kick);
     }
     return OverlapBreach{bad_pair == LLONG_MAX ? -1 : bad_pair,
                          bad_wall == LLONG_MAX ? -1 : bad_wall};
+  }
+
+ private:
+  // Particle i's force and torque: the shares of the pairs within its block (already in
+  // P.force, P.torque, summed in pair order), then those of its crossing pairs in pair order,
+  // its wall contacts and gravity. The blocks do not depend on the thread count, nor does
+  // the order of any sum, nor, so, any bit.
+  static void complete(EngineState& s, int i, bool kick) {
+    Particles& P = s.particles;
+    const PairList& L = s.pairs;
+    Vec3 f = P.force[i], t = P.torque[i];
+    for (int k = L.crossing_start[i]; k < L.crossing_start[i + 1]; ++k) {
+      const int p = L.crossing[k];
+      f += L.force_j[p];
+      t += L.torque_j[p];
+    }
+    if constexpr (kWalls) {
+      const WallContactList& W = s.wall_contacts;
+      for (int k = W.row_start[i]; k < W.row_start[i + 1]; ++k) {
+        f += W.force[k];
+        t += W.torque[k];
+      }
+    }
+    f += P.mass[i] * s.gravity;
+    P.force[i] = f;
+    P.torque[i] = t;
+    if (kick) {
+      const double dtf = 0.5 * s.dt;
+      P.v[i] += dtf * P.inv_mass[i] * f;
+      P.omega[i] += dtf * P.inv_inertia[i] * t;
+    }
+  }
+
+  // The pairs of the block of first particles [lo, hi). Sets force and torque of lo..hi−1
+  // to the shares of the pairs within the block, in pair order. First the pairs are sorted
+  // into touching and open ones (about a third of the listed pairs are open in a dense bed):
+  // an open pair gets its history cleared (SPEC §2) and zero shares, and the touching ones
+  // go through the law kLanes at a time, every lane a contact (a lane's result does not
+  // depend on which pairs share its call, so neither does any bit of the run).
+  // Compiled for AVX-512, AVX2 and any x86-64, chosen when the program starts: the same bits
+  // each way. Flattened: every call in it is inlined, so no lanes cross a call between code
+  // built for different instruction sets (their ABIs differ).
+  __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void pair_forces(
+      EngineState& s, int lo, int hi, bool update, bool record, long long& bad_pair) {
+    Particles& P = s.particles;
+    PairList& L = s.pairs;
+    const ContactConstants& c = s.law;
+    const int n_mobile = static_cast<int>(P.mobile_count());
+    const double dt = s.dt, frac = s.max_overlap_fraction;
+    for (int i = lo; i < hi; ++i) {
+      P.force[i].setZero();
+      P.torque[i].setZero();
+    }
+    const int begin = L.row_start[lo], end = L.row_start[hi];
+    thread_local std::vector<int> touching, open;
+    touching.resize(end - begin);
+    open.resize(end - begin);
+    int n_touching = 0, n_open = 0;
+    for (int p = begin; p < end; ++p) {  // the same arithmetic as the lanes' below
+      const Vec3& xi = P.x[L.first[p]];
+      const Vec3& xj = P.x[L.second[p]];
+      const double dx = xi.x() - xj.x(), dy = xi.y() - xj.y(), dz = xi.z() - xj.z();
+      const double radsum = P.radius[L.first[p]] + P.radius[L.second[p]];
+      const bool t = dx * dx + dy * dy + dz * dz < radsum * radsum;
+      touching[n_touching] = p;
+      open[n_open] = p;
+      n_touching += t;
+      n_open += !t;
+    }
+    for (int k = 0; k < n_open; ++k) {
+      const int p = open[k], j = L.second[p];
+      if (!L.shear[p].isZero(0.0)) L.shear[p].setZero();
+      if (j >= hi && j < n_mobile) {
+        L.force_j[p].setZero();
+        L.torque_j[p].setZero();
+      }
+      if (record) L.force[p].setZero();
+    }
+    for (int t = 0; t < n_touching; t += kLanes) {
+      const int valid = std::min(kLanes, n_touching - t);
+      int q[kLanes], ii[kLanes], jj[kLanes];  // the last pair repeats in the unused lanes
+      for (int l = 0; l < kLanes; ++l) {
+        q[l] = touching[t + std::min(l, valid - 1)];
+        ii[l] = L.first[q[l]];
+        jj[l] = L.second[q[l]];
+      }
+      const V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
+      const Lanes ri = gather(P.radius.data(), ii), rj = gather(P.radius.data(), jj);
+      const Lanes r = sqrt_of(squared_norm(delta));
+      V3<Lanes> shear = gather(L.shear.data(), q);
+      const ContactForce<Lanes> cf = Law::sphere(
+          c, dt, update, delta, r, ri, rj, gather<2>(&L.geometry[0].reff, q),
+          gather<2>(&L.geometry[0].sqrt_meff, q), gather(P.v.data(), ii), gather(P.v.data(), jj),
+          gather(P.omega.data(), ii), gather(P.omega.data(), jj), shear);
+      const LaneMask breach = (ri + rj) - r > frac * select(rj < ri, rj, ri);
+      for (int l = 0; l < valid; ++l) {
+        const int k = q[l], i = ii[l], j = jj[l];
+        const Vec3 f = lane(cf.force, l);
+        L.shear[k] = lane(shear, l);
+        P.force[i] += f;
+        P.torque[i] += lane(cf.torque_i, l);
+        if (j < hi) {
+          P.force[j] -= f;
+          P.torque[j] += lane(cf.torque_j, l);
+        } else if (j < n_mobile) {  // a crossing pair; a frozen j needs no share
+          L.force_j[k] = -f;
+          L.torque_j[k] = lane(cf.torque_j, l);
+        }
+        if (record) L.force[k] = f;
+        if (breach[l]) bad_pair = std::min<long long>(bad_pair, k);
+      }
+    }
+  }
+
+  // The wall contacts of particles [lo, hi), kLanes at a time, like pair_forces: each
+  // contact's force and torque on its particle, zero (and its history cleared) when it does
+  // not touch.
+  __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void wall_forces(
+      EngineState& s, int lo, int hi, bool update, long long& bad_wall) {
+    const Particles& P = s.particles;
+    WallContactList& W = s.wall_contacts;
+    auto& samplers = s.samplers[omp_get_thread_num()];
+    const V3<Lanes> zero{};
+    const int end = W.row_start[hi];
+    for (int k0 = W.row_start[lo]; k0 < end; k0 += kLanes) {
+      const int valid = std::min(kLanes, end - k0);
+      int q[kLanes], ii[kLanes];
+      double distance[kLanes], overlap[kLanes], nx[kLanes], ny[kLanes], nz[kLanes];
+      for (int l = 0; l < kLanes; ++l) {
+        q[l] = k0 + std::min(l, valid - 1);
+        ii[l] = W.particle[q[l]];
+        const WallSample ws = samplers[W.wall[q[l]]]->sample(P.x[ii[l]]);
+        distance[l] = ws.distance;
+        overlap[l] = ws.resolved ? P.radius[ii[l]] - ws.distance : -1.0;
+        nx[l] = ws.normal.x();
+        ny[l] = ws.normal.y();
+        nz[l] = ws.normal.z();
+      }
+      const V3<Lanes> n{lanes_of(nx), lanes_of(ny), lanes_of(nz)};
+      const LaneMask touching = lanes_of(overlap) > 0.0;
+      const Lanes ri = gather(P.radius.data(), ii);
+      V3<Lanes> shear = gather(W.shear.data(), q);
+      const ContactForce<Lanes> cf =
+          Law::wall(s.law, s.dt, update, n, lanes_of(distance), ri,
+                    sqrt_of(gather(P.mass.data(), ii)), gather(P.v.data(), ii),
+                    gather(P.omega.data(), ii), shear);
+      shear = select(touching, shear, zero);
+      const V3<Lanes> force = select(touching, cf.force, zero);
+      const V3<Lanes> torque = select(touching, cf.torque_i, zero);
+      const LaneMask breach = touching & (lanes_of(overlap) > s.max_overlap_fraction * ri);
+      for (int l = 0; l < valid; ++l) {
+        const int k = k0 + l;
+        W.overlap[k] = overlap[l];
+        W.normal[k] = Vec3(nx[l], ny[l], nz[l]);
+        W.shear[k] = lane(shear, l);
+        W.force[k] = lane(force, l);
+        W.torque[k] = lane(torque, l);
+        if (breach[l]) bad_wall = std::min<long long>(bad_wall, k);
+      }
+    }
   }
 };
 
