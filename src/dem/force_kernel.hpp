@@ -134,7 +134,10 @@ class ContactForces final : public ForceKernel {
     }
     for (int k = 0; k < n_open; ++k) {
       const int p = open[k], j = L.second[p];
-      if (!L.shear[p].isZero(0.0)) L.shear[p].setZero();
+      if (L.has_history[p]) {
+        L.shear[p].setZero();
+        L.has_history[p] = 0;
+      }
       if (j >= hi && j < n_mobile) {
         L.force_j[p].setZero();
         L.torque_j[p].setZero();
@@ -162,6 +165,7 @@ class ContactForces final : public ForceKernel {
         const int k = q[l], i = ii[l], j = jj[l];
         const Vec3 f = lane(cf.force, l);
         L.shear[k] = lane(shear, l);
+        L.has_history[k] = 1;
         P.force[i] += f;
         P.torque[i] += lane(cf.torque_i, l);
         if (j < hi) {

@@ -145,6 +145,8 @@ void PairList::index(const Particles& p) {
   std::vector<int> fill(crossing_start.begin(), crossing_start.end() - 1);
   for (std::size_t k = 0; k < n_pairs; ++k)
     if (crosses(k)) crossing[fill[second[k]]++] = static_cast<int>(k);
+  has_history.resize(n_pairs);
+  for (std::size_t k = 0; k < n_pairs; ++k) has_history[k] = !shear[k].isZero(0.0);
   force_j.assign(n_pairs, Vec3::Zero());
   torque_j.assign(n_pairs, Vec3::Zero());
   if (force.size() != n_pairs) force.assign(n_pairs, Vec3::Zero());

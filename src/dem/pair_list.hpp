@@ -3,6 +3,7 @@
 // once with first < second (so first is mobile: frozen–frozen pairs are never listed), sorted
 // by (first, second); the tangential history of each pair lives here and is carried across
 // rebuilds.
+#include <cstdint>
 #include <vector>
 
 #include "common/vec3.hpp"
@@ -26,8 +27,9 @@ class PairList {
              const std::vector<int>& old_to_new, int threads);
 
   std::size_t size() const { return first.size(); }
-  // Recomputes row_start, crossing and geometry from first and second and sizes the force
-  // arrays (after build or a restore; force keeps its values if its size is right).
+  // Recomputes row_start, crossing and geometry from first and second, has_history from
+  // shear, and sizes the force arrays (after build or a restore; force keeps its values if
+  // its size is right).
   void index(const Particles& p);
   // Pairs [row_start[i], row_start[i+1]) have first == i (i < mobile count).
   std::vector<int> first, second, row_start;
@@ -36,6 +38,8 @@ class PairList {
   // crossing pairs with second == j, in increasing pair order.
   std::vector<int> crossing_start, crossing;
   std::vector<Vec3> shear;  // ξ, the tangential spring of the pair (SPEC §2)
+  // 0 only where shear is zero: an open pair's history is cleared without reading it.
+  std::vector<std::uint8_t> has_history;
   // Per pair, fixed while listed: R* = R_i R_j / (R_i + R_j) and √m* (m* = m_i for a frozen j).
   struct Geometry {
     double reff, sqrt_meff;
