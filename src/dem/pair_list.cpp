@@ -132,7 +132,7 @@ void PairList::index(const Particles& p) {
   row_start.assign(n_mobile + 1, 0);
   for (std::size_t k = 0; k < n_pairs; ++k) ++row_start[first[k] + 1];
   for (int i = 0; i < n_mobile; ++i) row_start[i + 1] += row_start[i];
-  const int n_blocks = 2 * ((n_mobile + 2 * kMaxPairBlock - 1) / (2 * kMaxPairBlock));
+  const int n_blocks = std::max(2, 2 * ((n_mobile + 2 * kMaxPairBlock - 1) / (2 * kMaxPairBlock)));
   block_size = std::max(1, (n_mobile + n_blocks - 1) / n_blocks);
   auto crosses = [&](std::size_t k) {
     return second[k] < n_mobile && second[k] / block_size != first[k] / block_size;
