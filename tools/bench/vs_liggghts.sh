@@ -29,8 +29,11 @@ mkdir -p "$out"
 
 command -v liggghts >/dev/null || { echo "vs_liggghts.sh: liggghts not found (Debian package 'liggghts')" >&2; exit 1; }
 command -v mpirun >/dev/null || { echo "vs_liggghts.sh: mpirun not found (LIGGGHTS' 2-process runs)" >&2; exit 1; }
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" --target dem_bench >/dev/null
+if ! { cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release &&
+        cmake --build "$build" --target dem_bench; } >"$out/build.log" 2>&1; then
+  cat "$out/build.log" >&2
+  exit 1
+fi
 bench=$build/tests/dem/dem_bench
 
 bed=$out/bed_45k.data
@@ -73,6 +76,9 @@ thermo 1000
 run ${STEPS}
 EOF
 
+# Waiting threads and processes sleep instead of spinning, in both codes: on a machine with
+# two cores any other load would otherwise stall every barrier of the 2-thread runs.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 engine() {  # kc threads [--sjkr-kernel] → loop seconds
   "$bench" run --data "$bed" --kc "$1" --threads "$2" --steps "$steps" ${3:-} |
     sed -E 's/.* seconds ([0-9.]+) .*/\1/'
@@ -80,14 +86,14 @@ engine() {  # kc threads [--sjkr-kernel] → loop seconds
 liggghts_run() {  # kc processes → loop seconds
   local coh="" launch=(liggghts)
   [[ $1 != 0 ]] && coh="cohesion sjkr"
-  [[ $2 -gt 1 ]] && launch=(mpirun --allow-run-as-root -np "$2" liggghts)
+  [[ $2 -gt 1 ]] && launch=(mpirun --allow-run-as-root --mca mpi_yield_when_idle 1 -np "$2" liggghts)
   (cd "$out" && "${launch[@]}" -in in.vs_liggghts -log none -var BED "$bed" -var KC "$1" \
     -var COH "$coh" -var PX "$2" -var STEPS "$steps") |
     awk '/^Loop time of/ {print $4; found = 1} END {if (!found) exit 1}'
 }
 
 echo "bed: $bed ($n spheres, sha256 $(sha256sum "$bed" | cut -c1-16)...), $steps steps, $repeats repeats"
-echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'); load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'); OMP_WAIT_POLICY=$OMP_WAIT_POLICY; load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 declare -A times
 configs=("engine 0 1" "liggghts 0 1" "engine 0 1 sjkr" "engine 35000 1" "liggghts 35000 1"
          "engine 0 2" "liggghts 0 2" "engine 0 2 sjkr" "engine 35000 2" "liggghts 35000 2")
