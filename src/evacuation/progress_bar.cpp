@@ -7,7 +7,9 @@
 #include <cstdio>
 
 namespace tpms::evacuation {
+namespace {
 
+// "1h02m", "3m07s", "12s"
 std::string format_duration(double s) {
   char buf[32];
   const long t = std::lround(std::max(0.0, s));
@@ -16,6 +18,8 @@ std::string format_duration(double s) {
   else std::snprintf(buf, sizeof buf, "%lds", t);
   return buf;
 }
+
+}  // namespace
 
 ProgressBar::ProgressBar(std::string label)
     : label_(std::move(label)), active_(::isatty(STDERR_FILENO) != 0),

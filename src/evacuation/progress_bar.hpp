@@ -10,7 +10,6 @@ class ProgressBar {
  public:
   explicit ProgressBar(std::string label);
   ~ProgressBar();  // ends the line if one was drawn
-  bool active() const { return active_; }
   // fraction in [0, 1]; text is shown after the bar. Redraws at most a few times a second.
   void update(double fraction, const std::string& text, bool force = false);
   void finish();
@@ -21,7 +20,5 @@ class ProgressBar {
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_, last_;
 };
-
-std::string format_duration(double seconds);  // "1h02m", "3m07s", "12s"
 
 }  // namespace tpms::evacuation

@@ -28,8 +28,6 @@ struct Scene {
   BedStats bed;
   CarveCounts counts;
   std::string provenance;      // tool, version, date, command line
-
-  std::size_t trapped_count() const { return counts.trapped; }
 };
 
 // Packs the bed of the config and carves it with its shell. progress(stage, fraction done).

@@ -7,14 +7,16 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 "$bin" pack --config "$config" --out scene.h5 >/dev/null
-"$bin" evacuate --scene scene.h5 --out whole --threads 1 >/dev/null
+# Long enough (a few seconds) to be killed part-way, whatever the machine's speed.
+steps=12000
+"$bin" evacuate --scene scene.h5 --out whole --threads 1 --steps $steps >/dev/null
 
-# Checkpoints every 0.2 s of wall time; killed without warning once a few exist.
-"$bin" evacuate --scene scene.h5 --out cut --threads 2 --checkpoint-every 0.2 >/dev/null 2>&1 &
+# Checkpoints every 0.2 s of wall time; killed without warning part-way (ten outputs in).
+"$bin" evacuate --scene scene.h5 --out cut --threads 2 --steps $steps --checkpoint-every 0.2 >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 1 200); do
-  [ -f cut/checkpoint.state ] && [ "$(awk '{print $3}' cut/checkpoint.state)" -ge 3 ] && break
-  sleep 0.05
+for _ in $(seq 1 1000); do
+  [ -f cut/checkpoint.state ] && [ "$(wc -l < cut/retention.csv)" -ge 12 ] && break
+  sleep 0.02
 done
 kill -9 "$pid" 2>/dev/null || { echo "FAIL: the run ended before it could be killed"; exit 1; }
 wait "$pid" 2>/dev/null || true
