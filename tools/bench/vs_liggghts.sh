@@ -9,7 +9,8 @@
 # when k_c > 0, the same law on the five plane walls) for k_c = 0 and 35 kJ/m³, on 1 and 2
 # threads (LIGGGHTS 3.8.0 as packaged has no OpenMP package: 2 MPI processes, the box cut
 # in two along x), REPEATS times with the runs of both codes interleaved so that other load
-# on the machine falls on both, and prints the medians as particle-steps per second.
+# on the machine falls on both, and prints the medians as particle-steps per second (and the
+# fastest repeat, the best guide when other load was present).
 # "engine, sjkr kernel" runs k_c = 0 through the cohesion kernel (k_c = 1e-200 J/m³: a force
 # below the last bit of any contact force, the same trajectory): its difference to the
 # k_c = 0 row is what computing an absent effect would cost.
@@ -76,9 +77,10 @@ thermo 1000
 run ${STEPS}
 EOF
 
-# Waiting threads and processes sleep instead of spinning, in both codes: on a machine with
-# two cores any other load would otherwise stall every barrier of the 2-thread runs.
-export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
+# Waiting threads spin only briefly before they sleep, and waiting MPI processes yield: on a
+# machine with two cores any other load would otherwise stall every barrier of the 2-thread
+# runs of both codes (on an idle machine this costs neither anything measurable).
+export GOMP_SPINCOUNT=${GOMP_SPINCOUNT:-10000}
 engine() {  # kc threads [--sjkr-kernel] → loop seconds
   "$bench" run --data "$bed" --kc "$1" --threads "$2" --steps "$steps" ${3:-} |
     sed -E 's/.* seconds ([0-9.]+) .*/\1/'
@@ -93,7 +95,7 @@ liggghts_run() {  # kc processes → loop seconds
 }
 
 echo "bed: $bed ($n spheres, sha256 $(sha256sum "$bed" | cut -c1-16)...), $steps steps, $repeats repeats"
-echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'); OMP_WAIT_POLICY=$OMP_WAIT_POLICY; load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'); GOMP_SPINCOUNT=$GOMP_SPINCOUNT; load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 declare -A times
 configs=("engine 0 1" "liggghts 0 1" "engine 0 1 sjkr" "engine 35000 1" "liggghts 35000 1"
          "engine 0 2" "liggghts 0 2" "engine 0 2 sjkr" "engine 35000 2" "liggghts 35000 2")
@@ -115,7 +117,7 @@ rate() { awk -v n="$n" -v s="$steps" -v t="$1" 'BEGIN {printf "%.4g", n * s / t}
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
 
 declare -A rates
-printf "\n%-28s %6s %7s  %-30s %10s %18s %12s\n" code "k_c" threads "loop seconds (each repeat)" median particle-steps/s "vs LIGGGHTS"
+printf "\n%-20s %6s %7s  %-30s %8s %8s %18s %12s\n" code "k_c" threads "loop seconds (each repeat)" min median particle-steps/s "vs LIGGGHTS"
 for c in "${configs[@]}"; do
   read -r code kc threads kernel <<<"$c"
   med=$(echo "${times[$c]}" | median)
@@ -123,7 +125,8 @@ for c in "${configs[@]}"; do
   name=$code
   [[ -n ${kernel:-} ]] && name="engine, sjkr kernel"
   [[ $code == engine ]] && rel=$(ratio "${rates[$c]}" "$(rate "$(echo "${times["liggghts $kc $threads"]}" | median)")") || rel=1
-  printf "%-28s %6s %7s  %-30s %10s %18s %12s\n" "$name" "$kc" "$threads" "${times[$c]# }" "$med" "${rates[$c]}" "$rel"
+  least=$(echo "${times[$c]}" | tr ' ' '\n' | sed '/^$/d' | sort -g | head -1)
+  printf "%-20s %6s %7s  %-30s %8s %8s %18s %12s\n" "$name" "$kc" "$threads" "${times[$c]# }" "$least" "$med" "${rates[$c]}" "$rel"
 done
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
 
