@@ -44,6 +44,8 @@ expect_error "cannot read scene config" pack --config nowhere.toml --out s.h5
 expect_error "does not exist" pack --config "$good" --out nowhere/s.h5
 echo "not hdf5" > fake.h5
 expect_error "is not a scene file" evacuate --scene fake.h5 --out run
+/usr/bin/python3 -c "import h5py; h5py.File('other.h5', 'w').create_dataset('x', data=[1.0])"
+expect_error "is not a scene file" evacuate --scene other.h5 --out run
 expect_error "scene file 'missing.h5' does not exist" evacuate --scene missing.h5 --out run
 expect_error "unknown wall kind 'glass'" evacuate --scene scene.h5 --out run --wall glass
 expect_error "run.steps" evacuate --scene scene.h5 --out run --steps 0
