@@ -3,28 +3,11 @@
 # no output left behind (issue 4).
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
+source "$(dirname "$(realpath "$0")")/expect_error.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-failures=0
 "$bin" pack --config "$good" --out scene.h5 >/dev/null || { echo "FAIL: cannot pack the good config"; exit 1; }
-
-# expect_error <text that must appear> <args...>: also checks nothing new appeared here.
-expect_error() {
-  local needle="$1"; shift
-  local before after err rc lines
-  before=$(find . | sort)
-  err=$("$bin" "$@" 2>&1 >/dev/null); rc=$?
-  lines=$(printf '%s\n' "$err" | grep -c .)
-  if [ "$rc" -eq 0 ] || [ "$lines" -ne 1 ] || ! grep -qF -- "$needle" <<<"$err"; then
-    echo "FAIL: tpms_dem $* -> rc=$rc, message: $err"; failures=$((failures + 1))
-  fi
-  after=$(find . | sort)
-  if [ "$before" != "$after" ]; then
-    echo "FAIL: tpms_dem $* left output: $(comm -13 <(echo "$before") <(echo "$after") | tr '\n' ' ')"
-    failures=$((failures + 1))
-  fi
-}
 
 # A config with one line changed: bad <name> <sed expression>
 bad() { sed -e "$2" "$good" > "$1.toml"; }

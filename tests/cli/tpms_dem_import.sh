@@ -4,11 +4,10 @@
 # exit != 0, and no output left behind.
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
+source "$(dirname "$(realpath "$0")")/expect_error.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 # The round trip through the CLI: a packed scene exported, imported with the default types
 # (1 frozen, the others mobile) and exported again gives the same data file and script.
@@ -50,19 +49,6 @@ grep -q "2 trapped (types 2), 1 wall (types 1), trapped spheres moving" out.txt 
 [ -f run/summary.json ] || fail "no run/summary.json from the imported scene"
 rm -rf s.h5 run out.txt
 
-# expect_error <text that must appear> <args...>: one line, exit != 0, nothing new here.
-expect_error() {
-  local needle="$1"; shift
-  local before after err rc lines
-  before=$(find . | sort)
-  err=$("$bin" "$@" 2>&1 >/dev/null); rc=$?
-  lines=$(printf '%s\n' "$err" | grep -c .)
-  if [ "$rc" -eq 0 ] || [ "$lines" -ne 1 ] || ! grep -qF -- "$needle" <<<"$err"; then
-    fail "tpms_dem $* -> rc=$rc, message: $err (wanted: $needle)"
-  fi
-  after=$(find . | sort)
-  [ "$before" = "$after" ] || fail "tpms_dem $* left output: $(comm -13 <(echo "$before") <(echo "$after") | tr '\n' ' ')"
-}
 # bad <needle> <sed expression> [import options...]: the good file with one change.
 bad() {
   local needle="$1" edit="$2"; shift 2
