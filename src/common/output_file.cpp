@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 
 #include <system_error>
 
@@ -48,6 +49,14 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
     fs::remove(tmp, ec);
     throw;
   }
+}
+
+void write_text_atomically(const fs::path& target, const std::string& text) {
+  write_atomically(target, [&](const fs::path& tmp) {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out.flush()) throw Error("cannot write '" + tmp.string() + "'");
+  });
 }
 
 }  // namespace tpms

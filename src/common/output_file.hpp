@@ -3,6 +3,7 @@
 // failed or interrupted run never leaves a half-written file behind.
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace tpms {
 
@@ -14,5 +15,8 @@ void check_writable(const std::filesystem::path& target);
 // file is removed and the exception propagates.
 void write_atomically(const std::filesystem::path& target,
                       const std::function<void(const std::filesystem::path&)>& write);
+
+// The whole of `text` as the file `target`, written atomically as above.
+void write_text_atomically(const std::filesystem::path& target, const std::string& text);
 
 }  // namespace tpms

@@ -28,14 +28,6 @@ extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 // Steps between looks at the clock and the signal flag.
 constexpr std::int64_t kChunk = 100;
 
-void write_text(const fs::path& path, const std::string& text) {
-  write_atomically(path, [&](const fs::path& tmp) {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out.flush()) throw Error("cannot write '" + tmp.string() + "'");
-  });
-}
-
 std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -67,7 +59,7 @@ class Run {
         scales_{config.shell.cell_size, 9.81} {}
 
   RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
-    write_text(dir_ / "config.toml", "# scene: " + fs::absolute(scene_path).string() + "\n" +
+    write_text_atomically(dir_ / "config.toml", "# scene: " + fs::absolute(scene_path).string() + "\n" +
                                          packing::to_toml(config_));
     packing::Scene s = scene;
     s.config = config_;
@@ -79,7 +71,7 @@ class Run {
     sim_.emplace(setup.particles, setup.config, setup.walls);
     initial_ = sim_->present_mobile_count();
     write_wall(dir_, *sim_);
-    write_text(dir_ / "run_info.txt", "initial_trapped " + std::to_string(initial_) + "\nsdf_start_contacts " +
+    write_text_atomically(dir_ / "run_info.txt", "initial_trapped " + std::to_string(initial_) + "\nsdf_start_contacts " +
                                           std::to_string(sdf_start_contacts_) + "\nwall " + wall_description_ + "\n");
     output();
     return loop();
@@ -134,7 +126,7 @@ class Run {
     char buf[96];
     std::snprintf(buf, sizeof buf, "%.17g %.17g %d\n", totals_.wall_seconds + segment_seconds(),
                   totals_.particle_steps + segment_particle_steps_, totals_.segments + 1);
-    write_text(dir_ / "checkpoint.state", buf);
+    write_text_atomically(dir_ / "checkpoint.state", buf);
     last_checkpoint_ = std::chrono::steady_clock::now();
   }
 
@@ -224,7 +216,7 @@ class Run {
         json_string(sim_->kernel_name()).c_str(), threads_, t.wall_seconds,
         t.particle_steps / std::max(1e-9, t.wall_seconds), t.segments, times.c_str(), peaks.c_str(),
         TPMS_VERSION);
-    write_text(dir_ / "summary.json", buf);
+    write_text_atomically(dir_ / "summary.json", buf);
   }
 
   fs::path dir_;

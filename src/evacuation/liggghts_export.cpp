@@ -1,10 +1,8 @@
 #include "evacuation/liggghts_export.hpp"
 
 #include <charconv>
-#include <fstream>
 #include <sstream>
 
-#include "common/error.hpp"
 #include "common/output_file.hpp"
 #include "dem/lammps_data.hpp"
 
@@ -77,11 +75,7 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
     << "thermo_modify lost ignore norm no\n"
     << "run " << c.run.steps << "\n";
   const std::string script = s.str();
-  write_atomically(dir / "in.evacuate", [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp);
-    out << script;
-    if (!out.flush()) throw Error("cannot write '" + tmp.string() + "'");
-  });
+  write_text_atomically(dir / "in.evacuate", script);
 }
 
 }  // namespace tpms::evacuation

@@ -1,10 +1,8 @@
 #include "evacuation/snapshots.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <string>
 
-#include "common/error.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/output_file.hpp"
 
@@ -62,14 +60,6 @@ std::string xdmf_grid(const std::string& file, std::size_t n, const std::string&
   return g + "      </Grid>\n";
 }
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out.flush()) throw Error("cannot write '" + tmp.string() + "'");
-  });
-}
-
 const char* kXdmfHead = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
 const char* kXdmfTail = "  </Domain>\n</Xdmf>\n";
 
@@ -89,7 +79,7 @@ void write_wall(const std::filesystem::path& run_dir, const dem::Simulation& sim
   for (std::uint8_t f : s.frozen) n += f;
   if (n == 0) return;
   write_particles(run_dir / "wall.h5", s, true, sim.step_count(), sim.time());
-  write_text(run_dir / "wall.xdmf",
+  write_text_atomically(run_dir / "wall.xdmf",
              std::string(kXdmfHead) + xdmf_grid("wall.h5", n, "wall", "") + kXdmfTail);
 }
 
@@ -102,7 +92,7 @@ void write_snapshot_index(const std::filesystem::path& run_dir, const std::vecto
     text += xdmf_grid("snapshots/" + snapshot_name(e.step), e.count, "step " + std::to_string(e.step), t);
   }
   text += "    </Grid>\n";
-  write_text(run_dir / "snapshots.xdmf", text + kXdmfTail);
+  write_text_atomically(run_dir / "snapshots.xdmf", text + kXdmfTail);
 }
 
 }  // namespace tpms::evacuation
