@@ -105,7 +105,9 @@ TEST_P(Determinism, OneAndTwoThreadsAndRepeatedRunsGiveTheSameBits) {
   expect_identical(two, again, "run to run");
   // Frozen particles never move.
   for (std::size_t i = 0; i < two.snapshot.id.size(); ++i) {
-    if (two.snapshot.frozen[i]) EXPECT_EQ(two.snapshot.v[i], Vec3::Zero());
+    if (two.snapshot.frozen[i]) {
+      EXPECT_EQ(two.snapshot.v[i], Vec3::Zero());
+    }
   }
 }
 
