@@ -1,6 +1,7 @@
 #pragma once
 // Cell binning of particle centres over their bounding box: the broad phase of the
 // neighbour list (DESIGN "Neighbours") and the key of the spatial storage order.
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -23,6 +24,17 @@ class CellGrid {
   // Items of a cell, in increasing index order.
   const int* begin(int cell) const { return items_.data() + cell_start_[cell]; }
   const int* end(int cell) const { return items_.data() + cell_start_[cell + 1]; }
+  // visit(j) for every item j in item i's cell and the cells around it.
+  template <class Visit>
+  void for_each_near(int i, Visit&& visit) const {
+    const auto c = coords(cell_of_item(i));
+    for (int cz = std::max(c[2] - 1, 0); cz <= std::min(c[2] + 1, dims_[2] - 1); ++cz)
+      for (int cy = std::max(c[1] - 1, 0); cy <= std::min(c[1] + 1, dims_[1] - 1); ++cy)
+        for (int cx = std::max(c[0] - 1, 0); cx <= std::min(c[0] + 1, dims_[0] - 1); ++cx) {
+          const int cell = index(cx, cy, cz);
+          for (const int* it = begin(cell); it != end(cell); ++it) visit(*it);
+        }
+  }
 
  private:
   Vec3 origin_ = Vec3::Zero();

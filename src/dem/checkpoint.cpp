@@ -12,7 +12,7 @@
 namespace tpms::dem {
 
 namespace {
-constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '2'};
+constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '3'};
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 
 // Plain data written as its bytes; Vec3 is three packed doubles (checked above).
@@ -115,6 +115,9 @@ void Simulation::save_checkpoint(const std::filesystem::path& path) const {
     w.value(box.hi);
     w.value(config_.max_overlap_fraction);
     w.value<std::int32_t>(config_.reorder_every);
+    w.value<std::uint8_t>(config_.switches.cohesion);
+    w.value<std::uint8_t>(config_.switches.rolling);
+    w.value<std::uint8_t>(config_.switches.frozen_pairs);
     w.value(step_);
     w.value(removed_total_);
     w.value(removed_pending_);
@@ -167,6 +170,9 @@ Simulation Simulation::restore(const std::filesystem::path& path,
   if (has_box) cfg.removal_box = box;
   cfg.max_overlap_fraction = r.value<double>();
   cfg.reorder_every = r.value<std::int32_t>();
+  cfg.switches.cohesion = r.value<std::uint8_t>() != 0;
+  cfg.switches.rolling = r.value<std::uint8_t>() != 0;
+  cfg.switches.frozen_pairs = r.value<std::uint8_t>() != 0;
   cfg.threads = threads;
   sim.step_ = r.value<std::int64_t>();
   sim.removed_total_ = r.value<std::int64_t>();

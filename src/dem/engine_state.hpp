@@ -6,6 +6,7 @@
 
 #include "common/vec3.hpp"
 #include "dem/contact_constants.hpp"
+#include "dem/frozen_pair_list.hpp"
 #include "dem/pair_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/wall_contact_list.hpp"
@@ -25,6 +26,7 @@ struct EngineState {
   int threads = 1;
   Particles particles;
   PairList pairs;
+  FrozenPairList frozen_pairs;  // empty unless KernelSwitches::frozen_pairs
   std::vector<std::shared_ptr<const WallField>> walls;
   WallContactList wall_contacts;
   WallSamplers samplers;  // [thread][wall]

@@ -58,6 +58,8 @@ class ContactForces final : public ForceKernel {
       for (int a = lo; a < hi; a += block)
         pair_forces(s, a, std::min(a + block, hi), update, record, bad_pair);
       if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
+      const std::size_t n_frozen = s.frozen_pairs.size();
+      if (n_frozen > 0) frozen_pair_forces(s, n_frozen * thread / nt, n_frozen * (thread + 1) / nt);
 #pragma omp barrier
       for (int i = lo; i < hi; ++i) complete(s, i, kick);
     }
@@ -178,6 +180,33 @@ class ContactForces final : public ForceKernel {
         if (record) L.force[k] = f;
         if (breach[l]) bad_pair = std::min<long long>(bad_pair, k);
       }
+    }
+  }
+
+  // Frozen pairs [lo, hi) (frozen_pair_list.hpp): the law on each, as for a touching pair,
+  // the force kept only where the pair touches, and never applied.
+  __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void frozen_pair_forces(
+      EngineState& s, std::size_t lo, std::size_t hi) {
+    const Particles& P = s.particles;
+    FrozenPairList& F = s.frozen_pairs;
+    const V3<Lanes> zero{};
+    for (std::size_t k0 = lo; k0 < hi; k0 += kLanes) {
+      const int valid = static_cast<int>(std::min<std::size_t>(kLanes, hi - k0));
+      int q[kLanes], ii[kLanes], jj[kLanes];
+      for (int l = 0; l < kLanes; ++l) {
+        q[l] = static_cast<int>(k0) + std::min(l, valid - 1);
+        ii[l] = F.first[q[l]];
+        jj[l] = F.second[q[l]];
+      }
+      const V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
+      const Lanes ri = gather(P.radius.data(), ii), rj = gather(P.radius.data(), jj);
+      const Lanes r = sqrt_of(squared_norm(delta));
+      V3<Lanes> shear = zero;
+      const ContactForce<Lanes> cf =
+          Law::sphere(s.law, s.dt, true, delta, r, ri, rj, gather(F.reff.data(), q),
+                      gather(F.sqrt_meff.data(), q), zero, zero, zero, zero, shear);
+      const V3<Lanes> force = select(r < ri + rj, cf.force, zero);
+      for (int l = 0; l < valid; ++l) F.force[q[l]] = lane(force, l);
     }
   }
 

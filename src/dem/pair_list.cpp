@@ -66,7 +66,6 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
   std::vector<std::vector<int>> part_second(threads);
   std::vector<std::vector<Vec3>> part_shear(threads);
   std::vector<int> part_begin(threads + 1, n_mobile);
-  const auto dims = grid.dims();
 
 #pragma omp parallel num_threads(threads) if (n_mobile >= kParallelMin)
   {
@@ -81,18 +80,11 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
       row.clear();
       const Vec3 xi = p.x[i];
       const double ri = p.radius[i];
-      const auto c = grid.coords(grid.cell_of_item(i));
-      for (int cz = std::max(c[2] - 1, 0); cz <= std::min(c[2] + 1, dims[2] - 1); ++cz)
-        for (int cy = std::max(c[1] - 1, 0); cy <= std::min(c[1] + 1, dims[1] - 1); ++cy)
-          for (int cx = std::max(c[0] - 1, 0); cx <= std::min(c[0] + 1, dims[0] - 1); ++cx) {
-            const int cell = grid.index(cx, cy, cz);
-            for (const int* it = grid.begin(cell); it != grid.end(cell); ++it) {
-              const int j = *it;
-              if (j <= i) continue;
-              const double cut = ri + p.radius[j] + skin;
-              if ((xi - p.x[j]).squaredNorm() < cut * cut) row.push_back(j);
-            }
-          }
+      grid.for_each_near(i, [&](int j) {
+        if (j <= i) return;
+        const double cut = ri + p.radius[j] + skin;
+        if ((xi - p.x[j]).squaredNorm() < cut * cut) row.push_back(j);
+      });
       std::sort(row.begin(), row.end());
       for (int j : row) {
         out_j.push_back(j);

@@ -1,6 +1,7 @@
 #pragma once
 // The Verlet list (DESIGN "Neighbours"): every pair closer than R_i + R_j + skin, stored
-// once with first < second (so first is mobile: frozen–frozen pairs are never listed), sorted
+// once with first < second (so first is mobile: frozen–frozen pairs are never listed here;
+// the cost study lists them apart, frozen_pair_list.hpp), sorted
 // by (first, second); the tangential history of each pair lives here and is carried across
 // rebuilds.
 #include <cstdint>

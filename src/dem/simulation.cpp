@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "dem/force_kernel.hpp"
+#include "dem/runaway_guard.hpp"
 #include "dem/time_step_guard.hpp"
 
 namespace tpms::dem {
@@ -68,12 +69,15 @@ void Simulation::start(bool fresh) {
   for (auto& per_thread : s.samplers)
     for (const auto& w : s.walls) per_thread.push_back(w->sampler());
 
-  kernel_ = make_force_kernel(s.law.cohesion > 0.0, s.law.rolling_friction > 0.0, !s.walls.empty());
+  const KernelSwitches& on = config_.switches;
+  kernel_ = make_force_kernel(on.cohesion || s.law.cohesion > 0.0, on.rolling || s.law.rolling_friction > 0.0,
+                              !s.walls.empty());
   if (fresh) {
     removed_.assign(p.mobile_count(), 0);
     rebuild();
     compute_forces(false, true, false);  // the set-up evaluation: histories are not advanced (LIGGGHTS setup)
   }
+  runaway_speed_ = runaway_speed(s, config_.removal_box);
 }
 
 std::string Simulation::kernel_name() const { return kernel_->name(); }
@@ -82,6 +86,7 @@ void Simulation::set_gravity(const Vec3& g) {
   if (!g.allFinite()) throw Error("gravity must be finite");
   config_.gravity = g;
   state_.gravity = g;
+  runaway_speed_ = runaway_speed(state_, config_.removal_box);
 }
 
 void Simulation::rebuild() {
@@ -122,6 +127,7 @@ void Simulation::rebuild() {
   }
   grid_.build(p.x, p.size(), cell);
   s.pairs.build(p, grid_, s.skin, map, s.threads);
+  if (config_.switches.frozen_pairs) s.frozen_pairs.build(p, grid_, s.skin);
   s.wall_contacts.build(p, s.samplers, s.skin, map, s.threads, step_ + 1);
   x_at_build_.assign(p.x.begin(), p.x.begin() + p.mobile_count());
   ++rebuilds_;
@@ -162,17 +168,18 @@ void Simulation::step(std::int64_t n) {
     const int n_mobile = static_cast<int>(p.mobile_count());
     const bool have_box = config_.removal_box.has_value();
     const RemovalBox box = have_box ? *config_.removal_box : RemovalBox{};
-    double max_d2 = 0.0;
+    double max_d2 = 0.0, max_v2 = 0.0;
     double probe = 0.0;  // stays 0 while every coordinate is finite, NaN otherwise
     long long newly_removed = 0;
 #pragma omp parallel for num_threads(s.threads) if (n_mobile >= kParallelMin) schedule(static) \
-    reduction(max : max_d2) reduction(+ : probe, newly_removed)
+    reduction(max : max_d2, max_v2) reduction(+ : probe, newly_removed)
     for (int i = 0; i < n_mobile; ++i) {
       p.v[i] += dtf * p.inv_mass[i] * p.force[i];
       p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
       p.x[i] += dt * p.v[i];
       probe += (p.x[i].sum() + p.v[i].sum() + p.omega[i].sum()) * 0.0;
       max_d2 = std::max(max_d2, (p.x[i] - x_at_build_[i]).squaredNorm());
+      max_v2 = std::max(max_v2, p.v[i].squaredNorm());
       if (have_box && !removed_[i] && !box.contains(p.x[i])) {
         removed_[i] = 1;
         ++newly_removed;
@@ -183,6 +190,7 @@ void Simulation::step(std::int64_t n) {
         if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite())
           throw Error("step " + std::to_string(step_ + 1) + ": particle " + id_text(p.id[i]) +
                       " has a non-finite position or velocity (the run diverged)");
+    if (max_v2 > runaway_speed_ * runaway_speed_) runaway(max_v2);
     removed_total_ += newly_removed;
     removed_pending_ += newly_removed;
     if (max_d2 > trigger) rebuild();
@@ -190,6 +198,19 @@ void Simulation::step(std::int64_t n) {
     compute_forces(true, k == n - 1, true);  // contacts() reports a call's last step
     ++step_;
   }
+}
+
+void Simulation::runaway(double max_v2) const {
+  const Particles& p = state_.particles;
+  std::size_t i = 0;
+  while (i + 1 < p.mobile_count() && p.v[i].squaredNorm() != max_v2) ++i;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                ": particle %s moves at %.3g m/s, more than the %.3g m/s the scene's energy allows "
+                "(start speeds, gravity over the removal box, stored elastic and cohesive energy; "
+                "runaway_guard.hpp): energy is growing, the run is unstable",
+                id_text(p.id[i]).c_str(), std::sqrt(max_v2), runaway_speed_);
+  throw Error("step " + std::to_string(step_ + 1) + text);
 }
 
 void Simulation::run(std::int64_t n, std::int64_t every,

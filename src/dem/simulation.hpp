@@ -28,6 +28,12 @@ namespace tpms::dem {
 
 class ForceKernel;
 
+struct KernelSwitches {
+  bool cohesion = false;      // the SJKR kernel even when k_c = 0
+  bool rolling = false;       // the CDT kernel even when μ_r = 0
+  bool frozen_pairs = false;  // list and evaluate frozen–frozen pairs, forces discarded (LIGGGHTS' fix freeze)
+};
+
 struct SimulationConfig {
   Material material = paper_material();
   double time_step = 1e-6;                // Δt (s), SPEC §1
@@ -40,6 +46,9 @@ struct SimulationConfig {
   double max_overlap_fraction = 0.5;
   int threads = 0;         // 0: OpenMP's default
   int reorder_every = 50;  // neighbour rebuilds between spatial re-sorts of the storage; 0: never
+  // Work the scene does not need, done anyway, as a general code does (the cost study of
+  // docs/ACCURACY.md); none of it changes a result.
+  KernelSwitches switches;
 };
 
 // One touching contact at the current state (SPEC §6 histograms).
@@ -72,7 +81,8 @@ class Simulation {
   Simulation& operator=(Simulation&&) noexcept;
 
   // Velocity Verlet (LIGGGHTS nve/sphere) for n steps. Throws Error naming the particle and
-  // step on a non-finite state or an overlap beyond the guard.
+  // step on a non-finite state, an overlap beyond the guard, or a speed beyond what the
+  // scene's energy allows (runaway_guard.hpp).
   void step(std::int64_t n = 1);
   // n steps, calling observe after every `every` steps (and after the last).
   void run(std::int64_t n, std::int64_t every, const std::function<void(const Simulation&)>& observe);
@@ -117,6 +127,7 @@ class Simulation {
   void start(bool fresh);
   void rebuild();
   void compute_forces(bool update_history, bool record, bool kick);
+  [[noreturn]] void runaway(double max_v2) const;
 
   SimulationConfig config_;
   EngineState state_;
@@ -128,6 +139,7 @@ class Simulation {
   std::int64_t removed_total_ = 0;
   std::int64_t removed_pending_ = 0;  // flagged, not compacted yet
   std::int64_t rebuilds_ = 0;
+  double runaway_speed_ = 0.0;  // runaway_guard.hpp, set when the run (re)starts
   std::vector<std::string> warnings_;
 };
 

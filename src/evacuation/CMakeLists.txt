@@ -2,6 +2,6 @@
 # a run directory that a stopped run continues from.
 add_library(tpms_evacuation STATIC
   evacuation_setup.cpp retention.cpp diagnostics.cpp snapshots.cpp progress_bar.cpp
-  evacuation_run.cpp liggghts_export.cpp contact_curve.cpp)
+  evacuation_run.cpp leakage.cpp liggghts_export.cpp contact_curve.cpp)
 target_link_libraries(tpms_evacuation PUBLIC tpms_packing tpms_dem tpms_surface tpms_common)
 target_compile_definitions(tpms_evacuation PRIVATE TPMS_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@
 #include "common/output_file.hpp"
 #include "evacuation/diagnostics.hpp"
 #include "evacuation/evacuation_setup.hpp"
+#include "evacuation/leakage.hpp"
 #include "evacuation/progress_bar.hpp"
 #include "evacuation/retention.hpp"
 #include "evacuation/scales.hpp"
@@ -56,7 +57,7 @@ class Run {
  public:
   Run(const fs::path& dir, const packing::SceneConfig& config, int threads)
       : dir_(dir), config_(config), threads_(threads),
-        scales_{config.shell.cell_size, 9.81} {}
+        scales_{config.shell.cell_size, 9.81}, leaks_(config) {}
 
   RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
     write_text_atomically(dir_ / "config.toml", "# scene: " + fs::absolute(scene_path).string() + "\n" +
@@ -84,6 +85,7 @@ class Run {
     sim_.emplace(dem::Simulation::restore(dir_ / "checkpoint.bin", walls, threads_));
     totals_ = read_totals(dir_ / "checkpoint.state");
     read_info();
+    leaks_.load(dir_);
     const std::int64_t at = sim_->step_count();
     for (const RetentionRow& r : read_retention(dir_ / "retention.csv")) {
       if (r.step > at) break;
@@ -117,6 +119,14 @@ class Run {
     rows_.push_back({s.step_count(), s.time(), s.time() / scales_.time(), count,
                      initial_ > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(initial_) : 0.0});
     write_retention(dir_ / "retention.csv", rows_);
+    if (const std::size_t added = leaks_.look(s); added > 0) {
+      leaks_.save(dir_);
+      std::fprintf(stderr,
+                   "\ntpms_dem: warning: %zu more trapped particle(s) passed through the wall to the far "
+                   "side of the shell by t*=%.3f (%zu in all, ids in %s): the wall is too thin or too "
+                   "porous for these impacts\n",
+                   added, rows_.back().t_norm, leaks_.ids().size(), (dir_ / "leaked_ids.txt").c_str());
+    }
     snapshots_.push_back(write_snapshot(dir_, s));
     write_snapshot_index(dir_, snapshots_);
   }
@@ -203,7 +213,7 @@ class Run {
         "  \"wall\": %s,\n  \"wall_description\": %s,\n  \"cohesion_kJ_per_m3\": %.9g,\n"
         "  \"time_step_s\": %.9g,\n  \"steps\": %lld,\n  \"t_norm_end\": %.6f,\n"
         "  \"trapped_initial\": %lld,\n  \"trapped_final\": %lld,\n  \"final_retention_percent\": %.6f,\n"
-        "  \"sdf_start_contacts\": %zu,\n  \"kernel\": %s,\n  \"threads\": %d,\n"
+        "  \"sdf_start_contacts\": %zu,\n  \"leaked_through_wall\": %zu,\n  \"kernel\": %s,\n  \"threads\": %d,\n"
         "  \"wall_time_s\": %.3f,\n  \"particle_steps_per_s\": %.6g,\n  \"segments\": %d,\n"
         "  \"paper_times_t_norm\": [%s],\n  \"peak_speed_norm\": [%s],\n  \"version\": \"tpms_dem %s\"\n}\n",
         json_string(std::string(surface::type_name(config_.shell.type))).c_str(), config_.shell.cell_size,
@@ -212,7 +222,7 @@ class Run {
         json_string(packing::wall_kind_name(config_.run.wall)).c_str(), json_string(wall_description_).c_str(),
         config_.material.cohesion_energy_density / 1e3, config_.run.time_step,
         static_cast<long long>(config_.run.steps), last.t_norm, static_cast<long long>(initial_),
-        static_cast<long long>(last.count), last.percent, sdf_start_contacts_,
+        static_cast<long long>(last.count), last.percent, sdf_start_contacts_, leaks_.ids().size(),
         json_string(sim_->kernel_name()).c_str(), threads_, t.wall_seconds,
         t.particle_steps / std::max(1e-9, t.wall_seconds), t.segments, times.c_str(), peaks.c_str(),
         TPMS_VERSION);
@@ -223,6 +233,7 @@ class Run {
   packing::SceneConfig config_;
   int threads_;
   Scales scales_;
+  LeakWatch leaks_;
   std::optional<dem::Simulation> sim_;
   std::int64_t initial_ = 0;
   std::size_t sdf_start_contacts_ = 0;

@@ -34,6 +34,7 @@ EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
   s.config.time_step = c.run.time_step;
   s.config.skin = c.run.skin;
   s.config.threads = threads;
+  s.config.switches = {c.run.always_cohesion_kernel, c.run.always_rolling_kernel, c.run.list_frozen_pairs};
   const surface::Box cube = surface::clip_box(c.shell);
   s.config.removal_box = dem::RemovalBox{cube.lo, cube.hi};
   const bool particle_wall = c.run.wall == WallKind::Particles;

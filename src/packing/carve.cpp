@@ -5,7 +5,7 @@
 namespace tpms::packing {
 
 CarvedBed carve(const std::vector<Vec3>& centres, double diameter, const surface::Shell& shell,
-                surface::Region kept_side) {
+                surface::Region kept_side, bool keep_unreachable_wall) {
   using surface::Region;
   if (kept_side == Region::Wall) throw Error("carve: the kept side must be side A or side B");
   const std::size_t n = centres.size();
@@ -17,6 +17,7 @@ CarvedBed carve(const std::vector<Vec3>& centres, double diameter, const surface
     const Region r = shell.classify(centres[i]);
     if (r == kept_side) fate[i] = 0;
     else if (r != Region::Wall) fate[i] = 3;
+    else if (keep_unreachable_wall) fate[i] = 1;
     else fate[i] = shell.side_distance(centres[i], kept_side, reach) < reach ? 1 : 2;
   }
   CarvedBed bed;

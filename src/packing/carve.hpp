@@ -32,7 +32,8 @@ struct CarvedBed {
 // diameter: wall spheres deeper than `reach` = 2 d_p below the kept side's face are dropped.
 inline double wall_reach(double diameter) { return 2.0 * diameter; }
 
+// keep_unreachable_wall keeps those too (the cost study of docs/ACCURACY.md).
 CarvedBed carve(const std::vector<Vec3>& centres, double diameter, const surface::Shell& shell,
-                surface::Region kept_side);
+                surface::Region kept_side, bool keep_unreachable_wall = false);
 
 }  // namespace tpms::packing

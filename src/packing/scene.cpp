@@ -28,7 +28,7 @@ Scene make_scene(const SceneConfig& config, const std::string& provenance,
       progress("packing", std::clamp(std::log(0.5 / deepest) / std::log(0.5 / (0.9 * o.max_overlap)), 0.0, 1.0));
   });
   if (progress) progress("carving", 0.0);
-  const CarvedBed carved = carve(bed.centres, bed.diameter, shell, config.kept_side);
+  const CarvedBed carved = carve(bed.centres, bed.diameter, shell, config.kept_side, config.keep_unreachable_wall);
   Scene s;
   s.config = config;
   if (shell.kind() == surface::ShellKind::LevelSet) s.c2 = shell.c2(), s.c3 = shell.c3();

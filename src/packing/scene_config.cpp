@@ -52,6 +52,12 @@ class Table {
     if (n->is_integer()) return *n->value<std::int64_t>();
     fail(key(k) + " must be an integer");
   }
+  bool boolean(const std::string& k, bool fallback) {
+    const toml::node* n = find(k, false);
+    if (!n) return fallback;
+    if (n->is_boolean()) return *n->value<bool>();
+    fail(key(k) + " must be true or false");
+  }
   std::string text(const std::string& k, bool required, const std::string& fallback) {
     const toml::node* n = find(k, required);
     if (!n) return fallback;
@@ -139,6 +145,7 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
   c.seed = static_cast<std::uint64_t>(seed);
   c.max_overlap = bed.number("max_overlap", false, c.max_overlap);
   c.kept_side = bed.convert("kept_side", [&] { return parse_side(bed.text("kept_side", false, "A")); });
+  c.keep_unreachable_wall = bed.boolean("keep_unreachable_wall", false);
   bed.reject_unknown();
 
   Table mat(root, "material", source);
@@ -159,6 +166,9 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
   c.run.voxel = run.length("voxel", false, c.run.voxel);
   c.run.skin = run.length("skin", false, c.run.skin);
   c.run.checkpoint_every = run.number("checkpoint_every", false, c.run.checkpoint_every);
+  c.run.always_cohesion_kernel = run.boolean("always_cohesion_kernel", false);
+  c.run.always_rolling_kernel = run.boolean("always_rolling_kernel", false);
+  c.run.list_frozen_pairs = run.boolean("list_frozen_pairs", false);
   run.reject_unknown();
   try {
     validate(c);
@@ -201,6 +211,7 @@ void validate(const SceneConfig& c) {
 
 std::string to_toml(const SceneConfig& c) {
   const auto len = [](double v) { return "\"" + exact(v) + "m\""; };
+  const auto yes = [](bool b) { return b ? "true" : "false"; };
   std::ostringstream s;
   s << "[cell]\n"
     << "type = \"" << surface::type_name(c.shell.type) << "\"\n"
@@ -213,7 +224,8 @@ std::string to_toml(const SceneConfig& c) {
     << "packing_fraction = " << exact(c.packing_fraction) << "\n"
     << "seed = " << c.seed << "\n"
     << "max_overlap = " << exact(c.max_overlap) << "\n"
-    << "kept_side = \"" << side_name(c.kept_side) << "\"\n\n"
+    << "kept_side = \"" << side_name(c.kept_side) << "\"\n"
+    << "keep_unreachable_wall = " << yes(c.keep_unreachable_wall) << "\n\n"
     << "[material]\n"
     << "youngs_modulus = " << exact(c.material.youngs_modulus) << "\n"
     << "poisson_ratio = " << exact(c.material.poisson_ratio) << "\n"
@@ -229,7 +241,10 @@ std::string to_toml(const SceneConfig& c) {
     << "wall = \"" << wall_kind_name(c.run.wall) << "\"\n"
     << "voxel = " << len(c.run.voxel) << "\n"
     << "skin = " << len(c.run.skin) << "\n"
-    << "checkpoint_every = " << exact(c.run.checkpoint_every) << "\n";
+    << "checkpoint_every = " << exact(c.run.checkpoint_every) << "\n"
+    << "always_cohesion_kernel = " << yes(c.run.always_cohesion_kernel) << "\n"
+    << "always_rolling_kernel = " << yes(c.run.always_rolling_kernel) << "\n"
+    << "list_frozen_pairs = " << yes(c.run.list_frozen_pairs) << "\n";
   return s.str();
 }
 

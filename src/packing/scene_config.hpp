@@ -1,7 +1,7 @@
 #pragma once
 // A scene config (TOML, data/scenes/*.toml): the cell and shell, the bed, the material and
 // the run. Every key a run depends on is required in its table (cells, kept_side,
-// max_overlap, voxel, skin and checkpoint_every have defaults); unknown keys are errors, so
+// max_overlap, voxel, skin, checkpoint_every and the cost-study switches have defaults); unknown keys are errors, so
 // a typo never silently falls back to a default. Lengths are strings with a unit ("45um",
 // "1.35mm") or bare numbers in millimetres; times are seconds.
 #include <cstdint>
@@ -27,6 +27,10 @@ struct RunSettings {
   double voxel = 15e-6;               // SDF grid voxel (m), --wall sdf
   double skin = 5e-6;                 // neighbour skin (m)
   double checkpoint_every = 600.0;    // wall-clock seconds between checkpoints
+  // Work the scene does not need, for the cost study (docs/ACCURACY.md); results unchanged.
+  bool always_cohesion_kernel = false;  // the SJKR kernel even when k_c = 0
+  bool always_rolling_kernel = false;   // the CDT kernel even when μ_r = 0
+  bool list_frozen_pairs = false;       // frozen–frozen pairs listed and evaluated, as LIGGGHTS does
 };
 
 struct SceneConfig {
@@ -36,6 +40,7 @@ struct SceneConfig {
   double packing_fraction = 0.62;
   double max_overlap = 0.005;  // fraction of d_p
   std::uint64_t seed = 1;
+  bool keep_unreachable_wall = false;  // keep wall spheres no trapped sphere can reach (cost study)
   dem::Material material = dem::paper_material();
   RunSettings run;
 };

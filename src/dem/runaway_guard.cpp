@@ -1,0 +1,47 @@
+#include "dem/runaway_guard.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace tpms::dem {
+
+namespace {
+double hertz_energy(double e_star, double reff, double overlap) {
+  return overlap > 0.0 ? 8.0 / 15.0 * e_star * std::sqrt(reff) * std::pow(overlap, 2.5) : 0.0;
+}
+}  // namespace
+
+double runaway_speed(const EngineState& s, const std::optional<RemovalBox>& box) {
+  const Particles& p = s.particles;
+  const std::size_t n_mobile = p.mobile_count();
+  if (n_mobile == 0) return std::numeric_limits<double>::infinity();
+  const double g = s.gravity.norm();
+  if (g > 0.0 && !box) return std::numeric_limits<double>::infinity();
+  double v2 = 0.0, r_max = 0.0, m_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n_mobile; ++i) {
+    v2 = std::max(v2, p.v[i].squaredNorm());
+    r_max = std::max(r_max, p.radius[i]);
+    m_min = std::min(m_min, p.mass[i]);
+  }
+  std::vector<double> elastic(n_mobile, 0.0);
+  const PairList& L = s.pairs;
+  for (std::size_t k = 0; k < L.size(); ++k) {
+    const int i = L.first[k], j = L.second[k];
+    const double overlap = p.radius[i] + p.radius[j] - (p.x[i] - p.x[j]).norm();
+    const double e = hertz_energy(s.law.e_star, L.geometry[k].reff, overlap);
+    elastic[i] += e;
+    if (j < static_cast<int>(n_mobile)) elastic[j] += e;
+  }
+  const WallContactList& W = s.wall_contacts;
+  for (std::size_t k = 0; k < W.size(); ++k)
+    elastic[W.particle[k]] += hertz_energy(s.law.e_star, p.radius[W.particle[k]], W.overlap[k]);
+  const double stored = *std::max_element(elastic.begin(), elastic.end());
+  const double reff = 0.5 * r_max, pull = s.max_overlap_fraction * r_max;
+  const double cohesive = 12.0 * s.law.cohesion * std::numbers::pi * reff * pull * pull;
+  const double drop = box ? (box->hi - box->lo).norm() : 0.0;
+  return kRunawayFactor * std::sqrt(v2 + 2.0 * g * drop + 2.0 * (stored + cohesive) / m_min);
+}
+
+}  // namespace tpms::dem

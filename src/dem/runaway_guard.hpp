@@ -1,0 +1,26 @@
+#pragma once
+// The runaway guard (issue 5 hard cases): the contact law only dissipates, so no particle can
+// move faster than the energy the scene starts with allows. A particle much faster than that
+// means energy is being made (a diverging run, a broken wall field), and the run is stopped
+// with a message naming it instead of running on to NaN or, worse, to a plausible result.
+#include <optional>
+
+#include "dem/engine_state.hpp"
+#include "dem/removal_box.hpp"
+
+namespace tpms::dem {
+
+// A particle faster than kRunawayFactor times the energy bound below stops the run.
+inline constexpr double kRunawayFactor = 4.0;
+
+// The fastest any particle could move from the state in s onwards: its squared speed grows
+// at most by 2/m times the energy that can reach it, which is the largest of
+//   the fastest start speed, squared,
+//   gravity's work over the removal box's diagonal (infinite without a box, unless g = 0),
+//   the Hertz energy 8/15 E* √R* δ^{5/2} stored in any one particle's contacts (overlaps
+//     of the last force evaluation), and
+//   SJKR's work pulling twelve contacts in to the overlap guard, 12 k_c π R* δ_max².
+// Returns kRunawayFactor times the square root of their sum (m/s); infinity: no bound.
+double runaway_speed(const EngineState& s, const std::optional<RemovalBox>& box);
+
+}  // namespace tpms::dem

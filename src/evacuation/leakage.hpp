@@ -1,0 +1,32 @@
+#pragma once
+// Leakage through the wall (issue 5 hard cases): a trapped particle whose centre reaches the
+// far side of the shell (the region carving deleted) went through the wall, which is too
+// thin, or too porous, for the impacts. Looked for at every output; each such particle is
+// counted once, listed in the run directory and reported, never silent.
+#include <cstdint>
+#include <filesystem>
+#include <set>
+
+#include "dem/simulation.hpp"
+#include "packing/scene_config.hpp"
+#include "surface/shell.hpp"
+
+namespace tpms::evacuation {
+
+class LeakWatch {
+ public:
+  explicit LeakWatch(const packing::SceneConfig& config);
+  // Adds the present mobile particles now on the far side; returns how many are new.
+  std::size_t look(const dem::Simulation& sim);
+  const std::set<std::int64_t>& ids() const { return ids_; }
+  // leaked_ids.txt of a run directory: one id per line (absent: none leaked).
+  void save(const std::filesystem::path& run_dir) const;
+  void load(const std::filesystem::path& run_dir);
+
+ private:
+  surface::Shell shell_;
+  surface::Region far_side_;
+  std::set<std::int64_t> ids_;
+};
+
+}  // namespace tpms::evacuation
