@@ -101,9 +101,24 @@ int report(const evacuation::RunResult& r) {
   return 0;
 }
 
-int run_evacuate(const std::string& scene_path, const std::string& out, const Overrides& o, int threads) {
+// The scene's config with the [material] and [run] of the config file at path, whose [cell]
+// and [bed] must be the scene's: one packed bed, run with other physics or settings.
+packing::SceneConfig with_material_and_run(const packing::SceneConfig& scene, const std::string& path) {
+  packing::SceneConfig c = packing::read_scene_config(path);
+  packing::SceneConfig same_bed = c;
+  same_bed.material = scene.material;
+  same_bed.run = scene.run;
+  if (packing::to_toml(same_bed) != packing::to_toml(scene))
+    throw Error("--config " + path + " has a different [cell] or [bed] than the scene (only [material] and "
+                "[run] may differ)");
+  return c;
+}
+
+int run_evacuate(const std::string& scene_path, const std::string& out, const Overrides& o, int threads,
+                 const std::string& config_path) {
   const packing::Scene scene = packing::read_scene(scene_path);
-  const packing::SceneConfig config = o.apply(scene.config);
+  const packing::SceneConfig config =
+      o.apply(config_path.empty() ? scene.config : with_material_and_run(scene.config, config_path));
   std::printf("scene %s: %zu trapped, %zu wall particles; wall %s, k_c = %g kJ/m^3, %lld steps\n",
               scene_path.c_str(), scene.counts.trapped, scene.counts.wall,
               packing::wall_kind_name(config.run.wall).c_str(), config.material.cohesion_energy_density / 1e3,
@@ -324,6 +339,7 @@ int main(int argc, char** argv) {
   evac->add_option("--out", out, "run directory to create");
   evac->add_option("--resume", resume, "continue a stopped run from its run directory");
   evac->add_option("--threads", threads, "threads (default: all cores)");
+  evac->add_option("--config", config, "take [material] and [run] from this scene config (same [cell] and [bed])");
   o.add(*evac);
 
   CLI::App* sweep = app.add_subcommand("sweep", "types x k_c, independent runs in parallel");
@@ -368,7 +384,7 @@ int main(int argc, char** argv) {
         return report(evacuation::resume_evacuation(resume, threads));
       }
       if (scene.empty() || out.empty()) throw Error("evacuate needs --scene and --out (or --resume RUN_DIR)");
-      return run_evacuate(scene, out, o, threads);
+      return run_evacuate(scene, out, o, threads, config);
     }
     if (sweep->parsed()) return run_sweep(config, types, kcs, out, o, jobs, argv[0], prov);
     if (exp->parsed()) return run_export(scene, out, o);

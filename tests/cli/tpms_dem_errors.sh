@@ -22,6 +22,9 @@ bad unknown 's/^seed = 1/seed = 1\nsede = 2/'; expect_error "unknown key bed.sed
 bad size 's/^size = .*/size = "abc"/';         expect_error "abc" pack --config size.toml --out s.h5
 bad thick 's/^thickness = .*/thickness = "1mm"/'; expect_error "too large" pack --config thick.toml --out s.h5
 bad syntax 's/^seed = 1/seed = = 1/';          expect_error "syntax.toml:" pack --config syntax.toml --out s.h5
+bad switch 's/^wall = .*/&\nlist_frozen_pairs = 1/'; expect_error "run.list_frozen_pairs must be true or false" pack --config switch.toml --out s.h5
+bad dt 's/^time_step = .*/time_step = 3e-6/';   expect_error "Rayleigh time" evacuate --scene scene.h5 --config dt.toml --out run
+bad other_bed 's/^seed = 1/seed = 2/';          expect_error "different [cell] or [bed]" evacuate --scene scene.h5 --config other_bed.toml --out run
 rm -f ./*.toml
 expect_error "cannot read scene config" pack --config nowhere.toml --out s.h5
 expect_error "does not exist" pack --config "$good" --out nowhere/s.h5

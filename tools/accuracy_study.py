@@ -1,0 +1,283 @@
+#!/usr/bin/python3
+"""What accuracy costs in time (issue 5 §1): one axis of settings at a time on a reference
+scene, each run beside the others, written up as docs/ACCURACY.md and a PNG.
+
+For every case (type x k_c) and every setting it packs the bed the setting needs (one per
+distinct [cell]/[bed]), runs `tpms_dem evacuate` with one thread, and reads back retention.csv
+and summary.json. Per setting it reports the retention at t/sqrt(2L/g) = 1, 2, 4 and at the
+end, the largest gap to the axis' reference curve (its most accurate setting), the wall time
+of the evacuation loop and mobile particle-steps per second. Seeds 2 and 3 give the
+seed-to-seed spread that a gap should be read against.
+
+    /usr/bin/python3 tools/accuracy_study.py --out out/accuracy [--cases schwarz_p:0,gyroid:35]
+        [--axes time_step,modulus,wall,shell,skin,cell_size,switches,seed] [--jobs 2]
+
+Runs already complete in --out are reused, so a stopped study continues where it was.
+"""
+import argparse
+import concurrent.futures as cf
+import json
+import os
+import subprocess
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+D_P = 45e-6
+PAPER_E = 2.11e6
+MARKS = (1.0, 2.0, 4.0)
+
+# axis -> [(label, overrides, reference?)]; overrides: keys of the config template below.
+AXES = {
+    "time_step": [("dt 0.25 us", {"time_step": 0.25e-6}, True), ("dt 0.5 us", {"time_step": 0.5e-6}, False),
+                  ("dt 1 us (paper)", {}, False), ("dt 2 us", {"time_step": 2e-6}, False)],
+    # Delta t kept at the same fraction of the Rayleigh time (which goes as E^-1/2).
+    "modulus": [("E 211 MPa", {"youngs_modulus": 100 * PAPER_E, "time_step": 0.1e-6}, True),
+                ("E 21.1 MPa", {"youngs_modulus": 10 * PAPER_E, "time_step": 1e-6 / 10 ** 0.5}, False),
+                ("E 2.11 MPa (paper)", {}, False)],
+    "wall": [("particles (paper)", {}, False), ("sdf voxel 5 um", {"wall": "sdf", "voxel": "5um"}, True),
+             ("sdf voxel 10 um", {"wall": "sdf", "voxel": "10um"}, False),
+             ("sdf voxel 15 um", {"wall": "sdf", "voxel": "15um"}, False)],
+    "shell": [("levelset (paper)", {}, True), ("distance", {"shell": "distance"}, False)],
+    "skin": [("skin 2.5 um", {"skin": "2.5um"}, False), ("skin 5 um (paper)", {}, True),
+             ("skin 10 um", {"skin": "10um"}, False)],
+    "cell_size": [("L 24 d_p", {}, False), ("L 30 d_p", {"cells_dp": 30}, True)],
+    "switches": [("needed kernels only", {}, True),
+                 ("cohesion kernel on", {"always_cohesion_kernel": True}, False),
+                 ("rolling kernel on", {"always_rolling_kernel": True}, False),
+                 ("frozen pairs listed", {"list_frozen_pairs": True}, False),
+                 ("unreachable wall kept", {"keep_unreachable_wall": True}, False)],
+    "seed": [("seed 1", {}, True), ("seed 2", {"seed": 2}, False), ("seed 3", {"seed": 3}, False)],
+}
+BED_KEYS = ("type", "cells_dp", "shell", "seed", "keep_unreachable_wall")
+
+
+def settings(case, cells_dp, end):
+    s = {"type": case[0], "kc": case[1], "cells_dp": cells_dp, "thickness_dp": 4, "shell": "levelset",
+         "seed": 1, "keep_unreachable_wall": False, "youngs_modulus": PAPER_E, "time_step": 1e-6,
+         "end": end, "wall": "particles", "voxel": "15um", "skin": "5um", "always_cohesion_kernel": False,
+         "always_rolling_kernel": False, "list_frozen_pairs": False}
+    return s
+
+
+def toml(s):
+    l_m = s["cells_dp"] * D_P
+    t_scale = (2 * l_m / 9.81) ** 0.5
+    outputs = int(round(s["end"] / 0.165))
+    every = int(round(0.165 * t_scale / s["time_step"]))
+    b = lambda v: "true" if v else "false"  # noqa: E731
+    return f"""[cell]
+type = "{s['type']}"
+size = "{s['cells_dp'] * 45}um"
+thickness = "{s['thickness_dp'] * 45}um"
+shell = "{s['shell']}"
+[bed]
+diameter = "45um"
+packing_fraction = 0.62
+seed = {s['seed']}
+keep_unreachable_wall = {b(s['keep_unreachable_wall'])}
+[material]
+youngs_modulus = {s['youngs_modulus']!r}
+poisson_ratio = 0.3
+density = 7980.0
+friction = 0.5
+rolling_friction = 0.0
+restitution = 0.64
+cohesion_kJ_per_m3 = {s['kc']}
+[run]
+time_step = {s['time_step']!r}
+steps = {every * outputs}
+output_every = {every}
+wall = "{s['wall']}"
+voxel = "{s['voxel']}"
+skin = "{s['skin']}"
+always_cohesion_kernel = {b(s['always_cohesion_kernel'])}
+always_rolling_kernel = {b(s['always_rolling_kernel'])}
+list_frozen_pairs = {b(s['list_frozen_pairs'])}
+"""
+
+
+def slug(text):
+    return "".join(c if c.isalnum() else "_" for c in text).strip("_")
+
+
+def run(cmd, log):
+    with open(log, "w") as f:
+        r = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, env=dict(os.environ, OMP_WAIT_POLICY="PASSIVE"))
+    if r.returncode != 0:
+        sys.exit(f"accuracy_study: '{' '.join(cmd)}' failed (exit {r.returncode}); see {log}")
+
+
+def retention(run_dir):
+    t, p = np.loadtxt(os.path.join(run_dir, "retention.csv"), delimiter=",", skiprows=1, usecols=(2, 4), unpack=True)
+    return t, p
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "accuracy"))
+    ap.add_argument("--cases", default="schwarz_p:0,schwarz_p:35,gyroid:0,gyroid:35")
+    ap.add_argument("--axes", default=",".join(AXES))
+    ap.add_argument("--cells-dp", type=int, default=24, help="reference cell size in d_p (4 d_p shell: >= 24)")
+    ap.add_argument("--end", type=float, default=4.125, help="end time, t/sqrt(2L/g)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--tpms-dem", default=os.path.join(ROOT, "build", "tools", "tpms_dem"))
+    ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "ACCURACY.md"))
+    ap.add_argument("--png", default=os.path.join(ROOT, "docs", "accuracy.png"))
+    a = ap.parse_args()
+    cases = []
+    for c in a.cases.split(","):
+        typ, _, kc = c.partition(":")
+        cases.append((typ, float(kc)))
+    axes = a.axes.split(",")
+    for ax in axes:
+        if ax not in AXES:
+            sys.exit(f"accuracy_study: unknown axis '{ax}' (valid: {', '.join(AXES)})")
+    if not os.access(a.tpms_dem, os.X_OK):
+        sys.exit(f"accuracy_study: no tpms_dem at {a.tpms_dem} (build first: tools/build.sh)")
+    os.makedirs(a.out, exist_ok=True)
+
+    # Every (case, axis, setting) -> its settings; identical settings share one run.
+    jobs = {}
+    table = []
+    for case in cases:
+        for ax in axes:
+            for label, over, ref in AXES[ax]:
+                if ax == "switches" and label == "cohesion kernel on" and case[1] > 0:
+                    continue  # the scene needs it already
+                s = settings(case, a.cells_dp, a.end)
+                s.update(over)
+                key = slug(f"{case[0]}_kc{case[1]:g}_" + "_".join(f"{k}{v}" for k, v in sorted(over.items())))
+                jobs[key] = s
+                table.append((case, ax, label, ref, key))
+
+    def bed_path(s):
+        return os.path.join(a.out, "scenes", slug("_".join(f"{k}{s[k]}" for k in BED_KEYS)) + ".h5")
+
+    os.makedirs(os.path.join(a.out, "scenes"), exist_ok=True)
+    beds = {bed_path(s): s for s in jobs.values()}
+
+    def pack(path):
+        if os.path.exists(path):
+            return
+        cfg = path[:-3] + ".toml"
+        with open(cfg, "w") as f:
+            f.write(toml(beds[path]))
+        run([a.tpms_dem, "pack", "--config", cfg, "--out", path], path[:-3] + ".log")
+
+    def evacuate(key):
+        s = jobs[key]
+        d = os.path.join(a.out, "runs", key)
+        if os.path.exists(os.path.join(d, "summary.json")):
+            return key
+        if os.path.exists(d):
+            subprocess.run(["rm", "-rf", d], check=True)
+        os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
+        cfg = d + ".toml"
+        with open(cfg, "w") as f:
+            f.write(toml(s))
+        run([a.tpms_dem, "evacuate", "--scene", bed_path(s), "--config", cfg, "--out", d, "--threads", "1"],
+            d + ".log")
+        return key
+
+    t0 = time.time()
+    with cf.ThreadPoolExecutor(a.jobs) as ex:
+        list(ex.map(pack, sorted(beds)))
+    # Longest first, so the pool stays busy to the end.
+    order = sorted(jobs, key=lambda k: -(1e-6 / jobs[k]["time_step"]) * jobs[k]["cells_dp"] ** 3.5)
+    done = 0
+    with cf.ThreadPoolExecutor(a.jobs) as ex:
+        for key in ex.map(evacuate, order):
+            done += 1
+            print(f"accuracy_study: {done}/{len(order)} runs done ({key}), {time.time() - t0:.0f} s", flush=True)
+
+    write_report(a, cases, axes, table)
+
+
+def baseline(entries):
+    """The label of an axis' paper setting (the cost unit): the first setting otherwise."""
+    for label, _ in entries:
+        if "(paper)" in label or label in ("needed kernels only", "seed 1"):
+            return label
+    return entries[0][0]
+
+
+def write_report(a, cases, axes, table):
+    rows = {}
+    for case, ax, label, ref, key in table:
+        d = os.path.join(a.out, "runs", key)
+        t, p = retention(d)
+        with open(os.path.join(d, "summary.json")) as f:
+            js = json.load(f)
+        rows[(case, ax, label)] = dict(t=t, p=p, ref=ref, wall=js["wall_time_s"], rate=js["particle_steps_per_s"],
+                                       leaked=js.get("leaked_through_wall", 0), trapped=js["trapped_initial"])
+    lines = [
+        "# Accuracy against cost",
+        "",
+        "Generated by `/usr/bin/python3 tools/accuracy_study.py " + " ".join(
+            f"--{k.replace('_', '-')} {v}" for k, v in (("cases", ",".join(f"{c[0]}:{c[1]:g}" for c in cases)),
+                                                         ("axes", ",".join(axes)), ("cells_dp", a.cells_dp),
+                                                         ("end", a.end), ("jobs", a.jobs))) + "`.",
+        "",
+        f"Reference scene: a {a.cells_dp} d_p cell, 4 d_p level-set shell, the paper's material and protocol "
+        "(SPEC 1, 5), particle walls, one thread per run, "
+        f"{a.jobs} runs at a time on this machine's 2 cores; retention to t* = t/sqrt(2L/g) = {a.end:g}.",
+        "Each axis changes one setting from the paper's; `gap` is the largest |difference| in retention "
+        "(percentage points) from the axis' reference curve (marked *, its most accurate setting) over the "
+        "output times both share. Wall time is the evacuation loop's (SDF meshing excluded); rate is mobile "
+        "particle-steps per second. The seed rows are the noise floor a gap should be read against.",
+        "",
+    ]
+    for case in cases:
+        lines += [f"## {case[0]}, k_c = {case[1]:g} kJ/m³", "",
+                  "| axis | setting | R(1) % | R(2) % | R(4) % | R(end) % | gap pp | wall s | p-steps/s | cost × |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        for ax in axes:
+            entries = [(label, rows[(case, ax, label)]) for c, x, label, _, _ in table if c == case and x == ax]
+            refs = [r for _, r in entries if r["ref"]]
+            for label, r in entries:
+                ref = refs[0]
+                grid = ref["t"][ref["t"] <= min(ref["t"][-1], r["t"][-1]) + 1e-9]
+                gap = float(np.max(np.abs(np.interp(grid, r["t"], r["p"]) - np.interp(grid, ref["t"], ref["p"]))))
+                at = [float(np.interp(m, r["t"], r["p"])) for m in MARKS]
+                r["gap"] = gap
+                base = rows[(case, ax, baseline(entries))]["wall"]
+                lines.append(f"| {ax} | {label}{' *' if r['ref'] else ''} | {at[0]:.2f} | {at[1]:.2f} | {at[2]:.2f} | "
+                             f"{r['p'][-1]:.2f} | {gap:.2f} | {r['wall']:.1f} | {r['rate']:.3g} | "
+                             f"{r['wall'] / base:.2f} |")
+                if r["leaked"]:
+                    lines[-1] += f" ({r['leaked']} leaked)"
+        lines.append("")
+    with open(a.doc, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+    fig, axs = plt.subplots(1, len(cases), figsize=(5 * len(cases), 4.2), squeeze=False)
+    for k, case in enumerate(cases):
+        ax = axs[0][k]
+        for axis in axes:
+            pts = [(rows[(case, axis, label)], label) for c, x, label, _, _ in table if c == case and x == axis]
+            base = rows[(case, axis, baseline([(label, r) for r, label in pts]))]["wall"]
+            xs = [r["wall"] / base for r, _ in pts]
+            ys = [r["gap"] for r, _ in pts]
+            ax.plot(xs, ys, "o-", label=axis, alpha=0.8)
+            for (r, label), x, y in zip(pts, xs, ys):
+                ax.annotate(label.replace(" (paper)", ""), (x, y), fontsize=6, alpha=0.7)
+        ax.set_xscale("log")
+        ax.set_xlabel("wall time / the paper's setting")
+        ax.set_ylabel("largest gap to the axis reference (pp)")
+        ax.set_title(f"{case[0]}, k_c = {case[1]:g} kJ/m³")
+        ax.grid(alpha=0.3)
+    axs[0][0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(a.png, dpi=120)
+    print(f"accuracy_study: wrote {a.doc} and {a.png}")
+
+
+if __name__ == "__main__":
+    main()
