@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 
+#include "common/error.hpp"
 #include "surface/sdf_grid.hpp"
 #include "surface/triangle_mesh.hpp"
 
@@ -93,6 +94,15 @@ std::shared_ptr<const SdfWall> sdf_plane(double z_top, double half_size, double 
                    {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   grid = std::make_shared<const surface::SdfGrid>(surface::SdfGrid::from_mesh(box, voxel, band));
   return std::make_shared<const SdfWall>(grid, offset, "test box, top z = " + std::to_string(z_top));
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
 }
 
 std::filesystem::path scratch_dir(const std::string& name) {

@@ -2,6 +2,7 @@
 // Shared by the DEM tests: the SPEC §2 theory the tests compare against (written out again
 // here, independently of src/dem), an SDF plane, and running LIGGGHTS.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,6 +42,9 @@ CohesiveEquilibrium cohesive_equilibrium(const Material& m, double radius);
 // so any voxel gives the plane away from the slab's edges.
 std::shared_ptr<const SdfWall> sdf_plane(double z_top, double half_size, double voxel,
                                          double band, double offset = 0.0);
+
+// The message of the tpms::Error that f throws; empty if it throws none.
+std::string error_of(const std::function<void()>& f);
 
 // A fresh empty directory under the system temp directory.
 std::filesystem::path scratch_dir(const std::string& name);

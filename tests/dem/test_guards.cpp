@@ -14,15 +14,6 @@
 namespace tpms::dem::test {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 const std::vector<ParticleInit> kPair = {{1, Vec3(0, 0, 0), kRadius}, {2, Vec3(0, 0, 3 * kRadius), kRadius}};
 
 TEST(Guards, TimeStepIsCheckedAgainstTheRayleighTime) {

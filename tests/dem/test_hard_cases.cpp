@@ -17,15 +17,6 @@ namespace {
 
 constexpr double kD = 2.0 * kRadius;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 std::vector<std::shared_ptr<const WallField>> open_box(double lx, double ly) {
   return {std::make_shared<PlaneWall>(Vec3::Zero(), Vec3(0, 0, 1)),
           std::make_shared<PlaneWall>(Vec3::Zero(), Vec3(1, 0, 0)),
