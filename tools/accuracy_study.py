@@ -6,7 +6,7 @@ For every case (type x k_c) and every setting it packs the bed the setting needs
 distinct [cell]/[bed]), runs `tpms_dem evacuate` with one thread, and reads back retention.csv
 and summary.json. Per setting it reports the retention at t/sqrt(2L/g) = 1, 2, 4 and at the
 end, the largest gap to the axis' reference curve (its most accurate setting), the wall time
-of the evacuation loop and mobile particle-steps per second. Seeds 2 and 3 give the
+and CPU time of the run, and mobile particle-steps per second. Seeds 2 and 3 give the
 seed-to-seed spread that a gap should be read against.
 
     /usr/bin/python3 tools/accuracy_study.py --out out/accuracy [--cases schwarz_p:0,gyroid:35]
@@ -108,10 +108,15 @@ def slug(text):
 
 
 def run(cmd, log):
+    """Runs cmd; returns its CPU seconds (user + system), which other load on the machine
+    changes far less than wall time."""
     with open(log, "w") as f:
-        r = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, env=dict(os.environ, OMP_WAIT_POLICY="PASSIVE"))
-    if r.returncode != 0:
-        sys.exit(f"accuracy_study: '{' '.join(cmd)}' failed (exit {r.returncode}); see {log}")
+        p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=dict(os.environ, OMP_WAIT_POLICY="PASSIVE"))
+        _, status, usage = os.wait4(p.pid, 0)
+    code = os.waitstatus_to_exitcode(status)
+    if code != 0:
+        sys.exit(f"accuracy_study: '{' '.join(cmd)}' failed (exit {code}); see {log}")
+    return usage.ru_utime + usage.ru_stime
 
 
 def retention(run_dir):
@@ -174,7 +179,7 @@ def main():
     def evacuate(key):
         s = jobs[key]
         d = os.path.join(a.out, "runs", key)
-        if os.path.exists(os.path.join(d, "summary.json")):
+        if os.path.exists(os.path.join(d, "summary.json")) and os.path.exists(d + ".cpu"):
             return key
         if os.path.exists(d):
             subprocess.run(["rm", "-rf", d], check=True)
@@ -182,8 +187,10 @@ def main():
         cfg = d + ".toml"
         with open(cfg, "w") as f:
             f.write(toml(s))
-        run([a.tpms_dem, "evacuate", "--scene", bed_path(s), "--config", cfg, "--out", d, "--threads", "1"],
-            d + ".log")
+        cpu = run([a.tpms_dem, "evacuate", "--scene", bed_path(s), "--config", cfg, "--out", d, "--threads", "1"],
+                  d + ".log")
+        with open(d + ".cpu", "w") as f:
+            f.write(f"{cpu:.3f}\n")
         return key
 
     t0 = time.time()
@@ -215,7 +222,10 @@ def write_report(a, cases, axes, table):
         t, p = retention(d)
         with open(os.path.join(d, "summary.json")) as f:
             js = json.load(f)
-        rows[(case, ax, label)] = dict(t=t, p=p, ref=ref, wall=js["wall_time_s"], rate=js["particle_steps_per_s"],
+        with open(d + ".cpu") as f:
+            cpu = float(f.read())
+        rows[(case, ax, label)] = dict(t=t, p=p, ref=ref, wall=js["wall_time_s"], cpu=cpu,
+                                       rate=js["particle_steps_per_s"],
                                        leaked=js.get("leaked_through_wall", 0), trapped=js["trapped_initial"])
     lines = [
         "# Accuracy against cost",
@@ -230,14 +240,17 @@ def write_report(a, cases, axes, table):
         f"{a.jobs} runs at a time on this machine's 2 cores; retention to t* = t/sqrt(2L/g) = {a.end:g}.",
         "Each axis changes one setting from the paper's; `gap` is the largest |difference| in retention "
         "(percentage points) from the axis' reference curve (marked *, its most accurate setting) over the "
-        "output times both share. Wall time is the evacuation loop's (SDF meshing excluded); rate is mobile "
-        "particle-steps per second. The seed rows are the noise floor a gap should be read against.",
+        "output times both share. `cpu s` is the CPU time of the whole `tpms_dem evacuate` process (reading the "
+        "scene, SDF meshing and grid for sdf walls, the run, its outputs), `cost ×` that over the axis' paper "
+        "setting: CPU time, because other runs shared the cores and stretched wall times unevenly. `wall s` is "
+        "the evacuation loop's wall time and `p-steps/s` mobile particle-steps per wall second, both as "
+        "measured under that load. The seed rows are the noise floor a gap should be read against.",
         "",
     ]
     for case in cases:
         lines += [f"## {case[0]}, k_c = {case[1]:g} kJ/m³", "",
-                  "| axis | setting | R(1) % | R(2) % | R(4) % | R(end) % | gap pp | wall s | p-steps/s | cost × |",
-                  "|---|---|---|---|---|---|---|---|---|---|"]
+                  "| axis | setting | R(1) % | R(2) % | R(4) % | R(end) % | gap pp | cpu s | cost × | wall s | p-steps/s |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
         for ax in axes:
             entries = [(label, rows[(case, ax, label)]) for c, x, label, _, _ in table if c == case and x == ax]
             refs = [r for _, r in entries if r["ref"]]
@@ -247,10 +260,10 @@ def write_report(a, cases, axes, table):
                 gap = float(np.max(np.abs(np.interp(grid, r["t"], r["p"]) - np.interp(grid, ref["t"], ref["p"]))))
                 at = [float(np.interp(m, r["t"], r["p"])) for m in MARKS]
                 r["gap"] = gap
-                base = rows[(case, ax, baseline(entries))]["wall"]
+                base = rows[(case, ax, baseline(entries))]["cpu"]
                 lines.append(f"| {ax} | {label}{' *' if r['ref'] else ''} | {at[0]:.2f} | {at[1]:.2f} | {at[2]:.2f} | "
-                             f"{r['p'][-1]:.2f} | {gap:.2f} | {r['wall']:.1f} | {r['rate']:.3g} | "
-                             f"{r['wall'] / base:.2f} |")
+                             f"{r['p'][-1]:.2f} | {gap:.2f} | {r['cpu']:.1f} | {r['cpu'] / base:.2f} | "
+                             f"{r['wall']:.1f} | {r['rate']:.3g} |")
                 if r["leaked"]:
                     lines[-1] += f" ({r['leaked']} leaked)"
         lines.append("")
@@ -262,14 +275,14 @@ def write_report(a, cases, axes, table):
         ax = axs[0][k]
         for axis in axes:
             pts = [(rows[(case, axis, label)], label) for c, x, label, _, _ in table if c == case and x == axis]
-            base = rows[(case, axis, baseline([(label, r) for r, label in pts]))]["wall"]
-            xs = [r["wall"] / base for r, _ in pts]
+            base = rows[(case, axis, baseline([(label, r) for r, label in pts]))]["cpu"]
+            xs = [r["cpu"] / base for r, _ in pts]
             ys = [r["gap"] for r, _ in pts]
             ax.plot(xs, ys, "o-", label=axis, alpha=0.8)
             for (r, label), x, y in zip(pts, xs, ys):
                 ax.annotate(label.replace(" (paper)", ""), (x, y), fontsize=6, alpha=0.7)
         ax.set_xscale("log")
-        ax.set_xlabel("wall time / the paper's setting")
+        ax.set_xlabel("CPU time / the paper's setting")
         ax.set_ylabel("largest gap to the axis reference (pp)")
         ax.set_title(f"{case[0]}, k_c = {case[1]:g} kJ/m³")
         ax.grid(alpha=0.3)
