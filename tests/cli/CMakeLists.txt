@@ -19,3 +19,6 @@ add_test(NAME tpms_dem_contact_curve_matches_spec
 add_test(NAME tpms_dem_import_liggghts
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_import.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
 set_tests_properties(tpms_dem_import_liggghts PROPERTIES TIMEOUT 300)
+add_test(NAME tpms_dem_cost_switches_change_no_bit
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_switches.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(tpms_dem_cost_switches_change_no_bit PROPERTIES TIMEOUT 300)
