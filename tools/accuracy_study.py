@@ -267,12 +267,23 @@ def write_report(a, cases, axes, table):
                 if r["leaked"]:
                     lines[-1] += f" ({r['leaked']} leaked)"
         lines.append("")
+    # Hand-written findings between the markers survive a rerun.
+    findings = "<!-- findings -->\n<!-- /findings -->"
+    if os.path.exists(a.doc):
+        old = open(a.doc).read()
+        if "<!-- findings -->" in old and "<!-- /findings -->" in old:
+            findings = old[old.index("<!-- findings -->"):old.index("<!-- /findings -->") + len("<!-- /findings -->")]
+    lines[2:2] = [findings, ""]
     with open(a.doc, "w") as f:
         f.write("\n".join(lines) + "\n")
 
-    fig, axs = plt.subplots(1, len(cases), figsize=(5 * len(cases), 4.2), squeeze=False)
+    ncols = min(2, len(cases))
+    nrows = (len(cases) + ncols - 1) // ncols
+    fig, axs = plt.subplots(nrows, ncols, figsize=(7 * ncols, 5 * nrows), squeeze=False)
+    for ax in axs.flat[len(cases):]:
+        ax.set_visible(False)
     for k, case in enumerate(cases):
-        ax = axs[0][k]
+        ax = axs.flat[k]
         for axis in axes:
             pts = [(rows[(case, axis, label)], label) for c, x, label, _, _ in table if c == case and x == axis]
             base = rows[(case, axis, baseline([(label, r) for r, label in pts]))]["cpu"]
@@ -280,7 +291,8 @@ def write_report(a, cases, axes, table):
             ys = [r["gap"] for r, _ in pts]
             ax.plot(xs, ys, "o-", label=axis, alpha=0.8)
             for (r, label), x, y in zip(pts, xs, ys):
-                ax.annotate(label.replace(" (paper)", ""), (x, y), fontsize=6, alpha=0.7)
+                if y > 0.5 or x > 1.5 or x < 0.7:  # the rest sit at the paper's point
+                    ax.annotate(label.replace(" (paper)", ""), (x, y), fontsize=7, alpha=0.8)
         ax.set_xscale("log")
         ax.set_xlabel("CPU time / the paper's setting")
         ax.set_ylabel("largest gap to the axis reference (pp)")

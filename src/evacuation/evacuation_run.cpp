@@ -122,9 +122,9 @@ class Run {
     if (const std::size_t added = leaks_.look(s); added > 0) {
       leaks_.save(dir_);
       std::fprintf(stderr,
-                   "\ntpms_dem: warning: %zu more trapped particle(s) passed through the wall to the far "
-                   "side of the shell by t*=%.3f (%zu in all, ids in %s): the wall is too thin or too "
-                   "porous for these impacts\n",
+                   "\ntpms_dem: warning: %zu more trapped particle(s) reached the far side of the shell by "
+                   "t*=%.3f (%zu in all, ids in %s): through a wall too thin or too porous for the "
+                   "impacts, or around the wall's end along an open face of the cell\n",
                    added, rows_.back().t_norm, leaks_.ids().size(), (dir_ / "leaked_ids.txt").c_str());
     }
     snapshots_.push_back(write_snapshot(dir_, s));

@@ -1,8 +1,10 @@
 #pragma once
-// Leakage through the wall (issue 5 hard cases): a trapped particle whose centre reaches the
-// far side of the shell (the region carving deleted) went through the wall, which is too
-// thin, or too porous, for the impacts. Looked for at every output; each such particle is
-// counted once, listed in the run directory and reported, never silent.
+// Leakage (issue 5 hard cases): a trapped particle whose centre reaches the far side of the
+// shell (the region carving deleted) went through the wall, which is too thin or too porous
+// for the impacts, or around its end: a sphere whose centre stays just inside an open face of
+// the cell can slide along the face over the wall's cut end (docs/ACCURACY.md: cohesive
+// spheres on SDF walls do). Looked for at every output; each such particle is counted once,
+// listed in the run directory and reported, never silent.
 #include <cstdint>
 #include <filesystem>
 #include <set>
