@@ -228,7 +228,7 @@ Simulation Simulation::restore(const std::filesystem::path& path,
         c.wall[k] >= static_cast<int>(n_walls))
       r.fail();
   validate(cfg.material);
-  l.index(p);
+  l.index(p, threads);
   c.index(static_cast<int>(p.n_mobile));
   sim.state_.walls = std::move(walls);
   sim.start(false);

@@ -49,19 +49,24 @@ class ContactForces final : public ForceKernel {
 #pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
     reduction(min : bad_pair, bad_wall)
     {
-      // Each pair once, from its first particle. Each thread takes a contiguous range of
-      // blocks (pair_list.hpp): their pairs and wall contacts; once every thread is done, it
-      // adds the shares of crossing pairs to its particles.
+      // Each pair once, from its first particle. The threads take the blocks (pair_list.hpp)
+      // one at a time, as each finishes its last: their pairs and wall contacts (a core
+      // that runs slower for a while, as a shared machine's often do, then does fewer
+      // blocks instead of holding the other up at the barrier). Once every block is done,
+      // each particle gets the shares of its crossing pairs, again block by block.
       const int thread = omp_get_thread_num(), nt = omp_get_num_threads();
-      const int lo = std::min(n_mobile, n_blocks * thread / nt * block);
-      const int hi = std::min(n_mobile, n_blocks * (thread + 1) / nt * block);
-      for (int a = lo; a < hi; a += block)
-        pair_forces(s, a, std::min(a + block, hi), update, record, bad_pair);
-      if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
+#pragma omp for schedule(dynamic, 1) nowait
+      for (int b = 0; b < n_blocks; ++b) {
+        const int lo = b * block, hi = std::min(n_mobile, lo + block);
+        pair_forces(s, lo, hi, update, record, bad_pair);
+        if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
+      }
       const std::size_t n_frozen = s.frozen_pairs.size();
       if (n_frozen > 0) frozen_pair_forces(s, n_frozen * thread / nt, n_frozen * (thread + 1) / nt);
 #pragma omp barrier
-      for (int i = lo; i < hi; ++i) complete(s, i, kick);
+#pragma omp for schedule(dynamic, 1)
+      for (int b = 0; b < n_blocks; ++b)
+        for (int i = b * block, hi = std::min(n_mobile, i + block); i < hi; ++i) complete(s, i, kick);
     }
     return OverlapBreach{bad_pair == LLONG_MAX ? -1 : bad_pair,
                          bad_wall == LLONG_MAX ? -1 : bad_wall};

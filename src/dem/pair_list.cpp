@@ -75,6 +75,9 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
     part_begin[t] = lo;
     std::vector<int>& out_j = part_second[t];
     std::vector<Vec3>& out_s = part_shear[t];
+    const std::size_t expected = size() / nt + size() / (8 * nt);  // the last list's share, and room
+    out_j.reserve(expected);
+    out_s.reserve(expected);
     std::vector<int> row;
     for (int i = lo; i < hi; ++i) {
       row.clear();
@@ -109,22 +112,27 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
   for (int i = 0; i < n_mobile; ++i)
     std::fill(first.begin() + row_begin[i], first.begin() + row_begin[i + 1], i);
   force.clear();
-  index(p);
+  index(p, threads);
 }
 
-void PairList::index(const Particles& p) {
+void PairList::index(const Particles& p, int threads) {
   const int n_mobile = static_cast<int>(p.mobile_count());
   const std::size_t n_pairs = first.size();
   geometry.resize(n_pairs);
-  for (std::size_t k = 0; k < n_pairs; ++k) {
+  has_history.resize(n_pairs);
+  const long long n_pairs_ll = static_cast<long long>(n_pairs);
+#pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_max_threads()) \
+    if (n_mobile >= kParallelMin) schedule(static)
+  for (long long k = 0; k < n_pairs_ll; ++k) {
     const int i = first[k], j = second[k];
     geometry[k] = {p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
                    std::sqrt(1.0 / (p.inv_mass[i] + p.inv_mass[j]))};
+    has_history[k] = !shear[k].isZero(0.0);
   }
   row_start.assign(n_mobile + 1, 0);
   for (std::size_t k = 0; k < n_pairs; ++k) ++row_start[first[k] + 1];
   for (int i = 0; i < n_mobile; ++i) row_start[i + 1] += row_start[i];
-  const int n_blocks = std::max(2, 2 * ((n_mobile + 2 * kMaxPairBlock - 1) / (2 * kMaxPairBlock)));
+  const int n_blocks = std::max(2, (n_mobile + kMaxPairBlock - 1) / kMaxPairBlock);
   block_size = std::max(1, (n_mobile + n_blocks - 1) / n_blocks);
   auto crosses = [&](std::size_t k) {
     return second[k] < n_mobile && second[k] / block_size != first[k] / block_size;
@@ -137,10 +145,9 @@ void PairList::index(const Particles& p) {
   std::vector<int> fill(crossing_start.begin(), crossing_start.end() - 1);
   for (std::size_t k = 0; k < n_pairs; ++k)
     if (crosses(k)) crossing[fill[second[k]]++] = static_cast<int>(k);
-  has_history.resize(n_pairs);
-  for (std::size_t k = 0; k < n_pairs; ++k) has_history[k] = !shear[k].isZero(0.0);
-  force_j.assign(n_pairs, Vec3::Zero());
-  torque_j.assign(n_pairs, Vec3::Zero());
+  // Every force computation writes the shares of every crossing pair before it reads them.
+  force_j.resize(n_pairs);
+  torque_j.resize(n_pairs);
   if (force.size() != n_pairs) force.assign(n_pairs, Vec3::Zero());
 }
 

@@ -13,12 +13,14 @@
 
 namespace tpms::dem {
 
-// The force kernels go through the first particles in blocks of equal size, an even number
-// of them (for two threads) of at most kMaxPairBlock particles: a pair whose second particle
-// lies in the same block adds its share straight to that particle; one reaching into a later
-// block is a crossing pair and leaves its share for a gather after all blocks. The blocks
-// depend on the particle count only, never on the thread count.
-inline constexpr int kMaxPairBlock = 8192;
+// The force kernels go through the first particles in blocks of equal size, at least two
+// of at most kMaxPairBlock particles: a pair whose second particle lies in the same block
+// adds its share straight to that particle; one reaching into a later block is a crossing
+// pair and leaves its share for a gather after all blocks. The blocks depend on the particle
+// count only, never on the thread count. Small enough that threads taking them one at a
+// time end close together (11 blocks for the 45 000-sphere benchmark bed), large enough
+// that most pairs stay within their block.
+inline constexpr int kMaxPairBlock = 4096;
 
 class PairList {
  public:
@@ -31,7 +33,7 @@ class PairList {
   // Recomputes row_start, crossing and geometry from first and second, has_history from
   // shear, and sizes the force arrays (after build or a restore; force keeps its values if
   // its size is right).
-  void index(const Particles& p);
+  void index(const Particles& p, int threads);
   // Pairs [row_start[i], row_start[i+1]) have first == i (i < mobile count).
   std::vector<int> first, second, row_start;
   int block_size = 1;  // first particles per block

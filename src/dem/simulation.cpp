@@ -171,8 +171,8 @@ void Simulation::step(std::int64_t n) {
     double max_d2 = 0.0, max_v2 = 0.0;
     double probe = 0.0;  // stays 0 while every coordinate is finite, NaN otherwise
     long long newly_removed = 0;
-#pragma omp parallel for num_threads(s.threads) if (n_mobile >= kParallelMin) schedule(static) \
-    reduction(max : max_d2, max_v2) reduction(+ : probe, newly_removed)
+#pragma omp parallel for num_threads(s.threads) if (n_mobile >= kParallelMin) \
+    schedule(dynamic, kMaxPairBlock) reduction(max : max_d2, max_v2) reduction(+ : probe, newly_removed)
     for (int i = 0; i < n_mobile; ++i) {
       p.v[i] += dtf * p.inv_mass[i] * p.force[i];
       p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
