@@ -6,7 +6,13 @@
 //   dem_bench run --data FILE [--kc J/m3] [--threads N] [--steps 2000] [--sjkr-kernel]
 //       runs the bed with the identical contact law and prints particle-steps per second of
 //       the time loop (set-up excluded, as LIGGGHTS' "Loop time").
+//   dem_bench cores [--threads N]
+//       each of N threads does the same fixed arithmetic (vector multiply-adds, no memory
+//       traffic) and the seconds are printed: what the machine's cores deliver together at
+//       that moment, the ceiling for any code's thread scaling there.
 #include <CLI/CLI.hpp>
+#include <omp.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -97,6 +103,29 @@ int run_bed(const std::string& path, double kc, int threads, int steps, bool sjk
   return 0;
 }
 
+// Sixteen independent multiply-add chains (vectorised), so the loop is bound by the core's
+// arithmetic throughput, as the contact law's lanes are.
+__attribute__((target_clones("avx512f", "avx2", "default"))) double arithmetic(long n) {
+  double a[16];
+  for (int k = 0; k < 16; ++k) a[k] = 1.0 + k * 1e-9;
+  for (long i = 0; i < n; ++i)
+    for (int k = 0; k < 16; ++k) a[k] = a[k] * 0.9999999 + 1e-9;
+  double sum = 0;
+  for (double v : a) sum += v;
+  return sum;
+}
+
+int time_cores(int threads) {
+  constexpr long kIterations = 200'000'000;
+  double sum = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+#pragma omp parallel num_threads(threads) reduction(+ : sum)
+  sum += arithmetic(kIterations);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("threads %d seconds %.4f checksum %.6f\n", threads, seconds, sum / threads);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,9 +145,12 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads");
   run->add_option("--steps", steps, "steps to time");
   run->add_flag("--sjkr-kernel", sjkr, "use the SJKR kernel even at k_c = 0");
+  auto* cores = app.add_subcommand("cores", "time the same arithmetic on each of N threads");
+  cores->add_option("--threads", threads, "OpenMP threads");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*bed) return make_bed(out, count, bed_steps);
+    if (*cores) return time_cores(threads);
     return run_bed(data, kc, threads, steps, sjkr);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dem_bench: %s\n", e.what());

@@ -14,6 +14,8 @@
 # "engine, sjkr kernel" runs k_c = 0 through the cohesion kernel (k_c = 1e-200 J/m³: a force
 # below the last bit of any contact force, the same trajectory): its difference to the
 # k_c = 0 row is what computing an absent effect would cost.
+# Each repeat also times `dem_bench cores`, the same arithmetic on one and on two threads:
+# what two cores of the machine deliver at that time, the ceiling of any code's scaling.
 #
 # The last line: speedup_vs_liggghts_1thread=<x> speedup_2threads_vs_1=<y>, each the
 # smaller of its k_c = 0 and k_c = 35 kJ/m³ values.
@@ -96,7 +98,7 @@ liggghts_run() {  # kc processes → loop seconds
 
 echo "bed: $bed ($n spheres, sha256 $(sha256sum "$bed" | cut -c1-16)...), $steps steps, $repeats repeats"
 echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'); GOMP_SPINCOUNT=$GOMP_SPINCOUNT; load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
-declare -A times
+declare -A times cores
 configs=("engine 0 1" "liggghts 0 1" "engine 0 1 sjkr" "engine 35000 1" "liggghts 35000 1"
          "engine 0 2" "liggghts 0 2" "engine 0 2 sjkr" "engine 35000 2" "liggghts 35000 2")
 for ((r = 1; r <= repeats; ++r)); do
@@ -108,6 +110,9 @@ for ((r = 1; r <= repeats; ++r)); do
       t=$(liggghts_run "$kc" "$threads")
     fi
     times[$c]="${times[$c]:-} $t"
+  done
+  for threads in 1 2; do
+    cores[$threads]="${cores[$threads]:-} $("$bench" cores --threads "$threads" | sed -E 's/.* seconds ([0-9.]+) .*/\1/')"
   done
   echo "repeat $r of $repeats done (load average $(cut -d' ' -f1-3 /proc/loadavg))"
 done
@@ -129,6 +134,11 @@ for c in "${configs[@]}"; do
   printf "%-20s %6s %7s  %-30s %8s %8s %18s %12s\n" "$name" "$kc" "$threads" "${times[$c]# }" "$least" "$med" "${rates[$c]}" "$rel"
 done
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
+# The machine's own ceiling at the time: the same arithmetic on each of two threads against
+# one (2.00 where the second core is a full core; shared virtual machines often give less).
+echo "two cores on pure arithmetic (dem_bench cores, each repeat): 1 thread${cores[1]} s; 2 threads${cores[2]} s;" \
+  "they deliver $(ratio "$(echo "${cores[1]}" | median | awk '{print 2 * $1}')" "$(echo "${cores[2]}" | median)")× one core" \
+  "(LIGGGHTS: 2 processes vs 1 at k_c = 0: $(ratio "${rates["liggghts 0 2"]}" "${rates["liggghts 0 1"]}")×, at 35 kJ/m³: $(ratio "${rates["liggghts 35000 2"]}" "${rates["liggghts 35000 1"]}")×)"
 
 x=1e300 y=1e300
 for kc in 0 35000; do
