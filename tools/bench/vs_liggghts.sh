@@ -24,7 +24,7 @@
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
-build=${BUILD:-$root/build-dem}
+build=$(realpath -m "${BUILD:-$root/build-dem}")  # absolute: LIGGGHTS runs in another folder
 steps=${STEPS:-2000}
 repeats=${REPEATS:-3}
 out=$build/bench
