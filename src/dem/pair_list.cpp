@@ -120,10 +120,9 @@ void PairList::index(const Particles& p, int threads) {
   const std::size_t n_pairs = first.size();
   geometry.resize(n_pairs);
   has_history.resize(n_pairs);
-  const long long n_pairs_ll = static_cast<long long>(n_pairs);
 #pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_max_threads()) \
     if (n_mobile >= kParallelMin) schedule(static)
-  for (long long k = 0; k < n_pairs_ll; ++k) {
+  for (std::size_t k = 0; k < n_pairs; ++k) {
     const int i = first[k], j = second[k];
     geometry[k] = {p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
                    std::sqrt(1.0 / (p.inv_mass[i] + p.inv_mass[j]))};
