@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/block_pipeline.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/engine_state.hpp"
 
@@ -46,33 +47,35 @@ class ContactForces final : public ForceKernel {
     const int n_blocks = (n_mobile + block - 1) / block;
     long long bad_pair = LLONG_MAX, bad_wall = LLONG_MAX;
 
+    pipeline_.reset(n_blocks);
 #pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
     reduction(min : bad_pair, bad_wall)
     {
-      // Each pair once, from its first particle. The threads take the blocks (pair_list.hpp)
-      // one at a time, as each finishes its last: their pairs and wall contacts (a core
-      // that runs slower for a while, as a shared machine's often do, then does fewer
-      // blocks instead of holding the other up at the barrier). Once every block is done,
-      // each particle gets the shares of its crossing pairs, again block by block.
-      const int thread = omp_get_thread_num(), nt = omp_get_num_threads();
-#pragma omp for schedule(dynamic, 1) nowait
-      for (int b = 0; b < n_blocks; ++b) {
-        const int lo = b * block, hi = std::min(n_mobile, lo + block);
-        pair_forces(s, lo, hi, update, record, bad_pair);
-        if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
-      }
+      // Each pair once, from its first particle, block by block (block_pipeline.hpp): a
+      // block's pairs and wall contacts, and, once every block up to it is done, the
+      // completion of its particles' forces.
+      pipeline_.run(
+          [&](int b) {
+            const int lo = b * block, hi = std::min(n_mobile, lo + block);
+            pair_forces(s, lo, hi, update, record, bad_pair);
+            if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
+          },
+          [&](int b) {
+            for (int i = b * block, hi = std::min(n_mobile, i + block); i < hi; ++i) complete(s, i, kick);
+          });
       const std::size_t n_frozen = s.frozen_pairs.size();
-      if (n_frozen > 0) frozen_pair_forces(s, n_frozen * thread / nt, n_frozen * (thread + 1) / nt);
-#pragma omp barrier
-#pragma omp for schedule(dynamic, 1)
-      for (int b = 0; b < n_blocks; ++b)
-        for (int i = b * block, hi = std::min(n_mobile, i + block); i < hi; ++i) complete(s, i, kick);
+      if (n_frozen > 0) {
+        const std::size_t thread = omp_get_thread_num(), nt = omp_get_num_threads();
+        frozen_pair_forces(s, n_frozen * thread / nt, n_frozen * (thread + 1) / nt);
+      }
     }
     return OverlapBreach{bad_pair == LLONG_MAX ? -1 : bad_pair,
                          bad_wall == LLONG_MAX ? -1 : bad_wall};
   }
 
  private:
+  BlockPipeline pipeline_;
+
   // Particle i's force and torque: the shares of the pairs within its block (already in
   // P.force, P.torque, summed in pair order), then those of its crossing pairs in pair order,
   // its wall contacts and gravity. The blocks do not depend on the thread count, nor does
