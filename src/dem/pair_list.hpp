@@ -16,10 +16,10 @@ namespace tpms::dem {
 // The force kernels go through the first particles in blocks of equal size, at least two
 // of at most kMaxPairBlock particles: a pair whose second particle lies in the same block
 // adds its share straight to that particle; one reaching into a later block is a crossing
-// pair and leaves its share for a gather after all blocks. The blocks depend on the particle
-// count only, never on the thread count. Small enough that threads taking them one at a
-// time end close together (11 blocks for the 45 000-sphere benchmark bed), large enough
-// that most pairs stay within their block.
+// pair and leaves its share for that block's completion (block_pipeline.hpp). The blocks
+// depend on the particle count only, never on the thread count. Small enough that threads
+// taking them one at a time end close together (11 blocks for the 45 000-sphere benchmark
+// bed), large enough that most pairs stay within their block.
 inline constexpr int kMaxPairBlock = 4096;
 
 class PairList {
