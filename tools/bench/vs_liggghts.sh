@@ -9,7 +9,8 @@
 # when k_c > 0, the same law on the five plane walls) for k_c = 0 and 35 kJ/m³, on 1 and 2
 # threads (LIGGGHTS 3.8.0 as packaged has no OpenMP package: 2 MPI processes, the box cut
 # in two along x), REPEATS times with the runs of both codes interleaved so that other load
-# on the machine falls on both, and prints the medians as particle-steps per second (and the
+# on the machine falls on both, each 1-thread run right before its 2-thread twin (so that a
+# slow spell of the machine falls on both sides of the thread ratio), and prints the medians as particle-steps per second (and the
 # fastest repeat, the best guide when other load was present).
 # "engine, sjkr kernel" runs k_c = 0 through the cohesion kernel (k_c = 1e-200 J/m³: a force
 # below the last bit of any contact force, the same trajectory): its difference to the
@@ -20,13 +21,13 @@
 # The last line: speedup_vs_liggghts_1thread=<x> speedup_2threads_vs_1=<y>, each the
 # smaller of its k_c = 0 and k_c = 35 kJ/m³ values.
 #
-# Environment: BUILD (build directory, default build-dem), STEPS (2000), REPEATS (3).
+# Environment: BUILD (build directory, default build-dem), STEPS (2000), REPEATS (5).
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(realpath -m "${BUILD:-$root/build-dem}")  # absolute: LIGGGHTS runs in another folder
 steps=${STEPS:-2000}
-repeats=${REPEATS:-3}
+repeats=${REPEATS:-5}
 out=$build/bench
 mkdir -p "$out"
 
@@ -101,8 +102,12 @@ echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'); GOMP_SPI
 declare -A times cores
 configs=("engine 0 1" "liggghts 0 1" "engine 0 1 sjkr" "engine 35000 1" "liggghts 35000 1"
          "engine 0 2" "liggghts 0 2" "engine 0 2 sjkr" "engine 35000 2" "liggghts 35000 2")
+order=()  # the run order: each 1-thread configuration, then the same on 2 threads
+for c in "${configs[@]}"; do
+  [[ $c == *" 1"* ]] && order+=("$c" "${c/ 1/ 2}")
+done
 for ((r = 1; r <= repeats; ++r)); do
-  for c in "${configs[@]}"; do
+  for c in "${order[@]}"; do
     read -r code kc threads kernel <<<"$c"
     if [[ $code == engine ]]; then
       t=$(engine "$kc" "$threads" ${kernel:+--sjkr-kernel})
