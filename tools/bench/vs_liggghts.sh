@@ -10,8 +10,9 @@
 # threads (LIGGGHTS 3.8.0 as packaged has no OpenMP package: 2 MPI processes, the box cut
 # in two along x), REPEATS times with the runs of both codes interleaved so that other load
 # on the machine falls on both, each 1-thread run right before its 2-thread twin (so that a
-# slow spell of the machine falls on both sides of the thread ratio), and prints the medians as particle-steps per second (and the
-# fastest repeat, the best guide when other load was present).
+# slow spell of the machine falls on both sides of the thread ratio), and prints the medians
+# as particle-steps per second (and the fastest repeat, the best guide when other load was
+# present).
 # "engine, sjkr kernel" runs k_c = 0 through the cohesion kernel (k_c = 1e-200 J/m³: a force
 # below the last bit of any contact force, the same trajectory): its difference to the
 # k_c = 0 row is what computing an absent effect would cost.
@@ -104,7 +105,8 @@ configs=("engine 0 1" "liggghts 0 1" "engine 0 1 sjkr" "engine 35000 1" "liggght
          "engine 0 2" "liggghts 0 2" "engine 0 2 sjkr" "engine 35000 2" "liggghts 35000 2")
 order=()  # the run order: each 1-thread configuration, then the same on 2 threads
 for c in "${configs[@]}"; do
-  [[ $c == *" 1"* ]] && order+=("$c" "${c/ 1/ 2}")
+  read -r code kc threads kernel <<<"$c"
+  [[ $threads == 1 ]] && order+=("$c" "$code $kc 2${kernel:+ $kernel}")
 done
 for ((r = 1; r <= repeats; ++r)); do
   for c in "${order[@]}"; do
