@@ -151,7 +151,7 @@ class Run {
     auto old_int = std::signal(SIGINT, on_stop_signal);
     auto old_term = std::signal(SIGTERM, on_stop_signal);
     start_ = last_checkpoint_ = std::chrono::steady_clock::now();
-    ProgressBar bar("evacuate");
+    ProgressBar bar("evacuate", static_cast<double>(sim_->step_count()) / static_cast<double>(total));
     RunResult result;
     result.run_dir = dir_;
     while (sim_->step_count() < total) {

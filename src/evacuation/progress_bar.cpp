@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace tpms::evacuation {
 namespace {
@@ -21,33 +20,41 @@ std::string format_duration(double s) {
 
 }  // namespace
 
-ProgressBar::ProgressBar(std::string label)
-    : label_(std::move(label)), active_(::isatty(STDERR_FILENO) != 0),
-      start_(std::chrono::steady_clock::now()), last_(start_ - std::chrono::seconds(1)) {}
+ProgressBar::ProgressBar(std::string label, double start_fraction, std::FILE* out,
+                         std::chrono::milliseconds log_every)
+    : label_(std::move(label)), start_fraction_(std::clamp(start_fraction, 0.0, 1.0)), out_(out),
+      terminal_(::isatty(::fileno(out)) != 0),
+      interval_(terminal_ ? std::chrono::milliseconds(250) : log_every),
+      start_(std::chrono::steady_clock::now()), last_(terminal_ ? start_ - interval_ : start_) {}
 
 ProgressBar::~ProgressBar() { finish(); }
 
-void ProgressBar::update(double fraction, const std::string& text, bool force) {
-  if (!active_) return;
+void ProgressBar::update(double fraction, const std::string& text) {
   const auto now = std::chrono::steady_clock::now();
-  if (!force && now - last_ < std::chrono::milliseconds(250)) return;
+  if (now - last_ < interval_) return;
   last_ = now;
   fraction = std::clamp(fraction, 0.0, 1.0);
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double done_here = fraction - start_fraction_;
+  const std::string eta =
+      done_here > 0.0 ? format_duration(elapsed * (1.0 - fraction) / done_here) : std::string("?");
+  if (!terminal_) {
+    std::fprintf(out_, "%s %5.1f%% %s ETA %s\n", label_.c_str(), 100.0 * fraction, text.c_str(), eta.c_str());
+    std::fflush(out_);
+    return;
+  }
   constexpr int kWidth = 24;
   const int filled = static_cast<int>(fraction * kWidth);
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
-  const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const std::string eta =
-      fraction > 0.0 ? format_duration(elapsed * (1.0 - fraction) / fraction) : std::string("?");
-  std::fprintf(stderr, "\r%s [%s] %5.1f%% %s ETA %s\033[K", label_.c_str(), bar.c_str(),
-               100.0 * fraction, text.c_str(), eta.c_str());
-  std::fflush(stderr);
+  std::fprintf(out_, "\r%s [%s] %5.1f%% %s ETA %s\033[K", label_.c_str(), bar.c_str(), 100.0 * fraction,
+               text.c_str(), eta.c_str());
+  std::fflush(out_);
   drawn_ = true;
 }
 
 void ProgressBar::finish() {
-  if (drawn_) std::fprintf(stderr, "\n");
+  if (drawn_) std::fprintf(out_, "\n");
   drawn_ = false;
 }
 
