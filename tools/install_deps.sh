@@ -11,4 +11,4 @@ $SUDO apt-get install -y --no-install-recommends \
   libopenvdb-dev libtbb-dev libhdf5-dev \
   libgtest-dev libcli11-dev libtomlplusplus-dev \
   python3 python3-numpy python3-matplotlib python3-h5py \
-  liggghts admesh prusa-slicer xvfb xauth paraview python3-paraview
+  liggghts admesh prusa-slicer xvfb xauth paraview python3-paraview strace

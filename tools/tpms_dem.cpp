@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <thread>
@@ -26,6 +27,18 @@ namespace fs = std::filesystem;
 using namespace tpms;
 
 namespace {
+
+// Waiting OpenMP threads spin only briefly (10 000 rounds) before they sleep. libgomp's
+// default spins up to 300 000 rounds at every barrier, which stalls a 2-thread run whenever
+// anything else wants a core: the default scene beside a 2-thread run went 1.3e6 p-steps/s
+// with the default and 7.3e6 with this (2026-12-13). libgomp reads the setting when it is
+// loaded, before main, so the program sets it and starts itself again, once; a wait policy
+// the user set (OMP_WAIT_POLICY or GOMP_SPINCOUNT) is kept as it is.
+void spin_briefly_when_waiting(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr) return;
+  ::setenv("GOMP_SPINCOUNT", "10000", 1);
+  ::execv("/proc/self/exe", argv);  // returns only if it failed: then run with the default
+}
 
 std::string command_line(int argc, char** argv) {
   std::string s;
@@ -319,6 +332,7 @@ int run_contact_curve(const std::string& kcs, const std::string& config_path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  spin_briefly_when_waiting(argv);
   CLI::App app{"tpms_dem: powder evacuation from TPMS cells (DEM)"};
   app.require_subcommand(1);
   const std::string prov = provenance(argc, argv);

@@ -6,6 +6,8 @@ set_tests_properties(tpms_mesh_stl_accepted_by_admesh_and_prusa_slicer PROPERTIE
 set(TEST_SCENE ${PROJECT_SOURCE_DIR}/data/scenes/test_small.toml)
 add_test(NAME tpms_dem_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_errors.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+add_test(NAME tpms_dem_waiting_threads_spin_briefly
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_spin_wait.sh $<TARGET_FILE:tpms_dem_cli>)
 add_test(NAME tpms_dem_kill_and_resume_gives_the_same_retention
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_resume.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
 set_tests_properties(tpms_dem_kill_and_resume_gives_the_same_retention PROPERTIES TIMEOUT 600)
