@@ -55,6 +55,9 @@ AXES = {
                  ("unreachable wall kept", {"keep_unreachable_wall": True}, False)],
     "seed": [("seed 1", {}, True), ("seed 2", {"seed": 2}, False), ("seed 3", {"seed": 3}, False)],
 }
+# Where runs, report and figure go unless told; the report's command line names any other.
+DEFAULT_PATHS = {"out": os.path.join(ROOT, "out", "accuracy"), "doc": os.path.join(ROOT, "docs", "ACCURACY.md"),
+                 "png": os.path.join(ROOT, "docs", "accuracy.png")}
 BED_KEYS = ("type", "cells_dp", "shell", "seed", "keep_unreachable_wall")
 
 
@@ -126,15 +129,15 @@ def retention(run_dir):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "accuracy"))
+    ap.add_argument("--out", default=DEFAULT_PATHS["out"])
     ap.add_argument("--cases", default="schwarz_p:0,schwarz_p:35,gyroid:0,gyroid:35")
     ap.add_argument("--axes", default=",".join(AXES))
     ap.add_argument("--cells-dp", type=int, default=24, help="reference cell size in d_p (4 d_p shell: >= 24)")
     ap.add_argument("--end", type=float, default=4.125, help="end time, t/sqrt(2L/g)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--tpms-dem", default=os.path.join(ROOT, "build", "tools", "tpms_dem"))
-    ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "ACCURACY.md"))
-    ap.add_argument("--png", default=os.path.join(ROOT, "docs", "accuracy.png"))
+    ap.add_argument("--doc", default=DEFAULT_PATHS["doc"])
+    ap.add_argument("--png", default=DEFAULT_PATHS["png"])
     a = ap.parse_args()
     cases = []
     for c in a.cases.split(","):
@@ -204,7 +207,7 @@ def main():
             done += 1
             print(f"accuracy_study: {done}/{len(order)} runs done ({key}), {time.time() - t0:.0f} s", flush=True)
 
-    write_report(a, {k: ap.get_default(k) for k in ("out", "doc", "png")}, cases, axes, table)
+    write_report(a, cases, axes, table)
 
 
 def baseline(entries):
@@ -215,7 +218,7 @@ def baseline(entries):
     return entries[0][0]
 
 
-def write_report(a, ap_defaults, cases, axes, table):
+def write_report(a, cases, axes, table):
     rows = {}
     for case, ax, label, ref, key in table:
         d = os.path.join(a.out, "runs", key)
@@ -234,8 +237,8 @@ def write_report(a, ap_defaults, cases, axes, table):
             f"--{k.replace('_', '-')} {v}" for k, v in (("cases", ",".join(f"{c[0]}:{c[1]:g}" for c in cases)),
                                                          ("axes", ",".join(axes)), ("cells_dp", a.cells_dp),
                                                          ("end", a.end), ("jobs", a.jobs))) +
-        "".join(f" --{k} {os.path.relpath(os.path.abspath(getattr(a, k)), ROOT)}" for k in ("out", "doc", "png")
-                if os.path.abspath(getattr(a, k)) != ap_defaults[k]) + "`.",
+        "".join(f" --{k} {os.path.relpath(os.path.abspath(getattr(a, k)), ROOT)}" for k in DEFAULT_PATHS
+                if os.path.abspath(getattr(a, k)) != DEFAULT_PATHS[k]) + "`.",
         "",
         f"Reference scene: a {a.cells_dp} d_p cell, 4 d_p level-set shell, the paper's material and protocol "
         "(SPEC 1, 5), particle walls, one thread per run, "
