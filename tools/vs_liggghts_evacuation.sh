@@ -4,29 +4,58 @@
 # retention curves side by side (issue 4 acceptance: particles vs LIGGGHTS within 3
 # percentage points at every output time).
 #   tools/vs_liggghts_evacuation.sh [scene config] [work dir]
+# Environment (all optional):
+#   SCENE         an existing scene file to run instead of packing the config's (then the
+#                 config argument is not read)
+#   KC, STEPS, OUTPUT_EVERY   k_c (kJ/m^3), steps and steps between outputs for both codes
+#                 (default: the scene's run)
+#   NP            LIGGGHTS MPI processes (default 1)
+#   SDF           0: no --wall sdf run
+#   MAX_PP        the exit status is 1 when particles and LIGGGHTS differ by more (default 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 config=${1:-data/scenes/default.toml}
 work=${2:-out/vs_liggghts}
+np=${NP:-1}
 bin=build/tools/tpms_dem
 [ -x "$bin" ] || tools/build.sh
 command -v liggghts >/dev/null || { echo "liggghts not found (apt-get install liggghts)" >&2; exit 1; }
+if [[ $np -gt 1 ]]; then
+  command -v mpirun >/dev/null || { echo "NP=$np needs mpirun (Debian package 'liggghts' brings it)" >&2; exit 1; }
+fi
+run_options=()
+[[ -n ${KC:-} ]] && run_options+=(--kc "$KC")
+[[ -n ${STEPS:-} ]] && run_options+=(--steps "$STEPS")
+[[ -n ${OUTPUT_EVERY:-} ]] && run_options+=(--output-every "$OUTPUT_EVERY")
+scene=$work/scene.h5
+if [[ -n ${SCENE:-} ]]; then
+  [[ -f $SCENE ]] || { echo "SCENE=$SCENE: no such scene file" >&2; exit 1; }
+  case $(realpath "$SCENE") in
+    "$(realpath -m "$work")"/*) echo "SCENE=$SCENE lies in the work dir $work, which is cleared first" >&2; exit 1 ;;
+  esac
+  scene=$SCENE
+fi
 rm -rf "$work"; mkdir -p "$work"
-"$bin" pack --config "$config" --out "$work/scene.h5"
-"$bin" export --liggghts --scene "$work/scene.h5" --out "$work/liggghts"
-# One core each: LIGGGHTS alongside the two tpms_dem runs, one after the other.
-(cd "$work/liggghts" && /usr/bin/time -f "%e" -o wall_seconds liggghts -in in.evacuate > log.liggghts 2>&1) &
+[[ -n ${SCENE:-} ]] || "$bin" pack --config "$config" --out "$scene"
+"$bin" export --liggghts --scene "$scene" --out "$work/liggghts" "${run_options[@]}"
+launch=(liggghts)
+[[ $np -gt 1 ]] && launch=(mpirun --allow-run-as-root -np "$np" liggghts)
+# LIGGGHTS alongside the tpms_dem runs (one thread each), one after the other.
+(cd "$work/liggghts" && /usr/bin/time -f "%e" -o wall_seconds "${launch[@]}" -in in.evacuate > log.liggghts 2>&1) &
 lig=$!
-"$bin" evacuate --scene "$work/scene.h5" --out "$work/particles" --wall particles --threads 1 > "$work/particles.log"
-"$bin" evacuate --scene "$work/scene.h5" --out "$work/sdf" --wall sdf --threads 1 > "$work/sdf.log"
+"$bin" evacuate --scene "$scene" --out "$work/particles" --wall particles --threads 1 "${run_options[@]}" > "$work/particles.log"
+if [[ ${SDF:-1} != 0 ]]; then
+  "$bin" evacuate --scene "$scene" --out "$work/sdf" --wall sdf --threads 1 "${run_options[@]}" > "$work/sdf.log"
+fi
 wait "$lig" || { echo "LIGGGHTS failed, see $work/liggghts/log.liggghts" >&2; exit 1; }
-/usr/bin/python3 - "$work" <<'PY'
-import csv, json, sys
-work = sys.argv[1]
+/usr/bin/python3 - "$work" "${MAX_PP:-3}" <<'PY'
+import csv, json, os, sys
+work, max_pp = sys.argv[1], float(sys.argv[2])
+have_sdf = os.path.isdir(f"{work}/sdf")
 def rows(run):
     with open(f"{work}/{run}/retention.csv") as f:
         return {int(r["step"]): (float(r["t_norm"]), float(r["retention_percent"])) for r in csv.DictReader(f)}
-ours, sdf = rows("particles"), rows("sdf")
+ours, sdf = rows("particles"), rows("sdf") if have_sdf else {}
 n0 = int(json.load(open(f"{work}/particles/summary.json"))["trapped_initial"])
 lig = {0: 100.0}
 for line in open(f"{work}/liggghts/retention_liggghts.txt"):
@@ -43,11 +72,10 @@ for step in sorted(ours):
     d = p - l if l is not None else float("nan")
     worst = max(worst, abs(d)) if l is not None else worst
     print(f"{t:12.3f} {p:21.2f} {l if l is not None else float('nan'):11.2f} {d:10.2f} {s:15.2f}")
-times = {k: json.load(open(f"{work}/{k}/summary.json")) for k in ("particles", "sdf")}
+times = {k: json.load(open(f"{work}/{k}/summary.json")) for k in ("particles", "sdf") if k != "sdf" or have_sdf}
 lig_wall = float(open(f"{work}/liggghts/wall_seconds").read().split()[-1])
-print(f"wall time: tpms_dem particles {times['particles']['wall_time_s']:.1f} s "
-      f"({times['particles']['particle_steps_per_s']:.3g} particle-steps/s), "
-      f"sdf {times['sdf']['wall_time_s']:.1f} s ({times['sdf']['particle_steps_per_s']:.3g}), LIGGGHTS {lig_wall:.1f} s")
+print("wall time: " + ", ".join(f"tpms_dem {k} {v['wall_time_s']:.1f} s ({v['particle_steps_per_s']:.3g} particle-steps/s)"
+                                for k, v in times.items()) + f", LIGGGHTS {lig_wall:.1f} s")
 print(f"max_abs_diff_pp={worst:.3f}")
-sys.exit(0 if worst < 3.0 else 1)
+sys.exit(0 if worst < max_pp else 1)
 PY
