@@ -53,14 +53,19 @@ std::string provenance(int argc, char** argv) {
   return std::string("tpms_dem ") + TPMS_VERSION + ", " + date + ", " + command_line(argc, argv);
 }
 
-// Command-line overrides of a config's [run] and cohesion.
+// Command-line overrides of a config's [run], cohesion and Coulomb cap.
 struct Overrides {
   std::optional<double> kc;  // kJ/m³
+  std::optional<std::string> coulomb_cap;
   std::optional<long long> steps, output_every;
   std::optional<std::string> wall;
   std::optional<double> checkpoint_every;
-  void add(CLI::App& cmd) {
-    cmd.add_option("--kc", kc, "cohesion energy density k_c (kJ/m^3), e.g. 35");
+  // with_kc false: the command has a k_c list of its own (sweep).
+  void add(CLI::App& cmd, bool with_kc = true) {
+    if (with_kc) cmd.add_option("--kc", kc, "cohesion energy density k_c (kJ/m^3), e.g. 35");
+    cmd.add_option("--coulomb-cap", coulomb_cap,
+                   "what the friction cap mu|F_n| takes as F_n with cohesion: repulsive (Hertz + damping, "
+                   "LIGGGHTS 3.4-3.8 default) or net (also the SJKR force, LIGGGHTS <= 3.3.1)");
     cmd.add_option("--steps", steps, "steps to run");
     cmd.add_option("--output-every", output_every, "steps between outputs");
     cmd.add_option("--wall", wall, "particles (frozen wall particles) or sdf (the meshed shell)");
@@ -68,12 +73,33 @@ struct Overrides {
   }
   packing::SceneConfig apply(packing::SceneConfig c) const {
     if (kc) c.material.cohesion_energy_density = 1e3 * *kc;
+    if (coulomb_cap) {
+      try {
+        c.material.coulomb_cap = dem::parse_coulomb_cap(*coulomb_cap);
+      } catch (const Error& e) {
+        throw Error(std::string("--coulomb-cap: ") + e.what());
+      }
+    }
     if (steps) c.run.steps = *steps;
     if (output_every) c.run.output_every = *output_every;
     if (wall) c.run.wall = packing::parse_wall_kind(*wall);
     if (checkpoint_every) c.run.checkpoint_every = *checkpoint_every;
     packing::validate(c);
     return c;
+  }
+  // The same overrides as arguments of an `evacuate` command line (the k_c excepted).
+  std::vector<std::string> arguments() const {
+    std::vector<std::string> a;
+    char text[40];
+    if (coulomb_cap) a.insert(a.end(), {"--coulomb-cap", *coulomb_cap});
+    if (steps) a.insert(a.end(), {"--steps", std::to_string(*steps)});
+    if (output_every) a.insert(a.end(), {"--output-every", std::to_string(*output_every)});
+    if (wall) a.insert(a.end(), {"--wall", *wall});
+    if (checkpoint_every) {
+      std::snprintf(text, sizeof text, "%.17g", *checkpoint_every);
+      a.insert(a.end(), {"--checkpoint-every", text});
+    }
+    return a;
   }
 };
 
@@ -132,10 +158,10 @@ int run_evacuate(const std::string& scene_path, const std::string& out, const Ov
   const packing::Scene scene = packing::read_scene(scene_path);
   const packing::SceneConfig config =
       o.apply(config_path.empty() ? scene.config : with_material_and_run(scene.config, config_path));
-  std::printf("scene %s: %zu trapped, %zu wall particles; wall %s, k_c = %g kJ/m^3, %lld steps\n",
+  std::printf("scene %s: %zu trapped, %zu wall particles; wall %s, k_c = %g kJ/m^3 (%s Coulomb cap), %lld steps\n",
               scene_path.c_str(), scene.counts.trapped, scene.counts.wall,
               packing::wall_kind_name(config.run.wall).c_str(), config.material.cohesion_energy_density / 1e3,
-              static_cast<long long>(config.run.steps));
+              dem::coulomb_cap_name(config.material.coulomb_cap).c_str(), static_cast<long long>(config.run.steps));
   return report(evacuation::run_evacuation(scene, config, scene_path, out, threads));
 }
 
@@ -152,6 +178,7 @@ std::vector<std::string> split(const std::string& list) {
 int run_sweep(const std::string& config_path, const std::string& types, const std::string& kcs,
               const std::string& out, const Overrides& o, int jobs, const char* self, const std::string& prov) {
   const packing::SceneConfig base = packing::read_scene_config(config_path);
+  o.apply(base);  // a bad override fails here, before any packing
   std::vector<double> kc_values;
   for (const std::string& k : split(kcs)) {
     char* end = nullptr;
@@ -192,9 +219,8 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
       const Job& j = todo[next];
       std::vector<std::string> args = {self, "evacuate", "--scene", j.scene, "--out", j.run, "--threads", "1",
                                        "--kc", std::to_string(j.kc)};
-      if (o.steps) args.insert(args.end(), {"--steps", std::to_string(*o.steps)});
-      if (o.output_every) args.insert(args.end(), {"--output-every", std::to_string(*o.output_every)});
-      if (o.wall) args.insert(args.end(), {"--wall", *o.wall});
+      const std::vector<std::string> forwarded = o.arguments();
+      args.insert(args.end(), forwarded.begin(), forwarded.end());
       const pid_t pid = fork();
       if (pid == 0) {
         std::vector<char*> argv;
@@ -362,9 +388,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--kc", kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
   sweep->add_option("--out", out, "directory for the scenes and run directories")->required();
   sweep->add_option("--jobs", jobs, "runs at once (default: the core count)");
-  sweep->add_option("--steps", o.steps, "steps to run");
-  sweep->add_option("--output-every", o.output_every, "steps between outputs");
-  sweep->add_option("--wall", o.wall, "particles or sdf");
+  o.add(*sweep, false);
 
   CLI::App* exp = app.add_subcommand("export", "write a scene as a LIGGGHTS case");
   exp->add_flag("--liggghts", liggghts, "a LIGGGHTS 3.8.0 data file and in.evacuate script")->required();

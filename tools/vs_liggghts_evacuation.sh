@@ -7,8 +7,8 @@
 # Environment (all optional):
 #   SCENE         an existing scene file to run instead of packing the config's (then the
 #                 config argument is not read)
-#   KC, STEPS, OUTPUT_EVERY   k_c (kJ/m^3), steps and steps between outputs for both codes
-#                 (default: the scene's run)
+#   KC, CAP, STEPS, OUTPUT_EVERY   k_c (kJ/m^3), Coulomb cap (repulsive | net), steps and
+#                 steps between outputs for both codes (default: the scene's)
 #   NP            LIGGGHTS MPI processes (default 1)
 #   SDF           0: no --wall sdf run
 #   MAX_PP        the exit status is 1 when particles and LIGGGHTS differ by more (default 3)
@@ -25,6 +25,7 @@ if [[ $np -gt 1 ]]; then
 fi
 run_options=()
 [[ -n ${KC:-} ]] && run_options+=(--kc "$KC")
+[[ -n ${CAP:-} ]] && run_options+=(--coulomb-cap "$CAP")
 [[ -n ${STEPS:-} ]] && run_options+=(--steps "$STEPS")
 [[ -n ${OUTPUT_EVERY:-} ]] && run_options+=(--output-every "$OUTPUT_EVERY")
 scene=$work/scene.h5

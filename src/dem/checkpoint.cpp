@@ -12,7 +12,7 @@
 namespace tpms::dem {
 
 namespace {
-constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '3'};
+constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '4'};
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 
 // Plain data written as its bytes; Vec3 is three packed doubles (checked above).
@@ -106,6 +106,7 @@ void Simulation::save_checkpoint(const std::filesystem::path& path) const {
     for (char c : kMagic) w.value(c);
     Material m = config_.material;
     material_fields([&](double& v) { w.value(v); }, m);
+    w.value<std::uint8_t>(m.coulomb_cap == CoulombCap::Net);
     w.value(config_.time_step);
     w.value(config_.gravity);
     w.value(config_.skin);
@@ -162,6 +163,7 @@ Simulation Simulation::restore(const std::filesystem::path& path,
   Simulation sim;
   SimulationConfig& cfg = sim.config_;
   material_fields([&](double& v) { v = r.value<double>(); }, cfg.material);
+  cfg.material.coulomb_cap = r.value<std::uint8_t>() != 0 ? CoulombCap::Net : CoulombCap::Repulsive;
   cfg.time_step = r.value<double>();
   cfg.gravity = r.value<Vec3>();
   cfg.skin = r.value<double>();

@@ -20,10 +20,12 @@ struct ContactForce {
   V3<T> torque_j;  // zero for a wall
 };
 
-// The Coulomb cap sees the Hertz force with its damping and NOT the SJKR force: LIGGGHTS
-// 3.8.0 cohesion_model_sjkr.h adds the cohesive force to the force the tangential model caps
-// only with `tangential_reduce on`, which is off by default (its documentation says the
-// opposite). Measured on a loaded cohesive pair, test SjkrCoulombCapVsLiggghts.
+// What the Coulomb cap sees is the cohesion slot's choice (sjkr_cohesion.hpp): with
+// SjkrCohesion the Hertz force with its damping and not the SJKR force, as LIGGGHTS 3.8.0 by
+// default (cohesion_model_sjkr.h adds the cohesive force to the force the tangential model
+// caps only with `tangential_reduce on`; its documentation says the opposite); with
+// SjkrNetCapCohesion both, as 3.8.0 with `tangential_reduce on` and 3.0.3-3.3.1 always.
+// Measured on a loaded cohesive pair, test SjkrCoulombCapVsLiggghts.
 
 template <class Cohesion, class Rolling>
 struct ContactLaw {
@@ -51,9 +53,14 @@ struct ContactLaw {
     const HertzNormal<T> hn = hertz_normal(c, overlap, reff, sqrt_meff, vn);
     ContactForce<T> out;
     out.force = hn.force * n;
-    if constexpr (Cohesion::active) out.force += (-c.cohesion * Cohesion::pair_area(r, ri, rj)) * n;
+    T cap_force = hn.force;
+    if constexpr (Cohesion::active) {
+      const T cohesive = -c.cohesion * Cohesion::pair_area(r, ri, rj);
+      out.force += cohesive * n;
+      if constexpr (Cohesion::cap_sees_cohesion) cap_force = hn.force + cohesive;
+    }
     const V3<T> ft =
-        history_tangential(shear, vtr, n, hn.kt, hn.gamma_t, hn.force, c.friction, dt, update);
+        history_tangential(shear, vtr, n, hn.kt, hn.gamma_t, cap_force, c.friction, dt, update);
     out.force += ft;
     const V3<T> tor = cross(n, ft);
     out.torque_i = -cri * tor;
@@ -84,9 +91,14 @@ struct ContactLaw {
     const HertzNormal<T> hn = hertz_normal(c, overlap, ri, sqrt_mi, vn);
     ContactForce<T> out;
     out.force = hn.force * n;
-    if constexpr (Cohesion::active) out.force += (-c.cohesion * Cohesion::wall_area(r, ri)) * n;
+    T cap_force = hn.force;
+    if constexpr (Cohesion::active) {
+      const T cohesive = -c.cohesion * Cohesion::wall_area(r, ri);
+      out.force += cohesive * n;
+      if constexpr (Cohesion::cap_sees_cohesion) cap_force = hn.force + cohesive;
+    }
     const V3<T> ft =
-        history_tangential(shear, vtr, n, hn.kt, hn.gamma_t, hn.force, c.friction, dt, update);
+        history_tangential(shear, vtr, n, hn.kt, hn.gamma_t, cap_force, c.friction, dt, update);
     out.force += ft;
     out.torque_i = -cr * cross(n, ft);
     const T zero = broadcast<T>(0.0);

@@ -30,14 +30,16 @@ class ForceKernel {
   virtual std::string name() const = 0;
 };
 
-// The fixed list: cohesion none|SJKR × rolling none|CDT × walls absent|present.
-std::unique_ptr<ForceKernel> make_force_kernel(bool cohesion, bool rolling, bool walls);
+// The fixed list: cohesion none|SJKR with either Coulomb cap × rolling none|CDT × walls
+// absent|present.
+std::unique_ptr<ForceKernel> make_force_kernel(bool cohesion, CoulombCap cap, bool rolling, bool walls);
 
 template <class Law, bool kWalls>
 class ContactForces final : public ForceKernel {
  public:
   std::string name() const override {
     return std::string("hertz/history") + (Law::cohesion::active ? "/sjkr" : "") +
+           (Law::cohesion::cap_sees_cohesion ? "/net-cap" : "") +
            (Law::rolling::active ? "/cdt" : "") + (kWalls ? " + wall fields" : " (particles only)");
   }
 

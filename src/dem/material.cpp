@@ -7,6 +7,16 @@
 
 namespace tpms::dem {
 
+std::string coulomb_cap_name(CoulombCap cap) { return cap == CoulombCap::Net ? "net" : "repulsive"; }
+
+CoulombCap parse_coulomb_cap(const std::string& name) {
+  if (name == "repulsive") return CoulombCap::Repulsive;
+  if (name == "net") return CoulombCap::Net;
+  throw Error("unknown Coulomb cap '" + name +
+              "' (valid: repulsive (mu times the Hertz force with damping), net (mu times that force "
+              "plus the SJKR cohesion))");
+}
+
 Material paper_material(double cohesion_energy_density) {
   return Material{2.11e6, 0.3, 7980.0, 0.5, 0.0, 0.64, cohesion_energy_density};
 }

@@ -70,8 +70,8 @@ void Simulation::start(bool fresh) {
     for (const auto& w : s.walls) per_thread.push_back(w->sampler());
 
   const KernelSwitches& on = config_.switches;
-  kernel_ = make_force_kernel(on.cohesion || s.law.cohesion > 0.0, on.rolling || s.law.rolling_friction > 0.0,
-                              !s.walls.empty());
+  kernel_ = make_force_kernel(on.cohesion || s.law.cohesion > 0.0, config_.material.coulomb_cap,
+                              on.rolling || s.law.rolling_friction > 0.0, !s.walls.empty());
   if (fresh) {
     removed_.assign(p.mobile_count(), 0);
     rebuild();

@@ -1,17 +1,24 @@
 #pragma once
 // Cohesion slot: none, or SJKR, an attractive normal force k_c·A while the spheres overlap,
 // A the area of the lens where they intersect (SPEC §2, LIGGGHTS cohesion_model_sjkr.h).
-// T: double or Lanes (lanes.hpp).
+// Whether the Coulomb cap sees that force (material.hpp, CoulombCap) is part of the slot, so
+// it is chosen with the kernel, not per pair. T: double or Lanes (lanes.hpp).
 #include <numbers>
+
+#include "dem/material.hpp"
 
 namespace tpms::dem {
 
 struct NoCohesion {
   static constexpr bool active = false;
+  static constexpr bool cap_sees_cohesion = false;
 };
 
-struct SjkrCohesion {
+template <CoulombCap kCap>
+struct Sjkr {
   static constexpr bool active = true;
+  // The cap of history_tangential takes F_n + (−k_c A) (LIGGGHTS' sidata.Fn += Fn_coh).
+  static constexpr bool cap_sees_cohesion = kCap == CoulombCap::Net;
   // r: centre distance; the general two-sphere lens area, π(2R*δ − δ²/4) for equal spheres.
   template <class T>
   static T pair_area(T r, T ri, T rj) {
@@ -24,5 +31,8 @@ struct SjkrCohesion {
     return (ri * ri - r * r) * std::numbers::pi;
   }
 };
+
+using SjkrCohesion = Sjkr<CoulombCap::Repulsive>;  // the cap sees the Hertz force only
+using SjkrNetCapCohesion = Sjkr<CoulombCap::Net>;  // the cap sees Hertz + SJKR
 
 }  // namespace tpms::dem

@@ -210,7 +210,7 @@ class Run {
     std::snprintf(
         buf, sizeof buf,
         "{\n  \"type\": %s,\n  \"cell_size_m\": %.9g,\n  \"shell\": %s,\n  \"kept_side\": %s,\n"
-        "  \"wall\": %s,\n  \"wall_description\": %s,\n  \"cohesion_kJ_per_m3\": %.9g,\n"
+        "  \"wall\": %s,\n  \"wall_description\": %s,\n  \"cohesion_kJ_per_m3\": %.9g,\n  \"coulomb_cap\": %s,\n"
         "  \"time_step_s\": %.9g,\n  \"steps\": %lld,\n  \"t_norm_end\": %.6f,\n"
         "  \"trapped_initial\": %lld,\n  \"trapped_final\": %lld,\n  \"final_retention_percent\": %.6f,\n"
         "  \"sdf_start_contacts\": %zu,\n  \"leaked_through_wall\": %zu,\n  \"kernel\": %s,\n  \"threads\": %d,\n"
@@ -220,7 +220,8 @@ class Run {
         json_string(std::string(surface::shell_kind_name(config_.shell.kind))).c_str(),
         json_string(packing::side_name(config_.kept_side)).c_str(),
         json_string(packing::wall_kind_name(config_.run.wall)).c_str(), json_string(wall_description_).c_str(),
-        config_.material.cohesion_energy_density / 1e3, config_.run.time_step,
+        config_.material.cohesion_energy_density / 1e3,
+        json_string(dem::coulomb_cap_name(config_.material.coulomb_cap)).c_str(), config_.run.time_step,
         static_cast<long long>(config_.run.steps), last.t_norm, static_cast<long long>(initial_),
         static_cast<long long>(last.count), last.percent, sdf_start_contacts_, leaks_.ids().size(),
         json_string(sim_->kernel_name()).c_str(), threads_, t.wall_seconds,

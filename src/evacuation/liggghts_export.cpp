@@ -58,7 +58,9 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
   std::string model = "pair_style gran model hertz tangential history";
   if (m.cohesion_energy_density > 0.0) {
     s << "fix m5 all property/global cohesionEnergyDensity " << pair(m.cohesion_energy_density) << "\n";
+    // tangential_reduce on: the Coulomb cap sees the cohesive force too (the net cap).
     model += " cohesion sjkr";
+    if (m.coulomb_cap == dem::CoulombCap::Net) model += " tangential_reduce on";
   }
   if (m.rolling_friction > 0.0) {
     s << "fix m6 all property/global coefficientRollingFriction " << pair(m.rolling_friction) << "\n";

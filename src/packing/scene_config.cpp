@@ -156,6 +156,9 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
   c.material.rolling_friction = mat.number("rolling_friction", true, 0.0);
   c.material.restitution = mat.number("restitution", true, 0.0);
   c.material.cohesion_energy_density = 1e3 * mat.number("cohesion_kJ_per_m3", true, 0.0);
+  c.material.coulomb_cap = mat.convert("coulomb_cap", [&] {
+    return dem::parse_coulomb_cap(mat.text("coulomb_cap", false, dem::coulomb_cap_name(c.material.coulomb_cap)));
+  });
   mat.reject_unknown();
 
   Table run(root, "run", source);
@@ -233,7 +236,8 @@ std::string to_toml(const SceneConfig& c) {
     << "friction = " << exact(c.material.friction) << "\n"
     << "rolling_friction = " << exact(c.material.rolling_friction) << "\n"
     << "restitution = " << exact(c.material.restitution) << "\n"
-    << "cohesion_kJ_per_m3 = " << exact(c.material.cohesion_energy_density / 1e3) << "\n\n"
+    << "cohesion_kJ_per_m3 = " << exact(c.material.cohesion_energy_density / 1e3) << "\n"
+    << "coulomb_cap = \"" << dem::coulomb_cap_name(c.material.coulomb_cap) << "\"\n\n"
     << "[run]\n"
     << "time_step = " << exact(c.run.time_step) << "\n"
     << "steps = " << c.run.steps << "\n"

@@ -24,3 +24,6 @@ set_tests_properties(tpms_dem_import_liggghts PROPERTIES TIMEOUT 300)
 add_test(NAME tpms_dem_cost_switches_change_no_bit
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_switches.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
 set_tests_properties(tpms_dem_cost_switches_change_no_bit PROPERTIES TIMEOUT 300)
+add_test(NAME liggghts_follows_the_exported_case_with_either_cap
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_follows_export.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(liggghts_follows_the_exported_case_with_either_cap PROPERTIES TIMEOUT 300)

@@ -22,6 +22,8 @@ bad unknown 's/^seed = 1/seed = 1\nsede = 2/'; expect_error "unknown key bed.sed
 bad size 's/^size = .*/size = "abc"/';         expect_error "abc" pack --config size.toml --out s.h5
 bad thick 's/^thickness = .*/thickness = "1mm"/'; expect_error "too large" pack --config thick.toml --out s.h5
 bad syntax 's/^seed = 1/seed = = 1/';          expect_error "syntax.toml:" pack --config syntax.toml --out s.h5
+bad cap 's/^cohesion_kJ_per_m3 = .*/&\ncoulomb_cap = "gross"/'; expect_error "unknown Coulomb cap 'gross' (valid: repulsive" pack --config cap.toml --out s.h5
+bad cap_type 's/^cohesion_kJ_per_m3 = .*/&\ncoulomb_cap = 1/'; expect_error "material.coulomb_cap must be a string" pack --config cap_type.toml --out s.h5
 bad switch 's/^wall = .*/&\nlist_frozen_pairs = 1/'; expect_error "run.list_frozen_pairs must be true or false" pack --config switch.toml --out s.h5
 bad dt 's/^time_step = .*/time_step = 3e-6/';   expect_error "Rayleigh time" evacuate --scene scene.h5 --config dt.toml --out run
 bad other_bed 's/^seed = 1/seed = 2/';          expect_error "different [cell] or [bed]" evacuate --scene scene.h5 --config other_bed.toml --out run
@@ -36,6 +38,9 @@ expect_error "scene file 'missing.h5' does not exist" evacuate --scene missing.h
 expect_error "unknown wall kind 'glass'" evacuate --scene scene.h5 --out run --wall glass
 expect_error "run.steps" evacuate --scene scene.h5 --out run --steps 0
 expect_error "cohesion" evacuate --scene scene.h5 --out run --kc -3
+expect_error "--coulomb-cap: unknown Coulomb cap 'half'" evacuate --scene scene.h5 --out run --coulomb-cap half
+expect_error "--coulomb-cap: unknown Coulomb cap 'half'" export --liggghts --scene scene.h5 --out lig --coulomb-cap half
+expect_error "--coulomb-cap: unknown Coulomb cap 'half'" sweep --config "$good" --kc 35 --coulomb-cap half --out sweep
 expect_error "cannot create run directory '/proc/run'" evacuate --scene scene.h5 --out /proc/run
 mkdir full && touch full/x
 expect_error "is not empty" evacuate --scene scene.h5 --out full

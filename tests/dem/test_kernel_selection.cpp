@@ -9,17 +9,18 @@
 namespace tpms::dem::test {
 namespace {
 
-std::string kernel_for(double kc, double mu_r, bool walls) {
+std::string kernel_for(double kc, double mu_r, bool walls, CoulombCap cap = CoulombCap::Repulsive) {
   SimulationConfig config;
   config.material = paper_material(kc);
   config.material.rolling_friction = mu_r;
+  config.material.coulomb_cap = cap;
   std::vector<std::shared_ptr<const WallField>> w;
   if (walls) w.push_back(std::make_shared<PlaneWall>(Vec3(0, 0, -1), Vec3(0, 0, 1)));
   const Simulation sim({{1, Vec3::Zero(), kRadius}}, config, w);
   return sim.kernel_name();
 }
 
-TEST(KernelSelection, TheScenesParametersPickOneOfTheEightKernels) {
+TEST(KernelSelection, TheScenesParametersPickOneOfTheTwelveKernels) {
   EXPECT_EQ(kernel_for(0, 0, false), "hertz/history (particles only)");
   EXPECT_EQ(kernel_for(35e3, 0, false), "hertz/history/sjkr (particles only)");
   EXPECT_EQ(kernel_for(0, 0.1, false), "hertz/history/cdt (particles only)");
@@ -28,13 +29,21 @@ TEST(KernelSelection, TheScenesParametersPickOneOfTheEightKernels) {
   EXPECT_EQ(kernel_for(35e3, 0, true), "hertz/history/sjkr + wall fields");
   EXPECT_EQ(kernel_for(0, 0.1, true), "hertz/history/cdt + wall fields");
   EXPECT_EQ(kernel_for(35e3, 0.1, true), "hertz/history/sjkr/cdt + wall fields");
+  const CoulombCap net = CoulombCap::Net;
+  EXPECT_EQ(kernel_for(35e3, 0, false, net), "hertz/history/sjkr/net-cap (particles only)");
+  EXPECT_EQ(kernel_for(35e3, 0.1, false, net), "hertz/history/sjkr/net-cap/cdt (particles only)");
+  EXPECT_EQ(kernel_for(35e3, 0, true, net), "hertz/history/sjkr/net-cap + wall fields");
+  EXPECT_EQ(kernel_for(35e3, 0.1, true, net), "hertz/history/sjkr/net-cap/cdt + wall fields");
+  // Without cohesion the cap sees the same force either way: the same kernel.
+  EXPECT_EQ(kernel_for(0, 0, true, net), "hertz/history + wall fields");
 }
 
 // A heap of mobile spheres falling on a layer of frozen ones (touching each other, so the
 // frozen pairs do overlap) beside an SDF-like plane wall, after `steps` steps.
-Snapshot heap_after(const KernelSwitches& switches, int steps) {
+Snapshot heap_after(const KernelSwitches& switches, int steps, CoulombCap cap = CoulombCap::Repulsive) {
   SimulationConfig config;
   config.material = paper_material(0.0);
+  config.material.coulomb_cap = cap;
   config.switches = switches;
   std::vector<ParticleInit> p;
   std::int64_t id = 1;
@@ -77,6 +86,15 @@ TEST(KernelSelection, WorkTheSceneDoesNotNeedChangesNoBit) {
   expect_same_bits(base, heap_after({.cohesion = true}, 4000));
   expect_same_bits(base, heap_after({.rolling = true}, 4000));
   expect_same_bits(base, heap_after({.frozen_pairs = true}, 4000));
+}
+
+// At k_c = 0 the two Coulomb caps see the same force: the SJKR kernel with either cap gives
+// the bits of the kernel without cohesion, on pairs and on a wall.
+TEST(KernelSelection, AtZeroCohesionBothCapsGiveTheSameBits) {
+  const Snapshot base = heap_after({}, 4000);
+  expect_same_bits(base, heap_after({.cohesion = true}, 4000, CoulombCap::Net));
+  expect_same_bits(base, heap_after({.cohesion = true}, 4000, CoulombCap::Repulsive));
+  expect_same_bits(base, heap_after({}, 4000, CoulombCap::Net));
 }
 
 TEST(KernelSelection, TheSwitchesPickTheGeneralKernel) {

@@ -26,8 +26,9 @@ namespace {
 constexpr double kD = 2 * kRadius;
 
 // The header of every LIGGGHTS input here: the paper's material for atom types 1 (mobile)
-// and 2 (frozen), SI units with E below 5 MPa allowed.
-std::string liggghts_material(double kc) {
+// and 2 (frozen), SI units with E below 5 MPa allowed. The net Coulomb cap is LIGGGHTS'
+// `cohesion sjkr tangential_reduce on`.
+std::string liggghts_material(double kc, CoulombCap cap = CoulombCap::Repulsive) {
   std::ostringstream s;
   s << "fix m1 all property/global youngsModulus peratomtype 2.11e6 2.11e6\n"
        "fix m2 all property/global poissonsRatio peratomtype 0.3 0.3\n"
@@ -36,7 +37,8 @@ std::string liggghts_material(double kc) {
   if (kc > 0)
     s << "fix m5 all property/global cohesionEnergyDensity peratomtypepair 2 " << kc << " " << kc
       << " " << kc << " " << kc << "\n"
-      << "pair_style gran model hertz tangential history cohesion sjkr\n";
+      << "pair_style gran model hertz tangential history cohesion sjkr"
+      << (cap == CoulombCap::Net ? " tangential_reduce on" : "") << "\n";
   else
     s << "pair_style gran model hertz tangential history\n";
   s << "pair_coeff * *\ntimestep 1e-6\n";
@@ -81,9 +83,24 @@ const char* kDumpColumns = "id x y z vx vy vz fx fy fz";
 const char* kDumpFormat =
     "\"%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\"";
 
-TEST(SjkrCoulombCapVsLiggghts, TheCapSeesTheHertzForceButNotTheCohesion) {
-  // A loaded cohesive pair held at a fixed overlap of 0.5 µm while one sphere slides past the
-  // other at 1 cm/s (neither is integrated): the tangential force saturates at the cap.
+// A loaded cohesive pair held at a fixed overlap of 0.5 µm while one sphere slides past the
+// other at 1 cm/s (neither is integrated): the tangential force saturates at the cap. The
+// engine's force after 2000 steps with the law of one cap.
+template <class Cohesion>
+Vec3 sliding_cohesive_pair_force() {
+  const ContactConstants c = ContactConstants::from(paper_material(45000));
+  const double m = sphere_mass(kRadius);
+  const V3<double> delta{0, 0, 4.45e-5}, zero{0, 0, 0};
+  V3<double> shear = zero, f = zero;
+  for (int k = 0; k < 2000; ++k)  // LIGGGHTS' set-up evaluation does not advance ξ
+    f = ContactLaw<Cohesion, NoRolling>::sphere(c, 1e-6, true, delta, std::sqrt(squared_norm(delta)), kRadius,
+                                                kRadius, kRadius / 2, std::sqrt(m / 2), V3<double>{0.01, 0, 0},
+                                                zero, zero, zero, shear)
+            .force;
+  return to_vec3(f);
+}
+
+TEST(SjkrCoulombCapVsLiggghts, RepulsiveCapIsTheDefaultAndNetCapIsTangentialReduce) {
   const auto dir = scratch_dir("sjkr_cap");
   const std::string input = std::string(kLiggghtsHeader) +
                             "region reg block -1e-4 1e-4 -1e-4 1e-4 -1e-4 1e-4 units box\n"
@@ -101,23 +118,19 @@ TEST(SjkrCoulombCapVsLiggghts, TheCapSeesTheHertzForceButNotTheCohesion) {
   run_liggghts(dir, input, {{"TR", "tangential_reduce on"}, {"NAME", "reduce"}});
   const DumpAtom lig_default = read_dump(dir / "dump.default")[2000][2];
   const DumpAtom lig_reduce = read_dump(dir / "dump.reduce")[2000][2];
-
-  const ContactConstants c = ContactConstants::from(paper_material(45000));
-  const double m = sphere_mass(kRadius);
-  const V3<double> delta{0, 0, 4.45e-5}, zero{0, 0, 0};
-  V3<double> shear = zero, f = zero;
-  for (int k = 0; k < 2000; ++k)  // LIGGGHTS' set-up evaluation does not advance ξ
-    f = ContactLaw<SjkrCohesion, NoRolling>::sphere(c, 1e-6, true, delta, std::sqrt(squared_norm(delta)),
-                                                    kRadius, kRadius, kRadius / 2, std::sqrt(m / 2),
-                                                    V3<double>{0.01, 0, 0}, zero, zero, zero, shear)
-            .force;
-  const Vec3 force = to_vec3(f);
-  std::printf("tangential force: engine %.10e N, LIGGGHTS default %.10e N, tangential_reduce on %.10e N\n",
-              force.x(), lig_default.f.x(), lig_reduce.f.x());
-  std::printf("normal force: engine %.10e N, LIGGGHTS %.10e N\n", force.z(), lig_default.f.z());
-  EXPECT_NEAR(force.x(), lig_default.f.x(), 1e-9 * std::abs(lig_default.f.x()));
-  EXPECT_NEAR(force.z(), lig_default.f.z(), 1e-9 * std::abs(lig_default.f.z()));
-  // The two LIGGGHTS settings differ by the cohesive force, so the comparison discriminates.
+  const Vec3 repulsive = sliding_cohesive_pair_force<SjkrCohesion>();
+  const Vec3 net = sliding_cohesive_pair_force<SjkrNetCapCohesion>();
+  std::printf("tangential force: repulsive cap %.10e N, LIGGGHTS default %.10e N\n", repulsive.x(),
+              lig_default.f.x());
+  std::printf("tangential force: net cap %.10e N, LIGGGHTS tangential_reduce on %.10e N\n", net.x(),
+              lig_reduce.f.x());
+  std::printf("normal force: engine %.10e N, LIGGGHTS %.10e N\n", repulsive.z(), lig_default.f.z());
+  EXPECT_NEAR(repulsive.x(), lig_default.f.x(), 1e-9 * std::abs(lig_default.f.x()));
+  EXPECT_NEAR(repulsive.z(), lig_default.f.z(), 1e-9 * std::abs(lig_default.f.z()));
+  EXPECT_NEAR(net.x(), lig_reduce.f.x(), 1e-9 * std::abs(lig_reduce.f.x()));
+  EXPECT_NEAR(net.z(), lig_reduce.f.z(), 1e-9 * std::abs(lig_reduce.f.z()));
+  // The two LIGGGHTS settings differ by the cohesive force, so the comparison discriminates;
+  // with the net cap the sliding force is μ times the net normal force F_z on the upper sphere.
   EXPECT_GT(std::abs(lig_default.f.x() - lig_reduce.f.x()), 0.5 * std::abs(lig_reduce.f.x()));
   EXPECT_NEAR(lig_reduce.f.x(), -0.5 * lig_reduce.f.z(), 1e-9 * std::abs(lig_reduce.f.z()));
 }
@@ -201,14 +214,16 @@ LammpsData collapse_scene() {
   return data;
 }
 
-TEST(SceneVsLiggghts, CohesiveCollapsePositionsAndKineticEnergyAgree) {
-  const auto dir = scratch_dir("collapse");
+// The collapse in LIGGGHTS and in the engine with the same Coulomb cap; and, to show that
+// the cap matters in this scene, the engine with the other cap against LIGGGHTS at step 2000.
+void cohesive_collapse_vs_liggghts(CoulombCap cap) {
+  const auto dir = scratch_dir("collapse_" + coulomb_cap_name(cap));
   const LammpsData data = collapse_scene();
   write_lammps_data(dir / "scene.data", data, "cohesive collapse, test SceneVsLiggghts");
   const int long_steps = 20000, dump_every = 500;
   const std::string input =
       std::string(kLiggghtsHeader) + "read_data scene.data\nneighbor 5e-6 bin\n"
-      "neigh_modify delay 0 contact_distance_factor 1.1 exclude type 2 2\n" + liggghts_material(35000) +
+      "neigh_modify delay 0 contact_distance_factor 1.1 exclude type 2 2\n" + liggghts_material(35000, cap) +
       "group mobile type 1\ngroup frozen type 2\nfix fr frozen freeze\n"
       "fix grav all gravity 9.81 vector 0 0 -1\nfix int mobile nve/sphere\n"
       "compute ke mobile ke\ncompute rke mobile erotate/sphere\n"
@@ -237,63 +252,83 @@ TEST(SceneVsLiggghts, CohesiveCollapsePositionsAndKineticEnergyAgree) {
   }
   ASSERT_EQ(lig_ke.size(), static_cast<std::size_t>(long_steps / dump_every + 1));
 
-  // The engine on the same file, and twice more with every velocity scaled by 1 + 1e-14:
-  // those runs part from the first once chaos amplifies round-off, and how far they part
-  // is the spread chaos itself allows between any two faithful runs.
+  // The engine on the same file, and kVariants times more with every velocity scaled by
+  // 1 + k·1e-14: those runs part from the first once chaos amplifies round-off, and how far
+  // they part is the spread chaos itself allows between any two faithful runs. LIGGGHTS is
+  // one more such run: its mean kinetic energy over the run must lie within the ensemble's
+  // spread (4 standard deviations of the ensemble's means), and at every output within twice
+  // the largest excursion of a perturbed run.
+  constexpr int kVariants = 6;
   SimulationConfig config;
   config.material = paper_material(35000);
+  config.material.coulomb_cap = cap;
   config.threads = 1;  // ctest runs tests side by side; threads are tested in test_determinism
   const std::vector<ParticleInit> scene = read_lammps_data(dir / "scene.data").particles;
-  std::vector<std::vector<double>> ke(3);
+  auto deviation_at_2000 = [&](const Simulation& sim) {
+    const Snapshot s = sim.snapshot();
+    const auto& frame = frames.at(2000);
+    double worst = 0;
+    for (std::size_t k = 0; k < s.id.size(); ++k)
+      if (!s.frozen[k]) worst = std::max(worst, (s.x[k] - frame.at(s.id[k]).x).norm() / kD);
+    return worst;
+  };
+  std::vector<std::vector<double>> ke(kVariants + 1);
   double short_run_deviation = -1;
-  for (int variant = 0; variant < 3; ++variant) {
+  for (int variant = 0; variant <= kVariants; ++variant) {
     std::vector<ParticleInit> init = scene;
     for (ParticleInit& p : init) p.v *= 1 + variant * 1e-14;
     Simulation sim(init, config);
     for (int step = 0; step <= long_steps; step += dump_every) {
       if (step > 0) sim.step(dump_every);
       ke[variant].push_back(sim.kinetic_energy());
-      if (variant == 0 && step == 2000) {
-        const Snapshot s = sim.snapshot();
-        const auto& frame = frames.at(step);
-        short_run_deviation = 0;
-        for (std::size_t k = 0; k < s.id.size(); ++k)
-          if (!s.frozen[k])
-            short_run_deviation = std::max(short_run_deviation, (s.x[k] - frame.at(s.id[k]).x).norm() / kD);
-      }
+      if (variant == 0 && step == 2000) short_run_deviation = deviation_at_2000(sim);
     }
   }
-  std::printf("step    KE engine (J)   KE LIGGGHTS (J)  LIGGGHTS/engine-1  perturbed engine/engine-1\n");
-  double peak = 0, worst_lig = 0, worst_chaos = 0, sum_lig = 0, sum_engine = 0, worst_sum_chaos = 0;
-  std::vector<double> sum_variant(3, 0.0);
+  SimulationConfig other = config;
+  other.material.coulomb_cap = cap == CoulombCap::Net ? CoulombCap::Repulsive : CoulombCap::Net;
+  Simulation other_cap(scene, other);
+  other_cap.step(2000);
+  const double other_cap_deviation = deviation_at_2000(other_cap);
+
+  std::printf("step    KE engine (J)   KE LIGGGHTS (J)  LIGGGHTS/engine-1  perturbed engine/engine-1 (first two)\n");
+  double peak = 0, worst_lig = 0, worst_chaos = 0, sum_lig = 0;
+  std::vector<double> mean(kVariants + 1, 0.0);
   bool agree_before_chaos = true;
-  for (std::size_t k = 0; k < ke[0].size(); ++k) {
+  const std::size_t outputs = ke[0].size();
+  for (std::size_t k = 0; k < outputs; ++k) {
     const int step = static_cast<int>(k) * dump_every;
     const double e = ke[0][k], l = lig_ke.at(step);
     peak = std::max(peak, e);
     worst_lig = std::max(worst_lig, std::abs(l - e));
-    worst_chaos = std::max({worst_chaos, std::abs(ke[1][k] - e), std::abs(ke[2][k] - e)});
-    sum_lig += l;
-    sum_engine += e;
-    for (int v = 0; v < 3; ++v) sum_variant[v] += ke[v][k];
+    for (int v = 1; v <= kVariants; ++v) worst_chaos = std::max(worst_chaos, std::abs(ke[v][k] - e));
+    sum_lig += l / outputs;
+    for (int v = 0; v <= kVariants; ++v) mean[v] += ke[v][k] / outputs;
     if (step <= 2000 && std::abs(l / e - 1) > 1e-9) agree_before_chaos = false;
     std::printf("%6d  %.6e    %.6e     %+.2e          %+.2e %+.2e\n", step, e, l, l / e - 1,
                 ke[1][k] / e - 1, ke[2][k] / e - 1);
   }
-  for (int v = 1; v < 3; ++v) worst_sum_chaos = std::max(worst_sum_chaos, std::abs(sum_variant[v] - sum_engine));
-  std::printf("max |x - x_LIGGGHTS| after 2000 steps: %.3e d_p\n", short_run_deviation);
+  double ensemble = 0, spread = 0;
+  for (double m : mean) ensemble += m / mean.size();
+  for (double m : mean) spread += (m - ensemble) * (m - ensemble) / (mean.size() - 1);
+  spread = std::sqrt(spread);
+  std::printf("max |x - x_LIGGGHTS| after 2000 steps: %.3e d_p (%s cap), %.3e d_p with the other cap\n",
+              short_run_deviation, coulomb_cap_name(cap).c_str(), other_cap_deviation);
   std::printf("largest KE difference: LIGGGHTS %.3e J, perturbed engine %.3e J (peak KE %.3e J)\n",
               worst_lig, worst_chaos, peak);
-  std::printf("mean KE over the run: engine %.5e J, LIGGGHTS %.5e J (%+.2f %%), perturbed engine up to %.2f %%\n",
-              sum_engine / ke[0].size(), sum_lig / ke[0].size(), 100 * (sum_lig / sum_engine - 1),
-              100 * worst_sum_chaos / sum_engine);
-  RecordProperty("max_deviation_dp_at_2000", std::to_string(short_run_deviation));
+  std::printf("mean KE over the run: engine ensemble %.5e J +- %.2f %% (1 sd of %d runs), LIGGGHTS %.5e J (%+.2f %%)\n",
+              ensemble, 100 * spread / ensemble, kVariants + 1, sum_lig, 100 * (sum_lig / ensemble - 1));
+  ::testing::Test::RecordProperty("max_deviation_dp_at_2000", std::to_string(short_run_deviation));
   EXPECT_LT(short_run_deviation, 1e-6) << "positions after 2000 steps differ by more than 1e-6 d_p";
+  EXPECT_GT(other_cap_deviation, 1e-4) << "the other cap gives the same positions: the scene does not test the cap";
   EXPECT_TRUE(agree_before_chaos) << "kinetic energies differ before chaos sets in";
   // After that, LIGGGHTS may differ from the engine only as much as chaos moves the engine.
   EXPECT_LE(worst_lig, 2 * worst_chaos + 1e-3 * peak);
-  EXPECT_LE(std::abs(sum_lig - sum_engine), 2 * worst_sum_chaos + 1e-3 * sum_engine);
+  EXPECT_LE(std::abs(sum_lig - ensemble), 4 * spread + 1e-3 * ensemble);
 }
+
+TEST(SceneVsLiggghts, CohesiveCollapseWithTheRepulsiveCap) { cohesive_collapse_vs_liggghts(CoulombCap::Repulsive); }
+
+TEST(SceneVsLiggghts, CohesiveCollapseWithTheNetCap) { cohesive_collapse_vs_liggghts(CoulombCap::Net); }
 
 }  // namespace
 }  // namespace tpms::dem::test

@@ -27,6 +27,7 @@ TEST(SceneConfig, BundledConfigsParseAndRoundTrip) {
     EXPECT_EQ(to_toml(back), to_toml(c)) << name;
     EXPECT_EQ(back.shell.cell_size, c.shell.cell_size) << name;
     EXPECT_EQ(back.material.cohesion_energy_density, c.material.cohesion_energy_density) << name;
+    EXPECT_EQ(back.material.coulomb_cap, c.material.coulomb_cap) << name;
   }
   const SceneConfig paper = read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes/paper_schwarz_p.toml");
   EXPECT_EQ(paper.shell.cell_size, 4.5e-3);  // L = 100 d_p
