@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -164,7 +165,12 @@ void Simulation::step(std::int64_t n) {
   Particles& p = s.particles;
   const double dt = s.dt, dtf = 0.5 * s.dt;
   const double trigger = 0.25 * s.skin * s.skin;  // moved more than half the skin
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
   for (std::int64_t k = 0; k < n; ++k) {
+    const Clock::time_point t0 = Clock::now();
     const int n_mobile = static_cast<int>(p.mobile_count());
     const bool have_box = config_.removal_box.has_value();
     const RemovalBox box = have_box ? *config_.removal_box : RemovalBox{};
@@ -193,9 +199,15 @@ void Simulation::step(std::int64_t n) {
     if (max_v2 > runaway_speed_ * runaway_speed_) runaway(max_v2);
     removed_total_ += newly_removed;
     removed_pending_ += newly_removed;
+    const Clock::time_point t1 = Clock::now();
     if (max_d2 > trigger) rebuild();
+    const Clock::time_point t2 = Clock::now();
     // The closing half kick is applied by the kernel as it completes each force.
     compute_forces(true, k == n - 1, true);  // contacts() reports a call's last step
+    const Clock::time_point t3 = Clock::now();
+    times_.integration += seconds(t0, t1);
+    times_.rebuilds += seconds(t1, t2);
+    times_.forces += seconds(t2, t3);
     ++step_;
   }
 }

@@ -70,6 +70,14 @@ struct Snapshot {
   std::vector<std::uint8_t> frozen;
 };
 
+// Where step() spent its wall time since the Simulation was built or restored (not part of
+// the checkpoint: a measurement, not state).
+struct StepTimes {
+  double integration = 0.0;  // s: the kicks, the drift, removal and the rebuild trigger
+  double rebuilds = 0.0;     // s: neighbour-list and wall-contact rebuilds (with re-sorting)
+  double forces = 0.0;       // s: the force kernel (pairs, walls, gravity, closing kick)
+};
+
 class Simulation {
  public:
   // Throws Error for an invalid material, a time step beyond the Rayleigh guard, an initial
@@ -94,6 +102,7 @@ class Simulation {
   std::int64_t step_count() const { return step_; }
   double time() const { return static_cast<double>(step_) * config_.time_step; }
   const SimulationConfig& config() const { return config_; }
+  int threads() const { return state_.threads; }  // the thread count in use
   std::string kernel_name() const;
   const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -114,6 +123,7 @@ class Simulation {
   const PairList& pairs() const { return state_.pairs; }
   std::size_t pair_count() const { return state_.pairs.size(); }
   std::int64_t neighbor_rebuilds() const { return rebuilds_; }
+  const StepTimes& step_times() const { return times_; }
 
   // Binary, complete (particles, histories, neighbour lists, forces, counters); written to a
   // temporary name and renamed. Walls are not stored: restore() takes them again and checks
@@ -140,6 +150,7 @@ class Simulation {
   std::int64_t removed_pending_ = 0;  // flagged, not compacted yet
   std::int64_t rebuilds_ = 0;
   double runaway_speed_ = 0.0;  // runaway_guard.hpp, set when the run (re)starts
+  StepTimes times_;
   std::vector<std::string> warnings_;
 };
 

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "common/error.hpp"
 #include "common/output_file.hpp"
 #include "evacuation/diagnostics.hpp"
@@ -29,26 +31,19 @@ extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 // Steps between looks at the clock and the signal flag.
 constexpr std::int64_t kChunk = 100;
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) out += c;
-  }
-  return out + "\"";
-}
-
 // What a run carries from one segment to the next besides the engine's checkpoint.
 struct Totals {
   double wall_seconds = 0.0;
   double particle_steps = 0.0;
   int segments = 0;
+  dem::StepTimes times;  // where the engine's share of wall_seconds went
 };
 
 Totals read_totals(const fs::path& path) {
   Totals t;
   std::ifstream in(path);
-  if (!(in >> t.wall_seconds >> t.particle_steps >> t.segments))
+  if (!(in >> t.wall_seconds >> t.particle_steps >> t.segments >> t.times.integration >> t.times.rebuilds >>
+        t.times.forces))
     throw Error("cannot resume: '" + path.string() + "' is missing or damaged");
   return t;
 }
@@ -131,11 +126,25 @@ class Run {
     write_snapshot_index(dir_, snapshots_);
   }
 
+  // The totals of every segment so far, this one included.
+  Totals totals_now() const {
+    const dem::StepTimes& t = sim_->step_times();
+    Totals now = totals_;
+    now.wall_seconds += segment_seconds();
+    now.particle_steps += segment_particle_steps_;
+    now.segments += 1;
+    now.times.integration += t.integration;
+    now.times.rebuilds += t.rebuilds;
+    now.times.forces += t.forces;
+    return now;
+  }
+
   void checkpoint() {
     sim_->save_checkpoint(dir_ / "checkpoint.bin");
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %d\n", totals_.wall_seconds + segment_seconds(),
-                  totals_.particle_steps + segment_particle_steps_, totals_.segments + 1);
+    const Totals t = totals_now();
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %d %.17g %.17g %.17g\n", t.wall_seconds, t.particle_steps,
+                  t.segments, t.times.integration, t.times.rebuilds, t.times.forces);
     write_text_atomically(dir_ / "checkpoint.state", buf);
     last_checkpoint_ = std::chrono::steady_clock::now();
   }
@@ -199,35 +208,43 @@ class Run {
   }
 
   void write_summary() {
-    const Totals t = read_totals(dir_ / "checkpoint.state");
+    const Totals t = totals_now();
     const RetentionRow& last = rows_.back();
-    std::string peaks, times;
+    nlohmann::ordered_json j;
+    j["type"] = surface::type_name(config_.shell.type);
+    j["cell_size_m"] = config_.shell.cell_size;
+    j["shell"] = surface::shell_kind_name(config_.shell.kind);
+    j["kept_side"] = packing::side_name(config_.kept_side);
+    j["wall"] = packing::wall_kind_name(config_.run.wall);
+    j["wall_description"] = wall_description_;
+    j["cohesion_kJ_per_m3"] = config_.material.cohesion_energy_density / 1e3;
+    j["coulomb_cap"] = dem::coulomb_cap_name(config_.material.coulomb_cap);
+    j["time_step_s"] = config_.run.time_step;
+    j["steps"] = config_.run.steps;
+    j["t_norm_end"] = last.t_norm;
+    j["trapped_initial"] = initial_;
+    j["trapped_final"] = last.count;
+    j["final_retention_percent"] = last.percent;
+    j["sdf_start_contacts"] = sdf_start_contacts_;
+    j["leaked_through_wall"] = leaks_.ids().size();
+    j["kernel"] = sim_->kernel_name();
+    j["threads"] = sim_->threads();
+    j["wall_time_s"] = t.wall_seconds;
+    j["particle_steps_per_s"] = t.particle_steps / std::max(1e-9, t.wall_seconds);
+    j["segments"] = t.segments;
+    j["seconds_in"] = {{"integration", t.times.integration},
+                       {"neighbour_rebuilds", t.times.rebuilds},
+                       {"forces", t.times.forces}};
+    j["neighbour_rebuilds"] = sim_->neighbor_rebuilds();
+    nlohmann::ordered_json times = nlohmann::json::array(), peaks = nlohmann::json::array();
     for (const PaperTimeRecord& r : paper_) {
-      peaks += (peaks.empty() ? "" : ", ") + std::to_string(r.peak_speed);
-      times += (times.empty() ? "" : ", ") + std::to_string(r.t_norm);
+      times.push_back(r.t_norm);
+      peaks.push_back(r.peak_speed);
     }
-    char buf[2048];
-    std::snprintf(
-        buf, sizeof buf,
-        "{\n  \"type\": %s,\n  \"cell_size_m\": %.9g,\n  \"shell\": %s,\n  \"kept_side\": %s,\n"
-        "  \"wall\": %s,\n  \"wall_description\": %s,\n  \"cohesion_kJ_per_m3\": %.9g,\n  \"coulomb_cap\": %s,\n"
-        "  \"time_step_s\": %.9g,\n  \"steps\": %lld,\n  \"t_norm_end\": %.6f,\n"
-        "  \"trapped_initial\": %lld,\n  \"trapped_final\": %lld,\n  \"final_retention_percent\": %.6f,\n"
-        "  \"sdf_start_contacts\": %zu,\n  \"leaked_through_wall\": %zu,\n  \"kernel\": %s,\n  \"threads\": %d,\n"
-        "  \"wall_time_s\": %.3f,\n  \"particle_steps_per_s\": %.6g,\n  \"segments\": %d,\n"
-        "  \"paper_times_t_norm\": [%s],\n  \"peak_speed_norm\": [%s],\n  \"version\": \"tpms_dem %s\"\n}\n",
-        json_string(std::string(surface::type_name(config_.shell.type))).c_str(), config_.shell.cell_size,
-        json_string(std::string(surface::shell_kind_name(config_.shell.kind))).c_str(),
-        json_string(packing::side_name(config_.kept_side)).c_str(),
-        json_string(packing::wall_kind_name(config_.run.wall)).c_str(), json_string(wall_description_).c_str(),
-        config_.material.cohesion_energy_density / 1e3,
-        json_string(dem::coulomb_cap_name(config_.material.coulomb_cap)).c_str(), config_.run.time_step,
-        static_cast<long long>(config_.run.steps), last.t_norm, static_cast<long long>(initial_),
-        static_cast<long long>(last.count), last.percent, sdf_start_contacts_, leaks_.ids().size(),
-        json_string(sim_->kernel_name()).c_str(), threads_, t.wall_seconds,
-        t.particle_steps / std::max(1e-9, t.wall_seconds), t.segments, times.c_str(), peaks.c_str(),
-        TPMS_VERSION);
-    write_text_atomically(dir_ / "summary.json", buf);
+    j["paper_times_t_norm"] = times;
+    j["peak_speed_norm"] = peaks;
+    j["version"] = std::string("tpms_dem ") + TPMS_VERSION;
+    write_text_atomically(dir_ / "summary.json", j.dump(2) + "\n");
   }
 
   fs::path dir_;

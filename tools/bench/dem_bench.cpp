@@ -6,6 +6,10 @@
 //   dem_bench run --data FILE [--kc J/m3] [--threads N] [--steps 2000] [--sjkr-kernel]
 //       runs the bed with the identical contact law and prints particle-steps per second of
 //       the time loop (set-up excluded, as LIGGGHTS' "Loop time").
+//   dem_bench checkpoint --file run/checkpoint.bin [--threads N] [--steps 2000]
+//       continues a run from its checkpoint (frozen-particle walls only: the scene's SDF is
+//       not rebuilt) for the given steps and prints where the time went: integration,
+//       neighbour rebuilds (and how many), force kernel; mobile particle-steps per second.
 //   dem_bench cores [--threads N]
 //       each of N threads does the same fixed arithmetic (vector multiply-adds, no memory
 //       traffic) and the seconds are printed: what the machine's cores deliver together at
@@ -103,6 +107,23 @@ int run_bed(const std::string& path, double kc, int threads, int steps, bool sjk
   return 0;
 }
 
+int run_checkpoint(const std::string& path, int threads, int steps) {
+  Simulation sim = Simulation::restore(path, {}, threads);
+  const std::int64_t mobile = sim.present_mobile_count(), rebuilds = sim.neighbor_rebuilds();
+  const std::size_t pairs = sim.pair_count();
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.step(steps);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const StepTimes& t = sim.step_times();
+  std::printf("mobile %lld total %zu pairs %zu steps %d threads %d seconds %.4f particle_steps_per_s %.6e "
+              "rebuilds %lld integration_s %.4f rebuilds_s %.4f forces_s %.4f kernel '%s'\n",
+              static_cast<long long>(mobile), sim.particles().size(), pairs, steps, threads, seconds,
+              static_cast<double>(mobile) * steps / seconds,
+              static_cast<long long>(sim.neighbor_rebuilds() - rebuilds), t.integration, t.rebuilds, t.forces,
+              sim.kernel_name().c_str());
+  return 0;
+}
+
 // Sixteen independent multiply-add chains (vectorised), so the loop is bound by the core's
 // arithmetic throughput, as the contact law's lanes are.
 __attribute__((target_clones("avx512f", "avx2", "default"))) double arithmetic(long n) {
@@ -145,12 +166,17 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads");
   run->add_option("--steps", steps, "steps to time");
   run->add_flag("--sjkr-kernel", sjkr, "use the SJKR kernel even at k_c = 0");
+  auto* ck = app.add_subcommand("checkpoint", "time a run continued from its checkpoint");
+  ck->add_option("--file", data, "checkpoint.bin of a run")->required();
+  ck->add_option("--threads", threads, "OpenMP threads");
+  ck->add_option("--steps", steps, "steps to time");
   auto* cores = app.add_subcommand("cores", "time the same arithmetic on each of N threads");
   cores->add_option("--threads", threads, "OpenMP threads");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*bed) return make_bed(out, count, bed_steps);
     if (*cores) return time_cores(threads);
+    if (*ck) return run_checkpoint(data, threads, steps);
     return run_bed(data, kc, threads, steps, sjkr);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dem_bench: %s\n", e.what());
