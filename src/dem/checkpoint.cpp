@@ -137,8 +137,8 @@ void Simulation::save_checkpoint(const std::filesystem::path& path) const {
     w.array(p.inv_mass);
     w.array(p.inv_inertia);
     w.array(p.id);
-    w.array(removed_);
-    w.array(x_at_build_);
+    w.array(state_.removed);
+    w.array(state_.x_at_build);
     const PairList& l = state_.pairs;
     w.array(l.first);
     w.array(l.second);
@@ -201,8 +201,8 @@ Simulation Simulation::restore(const std::filesystem::path& path,
   r.array(p.inv_mass);
   r.array(p.inv_inertia);
   r.array(p.id);
-  r.array(sim.removed_);
-  r.array(sim.x_at_build_);
+  r.array(sim.state_.removed);
+  r.array(sim.state_.x_at_build);
   PairList& l = sim.state_.pairs;
   r.array(l.first);
   r.array(l.second);
@@ -216,8 +216,8 @@ Simulation Simulation::restore(const std::filesystem::path& path,
   r.array(c.overlap);
   r.array(c.normal);
   const std::size_t n = p.x.size();
-  if (p.n_mobile > n || p.v.size() != n || p.id.size() != n || sim.removed_.size() != p.n_mobile ||
-      sim.x_at_build_.size() != p.n_mobile || l.second.size() != l.first.size() ||
+  if (p.n_mobile > n || p.v.size() != n || p.id.size() != n || sim.state_.removed.size() != p.n_mobile ||
+      sim.state_.x_at_build.size() != p.n_mobile || l.second.size() != l.first.size() ||
       l.shear.size() != l.first.size() || l.force.size() != l.first.size() ||
       c.wall.size() != c.particle.size())
     r.fail();

@@ -1,7 +1,9 @@
 #pragma once
 // Everything the force kernels read and write, in one place so the compiled kernels stay
 // small and the simulation owns the time loop.
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "common/vec3.hpp"
@@ -9,6 +11,7 @@
 #include "dem/frozen_pair_list.hpp"
 #include "dem/pair_list.hpp"
 #include "dem/particles.hpp"
+#include "dem/removal_box.hpp"
 #include "dem/wall_contact_list.hpp"
 #include "dem/wall_field.hpp"
 
@@ -30,6 +33,10 @@ struct EngineState {
   std::vector<std::shared_ptr<const WallField>> walls;
   WallContactList wall_contacts;
   WallSamplers samplers;  // [thread][wall]
+  // What the drift (drift.hpp) reads and writes besides the particles.
+  std::optional<RemovalBox> removal_box;   // none: particles are never removed
+  std::vector<Vec3> x_at_build;            // mobile positions at the last neighbour rebuild
+  std::vector<std::uint8_t> removed;       // per mobile particle: left the box, not compacted yet
 };
 
 // Where the last force evaluation found an overlap beyond max_overlap_fraction of the

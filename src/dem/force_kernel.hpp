@@ -14,19 +14,30 @@
 
 #include "dem/block_pipeline.hpp"
 #include "dem/contact_law.hpp"
+#include "dem/drift.hpp"
 #include "dem/engine_state.hpp"
 
 namespace tpms::dem {
+
+// What the kernel does to each particle as soon as its force is complete, while it is in
+// cache: nothing (the set-up evaluation); the closing half kick of velocity Verlet,
+// v += Δt/2 F/m and ω += Δt/2 T/I; or that, the next step's opening half kick (a second
+// addition, so the same bits as a second pass would give) and its drift (drift.hpp).
+enum class Kick { None, Close, CloseOpenDrift };
+
+// A force evaluation's guard findings, and the drift it made (Kick::CloseOpenDrift).
+struct ForceOutcome {
+  OverlapBreach breach;
+  DriftWatch drift;
+};
 
 class ForceKernel {
  public:
   virtual ~ForceKernel() = default;
   // Sets force and torque of every mobile particle: contacts, walls and gravity.
   // update_history is false only for the set-up evaluation before the first step; record:
-  // also store every pair's contact force (PairList::force); kick: then apply the closing
-  // half kick of velocity Verlet, v += Δt/2 F/m and ω += Δt/2 T/I, to each particle as its
-  // force is complete (while it is in cache: one pass over the particles fewer).
-  virtual OverlapBreach compute(EngineState& s, bool update_history, bool record, bool kick) = 0;
+  // also store every pair's contact force (PairList::force).
+  virtual ForceOutcome compute(EngineState& s, bool update_history, bool record, Kick kick) = 0;
   virtual std::string name() const = 0;
 };
 
@@ -43,16 +54,19 @@ class ContactForces final : public ForceKernel {
            (Law::rolling::active ? "/cdt" : "") + (kWalls ? " + wall fields" : " (particles only)");
   }
 
-  OverlapBreach compute(EngineState& s, bool update, bool record, bool kick) override {
+  ForceOutcome compute(EngineState& s, bool update, bool record, Kick kick) override {
     const int n_mobile = static_cast<int>(s.particles.mobile_count());
     const int block = s.pairs.block_size;
     const int n_blocks = (n_mobile + block - 1) / block;
     long long bad_pair = LLONG_MAX, bad_wall = LLONG_MAX;
+    double max_d2 = 0.0, max_v2 = 0.0, probe = 0.0;
+    long long newly_removed = 0;
 
     pipeline_.reset(n_blocks);
 #pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
-    reduction(min : bad_pair, bad_wall)
+    reduction(min : bad_pair, bad_wall) reduction(max : max_d2, max_v2) reduction(+ : probe, newly_removed)
     {
+      DriftWatch watch;
       // Each pair once, from its first particle, block by block (block_pipeline.hpp): a
       // block's pairs and wall contacts, and, once every block up to it is done, the
       // completion of its particles' forces.
@@ -63,16 +77,20 @@ class ContactForces final : public ForceKernel {
             if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
           },
           [&](int b) {
-            for (int i = b * block, hi = std::min(n_mobile, i + block); i < hi; ++i) complete(s, i, kick);
+            for (int i = b * block, hi = std::min(n_mobile, i + block); i < hi; ++i) complete(s, i, kick, watch);
           });
+      max_d2 = watch.max_d2;
+      max_v2 = watch.max_v2;
+      probe = watch.probe;
+      newly_removed = watch.newly_removed;
       const std::size_t n_frozen = s.frozen_pairs.size();
       if (n_frozen > 0) {
         const std::size_t thread = omp_get_thread_num(), nt = omp_get_num_threads();
         frozen_pair_forces(s, n_frozen * thread / nt, n_frozen * (thread + 1) / nt);
       }
     }
-    return OverlapBreach{bad_pair == LLONG_MAX ? -1 : bad_pair,
-                         bad_wall == LLONG_MAX ? -1 : bad_wall};
+    return ForceOutcome{{bad_pair == LLONG_MAX ? -1 : bad_pair, bad_wall == LLONG_MAX ? -1 : bad_wall},
+                        {max_d2, max_v2, probe, newly_removed}};
   }
 
  private:
@@ -81,15 +99,15 @@ class ContactForces final : public ForceKernel {
   // Particle i's force and torque: the shares of the pairs within its block (already in
   // P.force, P.torque, summed in pair order), then those of its crossing pairs in pair order,
   // its wall contacts and gravity. The blocks do not depend on the thread count, nor does
-  // the order of any sum, nor, so, any bit.
-  static void complete(EngineState& s, int i, bool kick) {
+  // the order of any sum, nor, so, any bit. Then the kick. Drifting i here is safe: every
+  // pair that reads x_i has its first particle in this block or an earlier one, all done.
+  static void complete(EngineState& s, int i, Kick kick, DriftWatch& watch) {
     Particles& P = s.particles;
     const PairList& L = s.pairs;
     Vec3 f = P.force[i], t = P.torque[i];
     for (int k = L.crossing_start[i]; k < L.crossing_start[i + 1]; ++k) {
-      const int p = L.crossing[k];
-      f += L.force_j[p];
-      t += L.torque_j[p];
+      f += L.shares[k].force;
+      t += L.shares[k].torque;
     }
     if constexpr (kWalls) {
       const WallContactList& W = s.wall_contacts;
@@ -101,11 +119,33 @@ class ContactForces final : public ForceKernel {
     f += P.mass[i] * s.gravity;
     P.force[i] = f;
     P.torque[i] = t;
-    if (kick) {
-      const double dtf = 0.5 * s.dt;
+    if (kick == Kick::None) return;
+    const double dtf = 0.5 * s.dt;
+    P.v[i] += dtf * P.inv_mass[i] * f;
+    P.omega[i] += dtf * P.inv_inertia[i] * t;
+    if (kick == Kick::CloseOpenDrift) {
       P.v[i] += dtf * P.inv_mass[i] * f;
       P.omega[i] += dtf * P.inv_inertia[i] * t;
+      drift(s, i, watch);
     }
+  }
+
+  // Brings the block's particles into cache in one sequential sweep: pairs are listed from
+  // their first particle forward, so the second particle of most pairs lies later in the
+  // same block and would otherwise be met first by a gather, one miss at a time.
+  static void prefetch_block(const Particles& P, int lo, int hi) {
+    const auto sweep = [](const auto* a, int lo, int hi) {
+      const double* begin = reinterpret_cast<const double*>(a + lo);
+      const double* end = reinterpret_cast<const double*>(a + hi);
+      double sum = 0.0;
+      for (const double* c = begin; c < end; c += 8) sum += *c;
+      asm volatile("" : : "x"(sum));
+    };
+    sweep(P.x.data(), lo, hi);
+    sweep(P.v.data(), lo, hi);
+    sweep(P.omega.data(), lo, hi);
+    sweep(P.radius.data(), lo, hi);
+    sweep(P.inv_mass.data(), lo, hi);
   }
 
   // The pairs of the block of first particles [lo, hi). Sets force and torque of lo..hi−1
@@ -113,7 +153,9 @@ class ContactForces final : public ForceKernel {
   // into touching and open ones (about a third of the listed pairs are open in a dense bed):
   // an open pair gets its history cleared (SPEC §2) and zero shares, and the touching ones
   // go through the law kLanes at a time, every lane a contact (a lane's result does not
-  // depend on which pairs share its call, so neither does any bit of the run).
+  // depend on which pairs share its call, so neither does any bit of the run). R* and √m*
+  // are computed from the two particles, not stored per pair: at the study's scale the pair
+  // arrays outgrow the caches, and reading 16 bytes per pair costs more than the arithmetic.
   // Compiled for AVX-512, AVX2 and any x86-64, chosen when the program starts: the same bits
   // each way. Flattened: every call in it is inlined, so no lanes cross a call between code
   // built for different instruction sets (their ABIs differ).
@@ -128,21 +170,28 @@ class ContactForces final : public ForceKernel {
       P.force[i].setZero();
       P.torque[i].setZero();
     }
-    const int begin = L.row_start[lo], end = L.row_start[hi];
-    thread_local std::vector<int> touching, open;
-    touching.resize(end - begin);
-    open.resize(end - begin);
+    prefetch_block(P, lo, hi);
+    const int n_listed = L.row_start[hi] - L.row_start[lo];
+    thread_local std::vector<int> touching, touching_first, open;
+    touching.resize(n_listed);
+    touching_first.resize(n_listed);
+    open.resize(n_listed);
     int n_touching = 0, n_open = 0;
-    for (int p = begin; p < end; ++p) {  // the same arithmetic as the lanes' below
-      const Vec3& xi = P.x[L.first[p]];
-      const Vec3& xj = P.x[L.second[p]];
-      const double dx = xi.x() - xj.x(), dy = xi.y() - xj.y(), dz = xi.z() - xj.z();
-      const double radsum = P.radius[L.first[p]] + P.radius[L.second[p]];
-      const bool t = dx * dx + dy * dy + dz * dz < radsum * radsum;
-      touching[n_touching] = p;
-      open[n_open] = p;
-      n_touching += t;
-      n_open += !t;
+    for (int i = lo; i < hi; ++i) {  // the same arithmetic as the lanes' below
+      const Vec3& xi = P.x[i];
+      const double ri = P.radius[i];
+      for (int p = L.row_start[i], end = L.row_start[i + 1]; p < end; ++p) {
+        const int j = L.second[p];
+        const Vec3& xj = P.x[j];
+        const double dx = xi.x() - xj.x(), dy = xi.y() - xj.y(), dz = xi.z() - xj.z();
+        const double radsum = ri + P.radius[j];
+        const bool t = dx * dx + dy * dy + dz * dz < radsum * radsum;
+        touching[n_touching] = p;
+        touching_first[n_touching] = i;
+        open[n_open] = p;
+        n_touching += t;
+        n_open += !t;
+      }
     }
     for (int k = 0; k < n_open; ++k) {
       const int p = open[k], j = L.second[p];
@@ -150,28 +199,28 @@ class ContactForces final : public ForceKernel {
         L.shear[p].setZero();
         L.has_history[p] = 0;
       }
-      if (j >= hi && j < n_mobile) {
-        L.force_j[p].setZero();
-        L.torque_j[p].setZero();
-      }
+      if (j >= hi && j < n_mobile) L.shares[L.share_slot[p]] = PairList::Share{};
       if (record) L.force[p].setZero();
     }
     for (int t = 0; t < n_touching; t += kLanes) {
       const int valid = std::min(kLanes, n_touching - t);
       int q[kLanes], ii[kLanes], jj[kLanes];  // the last pair repeats in the unused lanes
       for (int l = 0; l < kLanes; ++l) {
-        q[l] = touching[t + std::min(l, valid - 1)];
-        ii[l] = L.first[q[l]];
+        const int k = t + std::min(l, valid - 1);
+        q[l] = touching[k];
+        ii[l] = touching_first[k];
         jj[l] = L.second[q[l]];
       }
       const V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
       const Lanes ri = gather(P.radius.data(), ii), rj = gather(P.radius.data(), jj);
       const Lanes r = sqrt_of(squared_norm(delta));
+      const Lanes reff = ri * rj / (ri + rj);  // R* = R_i R_j / (R_i + R_j)
+      const Lanes sqrt_meff =                  // √m*, m* = m_i for a frozen j (1/m_j = 0)
+          sqrt_of(1.0 / (gather(P.inv_mass.data(), ii) + gather(P.inv_mass.data(), jj)));
       V3<Lanes> shear = gather(L.shear.data(), q);
-      const ContactForce<Lanes> cf = Law::sphere(
-          c, dt, update, delta, r, ri, rj, gather<2>(&L.geometry[0].reff, q),
-          gather<2>(&L.geometry[0].sqrt_meff, q), gather(P.v.data(), ii), gather(P.v.data(), jj),
-          gather(P.omega.data(), ii), gather(P.omega.data(), jj), shear);
+      const ContactForce<Lanes> cf =
+          Law::sphere(c, dt, update, delta, r, ri, rj, reff, sqrt_meff, gather(P.v.data(), ii),
+                      gather(P.v.data(), jj), gather(P.omega.data(), ii), gather(P.omega.data(), jj), shear);
       const LaneMask breach = (ri + rj) - r > frac * select(rj < ri, rj, ri);
       for (int l = 0; l < valid; ++l) {
         const int k = q[l], i = ii[l], j = jj[l];
@@ -184,8 +233,7 @@ class ContactForces final : public ForceKernel {
           P.force[j] -= f;
           P.torque[j] += lane(cf.torque_j, l);
         } else if (j < n_mobile) {  // a crossing pair; a frozen j needs no share
-          L.force_j[k] = -f;
-          L.torque_j[k] = lane(cf.torque_j, l);
+          L.shares[L.share_slot[k]] = PairList::Share{-f, lane(cf.torque_j, l)};
         }
         if (record) L.force[k] = f;
         if (breach[l]) bad_pair = std::min<long long>(bad_pair, k);

@@ -118,16 +118,10 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
 void PairList::index(const Particles& p, int threads) {
   const int n_mobile = static_cast<int>(p.mobile_count());
   const std::size_t n_pairs = first.size();
-  geometry.resize(n_pairs);
   has_history.resize(n_pairs);
 #pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_max_threads()) \
     if (n_mobile >= kParallelMin) schedule(static)
-  for (std::size_t k = 0; k < n_pairs; ++k) {
-    const int i = first[k], j = second[k];
-    geometry[k] = {p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
-                   std::sqrt(1.0 / (p.inv_mass[i] + p.inv_mass[j]))};
-    has_history[k] = !shear[k].isZero(0.0);
-  }
+  for (std::size_t k = 0; k < n_pairs; ++k) has_history[k] = !shear[k].isZero(0.0);
   row_start.assign(n_mobile + 1, 0);
   for (std::size_t k = 0; k < n_pairs; ++k) ++row_start[first[k] + 1];
   for (int i = 0; i < n_mobile; ++i) row_start[i + 1] += row_start[i];
@@ -140,13 +134,12 @@ void PairList::index(const Particles& p, int threads) {
   for (std::size_t k = 0; k < n_pairs; ++k)
     if (crosses(k)) ++crossing_start[second[k] + 1];
   for (int i = 0; i < n_mobile; ++i) crossing_start[i + 1] += crossing_start[i];
-  crossing.resize(crossing_start[n_mobile]);
+  share_slot.assign(n_pairs, -1);
   std::vector<int> fill(crossing_start.begin(), crossing_start.end() - 1);
   for (std::size_t k = 0; k < n_pairs; ++k)
-    if (crosses(k)) crossing[fill[second[k]]++] = static_cast<int>(k);
+    if (crosses(k)) share_slot[k] = fill[second[k]]++;
   // Every force computation writes the shares of every crossing pair before it reads them.
-  force_j.resize(n_pairs);
-  torque_j.resize(n_pairs);
+  shares.resize(crossing_start[n_mobile]);
   if (force.size() != n_pairs) force.assign(n_pairs, Vec3::Zero());
 }
 

@@ -30,27 +30,26 @@ class PairList {
              const std::vector<int>& old_to_new, int threads);
 
   std::size_t size() const { return first.size(); }
-  // Recomputes row_start, crossing and geometry from first and second, has_history from
-  // shear, and sizes the force arrays (after build or a restore; force keeps its values if
-  // its size is right).
+  // Recomputes row_start, crossing_start and share_slot from first and second, has_history
+  // from shear, and sizes the force arrays (after build or a restore; force keeps its values
+  // if its size is right).
   void index(const Particles& p, int threads);
   // Pairs [row_start[i], row_start[i+1]) have first == i (i < mobile count).
   std::vector<int> first, second, row_start;
   int block_size = 1;  // first particles per block
-  // For a mobile particle j, crossing[crossing_start[j] .. crossing_start[j+1]) lists the
-  // crossing pairs with second == j, in increasing pair order.
-  std::vector<int> crossing_start, crossing;
   std::vector<Vec3> shear;  // ξ, the tangential spring of the pair (SPEC §2)
   // 0 only where shear is zero: an open pair's history is cleared without reading it.
   std::vector<std::uint8_t> has_history;
-  // Per pair, fixed while listed: R* = R_i R_j / (R_i + R_j) and √m* (m* = m_i for a frozen j).
-  struct Geometry {
-    double reff, sqrt_meff;
+  // The second particle's share of a crossing pair from the last force evaluation, stored
+  // apart from the pairs, in the order the second particles' completion adds them: for a
+  // mobile j, shares[crossing_start[j] .. crossing_start[j+1]) are those of the crossing
+  // pairs with second == j, in increasing pair order. share_slot[p] is crossing pair p's
+  // place there (−1 for a pair that does not cross).
+  struct Share {
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   };
-  std::vector<Geometry> geometry;
-  // The second particle's share of a crossing pair, from the last force evaluation (other
-  // entries unused).
-  std::vector<Vec3> force_j, torque_j;
+  std::vector<int> crossing_start, share_slot;
+  std::vector<Share> shares;
   // The contact force on the first particle at the last evaluation that recorded it (the
   // last of every Simulation::step call): what Simulation::contacts() reports.
   std::vector<Vec3> force;

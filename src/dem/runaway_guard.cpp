@@ -30,7 +30,8 @@ double runaway_speed(const EngineState& s, const std::optional<RemovalBox>& box)
   for (std::size_t k = 0; k < L.size(); ++k) {
     const int i = L.first[k], j = L.second[k];
     const double overlap = p.radius[i] + p.radius[j] - (p.x[i] - p.x[j]).norm();
-    const double e = hertz_energy(s.law.e_star, L.geometry[k].reff, overlap);
+    const double reff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+    const double e = hertz_energy(s.law.e_star, reff, overlap);
     elastic[i] += e;
     if (j < static_cast<int>(n_mobile)) elastic[j] += e;
   }

@@ -10,8 +10,10 @@
 #include <numeric>
 
 #include "common/error.hpp"
+#include "dem/drift.hpp"
 #include "dem/force_kernel.hpp"
 #include "dem/runaway_guard.hpp"
+#include "dem/spatial_order.hpp"
 #include "dem/time_step_guard.hpp"
 
 namespace tpms::dem {
@@ -48,6 +50,7 @@ void Simulation::start(bool fresh) {
   s.gravity = config_.gravity;
   s.skin = config_.skin;
   s.max_overlap_fraction = config_.max_overlap_fraction;
+  s.removal_box = config_.removal_box;
   s.threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
 
   double r_min = p.radius.empty() ? 0.0 : *std::min_element(p.radius.begin(), p.radius.end());
@@ -74,9 +77,9 @@ void Simulation::start(bool fresh) {
   kernel_ = make_force_kernel(on.cohesion || s.law.cohesion > 0.0, config_.material.coulomb_cap,
                               on.rolling || s.law.rolling_friction > 0.0, !s.walls.empty());
   if (fresh) {
-    removed_.assign(p.mobile_count(), 0);
+    s.removed.assign(p.mobile_count(), 0);
     rebuild();
-    compute_forces(false, true, false);  // the set-up evaluation: histories are not advanced (LIGGGHTS setup)
+    compute_forces(false, true, Kick::None);  // the set-up evaluation: histories are not advanced (LIGGGHTS setup)
   }
   runaway_speed_ = runaway_speed(s, config_.removal_box);
 }
@@ -101,25 +104,18 @@ void Simulation::rebuild() {
   }
   if (removed_pending_ > 0) {
     std::vector<std::uint8_t> keep(p.size(), 1);
-    for (std::size_t i = 0; i < p.mobile_count(); ++i) keep[i] = !removed_[i];
+    for (std::size_t i = 0; i < p.mobile_count(); ++i) keep[i] = !s.removed[i];
     const std::vector<int> compacted = p.compact(keep);
     for (int& m : map) m = compacted[m];
-    removed_.assign(p.mobile_count(), 0);
+    s.removed.assign(p.mobile_count(), 0);
     removed_pending_ = 0;
   }
   // Every particle may have left (an SDF-walled cell that drained): nothing to bin then.
   const double r_max = p.size() > 0 ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   const double cell = 2.0 * r_max + s.skin;
   if (config_.reorder_every > 0 && rebuilds_ % config_.reorder_every == 0) {
-    // Spatial storage order (cells in index order), mobile before frozen: neighbours in
-    // memory are neighbours in space, which is what the pair loop's cache wants.
     grid_.build(p.x, p.size(), cell);
-    std::vector<int> order;
-    order.reserve(p.size());
-    for (int pass = 0; pass < 2; ++pass)
-      for (int c = 0; c < grid_.cell_count(); ++c)
-        for (const int* it = grid_.begin(c); it != grid_.end(c); ++it)
-          if (p.is_frozen(*it) == (pass == 1)) order.push_back(*it);
+    const std::vector<int> order = spatial_order(p, grid_);
     std::vector<int> position(p.size());
     for (std::size_t k = 0; k < order.size(); ++k) position[order[k]] = static_cast<int>(k);
     p.permute(order);
@@ -130,13 +126,14 @@ void Simulation::rebuild() {
   s.pairs.build(p, grid_, s.skin, map, s.threads);
   if (config_.switches.frozen_pairs) s.frozen_pairs.build(p, grid_, s.skin);
   s.wall_contacts.build(p, s.samplers, s.skin, map, s.threads, step_ + 1);
-  x_at_build_.assign(p.x.begin(), p.x.begin() + p.mobile_count());
+  s.x_at_build.assign(p.x.begin(), p.x.begin() + p.mobile_count());
   ++rebuilds_;
 }
 
-void Simulation::compute_forces(bool update_history, bool record, bool kick) {
-  const OverlapBreach breach = kernel_->compute(state_, update_history, record, kick);
-  if (breach.pair < 0 && breach.wall_contact < 0) return;
+DriftWatch Simulation::compute_forces(bool update_history, bool record, Kick kick) {
+  const ForceOutcome outcome = kernel_->compute(state_, update_history, record, kick);
+  const OverlapBreach& breach = outcome.breach;
+  if (breach.pair < 0 && breach.wall_contact < 0) return outcome.drift;
   const Particles& p = state_.particles;
   char text[200];
   std::string who;
@@ -163,47 +160,51 @@ void Simulation::compute_forces(bool update_history, bool record, bool kick) {
 void Simulation::step(std::int64_t n) {
   EngineState& s = state_;
   Particles& p = s.particles;
-  const double dt = s.dt, dtf = 0.5 * s.dt;
+  const double dtf = 0.5 * s.dt;
   const double trigger = 0.25 * s.skin * s.skin;  // moved more than half the skin
   using Clock = std::chrono::steady_clock;
   const auto seconds = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
   };
+  DriftWatch watch;  // of this step's drift
   for (std::int64_t k = 0; k < n; ++k) {
     const Clock::time_point t0 = Clock::now();
-    const int n_mobile = static_cast<int>(p.mobile_count());
-    const bool have_box = config_.removal_box.has_value();
-    const RemovalBox box = have_box ? *config_.removal_box : RemovalBox{};
-    double max_d2 = 0.0, max_v2 = 0.0;
-    double probe = 0.0;  // stays 0 while every coordinate is finite, NaN otherwise
-    long long newly_removed = 0;
-#pragma omp parallel for num_threads(s.threads) if (n_mobile >= kParallelMin) \
-    schedule(dynamic, kMaxPairBlock) reduction(max : max_d2, max_v2) reduction(+ : probe, newly_removed)
-    for (int i = 0; i < n_mobile; ++i) {
-      p.v[i] += dtf * p.inv_mass[i] * p.force[i];
-      p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
-      p.x[i] += dt * p.v[i];
-      probe += (p.x[i].sum() + p.v[i].sum() + p.omega[i].sum()) * 0.0;
-      max_d2 = std::max(max_d2, (p.x[i] - x_at_build_[i]).squaredNorm());
-      max_v2 = std::max(max_v2, p.v[i].squaredNorm());
-      if (have_box && !removed_[i] && !box.contains(p.x[i])) {
-        removed_[i] = 1;
-        ++newly_removed;
+    if (k == 0) {
+      // A call's first step: the state is at a full step, so the opening half kick and the
+      // drift take a pass of their own; the kernel does both for the steps after it.
+      const int n_mobile = static_cast<int>(p.mobile_count());
+      double max_d2 = 0.0, max_v2 = 0.0, probe = 0.0;
+      long long newly_removed = 0;
+#pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
+    reduction(max : max_d2, max_v2) reduction(+ : probe, newly_removed)
+      {
+        DriftWatch w;
+#pragma omp for schedule(dynamic, kMaxPairBlock)
+        for (int i = 0; i < n_mobile; ++i) {
+          p.v[i] += dtf * p.inv_mass[i] * p.force[i];
+          p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
+          drift(s, i, w);
+        }
+        max_d2 = w.max_d2, max_v2 = w.max_v2, probe = w.probe, newly_removed = w.newly_removed;
       }
+      watch = DriftWatch{max_d2, max_v2, probe, newly_removed};
     }
-    if (!(probe == 0.0))  // some sum is not finite (or overflowed): find the first particle
-      for (int i = 0; i < n_mobile; ++i)
+    if (!(watch.probe == 0.0))  // some sum is not finite (or overflowed): find the first particle
+      for (std::size_t i = 0; i < p.mobile_count(); ++i)
         if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite())
           throw Error("step " + std::to_string(step_ + 1) + ": particle " + id_text(p.id[i]) +
                       " has a non-finite position or velocity (the run diverged)");
-    if (max_v2 > runaway_speed_ * runaway_speed_) runaway(max_v2);
-    removed_total_ += newly_removed;
-    removed_pending_ += newly_removed;
+    if (watch.max_v2 > runaway_speed_ * runaway_speed_) runaway(watch.max_v2);
+    removed_total_ += watch.newly_removed;
+    removed_pending_ += watch.newly_removed;
     const Clock::time_point t1 = Clock::now();
-    if (max_d2 > trigger) rebuild();
+    if (watch.max_d2 > trigger) rebuild();
     const Clock::time_point t2 = Clock::now();
-    // The closing half kick is applied by the kernel as it completes each force.
-    compute_forces(true, k == n - 1, true);  // contacts() reports a call's last step
+    // The closing half kick, and, but after the call's last step, the next step's opening
+    // kick and drift, are done by the kernel as it completes each force; contacts()
+    // reports a call's last step.
+    const bool last = k == n - 1;
+    watch = compute_forces(true, last, last ? Kick::Close : Kick::CloseOpenDrift);
     const Clock::time_point t3 = Clock::now();
     times_.integration += seconds(t0, t1);
     times_.rebuilds += seconds(t1, t2);

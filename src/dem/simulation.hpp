@@ -18,6 +18,7 @@
 
 #include "common/vec3.hpp"
 #include "dem/cell_grid.hpp"
+#include "dem/drift.hpp"
 #include "dem/engine_state.hpp"
 #include "dem/material.hpp"
 #include "dem/particles.hpp"
@@ -27,6 +28,7 @@
 namespace tpms::dem {
 
 class ForceKernel;
+enum class Kick;
 
 struct KernelSwitches {
   bool cohesion = false;      // the SJKR kernel even when k_c = 0
@@ -73,9 +75,9 @@ struct Snapshot {
 // Where step() spent its wall time since the Simulation was built or restored (not part of
 // the checkpoint: a measurement, not state).
 struct StepTimes {
-  double integration = 0.0;  // s: the kicks, the drift, removal and the rebuild trigger
+  double integration = 0.0;  // s: the drift (and a call's first opening kick), removal and the rebuild trigger
   double rebuilds = 0.0;     // s: neighbour-list and wall-contact rebuilds (with re-sorting)
-  double forces = 0.0;       // s: the force kernel (pairs, walls, gravity, closing kick)
+  double forces = 0.0;       // s: the force kernel (pairs, walls, gravity, the kicks)
 };
 
 class Simulation {
@@ -109,7 +111,7 @@ class Simulation {
   // Raw storage. Mobile particles that left the removal box stay in it, flagged, until the
   // next neighbour rebuild compacts them away (LIGGGHTS drops lost atoms the same way).
   const Particles& particles() const { return state_.particles; }
-  bool is_removed(std::size_t i) const { return i < removed_.size() && removed_[i]; }
+  bool is_removed(std::size_t i) const { return i < state_.removed.size() && state_.removed[i]; }
   Snapshot snapshot() const;
   std::int64_t removed_count() const { return removed_total_; }  // ever removed by the box
   std::int64_t present_mobile_count() const;                     // mobile, not removed
@@ -136,15 +138,14 @@ class Simulation {
   Simulation() = default;
   void start(bool fresh);
   void rebuild();
-  void compute_forces(bool update_history, bool record, bool kick);
+  // The drift the kernel made (Kick::CloseOpenDrift).
+  DriftWatch compute_forces(bool update_history, bool record, Kick kick);
   [[noreturn]] void runaway(double max_v2) const;
 
   SimulationConfig config_;
   EngineState state_;
   std::unique_ptr<ForceKernel> kernel_;
   CellGrid grid_;
-  std::vector<Vec3> x_at_build_;
-  std::vector<std::uint8_t> removed_;  // per mobile particle
   std::int64_t step_ = 0;
   std::int64_t removed_total_ = 0;
   std::int64_t removed_pending_ = 0;  // flagged, not compacted yet

@@ -59,7 +59,11 @@ TEST(HardCases, AStronglyCohesiveBedRestsForAMillionStepsWithoutEnergyGrowth) {
               "deepest overlap %.4f d_p, %zu contacts\n",
               settled / scale, peak / scale, deepest / kD, sim.contacts().size());
   EXPECT_EQ(sim.present_mobile_count(), 150);
-  EXPECT_LE(peak, std::max(settled, 1e-12 * scale));  // no growth
+  // No growth. What stays is the spin of a few spheres about their contact normals, which
+  // no torque of the law resists (μ_r = 0): constant but for round-off, which drifts it by
+  // under 1e-9 of itself over the 9e5 steps, up or down with the order of the force sums.
+  std::printf("peak / settled - 1 = %.3g\n", peak / settled - 1);
+  EXPECT_LE(peak, settled * (1 + 1e-8) + 1e-12 * scale);
   EXPECT_LT(peak, 1e-4 * scale);                      // at rest (a few spheres spin on their contacts)
   // The SPEC §2 cohesive equilibrium plus the weight of five spheres above stays well
   // below 1 % of d_p; 0.02 d_p bounds it.

@@ -110,14 +110,21 @@ int run_bed(const std::string& path, double kc, int threads, int steps, bool sjk
 int run_checkpoint(const std::string& path, int threads, int steps) {
   Simulation sim = Simulation::restore(path, {}, threads);
   const std::int64_t mobile = sim.present_mobile_count(), rebuilds = sim.neighbor_rebuilds();
-  const std::size_t pairs = sim.pair_count();
+  const std::size_t pairs = sim.pair_count(), crossing = sim.pairs().shares.size();
+  std::size_t touching = 0, sliding = 0;
+  for (const Contact& c : sim.contacts()) {
+    ++touching;
+    const Vec3 ft = c.force - c.normal_force * c.normal;
+    if (ft.norm() >= 0.999999 * sim.config().material.friction * std::abs(c.normal_force)) ++sliding;
+  }
+  std::printf("touching %zu sliding %zu\n", touching, sliding);
   const auto t0 = std::chrono::steady_clock::now();
   sim.step(steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const StepTimes& t = sim.step_times();
-  std::printf("mobile %lld total %zu pairs %zu steps %d threads %d seconds %.4f particle_steps_per_s %.6e "
+  std::printf("mobile %lld total %zu pairs %zu crossing %zu steps %d threads %d seconds %.4f particle_steps_per_s %.6e "
               "rebuilds %lld integration_s %.4f rebuilds_s %.4f forces_s %.4f kernel '%s'\n",
-              static_cast<long long>(mobile), sim.particles().size(), pairs, steps, threads, seconds,
+              static_cast<long long>(mobile), sim.particles().size(), pairs, crossing, steps, threads, seconds,
               static_cast<double>(mobile) * steps / seconds,
               static_cast<long long>(sim.neighbor_rebuilds() - rebuilds), t.integration, t.rebuilds, t.forces,
               sim.kernel_name().c_str());

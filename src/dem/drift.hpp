@@ -1,0 +1,42 @@
+#pragma once
+// The drift of velocity Verlet, x += Δt v (SPEC §3), and what the engine watches as each
+// particle moves: how far it went since the last neighbour rebuild (the rebuild trigger), how
+// fast it goes (the runaway guard), whether its state is finite, whether it left the removal
+// box. Done by the step's first pass or, for every step but a call's first, by the force
+// kernel as it completes the particle's force (Kick::CloseOpenDrift): one pass over the
+// particles per step instead of two.
+#include <algorithm>
+
+#include "dem/engine_state.hpp"
+
+namespace tpms::dem {
+
+struct DriftWatch {
+  double max_d2 = 0.0;         // largest squared displacement since the last rebuild (m²)
+  double max_v2 = 0.0;         // largest squared speed (m²/s²)
+  double probe = 0.0;          // 0 while every drifted position and velocity is finite, else NaN
+  long long newly_removed = 0;  // particles that left the removal box in this drift
+
+  void merge(const DriftWatch& o) {
+    max_d2 = std::max(max_d2, o.max_d2);
+    max_v2 = std::max(max_v2, o.max_v2);
+    probe += o.probe;
+    newly_removed += o.newly_removed;
+  }
+};
+
+// Mobile particle i drifts by Δt v.
+inline void drift(EngineState& s, int i, DriftWatch& w) {
+  Particles& p = s.particles;
+  p.x[i] += s.dt * p.v[i];
+  // A non-finite ω shows in the force, and so in v, at the next step.
+  w.probe += (p.x[i].sum() + p.v[i].sum()) * 0.0;
+  w.max_d2 = std::max(w.max_d2, (p.x[i] - s.x_at_build[i]).squaredNorm());
+  w.max_v2 = std::max(w.max_v2, p.v[i].squaredNorm());
+  if (s.removal_box && !s.removed[i] && !s.removal_box->contains(p.x[i])) {
+    s.removed[i] = 1;
+    ++w.newly_removed;
+  }
+}
+
+}  // namespace tpms::dem
