@@ -270,8 +270,11 @@ class Run:
         d = c.get("bed", {}).get("diameter")
         self.d = parse_length_m(d, f"'{cp}' [bed] diameter") if d is not None else None
 
-        _, rows = read_csv_table(self.retention_csv,
-                                 ["step", "t_s", "t_norm", "count", "retention_percent"])
+        columns = ["step", "t_s", "t_norm", "count", "retention_percent", "kinetic_energy_J"]
+        try:
+            _, rows = read_csv_table(self.retention_csv, columns)
+        except FigError:  # a run of an older tpms_dem, without the kinetic energy
+            _, rows = read_csv_table(self.retention_csv, columns[:5])
         if not rows:
             raise FigError(f"'{self.retention_csv}' has no rows")
         a = np.array(rows, dtype=float)

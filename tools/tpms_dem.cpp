@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <thread>
@@ -28,16 +29,33 @@ using namespace tpms;
 
 namespace {
 
-// Waiting OpenMP threads spin only briefly (10 000 rounds) before they sleep. libgomp's
-// default spins up to 300 000 rounds at every barrier, which stalls a 2-thread run whenever
-// anything else wants a core: the default scene beside a 2-thread run went 1.3e6 p-steps/s
-// with the default and 7.3e6 with this (2026-12-13). libgomp reads the setting when it is
-// loaded, before main, so the program sets it and starts itself again, once; a wait policy
-// the user set (OMP_WAIT_POLICY or GOMP_SPINCOUNT) is kept as it is.
-void spin_briefly_when_waiting(char** argv) {
-  if (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr) return;
-  ::setenv("GOMP_SPINCOUNT", "10000", 1);
-  ::execv("/proc/self/exe", argv);  // returns only if it failed: then run with the default
+// The environment that libgomp and glibc read when they are loaded, before main, so the
+// program sets it and starts itself again, once:
+// - waiting OpenMP threads spin only briefly (10 000 rounds) before they sleep. libgomp's
+//   default spins up to 300 000 rounds at every barrier, which stalls a 2-thread run whenever
+//   anything else wants a core: the default scene beside a 2-thread run went 1.3e6 p-steps/s
+//   with the default and 7.3e6 with this (2026-12-13). A wait policy the user set
+//   (OMP_WAIT_POLICY or GOMP_SPINCOUNT) is kept as it is.
+// - large allocations ask for transparent huge pages (glibc.malloc.hugetlb=1, where the
+//   kernel's THP setting is "madvise", Debian's default): at the study's scale the particle
+//   and pair arrays span hundreds of MB, and with 4 KB pages the hardware prefetchers stop
+//   at every page boundary (the full-scale scene's force kernel 7 % faster, docs/BENCHMARKS.md).
+//   A GLIBC_TUNABLES that already names glibc.malloc.hugetlb is kept.
+void set_runtime_environment(char** argv) {
+  bool changed = false;
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr && std::getenv("GOMP_SPINCOUNT") == nullptr) {
+    ::setenv("GOMP_SPINCOUNT", "10000", 1);
+    changed = true;
+  }
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables == nullptr || std::strstr(tunables, "glibc.malloc.hugetlb") == nullptr) {
+    const std::string value =
+        tunables == nullptr || *tunables == '\0' ? "glibc.malloc.hugetlb=1"
+                                                 : std::string(tunables) + ":glibc.malloc.hugetlb=1";
+    ::setenv("GLIBC_TUNABLES", value.c_str(), 1);
+    changed = true;
+  }
+  if (changed) ::execv("/proc/self/exe", argv);  // returns only if it failed: then run as started
 }
 
 std::string command_line(int argc, char** argv) {
@@ -60,6 +78,7 @@ struct Overrides {
   std::optional<long long> steps, output_every;
   std::optional<std::string> wall;
   std::optional<double> checkpoint_every;
+  std::optional<bool> stop_at_rest;
   // with_kc false: the command has a k_c list of its own (sweep).
   void add(CLI::App& cmd, bool with_kc = true) {
     if (with_kc) cmd.add_option("--kc", kc, "cohesion energy density k_c (kJ/m^3), e.g. 35");
@@ -70,6 +89,9 @@ struct Overrides {
     cmd.add_option("--output-every", output_every, "steps between outputs");
     cmd.add_option("--wall", wall, "particles (frozen wall particles) or sdf (the meshed shell)");
     cmd.add_option("--checkpoint-every", checkpoint_every, "wall-clock seconds between checkpoints");
+    cmd.add_option("--stop-at-rest", stop_at_rest,
+                   "true (default) or false: end the run once no sphere has left for t* 0.5 and the kinetic "
+                   "energy stays below 1e-4 of its peak");
   }
   packing::SceneConfig apply(packing::SceneConfig c) const {
     if (kc) c.material.cohesion_energy_density = 1e3 * *kc;
@@ -84,6 +106,7 @@ struct Overrides {
     if (output_every) c.run.output_every = *output_every;
     if (wall) c.run.wall = packing::parse_wall_kind(*wall);
     if (checkpoint_every) c.run.checkpoint_every = *checkpoint_every;
+    if (stop_at_rest) c.run.stop_at_rest = *stop_at_rest;
     packing::validate(c);
     return c;
   }
@@ -99,6 +122,7 @@ struct Overrides {
       std::snprintf(text, sizeof text, "%.17g", *checkpoint_every);
       a.insert(a.end(), {"--checkpoint-every", text});
     }
+    if (stop_at_rest) a.insert(a.end(), {"--stop-at-rest", *stop_at_rest ? "true" : "false"});
     return a;
   }
 };
@@ -358,7 +382,7 @@ int run_contact_curve(const std::string& kcs, const std::string& config_path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  spin_briefly_when_waiting(argv);
+  set_runtime_environment(argv);
   CLI::App app{"tpms_dem: powder evacuation from TPMS cells (DEM)"};
   app.require_subcommand(1);
   const std::string prov = provenance(argc, argv);
@@ -428,8 +452,13 @@ int main(int argc, char** argv) {
     if (exp->parsed()) return run_export(scene, out, o);
     if (imp->parsed()) return run_import(data_file, out, frozen_types, mobile_types, units, config, prov);
     return run_contact_curve(curve_kcs, config);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // CLI11's own message, on one line like every other error
+    std::fprintf(stderr, "tpms_dem: error: %s (see tpms_dem --help)\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tpms_dem: error: %s\n", e.what());
     return 1;

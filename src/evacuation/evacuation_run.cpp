@@ -17,6 +17,7 @@
 #include "evacuation/evacuation_setup.hpp"
 #include "evacuation/leakage.hpp"
 #include "evacuation/progress_bar.hpp"
+#include "evacuation/rest_watch.hpp"
 #include "evacuation/retention.hpp"
 #include "evacuation/scales.hpp"
 #include "evacuation/snapshots.hpp"
@@ -85,6 +86,7 @@ class Run {
     for (const RetentionRow& r : read_retention(dir_ / "retention.csv")) {
       if (r.step > at) break;
       rows_.push_back(r);
+      at_rest_ = rest_.observe(r);
       snapshots_.push_back({r.step, r.time, static_cast<std::size_t>(r.count)});
     }
     if (rows_.empty()) throw Error("cannot resume: '" + (dir_ / "retention.csv").string() + "' has no rows");
@@ -112,7 +114,9 @@ class Run {
     const dem::Simulation& s = *sim_;
     const std::int64_t count = s.present_mobile_count();
     rows_.push_back({s.step_count(), s.time(), s.time() / scales_.time(), count,
-                     initial_ > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(initial_) : 0.0});
+                     initial_ > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(initial_) : 0.0,
+                     s.kinetic_energy()});
+    at_rest_ = rest_.observe(rows_.back());
     write_retention(dir_ / "retention.csv", rows_);
     if (const std::size_t added = leaks_.look(s); added > 0) {
       leaks_.save(dir_);
@@ -163,7 +167,7 @@ class Run {
     ProgressBar bar("evacuate", static_cast<double>(sim_->step_count()) / static_cast<double>(total));
     RunResult result;
     result.run_dir = dir_;
-    while (sim_->step_count() < total) {
+    while (sim_->step_count() < total && !(config_.run.stop_at_rest && at_rest_)) {
       const std::int64_t now = sim_->step_count();
       std::int64_t next = std::min(total, (now / every + 1) * every);
       for (int k = 0; k < static_cast<int>(kPaperTimes.size()); ++k)
@@ -200,6 +204,14 @@ class Run {
     bar.finish();
     std::signal(SIGINT, old_int);
     std::signal(SIGTERM, old_term);
+    if (sim_->step_count() < total)
+      std::fprintf(stderr,
+                   "tpms_dem: at rest at step %lld (t*=%.3f): no sphere left for t* %.2f and the kinetic "
+                   "energy stayed below %g of its peak; the run ends there, retention %.3f%% held to the "
+                   "requested t*=%.3f (run.stop_at_rest)\n",
+                   static_cast<long long>(sim_->step_count()), rows_.back().t_norm, kRestStretch,
+                   kRestEnergyFraction, rows_.back().percent,
+                   static_cast<double>(total) * config_.run.time_step / scales_.time());
     checkpoint();
     write_summary();
     result.complete = true;
@@ -222,6 +234,8 @@ class Run {
     j["time_step_s"] = config_.run.time_step;
     j["steps"] = config_.run.steps;
     j["t_norm_end"] = last.t_norm;
+    j["t_norm_requested_end"] = static_cast<double>(config_.run.steps) * config_.run.time_step / scales_.time();
+    j["stopped_at_rest"] = last.step < config_.run.steps;
     j["trapped_initial"] = initial_;
     j["trapped_final"] = last.count;
     j["final_retention_percent"] = last.percent;
@@ -257,6 +271,8 @@ class Run {
   std::size_t sdf_start_contacts_ = 0;
   std::string wall_description_;
   std::vector<RetentionRow> rows_;
+  RestWatch rest_;
+  bool at_rest_ = false;  // the last row found the run at rest
   std::vector<SnapshotEntry> snapshots_;
   std::vector<PaperTimeRecord> paper_;
   Totals totals_;

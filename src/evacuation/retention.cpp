@@ -10,7 +10,7 @@
 namespace tpms::evacuation {
 
 namespace {
-constexpr const char* kHeader = "step,t_s,t_norm,count,retention_percent";
+constexpr const char* kHeader = "step,t_s,t_norm,count,retention_percent,kinetic_energy_J";
 }
 
 void write_retention(const std::filesystem::path& path, const std::vector<RetentionRow>& rows) {
@@ -19,8 +19,8 @@ void write_retention(const std::filesystem::path& path, const std::vector<Retent
     if (!f) throw Error("cannot write '" + tmp.string() + "'");
     std::fprintf(f, "%s\n", kHeader);
     for (const RetentionRow& r : rows)
-      std::fprintf(f, "%lld,%.9g,%.6f,%lld,%.6f\n", static_cast<long long>(r.step), r.time, r.t_norm,
-                   static_cast<long long>(r.count), r.percent);
+      std::fprintf(f, "%lld,%.9g,%.6f,%lld,%.6f,%.17g\n", static_cast<long long>(r.step), r.time, r.t_norm,
+                   static_cast<long long>(r.count), r.percent, r.kinetic_energy);
     if (std::fclose(f) != 0) throw Error("cannot write '" + tmp.string() + "'");
   });
 }
@@ -36,8 +36,8 @@ std::vector<RetentionRow> read_retention(const std::filesystem::path& path) {
     ++number;
     RetentionRow r{};
     long long step = 0, count = 0;
-    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lld,%lf", &step, &r.time, &r.t_norm, &count,
-                    &r.percent) != 5)
+    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lld,%lf,%lf", &step, &r.time, &r.t_norm, &count,
+                    &r.percent, &r.kinetic_energy) != 6)
       throw Error("'" + path.string() + "':" + std::to_string(number) + ": damaged row");
     r.step = step;
     r.count = count;

@@ -1,6 +1,7 @@
 #pragma once
 // retention.csv (SPEC §5.5): one row per output, retention = trapped spheres still in the
-// cube / trapped spheres at t = 0, in percent, against t/√(2L/g).
+// cube / trapped spheres at t = 0, in percent, against t/√(2L/g), and the kinetic energy of
+// the trapped spheres still there (translation and rotation), which tells a run at rest.
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -13,6 +14,7 @@ struct RetentionRow {
   double t_norm;      // t/√(2L/g)
   std::int64_t count;  // trapped spheres present
   double percent;
+  double kinetic_energy;  // J
 };
 
 // Rewrites the whole file atomically: it is always complete.

@@ -169,6 +169,7 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
   c.run.voxel = run.length("voxel", false, c.run.voxel);
   c.run.skin = run.length("skin", false, c.run.skin);
   c.run.checkpoint_every = run.number("checkpoint_every", false, c.run.checkpoint_every);
+  c.run.stop_at_rest = run.boolean("stop_at_rest", c.run.stop_at_rest);
   c.run.always_cohesion_kernel = run.boolean("always_cohesion_kernel", false);
   c.run.always_rolling_kernel = run.boolean("always_rolling_kernel", false);
   c.run.list_frozen_pairs = run.boolean("list_frozen_pairs", false);
@@ -246,6 +247,7 @@ std::string to_toml(const SceneConfig& c) {
     << "voxel = " << len(c.run.voxel) << "\n"
     << "skin = " << len(c.run.skin) << "\n"
     << "checkpoint_every = " << exact(c.run.checkpoint_every) << "\n"
+    << "stop_at_rest = " << yes(c.run.stop_at_rest) << "\n"
     << "always_cohesion_kernel = " << yes(c.run.always_cohesion_kernel) << "\n"
     << "always_rolling_kernel = " << yes(c.run.always_rolling_kernel) << "\n"
     << "list_frozen_pairs = " << yes(c.run.list_frozen_pairs) << "\n";

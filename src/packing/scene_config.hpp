@@ -27,6 +27,7 @@ struct RunSettings {
   double voxel = 15e-6;               // SDF grid voxel (m), --wall sdf
   double skin = 5e-6;                 // neighbour skin (m)
   double checkpoint_every = 600.0;    // wall-clock seconds between checkpoints
+  bool stop_at_rest = true;           // end the run once it is at rest (evacuation/rest_watch.hpp)
   // Work the scene does not need, for the cost study (docs/ACCURACY.md); results unchanged.
   bool always_cohesion_kernel = false;  // the SJKR kernel even when k_c = 0
   bool always_rolling_kernel = false;   // the CDT kernel even when μ_r = 0

@@ -1,0 +1,27 @@
+#pragma once
+// Ends a run that has come to rest: a cell that jammed (cohesive powder arched over the
+// necks) or drained as far as it will goes on at full cost for nothing. At every output the
+// watch looks at the retention row: the run is at rest once, for kRestStretch of t/√(2L/g),
+// no trapped sphere has left and the kinetic energy of those still there has stayed below
+// kRestEnergyFraction of its peak so far. The decision depends on the rows alone, so a
+// resumed run, which reads its rows back, decides exactly as an uninterrupted one.
+#include "evacuation/retention.hpp"
+
+namespace tpms::evacuation {
+
+inline constexpr double kRestStretch = 0.5;          // of t/√(2L/g): three outputs at the study's spacing
+inline constexpr double kRestEnergyFraction = 1e-4;  // of the run's peak kinetic energy
+
+class RestWatch {
+ public:
+  // Takes the next output row; true when the run is at rest at this row.
+  bool observe(const RetentionRow& row);
+
+ private:
+  bool started_ = false;
+  std::int64_t count_ = 0;
+  double peak_energy_ = 0.0;
+  double moving_until_ = 0.0;  // t/√(2L/g) of the last row with a loss or energy above the fraction
+};
+
+}  // namespace tpms::evacuation
