@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""What accuracy costs in time (issue 5 §1): one axis of settings at a time on a reference
+"""What accuracy costs in time: one axis of settings at a time on a reference
 scene, each run beside the others, written up as docs/ACCURACY.md and a PNG.
 
 For every case (type x k_c) and every setting it packs the bed the setting needs (one per
@@ -241,7 +241,7 @@ def write_report(a, cases, axes, table):
                 if os.path.abspath(getattr(a, k)) != DEFAULT_PATHS[k]) + "`.",
         "",
         f"Reference scene: a {a.cells_dp} d_p cell, 4 d_p level-set shell, the paper's material and protocol "
-        "(SPEC 1, 5), particle walls, one thread per run, "
+        "(PHYSICS.md §1, 5), particle walls, one thread per run, "
         f"{a.jobs} runs at a time on this machine's 2 cores; retention to t* = t/sqrt(2L/g) = {a.end:g}.",
         "Each axis changes one setting from the paper's; `gap` is the largest |difference| in retention "
         "(percentage points) from the axis' reference curve (marked *, its most accurate setting) over the "

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Figures of tpms_dem evacuation runs, in the layout of the paper (../shared/paper).
+"""Figures of tpms_dem evacuation runs, in the layout of the study (arXiv:2511.19821).
 
-  figures.py retention RUN_DIR... --out PNG [--labels ...] [--logy]   Fig. 5 / 6a,b
+  figures.py retention RUN_DIR... --out PNG [--labels ...] [--logy] [--paper]   Fig. 5 / 6a,b
   figures.py final RUN_DIR... --out PNG [--paper]                      Fig. 6c
   figures.py histograms RUN_DIR --out PNG                              Fig. 10 / 11
   figures.py slices RUN_DIR --out PNG                                  Fig. 8 / 9
@@ -45,7 +45,7 @@ def import_matplotlib():
 
 PROG = "figures.py"
 
-# The paper's six times t/sqrt(2L/g) (Figs. 8-11, SPEC section 6).
+# The paper's six times t/sqrt(2L/g) (Figs. 8-11, docs/PHYSICS.md section 6).
 PAPER_TIMES = (0.165, 0.825, 1.49, 2.15, 2.81, 3.47)
 # Histogram colours of the paper's Figs. 10/11 (violet, blue, green, mustard, orange, crimson).
 TIME_COLOURS = ("#663399", "#005aa0", "#1e641e", "#b4b400", "#b44600", "#820000")
@@ -100,13 +100,14 @@ def warn(msg):
 
 
 def parse_length_m(value, where):
-    """'0.00135m', '45um', '4.5mm' or a bare number of metres -> metres."""
+    """'0.00135m', '45um', '4.5mm' or a bare number of millimetres (as scene configs read
+    it) -> metres."""
     if isinstance(value, (int, float)):
-        return float(value)
+        return float(value) * 1e-3
     m = re.fullmatch(r"\s*([-+0-9.eE]+)\s*(m|cm|mm|um|µm)?\s*", str(value))
     if not m:
         raise FigError(f"{where}: '{value}' is not a length")
-    scale = {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6, "µm": 1e-6, None: 1.0}[m.group(2)]
+    scale = {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6, "µm": 1e-6, None: 1e-3}[m.group(2)]
     try:
         return float(m.group(1)) * scale
     except ValueError:
@@ -286,6 +287,15 @@ class Run:
     def finished(self):
         return self.summary is not None
 
+    @property
+    def rest_hold(self):
+        """(t_norm at rest, requested end t_norm) for a run that ended at rest, else None."""
+        s = self.summary or {}
+        end = s.get("t_norm_requested_end")
+        if s.get("stopped_at_rest") is True and isinstance(end, (int, float)) and end > self.t_norm[-1]:
+            return float(self.t_norm[-1]), float(end)
+        return None
+
     def final_retention(self):
         v = self.summary.get("final_retention_percent")
         if not isinstance(v, (int, float)):
@@ -396,24 +406,60 @@ def save(fig, out):
 # ----------------------------------------------------------------------------- figures
 
 
-def fig_retention(runs, labels=None, logy=False, title=None):
+def study_curve(run):
+    """The study's published curve (t_norm, %) of the run's type and k_c, or None."""
+    if run.type is None or run.kc is None:
+        return None
+    # data/ beside tools/, in the source tree and installed (share/tpms_evacuation) alike.
+    here = os.path.dirname(os.path.realpath(__file__))
+    path = os.path.join(here, "..", "data", "paper", "retention_curves.csv")
+    column = f"{run.type}_kc{run.kc:g}"
+    try:
+        with open(path, "r", encoding="utf-8") as f:
+            header = f.readline().strip().split(",")
+            if column not in header:
+                return None
+            k = header.index(column)
+            rows = [line.split(",") for line in f if line.strip()]
+    except OSError as e:
+        raise FigError(f"cannot read the study's curves '{path}': {e.strerror}") from None
+    return np.array([float(r[0]) for r in rows]), np.array([float(r[k]) for r in rows])
+
+
+def fig_retention(runs, labels=None, logy=False, title=None, paper=False):
     import_matplotlib()
     auto_labels, common = split_labels(runs)
     labels = labels or auto_labels
     fig, ax = plt.subplots(figsize=(6.4, 5.6), dpi=150)
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    tmax = max(r.t_norm[-1] for r in runs)
+    drawn_study = set()
     for i, (r, lab) in enumerate(zip(runs, labels)):
         last = r.retention[-1]
-        if r.finished:
+        colour = colours[i % len(colours)]
+        hold = r.rest_hold
+        if hold:
+            lab += f" ({last:.2f}% retained; at rest from {T_LABEL} = {hold[0]:.2f})"
+        elif r.finished:
             lab += f" ({last:.2f}% retained)"
         else:
             lab += f" (unfinished: {last:.2f}% at {T_LABEL} = {r.t_norm[-1]:.2f})"
-        ax.plot(r.t_norm, r.retention, lw=1.2, color=colours[i % len(colours)],
+        ax.plot(r.t_norm, r.retention, lw=1.2, color=colour,
                 marker=CURVE_MARKERS[i % len(CURVE_MARKERS)], ms=4, mfc="none",
                 markevery=max(1, len(r.t_norm) // 50), label=lab)
+        if hold:  # the value the run reached at rest, held to the requested end
+            ax.plot(hold, [last, last], lw=1.2, ls=":", color=colour)
+            tmax = max(tmax, hold[1])
+        if paper:
+            key = (r.type, r.kc)
+            curve = study_curve(r) if key not in drawn_study else None
+            if curve is not None:
+                drawn_study.add(key)
+                ax.plot(curve[0], curve[1], lw=1.0, ls="--", color="0.35" if len(runs) == 1 else colour,
+                        label=f"study, {TYPE_NAMES.get(r.type, r.type)} $k_c$ = {r.kc:g} kJ/m$^3$")
+                tmax = max(tmax, curve[0][-1])
     ax.set_xlabel(T_LABEL)
     ax.set_ylabel("Particle Retention (%)")
-    tmax = max(r.t_norm[-1] for r in runs)
     ax.set_xlim(-0.05 * tmax if tmax > 0 else -0.1, 1.05 * tmax if tmax > 0 else 1.0)
     if logy:
         ax.set_yscale("log")
@@ -631,7 +677,7 @@ def cmd_retention(a):
     runs = load_runs(a.run_dirs)
     if a.labels is not None and len(a.labels) != len(runs):
         raise FigError(f"--labels gives {len(a.labels)} labels for {len(runs)} run directories")
-    print(save(fig_retention(runs, a.labels, a.logy, a.title), a.out))
+    print(save(fig_retention(runs, a.labels, a.logy, a.title, a.paper), a.out))
 
 
 def cmd_final(a):
@@ -706,6 +752,8 @@ def main(argv=None):
     s.add_argument("--labels", nargs="+", metavar="LABEL",
                    help="one legend label per run (default: type, k_c, wall)")
     s.add_argument("--logy", action="store_true", help="log retention axis (the paper: linear)")
+    s.add_argument("--paper", action="store_true",
+                   help="overlay the study's published curve of each run's type and k_c (data/paper)")
     s.add_argument("--title")
     s.set_defaults(func=cmd_retention)
 

@@ -384,6 +384,7 @@ int run_contact_curve(const std::string& kcs, const std::string& config_path) {
 int main(int argc, char** argv) {
   set_runtime_environment(argv);
   CLI::App app{"tpms_dem: powder evacuation from TPMS cells (DEM)"};
+  app.set_version_flag("--version", std::string("tpms_dem ") + TPMS_VERSION);
   app.require_subcommand(1);
   const std::string prov = provenance(argc, argv);
 
@@ -432,7 +433,7 @@ int main(int argc, char** argv) {
                   "scene config for the material, shell and run (default: the study's, the cell from the box)");
 
   std::string curve_kcs = "10,20,25,30,35,37,38,39,40,45";
-  CLI::App* curve = app.add_subcommand("contact-curve", "SPEC 2 check: equilibrium overlap and force against k_c");
+  CLI::App* curve = app.add_subcommand("contact-curve", "PHYSICS.md §2 check: equilibrium overlap and force against k_c");
   curve->add_option("--kc", curve_kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
   curve->add_option("--config", config, "take the material from this scene config (default: the paper's)");
 
@@ -448,13 +449,16 @@ int main(int argc, char** argv) {
       if (scene.empty() || out.empty()) throw Error("evacuate needs --scene and --out (or --resume RUN_DIR)");
       return run_evacuate(scene, out, o, threads, config);
     }
-    if (sweep->parsed()) return run_sweep(config, types, kcs, out, o, jobs, argv[0], prov);
+    // The runs start this very program again, wherever it was started from (PATH, a build tree).
+    if (sweep->parsed()) return run_sweep(config, types, kcs, out, o, jobs, "/proc/self/exe", prov);
     if (exp->parsed()) return run_export(scene, out, o);
     if (imp->parsed()) return run_import(data_file, out, frozen_types, mobile_types, units, config, prov);
     return run_contact_curve(curve_kcs, config);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {  // CLI11's own message, on one line like every other error
     std::fprintf(stderr, "tpms_dem: error: %s (see tpms_dem --help)\n", e.what());

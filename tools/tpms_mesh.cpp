@@ -43,7 +43,7 @@ void add_shell_options(CLI::App& cmd, Options& o) {
       ->capture_default_str();
   cmd.add_option("--cell-size", o.cell_size, "cell edge L (mm unless suffixed: m, mm, um)")
       ->capture_default_str();
-  cmd.add_option("--thickness", o.thickness, "shell thickness t, 0 < t <= L/8")
+  cmd.add_option("--thickness", o.thickness, "shell thickness t, 0 < t <= L/6")
       ->capture_default_str();
   cmd.add_option("--shell", o.shell, "levelset (the paper's band) or distance (uniform)")
       ->capture_default_str();
@@ -178,6 +178,7 @@ int run_info(const Options& o) {
 
 int main(int argc, char** argv) {
   CLI::App app{"tpms_mesh: TPMS shells as STL meshes and SDF grids"};
+  app.set_version_flag("--version", std::string("tpms_mesh ") + TPMS_VERSION);
   app.require_subcommand(1);
   Options o;
   CLI::App* build = app.add_subcommand("build", "mesh the shell and write an STL (and --vdb)");
@@ -190,8 +191,15 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     return build->parsed() ? run_build(o) : run_info(o);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // CLI11's own message, on one line like every other error
+    std::fprintf(stderr, "tpms_mesh: error: %s (see tpms_mesh --help)\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tpms_mesh: error: %s\n", e.what());
     return 1;

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs the same evacuation scene in tpms_dem (--wall particles and --wall sdf) and in
 # LIGGGHTS 3.8.0 (the exported data file and in.evacuate, unmodified) and prints the
-# retention curves side by side (issue 4 acceptance: particles vs LIGGGHTS within 3
-# percentage points at every output time).
+# retention curves side by side; the exit status says whether particles and LIGGGHTS stay
+# within MAX_PP percentage points at every output time.
 #   tools/vs_liggghts_evacuation.sh [scene config] [work dir]
 # Environment (all optional):
 #   SCENE         an existing scene file to run instead of packing the config's (then the

@@ -1,4 +1,4 @@
-# The DEM engine (issue 3): particles, the SPEC §2 contact law, neighbour lists, frozen and
+# The DEM engine: particles, the PHYSICS.md §2 contact law, neighbour lists, frozen and
 # SDF walls, velocity Verlet, checkpoints.
 add_library(tpms_dem STATIC
   material.cpp particles.cpp cell_grid.cpp pair_list.cpp frozen_pair_list.cpp wall_contact_list.cpp

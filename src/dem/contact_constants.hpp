@@ -1,5 +1,5 @@
 #pragma once
-// The pair constants of the contact law, derived once from the material (SPEC §2): every
+// The pair constants of the contact law, derived once from the material (PHYSICS.md §2): every
 // pair and wall contact shares them because there is one material.
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,5 @@
 #pragma once
-// The contact law assembled from its slots (SPEC §2): Hertz normal, history tangential, a
+// The contact law assembled from its slots (PHYSICS.md §2): Hertz normal, history tangential, a
 // cohesion slot and a rolling slot chosen at compile time, so an absent effect costs nothing.
 // One function for a sphere–sphere contact, one for a sphere–wall contact; a frozen particle
 // is a sphere partner with zero velocity and infinite mass (LIGGGHTS `fix freeze`). Written
@@ -73,7 +73,7 @@ struct ContactLaw {
     return out;
   }
 
-  // A static wall of the particle's material, infinite radius and mass (SPEC §2): n the unit
+  // A static wall of the particle's material, infinite radius and mass (PHYSICS.md §2): n the unit
   // wall normal at the particle, pointing from the wall to the centre; distance φ < R_i.
   template <class T>
   static ContactForce<T> wall(const ContactConstants& c, double dt, bool update, const V3<T>& n,

@@ -1,5 +1,5 @@
 #pragma once
-// The drift of velocity Verlet, x += Δt v (SPEC §3), and what the engine watches as each
+// The drift of velocity Verlet, x += Δt v (PHYSICS.md §3), and what the engine watches as each
 // particle moves: how far it went since the last neighbour rebuild (the rebuild trigger), how
 // fast it goes (the runaway guard), whether its state is finite, whether it left the removal
 // box. Done by the step's first pass or, for every step but a call's first, by the force

@@ -151,7 +151,7 @@ class ContactForces final : public ForceKernel {
   // The pairs of the block of first particles [lo, hi). Sets force and torque of lo..hi−1
   // to the shares of the pairs within the block, in pair order. First the pairs are sorted
   // into touching and open ones (about a third of the listed pairs are open in a dense bed):
-  // an open pair gets its history cleared (SPEC §2) and zero shares, and the touching ones
+  // an open pair gets its history cleared (PHYSICS.md §2) and zero shares, and the touching ones
   // go through the law kLanes at a time, every lane a contact (a lane's result does not
   // depend on which pairs share its call, so neither does any bit of the run). R* and √m*
   // are computed from the two particles, not stored per pair: at the study's scale the pair

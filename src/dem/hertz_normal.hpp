@@ -1,5 +1,5 @@
 #pragma once
-// Normal slot: Hertz spring with viscoelastic damping (SPEC §2; the formulas and their order
+// Normal slot: Hertz spring with viscoelastic damping (PHYSICS.md §2; the formulas and their order
 // are those of LIGGGHTS 3.8.0 normal_model_hertz.h). T: double or Lanes (lanes.hpp).
 #include "dem/contact_constants.hpp"
 #include "dem/lanes.hpp"

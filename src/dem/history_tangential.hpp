@@ -1,5 +1,5 @@
 #pragma once
-// Tangential slot: a spring displacement stored per contact with a Coulomb cap (SPEC §2; the
+// Tangential slot: a spring displacement stored per contact with a Coulomb cap (PHYSICS.md §2; the
 // update order is that of LIGGGHTS 3.8.0 tangential_model_history.h). T: double or Lanes.
 #include "dem/lane_vec3.hpp"
 

@@ -1,12 +1,12 @@
 #pragma once
-// The material of every particle and wall, and the paper's values (SPEC §1). One material
-// for particles and walls: the SDF wall and frozen particles take the particles' (SPEC §2).
+// The material of every particle and wall, and the paper's values (PHYSICS.md §1). One material
+// for particles and walls: the SDF wall and frozen particles take the particles' (PHYSICS.md §2).
 #include <string>
 
 namespace tpms::dem {
 
 // What the Coulomb cap of the tangential force, |F_t| <= mu |F_n|, takes as F_n when SJKR
-// cohesion acts (SPEC 2). Repulsive: the Hertz force with its damping, the cohesion left
+// cohesion acts (PHYSICS.md §2). Repulsive: the Hertz force with its damping, the cohesion left
 // out (LIGGGHTS 3.4.0-3.8.0 by default). Net: that force plus the attractive SJKR force
 // (LIGGGHTS 3.0.3-3.3.1 always, 3.8.0 with `cohesion sjkr tangential_reduce on`), so a
 // cohesive contact near its equilibrium holds almost no friction. The same without cohesion.
@@ -26,7 +26,7 @@ struct Material {
   CoulombCap coulomb_cap = CoulombCap::Repulsive;
 };
 
-// SPEC §1: d_p = 45 µm 316L powder with E scaled down to 2.11 MPa.
+// PHYSICS.md §1: d_p = 45 µm 316L powder with E scaled down to 2.11 MPa.
 Material paper_material(double cohesion_energy_density = 0.0);
 
 // Throws Error naming the first parameter out of range.

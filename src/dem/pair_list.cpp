@@ -26,7 +26,7 @@ struct CarriedHistory {
     };
     std::vector<Entry> kept;
     for (std::size_t p = 0; p < old.size(); ++p) {
-      if (old.shear[p].isZero(0.0)) continue;  // open contacts have no history (SPEC §2)
+      if (old.shear[p].isZero(0.0)) continue;  // open contacts have no history (PHYSICS.md §2)
       int a = map[old.first[p]], b = map[old.second[p]];
       if (a < 0 || b < 0) continue;
       Vec3 s = old.shear[p];

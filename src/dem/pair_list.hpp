@@ -37,7 +37,7 @@ class PairList {
   // Pairs [row_start[i], row_start[i+1]) have first == i (i < mobile count).
   std::vector<int> first, second, row_start;
   int block_size = 1;  // first particles per block
-  std::vector<Vec3> shear;  // ξ, the tangential spring of the pair (SPEC §2)
+  std::vector<Vec3> shear;  // ξ, the tangential spring of the pair (PHYSICS.md §2)
   // 0 only where shear is zero: an open pair's history is cleared without reading it.
   std::vector<std::uint8_t> has_history;
   // The second particle's share of a crossing pair from the last force evaluation, stored

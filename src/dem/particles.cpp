@@ -41,7 +41,7 @@ Particles::Particles(const std::vector<ParticleInit>& init, double density) {
       radius.push_back(p.radius);
       mass.push_back(m);
       inv_mass.push_back(p.frozen ? 0.0 : 1.0 / m);
-      // I = 0.4 m R² (SPEC §3)
+      // I = 0.4 m R² (PHYSICS.md §3)
       inv_inertia.push_back(p.frozen || p.rotation_locked ? 0.0 : 1.0 / (0.4 * m * p.radius * p.radius));
       id.push_back(p.id);
     }

@@ -9,7 +9,7 @@
 
 namespace tpms::dem {
 
-// One particle as a caller describes it. Frozen particles are wall particles (SPEC §3): never
+// One particle as a caller describes it. Frozen particles are wall particles (PHYSICS.md §3): never
 // integrated, zero velocity; their given velocities are ignored.
 struct ParticleInit {
   std::int64_t id;

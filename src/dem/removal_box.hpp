@@ -1,5 +1,5 @@
 #pragma once
-// The box a particle's centre must stay in (SPEC §5.3: the cube's faces are open and a
+// The box a particle's centre must stay in (PHYSICS.md §5.3: the cube's faces are open and a
 // particle whose centre leaves the cube is removed for good).
 #include "common/vec3.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// The runaway guard (issue 5 hard cases): the contact law only dissipates, so no particle can
+// The runaway guard: the contact law only dissipates, so no particle can
 // move faster than the energy the scene starts with allows. A particle much faster than that
 // means energy is being made (a diverging run, a broken wall field), and the run is stopped
 // with a message naming it instead of running on to NaN or, worse, to a plausible result.

@@ -1,5 +1,5 @@
 #pragma once
-// The SDF wall (SPEC §5.4): the shell solid as the surface library's narrow-band grid, with
+// The SDF wall (PHYSICS.md §5.4): the shell solid as the surface library's narrow-band grid, with
 // a constant offset added to its distance (φ = φ_grid + offset; the pipeline uses the
 // particle radius, so the wall stands where trapped spheres touched the frozen wall).
 #include <memory>

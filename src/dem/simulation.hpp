@@ -1,5 +1,5 @@
 #pragma once
-// The DEM engine's public face (issue 3): a Simulation is built once from particles, a
+// The DEM engine's public face: a Simulation is built once from particles, a
 // material and walls, then stepped. Between calls its state is at a full step (positions and
 // velocities at the same time). Everything a run needs to continue is in its checkpoint, and
 // a restored run continues bit for bit.
@@ -38,9 +38,9 @@ struct KernelSwitches {
 
 struct SimulationConfig {
   Material material = paper_material();
-  double time_step = 1e-6;                // Δt (s), SPEC §1
-  Vec3 gravity = Vec3(0.0, 0.0, -9.81);   // (m/s²), SPEC §1
-  double skin = 5e-6;                     // neighbour-list skin (m), SPEC §1
+  double time_step = 1e-6;                // Δt (s), PHYSICS.md §1
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);   // (m/s²), PHYSICS.md §1
+  double skin = 5e-6;                     // neighbour-list skin (m), PHYSICS.md §1
   std::optional<RemovalBox> removal_box;  // none: particles are never removed
   // An overlap beyond this fraction of the smaller radius stops the run with an Error. The
   // paper's flows stay below 0.06 (3 % of d_p) and even a 1 m/s impact on a frozen sphere
@@ -53,7 +53,7 @@ struct SimulationConfig {
   KernelSwitches switches;
 };
 
-// One touching contact at the current state (SPEC §6 histograms).
+// One touching contact at the current state (PHYSICS.md §6 histograms).
 struct Contact {
   std::int64_t id_i;       // the mobile particle
   std::int64_t id_j;       // the partner particle, or −1 − w for wall w

@@ -1,6 +1,6 @@
 #pragma once
 // Cohesion slot: none, or SJKR, an attractive normal force k_c·A while the spheres overlap,
-// A the area of the lens where they intersect (SPEC §2, LIGGGHTS cohesion_model_sjkr.h).
+// A the area of the lens where they intersect (PHYSICS.md §2, LIGGGHTS cohesion_model_sjkr.h).
 // Whether the Coulomb cap sees that force (material.hpp, CoulombCap) is part of the slot, so
 // it is chosen with the kernel, not per pair. T: double or Lanes (lanes.hpp).
 #include <numbers>

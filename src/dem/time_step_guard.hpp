@@ -4,7 +4,7 @@
 // Above kRayleighErrorFraction·T_R the run is refused; above kRayleighWarnFraction·T_R it
 // is allowed with a warning. The paper's Δt = 1 µs is 0.132 T_R (d_p = 45 µm, E = 2.11 MPa);
 // 0.2 is the usual DEM bound (LIGGGHTS check/timestep/gran warns above it), and at 0.3 a
-// 1 m/s impact is resolved by fewer than 7 steps, too few for the SPEC §2 restitution.
+// 1 m/s impact is resolved by fewer than 7 steps, too few for the PHYSICS.md §2 restitution.
 #include <string>
 
 #include "dem/material.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // The wall counterpart of the Verlet list: the (mobile particle, wall) pairs that may touch
 // before the next rebuild, sorted by particle then wall, with one tangential history each
-// (SPEC §2 sphere–wall) carried across rebuilds.
+// (PHYSICS.md §2 sphere–wall) carried across rebuilds.
 #include <memory>
 #include <vector>
 

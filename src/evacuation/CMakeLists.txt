@@ -1,4 +1,4 @@
-# The evacuation run (issue 4): a scene set up for the engine, observed at output times, into
+# The evacuation run: a scene set up for the engine, observed at output times, into
 # a run directory that a stopped run continues from.
 add_library(tpms_evacuation STATIC
   evacuation_setup.cpp retention.cpp diagnostics.cpp snapshots.cpp progress_bar.cpp

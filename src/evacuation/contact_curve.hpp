@@ -1,5 +1,5 @@
 #pragma once
-// The SPEC §2 check as the engine sees it: two equal spheres of the material, pulled together
+// The PHYSICS.md §2 check as the engine sees it: two equal spheres of the material, pulled together
 // by SJKR cohesion from just touching, settle where Hertz balances it. Measured, not solved.
 #include "dem/material.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// What the run observes at the paper's six times (SPEC §6), never changing the state: the
+// What the run observes at the paper's six times (PHYSICS.md §6), never changing the state: the
 // velocities in the central slice y = 0 with the peak |v|, and histograms of δ/d_p and F/F_g
 // over all touching contacts.
 #include <filesystem>

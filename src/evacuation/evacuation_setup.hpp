@@ -1,5 +1,5 @@
 #pragma once
-// A scene turned into what the engine runs (SPEC §5.3–5.4): the trapped spheres mobile; with
+// A scene turned into what the engine runs (PHYSICS.md §5.3–5.4): the trapped spheres mobile; with
 // --wall particles the wall spheres frozen, with --wall sdf no wall spheres and the shell's
 // mesh as a signed-distance wall shrunk by one radius; gravity on; the cube's faces open
 // (a centre that leaves the cube is removed for good).

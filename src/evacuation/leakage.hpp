@@ -1,5 +1,5 @@
 #pragma once
-// Leakage (issue 5 hard cases): a trapped particle whose centre reaches the far side of the
+// Leakage: a trapped particle whose centre reaches the far side of the
 // shell (the region carving deleted) went through the wall, which is too thin or too porous
 // for the impacts, or around its end: a sphere whose centre stays just inside an open face of
 // the cell can slide along the face over the wall's cut end (docs/ACCURACY.md: cohesive

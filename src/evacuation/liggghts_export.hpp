@@ -1,5 +1,5 @@
 #pragma once
-// A scene as a LIGGGHTS 3.8.0 case (issue 4): the data file (SI units; atom type 1 the frozen
+// A scene as a LIGGGHTS 3.8.0 case: the data file (SI units; atom type 1 the frozen
 // wall, type 2 the trapped powder, as in the source study's files, so `tpms_dem import
 // --liggghts` reads it back with its defaults) and an input script that runs the paper's
 // in.evacuate protocol on it with this scene's material, time step, output interval and run

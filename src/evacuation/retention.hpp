@@ -1,5 +1,5 @@
 #pragma once
-// retention.csv (SPEC §5.5): one row per output, retention = trapped spheres still in the
+// retention.csv (PHYSICS.md §5.5): one row per output, retention = trapped spheres still in the
 // cube / trapped spheres at t = 0, in percent, against t/√(2L/g), and the kinetic energy of
 // the trapped spheres still there (translation and rotation), which tells a run at rest.
 #include <cstdint>

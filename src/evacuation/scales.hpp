@@ -1,5 +1,5 @@
 #pragma once
-// The paper's scales (SPEC §5.5–6): time in units of √(2L/g), velocity in units of √(2gL),
+// The paper's scales (PHYSICS.md §5.5–6): time in units of √(2L/g), velocity in units of √(2gL),
 // L the cell edge; and the six times at which it shows slices and contact histograms.
 #include <array>
 #include <cmath>

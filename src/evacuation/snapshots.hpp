@@ -1,5 +1,5 @@
 #pragma once
-// Snapshots a viewer opens (issue 4): one HDF5 file per output time with the mobile particles
+// Snapshots a viewer opens: one HDF5 file per output time with the mobile particles
 // present (id, x, v, ω, radius), and an XDMF file listing them as a temporal collection of
 // point clouds, which ParaView reads. The wall particles, fixed, are written once (wall.h5,
 // wall.xdmf).

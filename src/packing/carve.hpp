@@ -1,5 +1,5 @@
 #pragma once
-// Carving a bed with a shell (SPEC §5.2): spheres whose centres lie in the band become the
+// Carving a bed with a shell (PHYSICS.md §5.2): spheres whose centres lie in the band become the
 // frozen wall, those on the kept side are the trapped powder, those on the other side are
 // deleted. Wall spheres deeper in the band than any trapped sphere can reach are dropped too
 // (only what the scene needs): they would never touch a mobile sphere.

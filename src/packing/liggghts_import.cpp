@@ -88,7 +88,7 @@ void measure_contacts(const std::vector<Vec3>& x, const std::vector<double>& rad
 }  // namespace
 
 SceneConfig study_config(double cell_size, double diameter) {
-  SceneConfig c;  // the paper's material, bed and run settings (SPEC 1)
+  SceneConfig c;  // the paper's material, bed and run settings (PHYSICS.md §1)
   c.shell.type = surface::TpmsType::SchwarzP;
   c.shell.cell_size = cell_size;
   c.shell.thickness = 4.0 * diameter;
@@ -118,7 +118,7 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
   const std::string where = "data file '" + file.string() + "'";
   const auto at_line = [&](int line) { return where + " line " + std::to_string(line) + ": "; };
 
-  // The trapped spheres: one diameter (SPEC 1); the wall spheres keep theirs.
+  // The trapped spheres: one diameter (PHYSICS.md §1); the wall spheres keep theirs.
   std::size_t first = d.particles.size();
   for (std::size_t i = 0; i < d.particles.size(); ++i) {
     if (d.particles[i].frozen) continue;
@@ -161,7 +161,7 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
   if (!agree(d.density, c.material.density))
     throw Error(at_line(d.line.front()) + "density " + number(d.density) + " kg/m^3 differs from the material's " +
                 number(c.material.density) + " kg/m^3" +
-                (o.config ? std::string(" (the config's [material] density)") : std::string(" (the study's, SPEC 1)")) +
+                (o.config ? std::string(" (the config's [material] density)") : std::string(" (the study's, docs/PHYSICS.md §1)")) +
                 units_hint(d.density, c.material.density, o.units));
   try {
     validate(c);

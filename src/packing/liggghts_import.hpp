@@ -1,5 +1,5 @@
 #pragma once
-// A LIGGGHTS data file as a scene (issue 6), so that an existing LIGGGHTS case (the source
+// A LIGGGHTS data file as a scene, so that an existing LIGGGHTS case (the source
 // study's read_TPMS_P.liggghts, or what `tpms_dem export --liggghts` wrote) runs here too.
 //
 // The frozen atom types become the wall spheres, the mobile ones the trapped powder (trapped
@@ -32,8 +32,8 @@ struct ImportedScene {
 };
 
 // The source study's setup for a cell of edge L and spheres of diameter d_p: the paper's
-// material (SPEC 1), a Schwarz-P level-set shell 4 d_p thick, side A kept, and its protocol
-// (SPEC 5): Δt = 1 µs, an output every t/√(2L/g) = 0.165 and 50 outputs (t/√(2L/g) = 8.25).
+// material (PHYSICS.md §1), a Schwarz-P level-set shell 4 d_p thick, side A kept, and its protocol
+// (PHYSICS.md §5): Δt = 1 µs, an output every t/√(2L/g) = 0.165 and 50 outputs (t/√(2L/g) = 8.25).
 // For L = 1.35 mm, d_p = 45 µm this is data/scenes/default.toml.
 SceneConfig study_config(double cell_size, double diameter);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The random bed of SPEC §5.1: monodisperse spheres seeded at random in a box and relaxed to
+// The random bed of PHYSICS.md §5.1: monodisperse spheres seeded at random in a box and relaxed to
 // the target packing fraction, periodic while packing (so the box faces carry no wall
 // effect), until no overlap is deeper than a set fraction of d_p. Reproducible from its seed,
 // whatever the thread count.

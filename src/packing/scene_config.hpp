@@ -36,7 +36,7 @@ struct RunSettings {
 
 struct SceneConfig {
   surface::ShellSpec shell;
-  surface::Region kept_side = surface::Region::SideA;  // SPEC §5.2: below the band
+  surface::Region kept_side = surface::Region::SideA;  // PHYSICS.md §5.2: below the band
   double diameter = 45e-6;
   double packing_fraction = 0.62;
   double max_overlap = 0.005;  // fraction of d_p

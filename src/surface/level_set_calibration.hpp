@@ -1,5 +1,5 @@
 #pragma once
-// The levels C2, C3 of a level-set shell of requested thickness t (SPEC §4).
+// The levels C2, C3 of a level-set shell of requested thickness t (PHYSICS.md §4).
 //  - paper: the closed forms of the paper's appendix, Schwarz-P C2 = sin(πt/(2a)) = −C3 and
 //    Gyroid C2 = −√2 sin(πt/(2a)) = −C3 (thickness exact along one line of the cell);
 //  - mean-thickness, for all six types: each bounding level set lies at an area-weighted mean

@@ -1,5 +1,5 @@
 #pragma once
-// A thick TPMS shell (SPEC §4) as one signed wall field g(x), negative inside the wall solid.
+// A thick TPMS shell (PHYSICS.md §4) as one signed wall field g(x), negative inside the wall solid.
 //  - level-set band: between the level sets f = C2 and f = C3 (the paper's method);
 //  - distance band: |dist(x, {f = 0})| < t/2, uniformly thick.
 // For both, |g(x)| never exceeds the true distance from x to the wall boundary, and g is

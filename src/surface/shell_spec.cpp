@@ -31,8 +31,9 @@ void validate(const ShellSpec& spec) {
                 " cell (allowed: 0 < t <= L/6 = " + mm(t_max) + ")");
   }
   for (int c : spec.cells) {
-    if (c < 1 || c > 16) {
-      throw Error("cell count " + std::to_string(c) + " is not allowed (allowed: 1 to 16 per axis)");
+    if (c < 1 || c > kMaxCellsPerAxis) {
+      throw Error("cell count " + std::to_string(c) + " is not allowed (allowed: 1 to " +
+                  std::to_string(kMaxCellsPerAxis) + " per axis)");
     }
   }
   if (spec.kind == ShellKind::Distance && spec.calibration) {
@@ -69,12 +70,22 @@ Shell make_shell(const ShellSpec& spec) {
 Box clip_box(const ShellSpec& spec) { return cell_array_box(spec.cell_size, spec.cells); }
 
 std::array<int, 3> parse_cells(const std::string& text) {
-  static const std::regex pattern(R"((\d{1,3})x(\d{1,3})x(\d{1,3}))");
+  static const std::regex pattern(R"((\d+)x(\d+)x(\d+))");
   std::smatch m;
   if (!std::regex_match(text, m, pattern)) {
     throw Error("cells '" + text + "' is malformed (expected NxMxK, e.g. 2x2x1)");
   }
-  return {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3])};
+  std::array<int, 3> cells{};
+  for (int d = 0; d < 3; ++d) {
+    const std::string n = m[d + 1];
+    // More digits than an int holds is a count too large, not a malformed one.
+    const bool small = n.size() <= 6;
+    cells[d] = small ? std::stoi(n) : 0;
+    if (!small || cells[d] < 1 || cells[d] > kMaxCellsPerAxis)
+      throw Error("cells '" + text + "': " + n + " cells along an axis is not allowed (allowed: 1 to " +
+                  std::to_string(kMaxCellsPerAxis) + ")");
+  }
+  return cells;
 }
 
 std::string describe(const ShellSpec& spec) {

@@ -34,7 +34,10 @@ Shell make_shell(const ShellSpec& spec);
 
 Box clip_box(const ShellSpec& spec);
 
-// "NxMxK" → {N, M, K}; throws Error on anything else.
+// The most cells along one axis of an array.
+inline constexpr int kMaxCellsPerAxis = 16;
+
+// "NxMxK" → {N, M, K}; throws Error naming the text: malformed, or a count outside 1..16.
 std::array<int, 3> parse_cells(const std::string& text);
 
 std::string describe(const ShellSpec& spec);  // one line, units included

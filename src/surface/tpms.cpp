@@ -14,7 +14,7 @@ namespace {
 using std::cos;
 using std::sin;
 
-// f and ∂f/∂x̄, ∂f/∂ȳ, ∂f/∂z̄ in the mapped coordinates (SPEC §4 table).
+// f and ∂f/∂x̄, ∂f/∂ȳ, ∂f/∂z̄ in the mapped coordinates (PHYSICS.md §4 table).
 double mapped_field(TpmsType type, const Vec3& m, Vec3& g) {
   const double X = m.x(), Y = m.y(), Z = m.z();
   const double sX = sin(X), cX = cos(X), sY = sin(Y), cY = cos(Y), sZ = sin(Z), cZ = cos(Z);

@@ -1,5 +1,5 @@
 #pragma once
-// A TPMS field f(x) of SPEC §4: f evaluated in the paper's mapping x̄ = π(x − a)/a on a
+// A TPMS field f(x) of PHYSICS.md §4: f evaluated in the paper's mapping x̄ = π(x − a)/a on a
 // cell of edge L = 2a centred on the origin, periodic with period L in every axis.
 #include "common/vec3.hpp"
 #include "surface/tpms_type.hpp"

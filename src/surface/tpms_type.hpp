@@ -1,5 +1,5 @@
 #pragma once
-// The six TPMS types of SPEC §4 and their command-line names.
+// The six TPMS types of PHYSICS.md §4 and their command-line names.
 #include <array>
 #include <string>
 #include <string_view>

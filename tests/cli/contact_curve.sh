@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tpms_dem contact-curve against SPEC §2: F/F_g ≈ 3.5, 28.1, 94.4, 222.9, 316.6 at
+# tpms_dem contact-curve against PHYSICS.md §2: F/F_g ≈ 3.5, 28.1, 94.4, 222.9, 316.6 at
 # k_c = 10, 20, 30, 40, 45 kJ/m³ (rounded there, so within 0.05 + 0.05 %), overlaps < 1 % of d_p.
 set -euo pipefail
 out=$("$1" contact-curve --kc 10,20,30,40,45)

@@ -19,6 +19,7 @@ make_run() {
 import json, math, os, random, sys
 d, typ, kc = sys.argv[1], sys.argv[2], float(sys.argv[3])
 finished = len(sys.argv) > 4
+at_rest = len(sys.argv) > 4 and sys.argv[4] == "at_rest"
 rnd = random.Random(f"{typ} {kc}")
 os.makedirs(os.path.join(d, "paper_times"))
 L, dp = 1.35e-3, 45e-6
@@ -30,12 +31,12 @@ tau = 0.165 / 2737  # t_norm per step
 steps = 2737 * 22
 rows = []
 with open(os.path.join(d, "retention.csv"), "w") as f:
-    f.write("step,t_s,t_norm,count,retention_percent\n")
-    for step in range(0, steps + 1, 2737):
+    f.write("step,t_s,t_norm,count,retention_percent,kinetic_energy_J\n")
+    for step in range(0, (steps // 2 if at_rest else steps) + 1, 2737):
         t = step * tau
         r = 100.0 * (0.02 + 0.98 * math.exp(-(t / 1.2) ** 2))
         rows.append(r)
-        f.write(f"{step},{step * 1e-6:g},{t:.6f},{round(r * 120)},{r:.6f}\n")
+        f.write(f"{step},{step * 1e-6:g},{t:.6f},{round(r * 120)},{r:.6f},{1e-9 * math.exp(-t):.9g}\n")
 times = [0.165, 0.825, 1.49, 2.15, 2.81, 3.47]
 peaks = []
 for k, t in enumerate(times, start=1):
@@ -66,7 +67,8 @@ if finished:
     with open(os.path.join(d, "summary.json"), "w") as f:
         json.dump({"type": typ, "cell_size_m": L, "shell": "levelset", "kept_side": "A",
                    "wall": "particles", "cohesion_kJ_per_m3": kc, "steps": steps,
-                   "t_norm_end": steps * tau, "trapped_initial": 12000,
+                   "t_norm_end": (steps // 2 if at_rest else steps) * tau, "trapped_initial": 12000,
+                   "t_norm_requested_end": steps * tau, "stopped_at_rest": at_rest,
                    "trapped_final": round(rows[-1] * 120), "final_retention_percent": rows[-1],
                    "wall_time_s": 1.0, "particle_steps_per_s": 1e6,
                    "paper_times_t_norm": times, "peak_speed_norm": peaks}, f, indent=2)
@@ -76,6 +78,7 @@ EOF
 make_run runs/p_kc0 schwarz_p 0 finished
 make_run runs/g_kc35 gyroid 35 finished
 make_run runs/g_running gyroid 0            # no summary.json: an unfinished run
+make_run runs/p_rest schwarz_p 35 at_rest   # ended at rest half way, retention held
 
 # is_png FILE: exists, PNG signature, over 10 kB.
 is_png() {
@@ -105,6 +108,25 @@ is_png figs3/r.png
 "$py" "$fig" final runs/p_kc0 runs/g_kc35 --paper --out figs3/f.png >/dev/null 2>err ||
   fail "final -> $(cat err)"
 is_png figs3/f.png
+# The study's curves overlaid, and a run that ended at rest (its value held to the end).
+"$py" "$fig" retention runs/p_kc0 runs/p_rest --paper --out figs3/rp.png >/dev/null 2>err ||
+  fail "retention --paper -> $(cat err)"
+is_png figs3/rp.png
+"$py" - "$fig" <<'EOF' || fail "figures.py's reading of lengths or of the at-rest summary"
+import importlib.util, sys
+spec = importlib.util.spec_from_file_location("figures", sys.argv[1])
+figures = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(figures)
+# A bare number is millimetres, as scene configs read it.
+assert abs(figures.parse_length_m(1.35, "x") - 1.35e-3) < 1e-15
+assert abs(figures.parse_length_m("1.35", "x") - 1.35e-3) < 1e-15
+assert abs(figures.parse_length_m("45um", "x") - 45e-6) < 1e-18
+rest, done = figures.Run("runs/p_rest"), figures.Run("runs/p_kc0")
+assert rest.rest_hold is not None and rest.rest_hold[1] > rest.t_norm[-1], rest.rest_hold
+assert done.rest_hold is None
+t, r = figures.study_curve(done)
+assert t[0] == 0 and r[0] == 100 and len(t) == 51, (len(t), r[:2])
+EOF
 
 # Bad input. expect_error <text the one-line message must hold> <args...>; writes under bad/.
 mkdir -p bad notarun

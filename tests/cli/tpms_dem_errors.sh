@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Bad configs and arguments to tpms_dem: a one-line error naming the problem, exit != 0, and
-# no output left behind (issue 4).
+# no output left behind.
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
 source "$(dirname "$(realpath "$0")")/expect_error.sh"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tpms_dem import --liggghts (issue 6): export -> import -> export writes the same files; an
+# tpms_dem import --liggghts: export -> import -> export writes the same files; an
 # imported data file evacuates; bad files and options give a one-line error naming the line,
 # exit != 0, and no output left behind.
 set -u

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Kill -9 during an evacuation, then --resume: retention.csv must equal, byte for byte, the
-# one of an uninterrupted run of the same scene (issue 4).
+# one of an uninterrupted run of the same scene.
 set -euo pipefail
 bin=$(realpath "$1"); config=$(realpath "$2")
 work=$(mktemp -d)

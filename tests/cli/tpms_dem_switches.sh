@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The cost-study switches through the whole pipeline (issue 5 §1): `evacuate --config` with
+# The cost-study switches through the whole pipeline: `evacuate --config` with
 # the cohesion and rolling kernels forced on (k_c = μ_r = 0) and the frozen pairs listed runs
 # the same packed scene to the same retention and the same paper-time slices, bit for bit.
 set -u

@@ -31,7 +31,9 @@ expect_error "too large" build --type p --thickness 1mm
 expect_error "abc" build --type p --cell-size abc
 expect_error "furlong" build --type p --cell-size 5furlong
 expect_error "2x2" build --type p --cells 2x2
-expect_error "cell count 0" build --type p --cells 0x1x1
+expect_error "cells '0x1x1': 0 cells along an axis is not allowed (allowed: 1 to 16)" build --type p --cells 0x1x1
+expect_error "cells '1000x1000x1000': 1000 cells along an axis is not allowed (allowed: 1 to 16)" build --type p --cells 1000x1000x1000
+expect_error "cells '99999999999x1x1': 99999999999 cells along an axis is not allowed" build --type p --cells 99999999999x1x1
 expect_error "blob" build --type p --shell blob
 expect_error "mean-thickness" build --type iwp --calibration paper
 expect_error "does not exist" build --type p --out nowhere/p.stl

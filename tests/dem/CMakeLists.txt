@@ -1,4 +1,4 @@
-# DEM engine tests (issue 3): each checks physics against theory or against LIGGGHTS 3.8.0.
+# DEM engine tests: each checks physics against theory or against LIGGGHTS 3.8.0.
 include(GoogleTest)
 
 add_library(dem_test_support STATIC dem_test_support.cpp)

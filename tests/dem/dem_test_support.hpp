@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the DEM tests: the SPEC §2 theory the tests compare against (written out again
+// Shared by the DEM tests: the PHYSICS.md §2 theory the tests compare against (written out again
 // here, independently of src/dem), an SDF plane, and running LIGGGHTS.
 #include <filesystem>
 #include <functional>
@@ -14,12 +14,12 @@
 
 namespace tpms::dem::test {
 
-inline constexpr double kRadius = 22.5e-6;  // d_p / 2, SPEC §1
+inline constexpr double kRadius = 22.5e-6;  // d_p / 2, PHYSICS.md §1
 
 double sphere_mass(double radius, double density = 7980.0);
 double effective_modulus(const Material& m);  // E*
 
-// The SPEC §2 normal law m* δ'' = −(k_n δ + γ_n δ') for an impact at speed v0, solved with
+// The PHYSICS.md §2 normal law m* δ'' = −(k_n δ + γ_n δ') for an impact at speed v0, solved with
 // RK4 at 1/20000 of the contact time: restitution and contact duration.
 struct ImpactTheory {
   double restitution;
@@ -29,7 +29,7 @@ ImpactTheory normal_impact_theory(const Material& m, double reff, double meff, d
 // Hertz (1882): the undamped contact time 2.868 (m*² / (R* E*² v0))^(1/5).
 double hertz_contact_time(const Material& m, double reff, double meff, double v0);
 
-// The equilibrium of two equal spheres where Hertz balances SJKR (SPEC §2 check): the root of
+// The equilibrium of two equal spheres where Hertz balances SJKR (PHYSICS.md §2 check): the root of
 // 4/3 E* √R* δ^{3/2} = k_c π (2R*δ − δ²/4) (bisection), and the force there.
 struct CohesiveEquilibrium {
   double overlap;  // m

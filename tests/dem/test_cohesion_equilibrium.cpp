@@ -1,4 +1,4 @@
-// SJKR cohesion at rest (issue 3 tests, SPEC §2 check): two free spheres pulled together by
+// SJKR cohesion at rest (PHYSICS.md §2 check): two free spheres pulled together by
 // k_c·A settle where the Hertz force balances it. Overlap and force within 0.5 % of the
 // analytic balance; F/F_g ≈ 3.5, 28.1, 94.4, 222.9, 316.6 at 10, 20, 30, 40, 45 kJ/m³.
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ TEST(CohesiveEquilibrium, OverlapAndForceMatchTheHertzSjkrBalance) {
   const double r = kRadius;
   const double fg = sphere_mass(r) * 9.81;
   const struct {
-    double kc, paper_ratio;  // SPEC §2's rounded F/F_g (0: not quoted there)
+    double kc, paper_ratio;  // PHYSICS.md §2's rounded F/F_g (0: not quoted there)
   } cases[] = {{10e3, 3.5}, {20e3, 28.1}, {25e3, 0}, {30e3, 94.4}, {35e3, 0}, {37e3, 0},
                {38e3, 0},   {39e3, 0},    {40e3, 222.9}, {45e3, 316.6}};
   std::printf("k_c (kJ/m3)  overlap/d engine  analytic  error     F/F_g engine  analytic  error\n");

@@ -1,4 +1,4 @@
-// Conservation (issue 3 tests): without gravity the full contact law conserves linear and
+// Conservation: without gravity the full contact law conserves linear and
 // angular momentum to round-off; with e = 1 and no friction, energy (kinetic + Hertz elastic)
 // drifts by less than 1e-4 over 10⁴ collisions in a box of plane walls.
 #include <gtest/gtest.h>

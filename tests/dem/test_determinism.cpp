@@ -1,4 +1,4 @@
-// Threads and restarts (issue 3 point 7, DESIGN "determinism"): the same scene gives the same
+// Threads and restarts (DESIGN "determinism"): the same scene gives the same
 // bits with 1 and 2 threads and from run to run, for every compiled kernel, and a run
 // restored from a checkpoint continues bit for bit.
 #include <gtest/gtest.h>

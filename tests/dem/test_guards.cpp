@@ -1,4 +1,4 @@
-// Guards (issue 3 point 8): Δt against the Rayleigh time, and a non-finite state or an overlap
+// Guards: Δt against the Rayleigh time, and a non-finite state or an overlap
 // beyond the limit stopping the run with a message naming the particle and the step.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Hard cases (issue 5 §2), at the engine: each ends finite and correct, or is refused with a
+// Hard cases, at the engine: each ends finite and correct, or is refused with a
 // message naming what is wrong. The shell cases (a real TPMS wall, 10 m/s and 1 m/s impacts,
 // the SDF's zero level, band edge and clip edge) are in tests/evacuation.
 #include <gtest/gtest.h>
@@ -31,7 +31,7 @@ double deepest_overlap(const Simulation& sim) {
   return deepest;
 }
 
-// The strongest cohesion of the study, k_c = 45 kJ/m³ (F/F_g ≈ 317, SPEC §2), on a bed of
+// The strongest cohesion of the study, k_c = 45 kJ/m³ (F/F_g ≈ 317, PHYSICS.md §2), on a bed of
 // 150 spheres stacked in a box of plane walls: it settles, then rests for 10⁶ steps with no
 // energy growth, no NaN and its overlaps bounded.
 TEST(HardCases, AStronglyCohesiveBedRestsForAMillionStepsWithoutEnergyGrowth) {
@@ -65,7 +65,7 @@ TEST(HardCases, AStronglyCohesiveBedRestsForAMillionStepsWithoutEnergyGrowth) {
   std::printf("peak / settled - 1 = %.3g\n", peak / settled - 1);
   EXPECT_LE(peak, settled * (1 + 1e-8) + 1e-12 * scale);
   EXPECT_LT(peak, 1e-4 * scale);                      // at rest (a few spheres spin on their contacts)
-  // The SPEC §2 cohesive equilibrium plus the weight of five spheres above stays well
+  // The PHYSICS.md §2 cohesive equilibrium plus the weight of five spheres above stays well
   // below 1 % of d_p; 0.02 d_p bounds it.
   EXPECT_LT(deepest, 0.02 * kD);
   EXPECT_EQ(sim.step_count(), 1000000);

@@ -1,4 +1,4 @@
-// Only what the scene needs runs (issue 3 point 3): the scene's parameters pick one compiled
+// Only what the scene needs runs: the scene's parameters pick one compiled
 // kernel, once. The cost of each effect is measured in tools/bench/vs_liggghts.sh.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The Verlet list (issue 3 point 4): every pair within R_i + R_j + skin listed exactly once,
+// The Verlet list: every pair within R_i + R_j + skin listed exactly once,
 // frozen–frozen pairs never, rebuilt once a particle has moved more than half the skin, and
 // the tangential history carried across rebuilds.
 #include <gtest/gtest.h>

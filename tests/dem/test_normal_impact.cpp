@@ -1,6 +1,6 @@
-// Normal impact (issue 3 tests): two spheres, a sphere on a frozen particle, a sphere on an
+// Normal impact: two spheres, a sphere on a frozen particle, a sphere on an
 // SDF plane, at 0.01, 0.1 and 1 m/s with the paper's material and Δt. Restitution against
-// SPEC §2's e = 0.64 (1 %), contact duration against the SPEC §2 Hertz law (2 %).
+// PHYSICS.md §2's e = 0.64 (1 %), contact duration against the PHYSICS.md §2 Hertz law (2 %).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Removal (issue 3 point 6, SPEC §5.3): a particle whose centre leaves the box is removed for
+// Removal (PHYSICS.md §5.3): a particle whose centre leaves the box is removed for
 // good, counted, and dropped from storage at the next neighbour rebuild.
 #include <gtest/gtest.h>
 

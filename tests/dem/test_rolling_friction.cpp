@@ -1,4 +1,4 @@
-// CDT rolling friction (issue 3 tests, LIGGGHTS rolling_model_cdt.h): a sphere rolling on a
+// CDT rolling friction (LIGGGHTS rolling_model_cdt.h): a sphere rolling on a
 // floor under a torque μ_r k_n δ R* decelerates at a = (5/7) μ_r g (I = 0.4 m R², no slip:
 // m a = F_t and I a / R = −R F_t − μ_r m g R).
 #include <gtest/gtest.h>

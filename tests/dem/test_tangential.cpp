@@ -1,4 +1,4 @@
-// Tangential history and the Coulomb cap (issue 3 tests, SPEC §2): a sliding sphere ends
+// Tangential history and the Coulomb cap (§2): a sliding sphere ends
 // rolling at 5/7 of its speed, the incline angles where a block and a sphere start to slide,
 // and the history vanishing when a contact opens.
 #include <gtest/gtest.h>

@@ -1,10 +1,10 @@
-// The engine against LIGGGHTS 3.8.0 run on the same input (issue 3 tests). These tests fail,
+// The engine against LIGGGHTS 3.8.0 run on the same input. These tests fail,
 // not skip, when LIGGGHTS cannot be run: install the Debian package 'liggghts'.
 //
 // LIGGGHTS runs here use `neigh_modify contact_distance_factor 1.1`: with its default (1.0)
 // LIGGGHTS 3.8.0 keeps the tangential history of a pair that has separated until the next
 // neighbour rebuild, so a pair that touches again before that rebuild resumes with a stale
-// spring, and the result depends on when rebuilds happen. SPEC §2 clears the history when the
+// spring, and the result depends on when rebuilds happen. PHYSICS.md §2 clears the history when the
 // contact opens, which is what LIGGGHTS does with the factor above 1 (its surfacesClose hook
 // then runs). HistoryIsClearedWhenAContactOpens below shows both.
 #include <gtest/gtest.h>

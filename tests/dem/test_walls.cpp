@@ -1,4 +1,4 @@
-// Walls (issue 3 point 5): the SDF wall is the grid's distance plus a constant offset (SPEC
+// Walls: the SDF wall is the grid's distance plus a constant offset (PHYSICS.md
 // §5.4), matches an analytic plane, and a particle can rest against an SDF wall and a frozen
 // particle at once.
 #include <gtest/gtest.h>

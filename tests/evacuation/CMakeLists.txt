@@ -1,4 +1,4 @@
-# Evacuation hard cases (issue 5 §2): real TPMS walls from the pipeline; progress in logs.
+# Evacuation hard cases: real TPMS walls from the pipeline; progress in logs.
 include(GoogleTest)
 add_executable(test_evacuation test_shell_hard_cases.cpp test_progress_bar.cpp)
 target_link_libraries(test_evacuation PRIVATE tpms_evacuation GTest::gtest_main)

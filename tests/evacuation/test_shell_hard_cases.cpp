@@ -1,4 +1,4 @@
-// Hard cases at a real TPMS wall (issue 5 §2): a cell packed and carved by the pipeline, its
+// Hard cases at a real TPMS wall: a cell packed and carved by the pipeline, its
 // trapped spheres thrown at the shell. 10 m/s on a 4 d_p shell, frozen particles or SDF: no
 // sphere ends on the far side (with the paper's scaled-down modulus the impacts overlap more
 // than the guard allows, and the run stops saying so). 1 m/s on a 1 d_p shell: spheres get
@@ -74,7 +74,7 @@ Outcome run_steps(const packing::Scene& s, std::int64_t steps) {
   return out;
 }
 
-// 211 GPa, the real steel modulus (SPEC §1 scales it down 10⁵ times): a 10 m/s impact then
+// 211 GPa, the real steel modulus (PHYSICS.md §1 scales it down 10⁵ times): a 10 m/s impact then
 // overlaps by 1 % of d_p; Δt = 4 ns is 0.17 of its Rayleigh time. 5000 steps: 4.4 d_p of flight.
 TEST(ShellHardCases, TenMetresPerSecondOnAFourDiameterShellLeavesNoSphereOnTheFarSide) {
   for (const std::string wall : {"particles", "sdf"}) {

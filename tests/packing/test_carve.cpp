@@ -1,4 +1,4 @@
-// Carving (SPEC §5.2): wall spheres in the band, the kept side trapped, the other deleted;
+// Carving (PHYSICS.md §5.2): wall spheres in the band, the kept side trapped, the other deleted;
 // wall spheres out of every trapped sphere's reach dropped, and only those.
 #include <gtest/gtest.h>
 

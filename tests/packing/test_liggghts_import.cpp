@@ -1,4 +1,4 @@
-// LIGGGHTS data files as scenes (issue 6): export followed by import gives the same scene,
+// LIGGGHTS data files as scenes: export followed by import gives the same scene,
 // to the last printed digit; a file in units micro with the study's defaults gives
 // data/scenes/default.toml's setup, moved onto the scene's cell; bad files are refused.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The random bed (SPEC §5.1): φ = 0.62 reached with no overlap deeper than 0.5 % of d_p,
+// The random bed (PHYSICS.md §5.1): φ = 0.62 reached with no overlap deeper than 0.5 % of d_p,
 // periodic (no wall effect at the faces), reproducible from its seed for any thread count.
 #include <gtest/gtest.h>
 #include <omp.h>

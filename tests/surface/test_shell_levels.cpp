@@ -1,4 +1,4 @@
-// Shell levels and thickness (SPEC §4): the paper's closed-form C2 for Schwarz-P and the
+// Shell levels and thickness (PHYSICS.md §4): the paper's closed-form C2 for Schwarz-P and the
 // Gyroid, the mean-thickness calibration for all six types, and the distance band's
 // uniform thickness.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The six TPMS fields of SPEC §4: zeros at points known in closed form, analytic gradients
+// The six TPMS fields of PHYSICS.md §4: zeros at points known in closed form, analytic gradients
 // against finite differences, the period L, and the type names of the command line.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The DEM engine's side of tools/bench/vs_liggghts.sh.
 //   dem_bench bed --out FILE [--count 45000] [--steps 60000]
-//       builds the benchmark bed: spheres of the paper's material (SPEC §1) settled under
+//       builds the benchmark bed: spheres of the paper's material (PHYSICS.md §1) settled under
 //       gravity in a 30 d_p × 30 d_p box with walls (floor and four sides, open top), written
 //       as a LIGGGHTS data file that both codes read.
 //   dem_bench run --data FILE [--kc J/m3] [--threads N] [--steps 2000] [--sjkr-kernel]
@@ -34,7 +34,7 @@ using namespace tpms;
 using namespace tpms::dem;
 
 constexpr double kRadius = 22.5e-6;
-constexpr double kSide = 30 * 2 * kRadius;  // box footprint, SPEC §1 d_p units
+constexpr double kSide = 30 * 2 * kRadius;  // box footprint, PHYSICS.md §1 d_p units
 constexpr double kTop = 80 * 2 * kRadius;   // LIGGGHTS' domain top (open: no wall there)
 
 std::vector<std::shared_ptr<const WallField>> box_walls() {

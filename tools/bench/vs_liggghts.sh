@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The DEM engine against LIGGGHTS 3.8.0 (issue 3 benchmark; not a test).
+# The DEM engine against LIGGGHTS 3.8.0.
 #
-# Builds, once, a dense settled bed of 45 000 spheres of the paper's material (SPEC §1) in a
+# Builds, once, a dense settled bed of 45 000 spheres of the paper's material (PHYSICS.md §1) in a
 # 30 d_p × 30 d_p box with a floor and four side walls (dem_bench bed: seeded, and the engine
 # gives the same bits for any thread count, so the file is the same on every run; its
 # sha256 is printed), written as a LIGGGHTS data file both codes read. Then runs STEPS steps
