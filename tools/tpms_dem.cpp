@@ -12,11 +12,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "common/error.hpp"
 #include "common/output_file.hpp"
+#include "common/units.hpp"
 #include "evacuation/contact_curve.hpp"
 #include "evacuation/evacuation_run.hpp"
 #include "evacuation/liggghts_export.hpp"
@@ -94,7 +97,7 @@ struct Overrides {
                    "energy stays below 1e-4 of its peak");
   }
   packing::SceneConfig apply(packing::SceneConfig c) const {
-    if (kc) c.material.cohesion_energy_density = 1e3 * *kc;
+    if (kc) c.material.cohesion_energy_density = joules_per_m3(*kc);
     if (coulomb_cap) {
       try {
         c.material.coulomb_cap = dem::parse_coulomb_cap(*coulomb_cap);
@@ -184,7 +187,7 @@ int run_evacuate(const std::string& scene_path, const std::string& out, const Ov
       o.apply(config_path.empty() ? scene.config : with_material_and_run(scene.config, config_path));
   std::printf("scene %s: %zu trapped, %zu wall particles; wall %s, k_c = %g kJ/m^3 (%s Coulomb cap), %lld steps\n",
               scene_path.c_str(), scene.counts.trapped, scene.counts.wall,
-              packing::wall_kind_name(config.run.wall).c_str(), config.material.cohesion_energy_density / 1e3,
+              packing::wall_kind_name(config.run.wall).c_str(), kilojoules_per_m3(config.material.cohesion_energy_density),
               dem::coulomb_cap_name(config.material.coulomb_cap).c_str(), static_cast<long long>(config.run.steps));
   return report(evacuation::run_evacuation(scene, config, scene_path, out, threads));
 }
@@ -197,20 +200,27 @@ std::vector<std::string> split(const std::string& list) {
   return out;
 }
 
+// A --kc list "0,20,35" (kJ/m³); zero allowed or not (an equilibrium needs cohesion).
+std::vector<double> kc_list(const std::string& list, bool zero_allowed) {
+  std::vector<double> values;
+  for (const std::string& k : split(list)) {
+    char* end = nullptr;
+    const double v = std::strtod(k.c_str(), &end);
+    if (end == k.c_str() || *end != '\0' || !std::isfinite(v) || !(zero_allowed ? v >= 0.0 : v > 0.0))
+      throw Error("--kc list: '" + k + "' is not a cohesion energy density " + (zero_allowed ? ">= 0" : "> 0") +
+                  " (kJ/m^3)");
+    values.push_back(v);
+  }
+  return values;
+}
+
 // Packs one scene per type, then runs every type × k_c as its own tpms_dem process, as many
 // at once as there are cores (each with one thread), and prints the final retentions.
 int run_sweep(const std::string& config_path, const std::string& types, const std::string& kcs,
               const std::string& out, const Overrides& o, int jobs, const char* self, const std::string& prov) {
   const packing::SceneConfig base = packing::read_scene_config(config_path);
   o.apply(base);  // a bad override fails here, before any packing
-  std::vector<double> kc_values;
-  for (const std::string& k : split(kcs)) {
-    char* end = nullptr;
-    const double v = std::strtod(k.c_str(), &end);
-    if (end == k.c_str() || *end != '\0' || !(v >= 0.0) || !std::isfinite(v))
-      throw Error("--kc list: '" + k + "' is not a cohesion energy density >= 0 (kJ/m^3)");
-    kc_values.push_back(v);
-  }
+  const std::vector<double> kc_values = kc_list(kcs, true);
   std::vector<surface::TpmsType> type_values;
   for (const std::string& t : split(types)) type_values.push_back(surface::parse_type(t));
   if (kc_values.empty() || type_values.empty()) throw Error("sweep needs at least one type and one k_c");
@@ -271,22 +281,18 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
         std::fprintf(stderr, "tpms_dem: sweep run %s failed (see %s.log)\n", todo[k].run.c_str(), todo[k].run.c_str());
       }
   }
-  write_atomically(fs::path(out) / "sweep.csv", [&](const fs::path& tmp) {
-    std::FILE* f = std::fopen(tmp.c_str(), "w");
+  write_file_atomically(fs::path(out) / "sweep.csv", [&](std::FILE* f) {
     std::fprintf(f, "type,kc_kJ_per_m3,run_dir,final_retention_percent\n");
     for (const Job& j : todo) {
       double final = NAN;
-      std::FILE* s = std::fopen((fs::path(j.run) / "summary.json").c_str(), "r");
-      if (s) {
-        char line[512];
-        while (std::fgets(line, sizeof line, s))
-          std::sscanf(line, " \"final_retention_percent\": %lf", &final);
-        std::fclose(s);
+      std::ifstream summary(fs::path(j.run) / "summary.json");
+      if (summary) {
+        const nlohmann::json s = nlohmann::json::parse(summary, nullptr, false);
+        if (s.is_object() && s.contains("final_retention_percent")) final = s["final_retention_percent"].get<double>();
       }
       std::fprintf(f, "%s,%g,%s,%.6f\n", j.type.c_str(), j.kc, j.run.c_str(), final);
       std::printf("%-10s k_c = %5g kJ/m^3  final retention %.3f %%\n", j.type.c_str(), j.kc, final);
     }
-    std::fclose(f);
   });
   std::printf("wrote %s\n", (fs::path(out) / "sweep.csv").c_str());
   return failures == 0 ? 0 : 1;
@@ -365,13 +371,9 @@ int run_contact_curve(const std::string& kcs, const std::string& config_path) {
   const packing::SceneConfig c =
       config_path.empty() ? packing::SceneConfig{} : packing::read_scene_config(config_path);
   std::printf("kc_kJ_per_m3 overlap_over_d force_over_weight\n");
-  for (const std::string& k : split(kcs)) {
-    char* end = nullptr;
-    const double v = std::strtod(k.c_str(), &end);
-    if (end == k.c_str() || *end != '\0' || !(v > 0.0) || !std::isfinite(v))
-      throw Error("--kc list: '" + k + "' is not a cohesion energy density > 0 (kJ/m^3)");
+  for (const double v : kc_list(kcs, false)) {
     dem::Material m = c.material;
-    m.cohesion_energy_density = 1e3 * v;
+    m.cohesion_energy_density = joules_per_m3(v);
     dem::validate(m);
     const evacuation::ContactCurvePoint p = evacuation::settle_cohesive_pair(m, c.diameter);
     std::printf("%g %.6e %.4f\n", v, p.overlap_over_d, p.force_over_weight);

@@ -51,6 +51,21 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
   }
 }
 
+void write_file_atomically(const fs::path& target, const std::function<void(std::FILE*)>& write) {
+  write_atomically(target, [&](const fs::path& tmp) {
+    std::FILE* f = std::fopen(tmp.c_str(), "w");
+    if (!f) throw Error("cannot write '" + target.string() + "': " + std::strerror(errno));
+    try {
+      write(f);
+    } catch (...) {
+      std::fclose(f);
+      throw;
+    }
+    const bool failed = std::ferror(f) != 0;
+    if (std::fclose(f) != 0 || failed) throw Error("cannot write '" + target.string() + "' (disk full?)");
+  });
+}
+
 void write_text_atomically(const fs::path& target, const std::string& text) {
   write_atomically(target, [&](const fs::path& tmp) {
     std::ofstream out(tmp);

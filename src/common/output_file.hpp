@@ -1,6 +1,7 @@
 #pragma once
 // Outputs are written under a temporary name and renamed into place only when complete, so a
 // failed or interrupted run never leaves a half-written file behind.
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -15,6 +16,10 @@ void check_writable(const std::filesystem::path& target);
 // file is removed and the exception propagates.
 void write_atomically(const std::filesystem::path& target,
                       const std::function<void(const std::filesystem::path&)>& write);
+
+// Opens the temporary file for writing, calls write(f) and closes it, throwing Error naming
+// the target if it cannot be opened or a write failed (disk full); atomically as above.
+void write_file_atomically(const std::filesystem::path& target, const std::function<void(std::FILE*)>& write);
 
 // The whole of `text` as the file `target`, written atomically as above.
 void write_text_atomically(const std::filesystem::path& target, const std::string& text);

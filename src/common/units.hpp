@@ -1,11 +1,16 @@
 #pragma once
-// Lengths on the command line: a number with an optional unit suffix (m, cm, mm, um, µm).
-// A bare number is read in millimetres, the unit of the STL files the project writes.
+// Units at the edges of the program. Lengths on the command line and in configs: a number
+// with an optional unit suffix (m, cm, mm, um, µm); a bare number is read in millimetres, the
+// unit of the STL files the project writes.
 #include <string>
 
 namespace tpms {
 
 // Returns the length in metres; throws Error naming `what` and the bad text otherwise.
 double parse_length(const std::string& text, const std::string& what);
+
+// Cohesion energy densities: configs, the command line and reports use kJ/m³, the engine J/m³.
+constexpr double joules_per_m3(double kilojoules_per_m3) { return 1e3 * kilojoules_per_m3; }
+constexpr double kilojoules_per_m3(double joules_per_m3) { return joules_per_m3 / 1e3; }
 
 }  // namespace tpms

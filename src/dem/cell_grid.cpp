@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/buckets.hpp"
+
 namespace tpms::dem {
 
 void CellGrid::build(const std::vector<Vec3>& x, std::size_t count, double min_cell) {
@@ -28,18 +30,15 @@ void CellGrid::build(const std::vector<Vec3>& x, std::size_t count, double min_c
   for (int d = 0; d < 3; ++d) dims_[d] = static_cast<int>(std::floor(extent[d] / cell)) + 1;
   const int n_cells = dims_[0] * dims_[1] * dims_[2];
   item_cell_.resize(count);
-  cell_start_.assign(n_cells + 1, 0);
   for (std::size_t i = 0; i < count; ++i) {
     int c[3];
     for (int d = 0; d < 3; ++d)
       c[d] = std::clamp(static_cast<int>((x[i][d] - origin_[d]) * inv_cell_), 0, dims_[d] - 1);
     item_cell_[i] = index(c[0], c[1], c[2]);
-    ++cell_start_[item_cell_[i] + 1];
   }
-  for (int c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  items_.resize(count);
-  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < count; ++i) items_[fill[item_cell_[i]]++] = static_cast<int>(i);
+  Buckets b = bucket_by(n_cells, count, [&](std::size_t i) { return item_cell_[i]; });
+  cell_start_ = std::move(b.start);
+  items_ = std::move(b.items);
 }
 
 std::array<int, 3> CellGrid::coords(int cell) const {

@@ -28,9 +28,7 @@ void write_lammps_data(const std::filesystem::path& path, const LammpsData& data
   if (types.mobile < 1 || types.frozen < 1 || types.mobile == types.frozen)
     throw Error("data file atom types: mobile " + std::to_string(types.mobile) + " and frozen " +
                 std::to_string(types.frozen) + " must be two different types >= 1");
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    FILE* f = std::fopen(tmp.c_str(), "w");
-    if (!f) throw Error("cannot open '" + tmp.string() + "' for writing");
+  write_file_atomically(path, [&](std::FILE* f) {
     std::fprintf(f, "LIGGGHTS data file: %s\n\n%zu atoms\n%d atom types\n\n", description.c_str(),
                  data.particles.size(), std::max(types.mobile, types.frozen));
     std::fprintf(f, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms\n\n",
@@ -46,8 +44,6 @@ void write_lammps_data(const std::filesystem::path& path, const LammpsData& data
       std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(p.id),
                    v.x(), v.y(), v.z(), w.x(), w.y(), w.z());
     }
-    const bool ok = std::fclose(f) == 0;
-    if (!ok) throw Error("writing '" + tmp.string() + "' failed (disk full?)");
   });
 }
 

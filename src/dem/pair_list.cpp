@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/buckets.hpp"
 #include "dem/engine_state.hpp"
 
 namespace tpms::dem {
@@ -36,15 +37,14 @@ struct CarriedHistory {
       }
       if (a >= n_mobile) continue;
       kept.push_back({a, b, s});
-      ++start[a + 1];
     }
-    for (int i = 0; i < n_mobile; ++i) start[i + 1] += start[i];
+    Buckets by_first = bucket_by(n_mobile, kept.size(), [&](std::size_t k) { return kept[k].a; });
+    start = std::move(by_first.start);
     partner.resize(kept.size());
     shear.resize(kept.size());
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (const Entry& e : kept) {
-      partner[fill[e.a]] = e.b;
-      shear[fill[e.a]++] = e.s;
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      partner[k] = kept[by_first.items[k]].b;
+      shear[k] = kept[by_first.items[k]].s;
     }
   }
 
@@ -122,22 +122,16 @@ void PairList::index(const Particles& p, int threads) {
 #pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_max_threads()) \
     if (n_mobile >= kParallelMin) schedule(static)
   for (std::size_t k = 0; k < n_pairs; ++k) has_history[k] = !shear[k].isZero(0.0);
-  row_start.assign(n_mobile + 1, 0);
-  for (std::size_t k = 0; k < n_pairs; ++k) ++row_start[first[k] + 1];
-  for (int i = 0; i < n_mobile; ++i) row_start[i + 1] += row_start[i];
+  row_start = row_starts(n_mobile, n_pairs, [&](std::size_t k) { return first[k]; });
   const int n_blocks = std::max(2, (n_mobile + kMaxPairBlock - 1) / kMaxPairBlock);
   block_size = std::max(1, (n_mobile + n_blocks - 1) / n_blocks);
   auto crosses = [&](std::size_t k) {
     return second[k] < n_mobile && second[k] / block_size != first[k] / block_size;
   };
-  crossing_start.assign(n_mobile + 1, 0);
-  for (std::size_t k = 0; k < n_pairs; ++k)
-    if (crosses(k)) ++crossing_start[second[k] + 1];
-  for (int i = 0; i < n_mobile; ++i) crossing_start[i + 1] += crossing_start[i];
+  Buckets crossing = bucket_by(n_mobile, n_pairs, [&](std::size_t k) { return crosses(k) ? second[k] : -1; });
+  crossing_start = std::move(crossing.start);
   share_slot.assign(n_pairs, -1);
-  std::vector<int> fill(crossing_start.begin(), crossing_start.end() - 1);
-  for (std::size_t k = 0; k < n_pairs; ++k)
-    if (crosses(k)) share_slot[k] = fill[second[k]]++;
+  for (std::size_t slot = 0; slot < crossing.items.size(); ++slot) share_slot[crossing.items[slot]] = static_cast<int>(slot);
   // Every force computation writes the shares of every crossing pair before it reads them.
   shares.resize(crossing_start[n_mobile]);
   if (force.size() != n_pairs) force.assign(n_pairs, Vec3::Zero());

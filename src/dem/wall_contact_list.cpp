@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "common/buckets.hpp"
 #include "common/error.hpp"
 #include "dem/engine_state.hpp"
 
@@ -19,22 +20,14 @@ void WallContactList::build(const Particles& p, WallSamplers& samplers, double s
   std::vector<int> old_start(n_mobile + 1, 0), old_wall;
   std::vector<Vec3> old_shear;
   if (!old_to_new.empty()) {
-    std::vector<int> owner(size(), -1);
-    for (std::size_t k = 0; k < size(); ++k) {
+    Buckets owned = bucket_by(n_mobile, size(), [&](std::size_t k) {
       const int a = old_to_new[particle[k]];
-      if (a >= 0 && a < n_mobile && !shear[k].isZero(0.0)) {
-        owner[k] = a;
-        ++old_start[a + 1];
-      }
-    }
-    for (int i = 0; i < n_mobile; ++i) old_start[i + 1] += old_start[i];
-    old_wall.resize(old_start[n_mobile]);
-    old_shear.resize(old_start[n_mobile]);
-    std::vector<int> fill(old_start.begin(), old_start.end() - 1);
-    for (std::size_t k = 0; k < size(); ++k) {
-      if (owner[k] < 0) continue;
-      old_wall[fill[owner[k]]] = wall[k];
-      old_shear[fill[owner[k]]++] = shear[k];
+      return a >= 0 && a < n_mobile && !shear[k].isZero(0.0) ? a : -1;
+    });
+    old_start = std::move(owned.start);
+    for (const int k : owned.items) {
+      old_wall.push_back(wall[k]);
+      old_shear.push_back(shear[k]);
     }
   }
 
@@ -88,9 +81,7 @@ void WallContactList::build(const Particles& p, WallSamplers& samplers, double s
 
 void WallContactList::index(int n_mobile) {
   torque.assign(particle.size(), Vec3::Zero());
-  row_start.assign(n_mobile + 1, 0);
-  for (int i : particle) ++row_start[i + 1];
-  for (int i = 0; i < n_mobile; ++i) row_start[i + 1] += row_start[i];
+  row_start = row_starts(n_mobile, particle.size(), [&](std::size_t k) { return particle[k]; });
 }
 
 }  // namespace tpms::dem

@@ -46,9 +46,7 @@ PaperTimeRecord observe_paper_time(const dem::Simulation& sim, int index, const 
   const double v_scale = scales.velocity();
   for (std::size_t i = 0; i < s.id.size(); ++i)
     if (!s.frozen[i]) r.peak_speed = std::max(r.peak_speed, s.v[i].norm() / v_scale);
-  write_atomically(slice_path(dir, index), [&](const std::filesystem::path& tmp) {
-    std::FILE* f = std::fopen(tmp.c_str(), "w");
-    if (!f) throw Error("cannot write '" + tmp.string() + "'");
+  write_file_atomically(slice_path(dir, index), [&](std::FILE* f) {
     std::fprintf(f, "# step=%lld t_norm=%.6f peak_speed_norm=%.9g\n", static_cast<long long>(r.step),
                  r.t_norm, r.peak_speed);
     std::fprintf(f, "id,x_mm,z_mm,vx_norm,vz_norm\n");
@@ -58,7 +56,6 @@ PaperTimeRecord observe_paper_time(const dem::Simulation& sim, int index, const 
       std::fprintf(f, "%lld,%.6f,%.6f,%.6g,%.6g\n", static_cast<long long>(s.id[i]), s.x[i].x() * 1e3,
                    s.x[i].z() * 1e3, s.v[i].x() / v_scale, s.v[i].z() / v_scale);
     }
-    if (std::fclose(f) != 0) throw Error("cannot write '" + tmp.string() + "'");
   });
 
   // δ/d_p linear in [0, 0.05), F/F_g logarithmic in [10⁻³, 10³).
@@ -71,17 +68,13 @@ PaperTimeRecord observe_paper_time(const dem::Simulation& sim, int index, const 
     overlap.add(c.overlap / diameter);
     force.add(c.force.norm() / weight);
   }
-  write_atomically(dir / ("histogram_" + std::to_string(index) + ".csv"),
-                   [&](const std::filesystem::path& tmp) {
-                     std::FILE* f = std::fopen(tmp.c_str(), "w");
-                     if (!f) throw Error("cannot write '" + tmp.string() + "'");
-                     std::fprintf(f, "# step=%lld t_norm=%.6f contacts=%zu\n",
-                                  static_cast<long long>(r.step), r.t_norm, r.contacts);
-                     std::fprintf(f, "quantity,bin_lo,bin_hi,count\n");
-                     write_histogram(f, "overlap_over_d", overlap);
-                     write_histogram(f, "force_over_weight", force);
-                     if (std::fclose(f) != 0) throw Error("cannot write '" + tmp.string() + "'");
-                   });
+  write_file_atomically(dir / ("histogram_" + std::to_string(index) + ".csv"), [&](std::FILE* f) {
+    std::fprintf(f, "# step=%lld t_norm=%.6f contacts=%zu\n", static_cast<long long>(r.step), r.t_norm,
+                 r.contacts);
+    std::fprintf(f, "quantity,bin_lo,bin_hi,count\n");
+    write_histogram(f, "overlap_over_d", overlap);
+    write_histogram(f, "force_over_weight", force);
+  });
   return r;
 }
 

@@ -13,6 +13,7 @@
 
 #include "common/error.hpp"
 #include "common/output_file.hpp"
+#include "common/units.hpp"
 #include "evacuation/diagnostics.hpp"
 #include "evacuation/evacuation_setup.hpp"
 #include "evacuation/leakage.hpp"
@@ -229,7 +230,7 @@ class Run {
     j["kept_side"] = packing::side_name(config_.kept_side);
     j["wall"] = packing::wall_kind_name(config_.run.wall);
     j["wall_description"] = wall_description_;
-    j["cohesion_kJ_per_m3"] = config_.material.cohesion_energy_density / 1e3;
+    j["cohesion_kJ_per_m3"] = kilojoules_per_m3(config_.material.cohesion_energy_density);
     j["coulomb_cap"] = dem::coulomb_cap_name(config_.material.coulomb_cap);
     j["time_step_s"] = config_.run.time_step;
     j["steps"] = config_.run.steps;

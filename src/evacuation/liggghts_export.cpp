@@ -1,22 +1,12 @@
 #include "evacuation/liggghts_export.hpp"
 
-#include <charconv>
 #include <sstream>
 
+#include "common/number_text.hpp"
 #include "common/output_file.hpp"
 #include "dem/lammps_data.hpp"
 
 namespace tpms::evacuation {
-namespace {
-
-// The shortest text that reads back as the same double: 1e-06, not 9.9999999999999995e-07.
-std::string exact(double v) {
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
-
-}  // namespace
-
 void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
                      const std::filesystem::path& dir) {
   const surface::Box cube = surface::clip_box(c.shell);

@@ -14,14 +14,11 @@ constexpr const char* kHeader = "step,t_s,t_norm,count,retention_percent,kinetic
 }
 
 void write_retention(const std::filesystem::path& path, const std::vector<RetentionRow>& rows) {
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    std::FILE* f = std::fopen(tmp.c_str(), "w");
-    if (!f) throw Error("cannot write '" + tmp.string() + "'");
+  write_file_atomically(path, [&](std::FILE* f) {
     std::fprintf(f, "%s\n", kHeader);
     for (const RetentionRow& r : rows)
       std::fprintf(f, "%lld,%.9g,%.6f,%lld,%.6f,%.17g\n", static_cast<long long>(r.step), r.time, r.t_norm,
                    static_cast<long long>(r.count), r.percent, r.kinetic_energy);
-    if (std::fclose(f) != 0) throw Error("cannot write '" + tmp.string() + "'");
   });
 }
 

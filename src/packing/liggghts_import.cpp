@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "common/buckets.hpp"
 #include "common/error.hpp"
 
 namespace tpms::packing {
@@ -56,14 +57,11 @@ void measure_contacts(const std::vector<Vec3>& x, const std::vector<double>& rad
     return std::clamp<long long>(static_cast<long long>((p[a] - lo[a]) / size[a] * dims[a]), 0, dims[a] - 1);
   };
   const std::size_t cells = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
-  std::vector<std::size_t> start(cells + 1, 0), cell(n), order(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell[i] = static_cast<std::size_t>((cell_of(x[i], 0) * dims[1] + cell_of(x[i], 1)) * dims[2] + cell_of(x[i], 2));
-    ++start[cell[i] + 1];
-  }
-  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order[fill[cell[i]]++] = i;
+  const Buckets by_cell = bucket_by(cells, n, [&](std::size_t i) {
+    return static_cast<int>((cell_of(x[i], 0) * dims[1] + cell_of(x[i], 1)) * dims[2] + cell_of(x[i], 2));
+  });
+  const std::vector<int>& start = by_cell.start;
+  const std::vector<int>& order = by_cell.items;
   double deepest = 0.0;
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -72,7 +70,7 @@ void measure_contacts(const std::vector<Vec3>& x, const std::vector<double>& rad
       for (long long v = std::max(0LL, ci[1] - 1); v <= std::min(dims[1] - 1, ci[1] + 1); ++v)
         for (long long w = std::max(0LL, ci[2] - 1); w <= std::min(dims[2] - 1, ci[2] + 1); ++w) {
           const std::size_t c = static_cast<std::size_t>((u * dims[1] + v) * dims[2] + w);
-          for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
+          for (int k = start[c]; k < start[c + 1]; ++k) {
             const std::size_t j = order[k];
             if (j <= i) continue;
             const double r = (x[i] - x[j]).norm(), touch = radius[i] + radius[j];

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/buckets.hpp"
 #include "common/error.hpp"
 #include "common/splitmix.hpp"
 
@@ -110,14 +111,12 @@ class SoftSpheres {
     x_built_ = x_;
     const std::size_t n = x_.size();
     const int ncell = cells_[0] * cells_[1] * cells_[2];
-    std::vector<int> cell(n), cell_start(ncell + 1, 0), sorted(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    std::vector<int> cell(n);
+    for (std::size_t i = 0; i < n; ++i)
       cell[i] = (cell_of(x_[i], 2) * cells_[1] + cell_of(x_[i], 1)) * cells_[0] + cell_of(x_[i], 0);
-      ++cell_start[cell[i] + 1];
-    }
-    for (int c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
-    std::vector<int> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted[fill[cell[i]]++] = static_cast<int>(i);
+    const Buckets by_cell = bucket_by(ncell, n, [&](std::size_t i) { return cell[i]; });
+    const std::vector<int>& cell_start = by_cell.start;
+    const std::vector<int>& sorted = by_cell.items;
 
     const double reach2 = (1.0 + skin_) * (1.0 + skin_);
     const auto visit = [&](std::size_t i, auto&& emit) {

@@ -8,16 +8,11 @@
 #include <toml++/toml.h>
 
 #include "common/error.hpp"
+#include "common/number_text.hpp"
 #include "common/units.hpp"
 
 namespace tpms::packing {
 namespace {
-
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // One table of the config, read key by key; whatever is left unread at the end is unknown.
 class Table {
@@ -155,7 +150,7 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
   c.material.friction = mat.number("friction", true, 0.0);
   c.material.rolling_friction = mat.number("rolling_friction", true, 0.0);
   c.material.restitution = mat.number("restitution", true, 0.0);
-  c.material.cohesion_energy_density = 1e3 * mat.number("cohesion_kJ_per_m3", true, 0.0);
+  c.material.cohesion_energy_density = joules_per_m3(mat.number("cohesion_kJ_per_m3", true, 0.0));
   c.material.coulomb_cap = mat.convert("coulomb_cap", [&] {
     return dem::parse_coulomb_cap(mat.text("coulomb_cap", false, dem::coulomb_cap_name(c.material.coulomb_cap)));
   });
@@ -237,7 +232,7 @@ std::string to_toml(const SceneConfig& c) {
     << "friction = " << exact(c.material.friction) << "\n"
     << "rolling_friction = " << exact(c.material.rolling_friction) << "\n"
     << "restitution = " << exact(c.material.restitution) << "\n"
-    << "cohesion_kJ_per_m3 = " << exact(c.material.cohesion_energy_density / 1e3) << "\n"
+    << "cohesion_kJ_per_m3 = " << exact(kilojoules_per_m3(c.material.cohesion_energy_density)) << "\n"
     << "coulomb_cap = \"" << dem::coulomb_cap_name(c.material.coulomb_cap) << "\"\n\n"
     << "[run]\n"
     << "time_step = " << exact(c.run.time_step) << "\n"
