@@ -28,12 +28,12 @@ struct DriftWatch {
 // Mobile particle i drifts by Δt v.
 inline void drift(EngineState& s, int i, DriftWatch& w) {
   Particles& p = s.particles;
-  p.x[i] += s.dt * p.v[i];
+  p.x[i] += s.config.time_step * p.v[i];
   // A non-finite ω shows in the force, and so in v, at the next step.
   w.probe += (p.x[i].sum() + p.v[i].sum()) * 0.0;
   w.max_d2 = std::max(w.max_d2, (p.x[i] - s.x_at_build[i]).squaredNorm());
   w.max_v2 = std::max(w.max_v2, p.v[i].squaredNorm());
-  if (s.removal_box && !s.removed[i] && !s.removal_box->contains(p.x[i])) {
+  if (s.config.removal_box && !s.removed[i] && !s.config.removal_box->contains(p.x[i])) {
     s.removed[i] = 1;
     ++w.newly_removed;
   }

@@ -11,7 +11,7 @@
 #include "dem/frozen_pair_list.hpp"
 #include "dem/pair_list.hpp"
 #include "dem/particles.hpp"
-#include "dem/removal_box.hpp"
+#include "dem/simulation_config.hpp"
 #include "dem/wall_contact_list.hpp"
 #include "dem/wall_field.hpp"
 
@@ -21,12 +21,9 @@ namespace tpms::dem {
 inline constexpr int kParallelMin = 512;
 
 struct EngineState {
-  ContactConstants law;
-  double dt = 0.0;
-  Vec3 gravity = Vec3::Zero();
-  double skin = 0.0;
-  double max_overlap_fraction = 0.0;
-  int threads = 1;
+  SimulationConfig config;  // as built (set_gravity may change its gravity)
+  ContactConstants law;     // derived from config.material
+  int threads = 1;          // the thread count in use (config.threads, or OpenMP's default)
   Particles particles;
   PairList pairs;
   FrozenPairList frozen_pairs;  // empty unless KernelSwitches::frozen_pairs
@@ -34,7 +31,6 @@ struct EngineState {
   WallContactList wall_contacts;
   WallSamplers samplers;  // [thread][wall]
   // What the drift (drift.hpp) reads and writes besides the particles.
-  std::optional<RemovalBox> removal_box;   // none: particles are never removed
   std::vector<Vec3> x_at_build;            // mobile positions at the last neighbour rebuild
   std::vector<std::uint8_t> removed;       // per mobile particle: left the box, not compacted yet
 };

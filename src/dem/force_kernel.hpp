@@ -116,11 +116,11 @@ class ContactForces final : public ForceKernel {
         t += W.torque[k];
       }
     }
-    f += P.mass[i] * s.gravity;
+    f += P.mass[i] * s.config.gravity;
     P.force[i] = f;
     P.torque[i] = t;
     if (kick == Kick::None) return;
-    const double dtf = 0.5 * s.dt;
+    const double dtf = 0.5 * s.config.time_step;
     P.v[i] += dtf * P.inv_mass[i] * f;
     P.omega[i] += dtf * P.inv_inertia[i] * t;
     if (kick == Kick::CloseOpenDrift) {
@@ -165,7 +165,7 @@ class ContactForces final : public ForceKernel {
     PairList& L = s.pairs;
     const ContactConstants& c = s.law;
     const int n_mobile = static_cast<int>(P.mobile_count());
-    const double dt = s.dt, frac = s.max_overlap_fraction;
+    const double dt = s.config.time_step, frac = s.config.max_overlap_fraction;
     for (int i = lo; i < hi; ++i) {
       P.force[i].setZero();
       P.torque[i].setZero();
@@ -261,7 +261,7 @@ class ContactForces final : public ForceKernel {
       const Lanes r = sqrt_of(squared_norm(delta));
       V3<Lanes> shear = zero;
       const ContactForce<Lanes> cf =
-          Law::sphere(s.law, s.dt, true, delta, r, ri, rj, gather(F.reff.data(), q),
+          Law::sphere(s.law, s.config.time_step, true, delta, r, ri, rj, gather(F.reff.data(), q),
                       gather(F.sqrt_meff.data(), q), zero, zero, zero, zero, shear);
       const V3<Lanes> force = select(r < ri + rj, cf.force, zero);
       for (int l = 0; l < valid; ++l) F.force[q[l]] = lane(force, l);
@@ -297,13 +297,13 @@ class ContactForces final : public ForceKernel {
       const Lanes ri = gather(P.radius.data(), ii);
       V3<Lanes> shear = gather(W.shear.data(), q);
       const ContactForce<Lanes> cf =
-          Law::wall(s.law, s.dt, update, n, lanes_of(distance), ri,
+          Law::wall(s.law, s.config.time_step, update, n, lanes_of(distance), ri,
                     sqrt_of(gather(P.mass.data(), ii)), gather(P.v.data(), ii),
                     gather(P.omega.data(), ii), shear);
       shear = select(touching, shear, zero);
       const V3<Lanes> force = select(touching, cf.force, zero);
       const V3<Lanes> torque = select(touching, cf.torque_i, zero);
-      const LaneMask breach = touching & (lanes_of(overlap) > s.max_overlap_fraction * ri);
+      const LaneMask breach = touching & (lanes_of(overlap) > s.config.max_overlap_fraction * ri);
       for (int l = 0; l < valid; ++l) {
         const int k = k0 + l;
         W.overlap[k] = overlap[l];

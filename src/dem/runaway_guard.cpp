@@ -13,11 +13,12 @@ double hertz_energy(double e_star, double reff, double overlap) {
 }
 }  // namespace
 
-double runaway_speed(const EngineState& s, const std::optional<RemovalBox>& box) {
+double runaway_speed(const EngineState& s) {
+  const std::optional<RemovalBox>& box = s.config.removal_box;
   const Particles& p = s.particles;
   const std::size_t n_mobile = p.mobile_count();
   if (n_mobile == 0) return std::numeric_limits<double>::infinity();
-  const double g = s.gravity.norm();
+  const double g = s.config.gravity.norm();
   if (g > 0.0 && !box) return std::numeric_limits<double>::infinity();
   double v2 = 0.0, r_max = 0.0, m_min = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n_mobile; ++i) {
@@ -39,7 +40,7 @@ double runaway_speed(const EngineState& s, const std::optional<RemovalBox>& box)
   for (std::size_t k = 0; k < W.size(); ++k)
     elastic[W.particle[k]] += hertz_energy(s.law.e_star, p.radius[W.particle[k]], W.overlap[k]);
   const double stored = *std::max_element(elastic.begin(), elastic.end());
-  const double reff = 0.5 * r_max, pull = s.max_overlap_fraction * r_max;
+  const double reff = 0.5 * r_max, pull = s.config.max_overlap_fraction * r_max;
   const double cohesive = 12.0 * s.law.cohesion * std::numbers::pi * reff * pull * pull;
   const double drop = box ? (box->hi - box->lo).norm() : 0.0;
   return kRunawayFactor * std::sqrt(v2 + 2.0 * g * drop + 2.0 * (stored + cohesive) / m_min);

@@ -21,6 +21,6 @@ inline constexpr double kRunawayFactor = 4.0;
 //     of the last force evaluation), and
 //   SJKR's work pulling twelve contacts in to the overlap guard, 12 k_c π R* δ_max².
 // Returns kRunawayFactor times the square root of their sum (m/s); infinity: no bound.
-double runaway_speed(const EngineState& s, const std::optional<RemovalBox>& box);
+double runaway_speed(const EngineState& s);
 
 }  // namespace tpms::dem

@@ -27,17 +27,17 @@ Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 Simulation::Simulation(const std::vector<ParticleInit>& particles, const SimulationConfig& config,
-                       std::vector<std::shared_ptr<const WallField>> walls)
-    : config_(config) {
-  validate(config_.material);
-  if (!(config_.skin > 0.0)) throw Error("the neighbour skin must be > 0 m");
-  if (!(config_.max_overlap_fraction > 0.0))
+                       std::vector<std::shared_ptr<const WallField>> walls) {
+  state_.config = config;
+  validate(state_.config.material);
+  if (!(state_.config.skin > 0.0)) throw Error("the neighbour skin must be > 0 m");
+  if (!(state_.config.max_overlap_fraction > 0.0))
     throw Error("the overlap guard fraction must be > 0");
-  if (!config_.gravity.allFinite()) throw Error("gravity must be finite");
+  if (!state_.config.gravity.allFinite()) throw Error("gravity must be finite");
   if (particles.empty()) throw Error("a simulation needs at least one particle");
   for (const auto& w : walls)
     if (!w) throw Error("a wall of the simulation is missing (null)");
-  state_.particles = Particles(particles, config_.material.density);
+  state_.particles = Particles(particles, state_.config.material.density);
   state_.walls = std::move(walls);
   start(true);
 }
@@ -45,52 +45,46 @@ Simulation::Simulation(const std::vector<ParticleInit>& particles, const Simulat
 void Simulation::start(bool fresh) {
   EngineState& s = state_;
   const Particles& p = s.particles;
-  s.law = ContactConstants::from(config_.material);
-  s.dt = config_.time_step;
-  s.gravity = config_.gravity;
-  s.skin = config_.skin;
-  s.max_overlap_fraction = config_.max_overlap_fraction;
-  s.removal_box = config_.removal_box;
-  s.threads = config_.threads > 0 ? config_.threads : omp_get_max_threads();
+  s.law = ContactConstants::from(s.config.material);
+  s.threads = state_.config.threads > 0 ? state_.config.threads : omp_get_max_threads();
 
   double r_min = p.radius.empty() ? 0.0 : *std::min_element(p.radius.begin(), p.radius.end());
   double r_max = p.radius.empty() ? 0.0 : *std::max_element(p.radius.begin(), p.radius.end());
   std::string warning;
-  check_time_step(s.dt, config_.material, r_min, warning);
+  check_time_step(s.config.time_step, state_.config.material, r_min, warning);
   warnings_.clear();
   if (!warning.empty()) {
     warnings_.push_back(warning);
     std::cerr << warning << "\n";
   }
   for (const auto& w : s.walls)
-    if (!(w->reach() > r_max + s.skin))
+    if (!(w->reach() > r_max + s.config.skin))
       throw Error("wall '" + w->description() + "' resolves distances only up to " +
                   std::to_string(w->reach() * 1e6) + " um, less than the largest radius plus skin (" +
-                  std::to_string((r_max + s.skin) * 1e6) + " um): build its grid with a wider band");
+                  std::to_string((r_max + s.config.skin) * 1e6) + " um): build its grid with a wider band");
 
   s.samplers.clear();
   s.samplers.resize(s.threads);
   for (auto& per_thread : s.samplers)
     for (const auto& w : s.walls) per_thread.push_back(w->sampler());
 
-  const KernelSwitches& on = config_.switches;
-  kernel_ = make_force_kernel(on.cohesion || s.law.cohesion > 0.0, config_.material.coulomb_cap,
+  const KernelSwitches& on = state_.config.switches;
+  kernel_ = make_force_kernel(on.cohesion || s.law.cohesion > 0.0, state_.config.material.coulomb_cap,
                               on.rolling || s.law.rolling_friction > 0.0, !s.walls.empty());
   if (fresh) {
     s.removed.assign(p.mobile_count(), 0);
     rebuild();
     compute_forces(false, true, Kick::None);  // the set-up evaluation: histories are not advanced (LIGGGHTS setup)
   }
-  runaway_speed_ = runaway_speed(s, config_.removal_box);
+  runaway_speed_ = runaway_speed(s);
 }
 
 std::string Simulation::kernel_name() const { return kernel_->name(); }
 
 void Simulation::set_gravity(const Vec3& g) {
   if (!g.allFinite()) throw Error("gravity must be finite");
-  config_.gravity = g;
-  state_.gravity = g;
-  runaway_speed_ = runaway_speed(state_, config_.removal_box);
+  state_.config.gravity = g;
+  runaway_speed_ = runaway_speed(state_);
 }
 
 void Simulation::rebuild() {
@@ -112,8 +106,8 @@ void Simulation::rebuild() {
   }
   // Every particle may have left (an SDF-walled cell that drained): nothing to bin then.
   const double r_max = p.size() > 0 ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
-  const double cell = 2.0 * r_max + s.skin;
-  if (config_.reorder_every > 0 && rebuilds_ % config_.reorder_every == 0) {
+  const double cell = 2.0 * r_max + s.config.skin;
+  if (state_.config.reorder_every > 0 && rebuilds_ % state_.config.reorder_every == 0) {
     grid_.build(p.x, p.size(), cell);
     const std::vector<int> order = spatial_order(p, grid_);
     std::vector<int> position(p.size());
@@ -123,9 +117,9 @@ void Simulation::rebuild() {
       if (m >= 0) m = position[m];
   }
   grid_.build(p.x, p.size(), cell);
-  s.pairs.build(p, grid_, s.skin, map, s.threads);
-  if (config_.switches.frozen_pairs) s.frozen_pairs.build(p, grid_, s.skin);
-  s.wall_contacts.build(p, s.samplers, s.skin, map, s.threads, step_ + 1);
+  s.pairs.build(p, grid_, s.config.skin, map, s.threads);
+  if (state_.config.switches.frozen_pairs) s.frozen_pairs.build(p, grid_, s.config.skin);
+  s.wall_contacts.build(p, s.samplers, s.config.skin, map, s.threads, step_ + 1);
   s.x_at_build.assign(p.x.begin(), p.x.begin() + p.mobile_count());
   ++rebuilds_;
 }
@@ -153,15 +147,15 @@ DriftWatch Simulation::compute_forces(bool update_history, bool record, Kick kic
   std::snprintf(text, sizeof text,
                 " by %.3g of the smaller radius, beyond the limit %.3g (max_overlap_fraction): the "
                 "time step is too large for the impact speeds, or the packing starts too dense",
-                ratio, config_.max_overlap_fraction);
+                ratio, state_.config.max_overlap_fraction);
   throw Error("step " + std::to_string(step_ + (update_history ? 1 : 0)) + ": " + who + text);
 }
 
 void Simulation::step(std::int64_t n) {
   EngineState& s = state_;
   Particles& p = s.particles;
-  const double dtf = 0.5 * s.dt;
-  const double trigger = 0.25 * s.skin * s.skin;  // moved more than half the skin
+  const double dtf = 0.5 * s.config.time_step;
+  const double trigger = 0.25 * s.config.skin * s.config.skin;  // moved more than half the skin
   using Clock = std::chrono::steady_clock;
   const auto seconds = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();

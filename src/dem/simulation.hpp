@@ -20,6 +20,7 @@
 #include "dem/cell_grid.hpp"
 #include "dem/drift.hpp"
 #include "dem/engine_state.hpp"
+#include "dem/simulation_config.hpp"
 #include "dem/material.hpp"
 #include "dem/particles.hpp"
 #include "dem/removal_box.hpp"
@@ -29,29 +30,6 @@ namespace tpms::dem {
 
 class ForceKernel;
 enum class Kick;
-
-struct KernelSwitches {
-  bool cohesion = false;      // the SJKR kernel even when k_c = 0
-  bool rolling = false;       // the CDT kernel even when μ_r = 0
-  bool frozen_pairs = false;  // list and evaluate frozen–frozen pairs, forces discarded (LIGGGHTS' fix freeze)
-};
-
-struct SimulationConfig {
-  Material material = paper_material();
-  double time_step = 1e-6;                // Δt (s), PHYSICS.md §1
-  Vec3 gravity = Vec3(0.0, 0.0, -9.81);   // (m/s²), PHYSICS.md §1
-  double skin = 5e-6;                     // neighbour-list skin (m), PHYSICS.md §1
-  std::optional<RemovalBox> removal_box;  // none: particles are never removed
-  // An overlap beyond this fraction of the smaller radius stops the run with an Error. The
-  // paper's flows stay below 0.06 (3 % of d_p) and even a 1 m/s impact on a frozen sphere
-  // peaks at 0.27 (scaled-down E), so 0.5 only catches a contact that has blown up.
-  double max_overlap_fraction = 0.5;
-  int threads = 0;         // 0: OpenMP's default
-  int reorder_every = 50;  // neighbour rebuilds between spatial re-sorts of the storage; 0: never
-  // Work the scene does not need, done anyway, as a general code does (the cost study of
-  // docs/ACCURACY.md); none of it changes a result.
-  KernelSwitches switches;
-};
 
 // One touching contact at the current state (PHYSICS.md §6 histograms).
 struct Contact {
@@ -102,8 +80,8 @@ class Simulation {
   void set_gravity(const Vec3& g);
 
   std::int64_t step_count() const { return step_; }
-  double time() const { return static_cast<double>(step_) * config_.time_step; }
-  const SimulationConfig& config() const { return config_; }
+  double time() const { return static_cast<double>(step_) * state_.config.time_step; }
+  const SimulationConfig& config() const { return state_.config; }
   int threads() const { return state_.threads; }  // the thread count in use
   std::string kernel_name() const;
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -136,13 +114,15 @@ class Simulation {
 
  private:
   Simulation() = default;
+  // Every checkpointed field, in file order, for Io = the writer (Self const) or the reader.
+  template <class Io, class Self>
+  static void checkpoint_fields(Io& io, Self& sim);
   void start(bool fresh);
   void rebuild();
   // The drift the kernel made (Kick::CloseOpenDrift).
   DriftWatch compute_forces(bool update_history, bool record, Kick kick);
   [[noreturn]] void runaway(double max_v2) const;
 
-  SimulationConfig config_;
   EngineState state_;
   std::unique_ptr<ForceKernel> kernel_;
   CellGrid grid_;
