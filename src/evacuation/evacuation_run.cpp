@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
+#include "common/number_text.hpp"
 #include "common/output_file.hpp"
 #include "common/units.hpp"
 #include "evacuation/diagnostics.hpp"
@@ -54,13 +55,15 @@ class Run {
  public:
   Run(const fs::path& dir, const packing::SceneConfig& config, int threads)
       : dir_(dir), config_(config), threads_(threads),
-        scales_{config.shell.cell_size, 9.81}, leaks_(config) {}
+        scales_{config.shell.cell_size, 9.81} {}
 
   RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
     write_text_atomically(dir_ / "config.toml", "# scene: " + fs::absolute(scene_path).string() + "\n" +
                                          packing::to_toml(config_));
     packing::Scene s = scene;
     s.config = config_;
+    c2_ = scene.c2, c3_ = scene.c3;
+    leaks_.emplace(packing::stored_shell(config_, c2_, c3_), config_.kept_side);
     EvacuationSetup setup = make_evacuation(s, threads_, [](const std::string& stage) {
       std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str());
     });
@@ -69,20 +72,24 @@ class Run {
     sim_.emplace(setup.particles, setup.config, setup.walls);
     initial_ = sim_->present_mobile_count();
     write_wall(dir_, *sim_);
-    write_text_atomically(dir_ / "run_info.txt", "initial_trapped " + std::to_string(initial_) + "\nsdf_start_contacts " +
-                                          std::to_string(sdf_start_contacts_) + "\nwall " + wall_description_ + "\n");
+    write_text_atomically(dir_ / "run_info.txt", "initial_trapped " + std::to_string(initial_) +
+                                                     "\nsdf_start_contacts " + std::to_string(sdf_start_contacts_) +
+                                                     "\nlevels " + exact(c2_) + " " + exact(c3_) + "\nwall " +
+                                                     wall_description_ + "\n");
     output();
     return loop();
   }
 
   RunResult resume() {
-    auto walls = make_walls(config_, [](const std::string& stage) {
+    read_info();
+    const surface::Shell shell = packing::stored_shell(config_, c2_, c3_);
+    auto walls = make_walls(config_, shell, [](const std::string& stage) {
       std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str());
     });
     sim_.emplace(dem::Simulation::restore(dir_ / "checkpoint.bin", walls, threads_));
     totals_ = read_totals(dir_ / "checkpoint.state");
-    read_info();
-    leaks_.load(dir_);
+    leaks_.emplace(shell, config_.kept_side);
+    leaks_->load(dir_);
     const std::int64_t at = sim_->step_count();
     for (const RetentionRow& r : read_retention(dir_ / "retention.csv")) {
       if (r.step > at) break;
@@ -106,7 +113,7 @@ class Run {
   void read_info() {
     std::ifstream in(dir_ / "run_info.txt");
     std::string key;
-    in >> key >> initial_ >> key >> sdf_start_contacts_ >> key;
+    in >> key >> initial_ >> key >> sdf_start_contacts_ >> key >> c2_ >> c3_ >> key;
     std::getline(in >> std::ws, wall_description_);
     if (!in) throw Error("cannot resume: '" + (dir_ / "run_info.txt").string() + "' is missing or damaged");
   }
@@ -119,13 +126,13 @@ class Run {
                      s.kinetic_energy()});
     at_rest_ = rest_.observe(rows_.back());
     write_retention(dir_ / "retention.csv", rows_);
-    if (const std::size_t added = leaks_.look(s); added > 0) {
-      leaks_.save(dir_);
+    if (const std::size_t added = leaks_->look(s); added > 0) {
+      leaks_->save(dir_);
       std::fprintf(stderr,
                    "\ntpms_dem: warning: %zu more trapped particle(s) reached the far side of the shell by "
                    "t*=%.3f (%zu in all, ids in %s): through a wall too thin or too porous for the "
                    "impacts, or around the wall's end along an open face of the cell\n",
-                   added, rows_.back().t_norm, leaks_.ids().size(), (dir_ / "leaked_ids.txt").c_str());
+                   added, rows_.back().t_norm, leaks_->ids().size(), (dir_ / "leaked_ids.txt").c_str());
     }
     snapshots_.push_back(write_snapshot(dir_, s));
     write_snapshot_index(dir_, snapshots_);
@@ -241,7 +248,7 @@ class Run {
     j["trapped_final"] = last.count;
     j["final_retention_percent"] = last.percent;
     j["sdf_start_contacts"] = sdf_start_contacts_;
-    j["leaked_through_wall"] = leaks_.ids().size();
+    j["leaked_through_wall"] = leaks_->ids().size();
     j["kernel"] = sim_->kernel_name();
     j["threads"] = sim_->threads();
     j["wall_time_s"] = t.wall_seconds;
@@ -266,7 +273,8 @@ class Run {
   packing::SceneConfig config_;
   int threads_;
   Scales scales_;
-  LeakWatch leaks_;
+  double c2_ = 0.0, c3_ = 0.0;  // the scene's level-set levels (run_info.txt)
+  std::optional<LeakWatch> leaks_;
   std::optional<dem::Simulation> sim_;
   std::int64_t initial_ = 0;
   std::size_t sdf_start_contacts_ = 0;

@@ -10,9 +10,9 @@ using packing::Role;
 using packing::WallKind;
 
 std::vector<std::shared_ptr<const dem::WallField>> make_walls(
-    const packing::SceneConfig& c, const std::function<void(const std::string&)>& progress) {
+    const packing::SceneConfig& c, const surface::Shell& shell,
+    const std::function<void(const std::string&)>& progress) {
   if (c.run.wall != WallKind::Sdf) return {};
-  const surface::Shell shell = surface::make_shell(c.shell);
   const surface::Box clip = surface::clip_box(c.shell);
   if (progress) progress("meshing the shell");
   const surface::TriangleMesh mesh =
@@ -45,7 +45,7 @@ EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
     if (!scene.v.empty() && !wall) p.v = scene.v[i], p.omega = scene.omega[i];
     s.particles.push_back(p);
   }
-  s.walls = make_walls(c, progress);
+  s.walls = make_walls(c, packing::stored_shell(c, scene.c2, scene.c3), progress);
   if (particle_wall) {
     s.wall_description = std::to_string(scene.counts.wall) + " frozen wall particles";
   } else {

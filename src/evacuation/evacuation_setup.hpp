@@ -21,10 +21,11 @@ struct EvacuationSetup {
   std::size_t sdf_start_contacts = 0;   // trapped spheres touching the SDF wall at t = 0
 };
 
-// The walls of a config alone (a restore needs them again); progress(stage) reports the
-// SDF build.
+// The walls of a config and its shell (a restore needs them again); progress(stage) reports
+// the SDF build.
 std::vector<std::shared_ptr<const dem::WallField>> make_walls(
-    const packing::SceneConfig& c, const std::function<void(const std::string&)>& progress = {});
+    const packing::SceneConfig& c, const surface::Shell& shell,
+    const std::function<void(const std::string&)>& progress = {});
 
 EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
                                 const std::function<void(const std::string&)>& progress = {});

@@ -12,9 +12,9 @@ namespace {
 constexpr const char* kFile = "leaked_ids.txt";
 }
 
-LeakWatch::LeakWatch(const packing::SceneConfig& config)
-    : shell_(surface::make_shell(config.shell)),
-      far_side_(config.kept_side == surface::Region::SideA ? surface::Region::SideB : surface::Region::SideA) {}
+LeakWatch::LeakWatch(surface::Shell shell, surface::Region kept_side)
+    : shell_(std::move(shell)),
+      far_side_(kept_side == surface::Region::SideA ? surface::Region::SideB : surface::Region::SideA) {}
 
 std::size_t LeakWatch::look(const dem::Simulation& sim) {
   const dem::Particles& p = sim.particles();

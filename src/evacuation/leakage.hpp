@@ -17,7 +17,8 @@ namespace tpms::evacuation {
 
 class LeakWatch {
  public:
-  explicit LeakWatch(const packing::SceneConfig& config);
+  // shell: the scene's (packing::stored_shell); kept_side: the side the trapped spheres are on.
+  LeakWatch(surface::Shell shell, surface::Region kept_side);
   // Adds the present mobile particles now on the far side; returns how many are new.
   std::size_t look(const dem::Simulation& sim);
   const std::set<std::int64_t>& ids() const { return ids_; }

@@ -12,6 +12,12 @@ namespace {
 constexpr const char* kFormat = "tpms-evacuation scene 1";
 }
 
+surface::Shell stored_shell(const SceneConfig& config, double c2, double c3) {
+  if (config.shell.kind != surface::ShellKind::LevelSet) return surface::make_shell(config.shell);
+  return surface::Shell::level_set(surface::Tpms(config.shell.type, config.shell.cell_size), c2, c3,
+                                   config.shell.thickness);
+}
+
 Scene make_scene(const SceneConfig& config, const std::string& provenance,
                  const std::function<void(const std::string&, double)>& progress) {
   validate(config);

@@ -11,6 +11,7 @@
 #include "packing/carve.hpp"
 #include "packing/random_bed.hpp"
 #include "packing/scene_config.hpp"
+#include "surface/shell.hpp"
 
 namespace tpms::packing {
 
@@ -33,6 +34,11 @@ struct Scene {
 // Packs the bed of the config and carves it with its shell. progress(stage, fraction done).
 Scene make_scene(const SceneConfig& config, const std::string& provenance,
                  const std::function<void(const std::string&, double)>& progress = {});
+
+// The scene's shell from its resolved levels, without calibrating again (a level-set band of
+// a type with the mean-thickness rule takes seconds to calibrate); a distance shell from its
+// spec.
+surface::Shell stored_shell(const SceneConfig& config, double c2, double c3);
 
 // Written under a temporary name, renamed when complete.
 void write_scene(const std::filesystem::path& path, const Scene& scene);
