@@ -22,9 +22,9 @@
 #include "common/units.hpp"
 #include "evacuation/contact_curve.hpp"
 #include "evacuation/evacuation_run.hpp"
-#include "evacuation/liggghts_export.hpp"
+#include "liggghts/export.hpp"
 #include "evacuation/progress_bar.hpp"
-#include "packing/liggghts_import.hpp"
+#include "liggghts/import.hpp"
 #include "packing/scene.hpp"
 
 namespace fs = std::filesystem;
@@ -304,7 +304,7 @@ int run_export(const std::string& scene_path, const std::string& out, const Over
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw Error("cannot create '" + out + "': " + ec.message());
-  evacuation::export_liggghts(scene, config, out);
+  liggghts::export_liggghts(scene, config, out);
   std::printf("wrote %s/data.liggghts and %s/in.evacuate (run: cd %s && liggghts -in in.evacuate)\n",
               out.c_str(), out.c_str(), out.c_str());
   return 0;
@@ -322,7 +322,7 @@ std::vector<int> atom_types(const std::string& list, const std::string& option) 
   return types;
 }
 
-std::string type_set(const packing::ImportedScene& in, bool frozen) {
+std::string type_set(const liggghts::ImportedScene& in, bool frozen) {
   std::vector<int> seen;
   for (std::size_t i = 0; i < in.data.particles.size(); ++i)
     if (in.data.particles[i].frozen == frozen && std::find(seen.begin(), seen.end(), in.data.type[i]) == seen.end())
@@ -336,17 +336,17 @@ std::string type_set(const packing::ImportedScene& in, bool frozen) {
 int run_import(const std::string& file, const std::string& out, const std::string& frozen,
                const std::string& mobile, const std::string& units, const std::string& config_path,
                const std::string& prov) {
-  packing::LiggghtsImportOptions o;
+  liggghts::LiggghtsImportOptions o;
   o.frozen_types = atom_types(frozen, "--frozen-types");
   o.mobile_types = atom_types(mobile, "--mobile-types");
   try {
-    o.units = dem::parse_lammps_units(units);
+    o.units = liggghts::parse_lammps_units(units);
   } catch (const Error& e) {
     throw Error(std::string("--units: ") + e.what());
   }
   if (!config_path.empty()) o.config = packing::read_scene_config(config_path);
   check_writable(out);
-  const packing::ImportedScene in = packing::import_liggghts(file, o, prov);
+  const liggghts::ImportedScene in = liggghts::import_liggghts(file, o, prov);
   const packing::Scene& s = in.scene;
   const packing::SceneConfig& c = s.config;
   std::printf("read %s (units %s): %zu atoms, %zu trapped (types %s), %zu wall (types %s)%s\n", file.c_str(),

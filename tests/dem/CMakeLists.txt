@@ -2,11 +2,11 @@
 include(GoogleTest)
 
 add_library(dem_test_support STATIC dem_test_support.cpp)
-target_link_libraries(dem_test_support PUBLIC tpms_dem GTest::gtest)
+target_link_libraries(dem_test_support PUBLIC tpms_dem tpms_liggghts GTest::gtest)
 
 add_executable(test_dem test_normal_impact.cpp test_cohesion_equilibrium.cpp test_tangential.cpp test_vs_liggghts.cpp
   test_rolling_friction.cpp test_conservation.cpp test_neighbor_list.cpp test_removal.cpp
-  test_guards.cpp test_determinism.cpp test_walls.cpp test_kernel_selection.cpp test_lammps_data.cpp
+  test_guards.cpp test_determinism.cpp test_walls.cpp test_kernel_selection.cpp
   test_hard_cases.cpp)
 target_link_libraries(test_dem PRIVATE dem_test_support GTest::gtest_main)
 # ctest -j runs tests side by side on few cores: threads that spin-wait at OpenMP barriers
@@ -17,4 +17,4 @@ gtest_discover_tests(test_dem DISCOVERY_TIMEOUT 60
 # The engine's side of tools/bench/vs_liggghts.sh (a benchmark, not a test; it lives beside
 # the DEM tests because it is built from the same library and nothing else uses it).
 add_executable(dem_bench ${PROJECT_SOURCE_DIR}/tools/bench/dem_bench.cpp)
-target_link_libraries(dem_bench PRIVATE tpms_dem CLI11::CLI11)
+target_link_libraries(dem_bench PRIVATE tpms_dem tpms_liggghts CLI11::CLI11)

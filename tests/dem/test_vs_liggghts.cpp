@@ -16,12 +16,16 @@
 #include <sstream>
 
 #include "dem/contact_law.hpp"
-#include "dem/lammps_data.hpp"
+#include "liggghts/data_file.hpp"
 #include "dem/simulation.hpp"
 #include "dem_test_support.hpp"
 
 namespace tpms::dem::test {
 namespace {
+
+using liggghts::LammpsData;
+using liggghts::read_lammps_data;
+using liggghts::write_lammps_data;
 
 constexpr double kD = 2 * kRadius;
 

@@ -24,7 +24,7 @@
 #include <random>
 
 #include "common/error.hpp"
-#include "dem/lammps_data.hpp"
+#include "liggghts/data_file.hpp"
 #include "dem/plane_wall.hpp"
 #include "dem/simulation.hpp"
 
@@ -32,6 +32,7 @@ namespace {
 
 using namespace tpms;
 using namespace tpms::dem;
+using namespace tpms::liggghts;
 
 constexpr double kRadius = 22.5e-6;
 constexpr double kSide = 30 * 2 * kRadius;  // box footprint, PHYSICS.md §1 d_p units

@@ -14,7 +14,7 @@
 #include "common/vec3.hpp"
 #include "dem/particles.hpp"
 
-namespace tpms::dem {
+namespace tpms::liggghts {
 
 // LIGGGHTS `units si`, or `units micro`: lengths in µm, masses in pg, times in µs, so density
 // in pg/µm³ (= 1000 kg/m³), velocity in µm/µs (= 1 m/s), angular velocity in rad/µs.
@@ -24,7 +24,7 @@ LammpsUnits parse_lammps_units(const std::string& name);   // throws Error on an
 
 struct LammpsData {
   std::string title;                    // the first line, which LIGGGHTS skips
-  std::vector<ParticleInit> particles;  // SI; in the file's order
+  std::vector<dem::ParticleInit> particles;  // SI; in the file's order
   double density = 0.0;                 // one density for all particles (kg/m³)
   Vec3 box_lo = Vec3::Zero(), box_hi = Vec3::Zero();  // (m)
   // Filled by the reader:
@@ -59,4 +59,4 @@ void write_lammps_data(const std::filesystem::path& path, const LammpsData& data
 // box, two densities, or a section whose line count is not the header's atom count.
 LammpsData read_lammps_data(const std::filesystem::path& path, const LammpsReadOptions& options = {});
 
-}  // namespace tpms::dem
+}  // namespace tpms::liggghts

@@ -1,4 +1,4 @@
-#include "dem/lammps_data.hpp"
+#include "liggghts/data_file.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -13,7 +13,9 @@
 #include "common/error.hpp"
 #include "common/output_file.hpp"
 
-namespace tpms::dem {
+namespace tpms::liggghts {
+
+using dem::ParticleInit;
 
 std::string lammps_units_name(LammpsUnits units) { return units == LammpsUnits::Micro ? "micro" : "si"; }
 
@@ -322,4 +324,4 @@ LammpsData read_lammps_data(const std::filesystem::path& path, const LammpsReadO
   return Reader(path, options).read();
 }
 
-}  // namespace tpms::dem
+}  // namespace tpms::liggghts

@@ -6,17 +6,17 @@
 // length, printing the trapped count at every output to retention_liggghts.txt.
 #include <filesystem>
 
-#include "dem/lammps_data.hpp"
+#include "liggghts/data_file.hpp"
 #include "packing/scene.hpp"
 
-namespace tpms::evacuation {
+namespace tpms::liggghts {
 
 // The source study's atom types: 1 frozen wall particles, 2 mobile powder.
-inline constexpr dem::LammpsWriteTypes kStudyTypes{2, 1};
+inline constexpr liggghts::LammpsWriteTypes kStudyTypes{2, 1};
 
 // Writes dir/data.liggghts and dir/in.evacuate (dir must exist). The script uses the config
 // given (overrides applied), which may differ from the scene's in [run] and cohesion.
 void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& config,
                      const std::filesystem::path& dir);
 
-}  // namespace tpms::evacuation
+}  // namespace tpms::liggghts

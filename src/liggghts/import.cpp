@@ -1,4 +1,4 @@
-#include "packing/liggghts_import.hpp"
+#include "liggghts/import.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,10 @@
 #include "common/buckets.hpp"
 #include "common/error.hpp"
 
-namespace tpms::packing {
+namespace tpms::liggghts {
+
+// A data file becomes a packing::Scene: the scene's names are used throughout.
+using namespace packing;
 namespace {
 
 bool agree(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
@@ -33,11 +36,11 @@ std::string number(double v) {
 }
 
 // A hint when a file value is 1000 or 10^6 times what was expected: the other units.
-std::string units_hint(double file_value, double expected, dem::LammpsUnits units) {
+std::string units_hint(double file_value, double expected, liggghts::LammpsUnits units) {
   const double ratio = file_value / expected;
   for (double factor : {1e-3, 1e3, 1e-6, 1e6})
     if (std::abs(ratio / factor - 1.0) < 0.05)
-      return units == dem::LammpsUnits::Si ? " (is the file in LIGGGHTS units micro? then import it with --units micro)"
+      return units == liggghts::LammpsUnits::Si ? " (is the file in LIGGGHTS units micro? then import it with --units micro)"
                                            : " (is the file in SI units? then import it with --units si)";
   return "";
 }
@@ -106,13 +109,13 @@ SceneConfig study_config(double cell_size, double diameter) {
 
 ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsImportOptions& o,
                               const std::string& provenance) {
-  dem::LammpsReadOptions read;
+  LammpsReadOptions read;
   read.units = o.units;
   read.frozen_types = o.frozen_types;
   read.mobile_types = o.mobile_types;
   ImportedScene out;
-  out.data = dem::read_lammps_data(file, read);
-  const dem::LammpsData& d = out.data;
+  out.data = liggghts::read_lammps_data(file, read);
+  const liggghts::LammpsData& d = out.data;
   const std::string where = "data file '" + file.string() + "'";
   const auto at_line = [&](int line) { return where + " line " + std::to_string(line) + ": "; };
 
@@ -209,8 +212,8 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
   s.bed.packing_fraction = volume / (size.x() * size.y() * size.z());  // of the imported spheres, in the box
   measure_contacts(s.x, s.radius, cube.lo, cube.hi - cube.lo, diameter, s.bed);
   s.provenance = provenance + "; imported from LIGGGHTS data file '" + std::filesystem::absolute(file).string() +
-                 "' (units " + dem::lammps_units_name(o.units) + "): " + d.title;
+                 "' (units " + liggghts::lammps_units_name(o.units) + "): " + d.title;
   return out;
 }
 
-}  // namespace tpms::packing
+}  // namespace tpms::liggghts

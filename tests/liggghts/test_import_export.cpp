@@ -9,11 +9,13 @@
 #include <unistd.h>
 
 #include "common/error.hpp"
-#include "evacuation/liggghts_export.hpp"
-#include "packing/liggghts_import.hpp"
+#include "liggghts/export.hpp"
+#include "liggghts/import.hpp"
 
-namespace tpms::packing {
+namespace tpms::liggghts {
 namespace {
+
+using namespace packing;
 
 namespace fs = std::filesystem;
 
@@ -47,7 +49,7 @@ TEST(LiggghtsImport, ExportThenImportGivesTheSameScene) {
     scene.omega[i] = Vec3(10, 1.0 / 7, -3);
   }
   const fs::path dir = scratch("round_trip");
-  evacuation::export_liggghts(scene, config, dir);
+  liggghts::export_liggghts(scene, config, dir);
 
   // The study's convention in both files: type 1 the frozen wall, type 2 the powder.
   const std::string script = slurp(dir / "in.evacuate");
@@ -116,7 +118,7 @@ TEST(LiggghtsImport, MicroUnitsWithTheStudysDefaults) {
          "\nVelocities\n\n"
          "10 0 0 0 0 0 0\n11 0.5 0 -1 0.25 0 0\n12 0 0 0 0 0 0\n13 0 1 0 0 0 0\n";
   LiggghtsImportOptions o;
-  o.units = dem::LammpsUnits::Micro;
+  o.units = liggghts::LammpsUnits::Micro;
   const ImportedScene in = import_liggghts(dir / "cell.data", o, "micro test");
   const Scene& s = in.scene;
 
@@ -197,4 +199,4 @@ TEST(LiggghtsImport, RefusesWhatDoesNotDescribeTheScene) {
 }
 
 }  // namespace
-}  // namespace tpms::packing
+}  // namespace tpms::liggghts

@@ -5,11 +5,14 @@
 #include <fstream>
 
 #include "common/error.hpp"
-#include "dem/lammps_data.hpp"
-#include "dem_test_support.hpp"
+#include "liggghts/data_file.hpp"
+#include "../dem/dem_test_support.hpp"
 
-namespace tpms::dem::test {
+namespace tpms::liggghts {
 namespace {
+
+using dem::ParticleInit;
+using dem::test::scratch_dir;
 
 TEST(LammpsData, RoundTripsToTheBit) {
   LammpsData data;
@@ -72,4 +75,4 @@ TEST(LammpsData, TypesAreMappedAsAsked) {
 }
 
 }  // namespace
-}  // namespace tpms::dem::test
+}  // namespace tpms::liggghts

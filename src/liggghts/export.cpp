@@ -1,16 +1,16 @@
-#include "evacuation/liggghts_export.hpp"
+#include "liggghts/export.hpp"
 
 #include <sstream>
 
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
-#include "dem/lammps_data.hpp"
+#include "liggghts/data_file.hpp"
 
-namespace tpms::evacuation {
+namespace tpms::liggghts {
 void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
                      const std::filesystem::path& dir) {
   const surface::Box cube = surface::clip_box(c.shell);
-  dem::LammpsData data;
+  liggghts::LammpsData data;
   data.density = c.material.density;
   data.box_lo = cube.lo;
   data.box_hi = cube.hi;
@@ -71,4 +71,4 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
   write_text_atomically(dir / "in.evacuate", script);
 }
 
-}  // namespace tpms::evacuation
+}  // namespace tpms::liggghts

@@ -1,0 +1,8 @@
+# LIGGGHTS interop: data files written and read back to the bit, bad files refused with the
+# line named; a scene exported and imported again is the same scene.
+include(GoogleTest)
+add_executable(test_liggghts test_data_file.cpp test_import_export.cpp)
+target_link_libraries(test_liggghts PRIVATE tpms_liggghts dem_test_support GTest::gtest_main)
+target_compile_definitions(test_liggghts PRIVATE TPMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_liggghts DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
