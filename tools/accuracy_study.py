@@ -10,7 +10,7 @@ and CPU time of the run, and mobile particle-steps per second. Seeds 2 and 3 giv
 seed-to-seed spread that a gap should be read against.
 
     /usr/bin/python3 tools/accuracy_study.py --out out/accuracy [--cases schwarz_p:0,gyroid:35]
-        [--axes time_step,modulus,wall,shell,skin,cell_size,switches,seed] [--jobs 2]
+        [--axes time_step,modulus,wall,shell,skin,cell_size,switches,seed,coulomb_cap] [--jobs 2]
 
 Runs already complete in --out are reused, so a stopped study continues where it was.
 """
@@ -21,6 +21,7 @@ import os
 import subprocess
 import sys
 import time
+import tomllib
 
 import matplotlib
 
@@ -29,11 +30,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_SCENE = os.path.join(ROOT, "data", "scenes", "default.toml")
 D_P = 45e-6
 PAPER_E = 2.11e6
 MARKS = (1.0, 2.0, 4.0)
 
-# axis -> [(label, overrides, reference?)]; overrides: keys of the config template below.
+# axis -> [(label, overrides, reference?)]; overrides: keys of settings() below.
 AXES = {
     "time_step": [("dt 0.25 us", {"time_step": 0.25e-6}, True), ("dt 0.5 us", {"time_step": 0.5e-6}, False),
                   ("dt 1 us (paper)", {}, False), ("dt 2 us", {"time_step": 2e-6}, False)],
@@ -54,6 +56,9 @@ AXES = {
                  ("frozen pairs listed", {"list_frozen_pairs": True}, False),
                  ("unreachable wall kept", {"keep_unreachable_wall": True}, False)],
     "seed": [("seed 1", {}, True), ("seed 2", {"seed": 2}, False), ("seed 3", {"seed": 3}, False)],
+    # Not an accuracy setting but a model choice (docs/PHYSICS.md 2.5): the gap is how far the
+    # two LIGGGHTS behaviours part, against the seed spread; the same at k_c = 0.
+    "coulomb_cap": [("repulsive cap (default)", {}, True), ("net cap", {"coulomb_cap": "net"}, False)],
 }
 # Where runs, report and figure go unless told; the report's command line names any other.
 DEFAULT_PATHS = {"out": os.path.join(ROOT, "out", "accuracy"), "doc": os.path.join(ROOT, "docs", "ACCURACY.md"),
@@ -65,45 +70,36 @@ def settings(case, cells_dp, end):
     s = {"type": case[0], "kc": case[1], "cells_dp": cells_dp, "thickness_dp": 4, "shell": "levelset",
          "seed": 1, "keep_unreachable_wall": False, "youngs_modulus": PAPER_E, "time_step": 1e-6,
          "end": end, "wall": "particles", "voxel": "15um", "skin": "5um", "always_cohesion_kernel": False,
-         "always_rolling_kernel": False, "list_frozen_pairs": False}
+         "always_rolling_kernel": False, "list_frozen_pairs": False, "coulomb_cap": "repulsive"}
     return s
 
 
+def toml_value(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, str):
+        return json.dumps(v)
+    return repr(v)
+
+
 def toml(s):
+    """The scene config of settings s: data/scenes/default.toml with the settings' keys replaced."""
+    with open(DEFAULT_SCENE, "rb") as f:
+        c = tomllib.load(f)
     l_m = s["cells_dp"] * D_P
     t_scale = (2 * l_m / 9.81) ** 0.5
     outputs = int(round(s["end"] / 0.165))
     every = int(round(0.165 * t_scale / s["time_step"]))
-    b = lambda v: "true" if v else "false"  # noqa: E731
-    return f"""[cell]
-type = "{s['type']}"
-size = "{s['cells_dp'] * 45}um"
-thickness = "{s['thickness_dp'] * 45}um"
-shell = "{s['shell']}"
-[bed]
-diameter = "45um"
-packing_fraction = 0.62
-seed = {s['seed']}
-keep_unreachable_wall = {b(s['keep_unreachable_wall'])}
-[material]
-youngs_modulus = {s['youngs_modulus']!r}
-poisson_ratio = 0.3
-density = 7980.0
-friction = 0.5
-rolling_friction = 0.0
-restitution = 0.64
-cohesion_kJ_per_m3 = {s['kc']}
-[run]
-time_step = {s['time_step']!r}
-steps = {every * outputs}
-output_every = {every}
-wall = "{s['wall']}"
-voxel = "{s['voxel']}"
-skin = "{s['skin']}"
-always_cohesion_kernel = {b(s['always_cohesion_kernel'])}
-always_rolling_kernel = {b(s['always_rolling_kernel'])}
-list_frozen_pairs = {b(s['list_frozen_pairs'])}
-"""
+    c["cell"].update(type=s["type"], size=f"{s['cells_dp'] * 45}um", thickness=f"{s['thickness_dp'] * 45}um",
+                     shell=s["shell"])
+    c["bed"].update(seed=s["seed"], keep_unreachable_wall=s["keep_unreachable_wall"])
+    c["material"].update(youngs_modulus=s["youngs_modulus"], cohesion_kJ_per_m3=s["kc"],
+                         coulomb_cap=s["coulomb_cap"])
+    c["run"].update(time_step=s["time_step"], steps=every * outputs, output_every=every, wall=s["wall"],
+                    voxel=s["voxel"], skin=s["skin"], always_cohesion_kernel=s["always_cohesion_kernel"],
+                    always_rolling_kernel=s["always_rolling_kernel"], list_frozen_pairs=s["list_frozen_pairs"])
+    return "".join(f"[{table}]\n" + "".join(f"{k} = {toml_value(v)}\n" for k, v in keys.items()) + "\n"
+                   for table, keys in c.items())
 
 
 def slug(text):
@@ -123,7 +119,13 @@ def run(cmd, log):
 
 
 def retention(run_dir):
+    """t/sqrt(2L/g) and retention %; a run that ended at rest has its last value held to the
+    requested end."""
     t, p = np.loadtxt(os.path.join(run_dir, "retention.csv"), delimiter=",", skiprows=1, usecols=(2, 4), unpack=True)
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        js = json.load(f)
+    if js.get("stopped_at_rest") and js.get("t_norm_requested_end", 0) > t[-1]:
+        t, p = np.append(t, js["t_norm_requested_end"]), np.append(p, p[-1])
     return t, p
 
 
