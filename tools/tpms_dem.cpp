@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_main.hpp"
 #include "common/error.hpp"
 #include "common/output_file.hpp"
 #include "common/units.hpp"
@@ -439,8 +440,7 @@ int main(int argc, char** argv) {
   curve->add_option("--kc", curve_kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
   curve->add_option("--config", config, "take the material from this scene config (default: the paper's)");
 
-  try {
-    app.parse(argc, argv);
+  return run_command_line(app, argc, argv, "tpms_dem", [&] {
     if (threads < 0) throw Error("--threads " + std::to_string(threads) + " must be >= 0");
     if (pack->parsed()) return run_pack(config, out, seed, prov);
     if (evac->parsed()) {
@@ -456,17 +456,5 @@ int main(int argc, char** argv) {
     if (exp->parsed()) return run_export(scene, out, o);
     if (imp->parsed()) return run_import(data_file, out, frozen_types, mobile_types, units, config, prov);
     return run_contact_curve(curve_kcs, config);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {  // CLI11's own message, on one line like every other error
-    std::fprintf(stderr, "tpms_dem: error: %s (see tpms_dem --help)\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tpms_dem: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

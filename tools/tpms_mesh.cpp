@@ -7,6 +7,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cli_main.hpp"
 #include "common/error.hpp"
 #include "common/output_file.hpp"
 #include "common/units.hpp"
@@ -188,20 +189,5 @@ int main(int argc, char** argv) {
       ->expected(0, 1);
   CLI::App* info = app.add_subcommand("info", "levels, thickness, area, volume fractions, sizes");
   add_shell_options(*info, o);
-  try {
-    app.parse(argc, argv);
-    return build->parsed() ? run_build(o) : run_info(o);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {  // CLI11's own message, on one line like every other error
-    std::fprintf(stderr, "tpms_mesh: error: %s (see tpms_mesh --help)\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tpms_mesh: error: %s\n", e.what());
-    return 1;
-  }
+  return run_command_line(app, argc, argv, "tpms_mesh", [&] { return build->parsed() ? run_build(o) : run_info(o); });
 }

@@ -32,6 +32,26 @@ struct ContactLaw {
   using cohesion = Cohesion;
   using rolling = Rolling;
 
+  // The normal force, Hertz with damping and, with cohesion, −k_c A along n (A = area(slot),
+  // a generic callable so that a law without cohesion never names an area), into
+  // force, then the tangential force capped by μ times what the cohesion slot lets the cap
+  // see, added to force and returned (for its torque).
+  template <class T, class Area>
+  static V3<T> normal_and_friction(const ContactConstants& c, const HertzNormal<T>& hn, Area&& area,
+                                   const V3<T>& n, const V3<T>& vtr, double dt, bool update, V3<T>& shear,
+                                   V3<T>& force) {
+    force = hn.force * n;
+    T cap_force = hn.force;
+    if constexpr (Cohesion::active) {
+      const T cohesive = -c.cohesion * area(Cohesion{});
+      force += cohesive * n;
+      if constexpr (Cohesion::cap_sees_cohesion) cap_force = hn.force + cohesive;
+    }
+    const V3<T> ft = history_tangential(shear, vtr, n, hn.kt, hn.gamma_t, cap_force, c.friction, dt, update);
+    force += ft;
+    return ft;
+  }
+
   // delta = x_i − x_j, r = |delta| < R_i + R_j; reff = R*, sqrt_meff = √m* (m* = m_i if j is
   // frozen).
   template <class T>
@@ -52,16 +72,8 @@ struct ContactLaw {
     const V3<T> vtr = vt - cross(wr, delta);
     const HertzNormal<T> hn = hertz_normal(c, overlap, reff, sqrt_meff, vn);
     ContactForce<T> out;
-    out.force = hn.force * n;
-    T cap_force = hn.force;
-    if constexpr (Cohesion::active) {
-      const T cohesive = -c.cohesion * Cohesion::pair_area(r, ri, rj);
-      out.force += cohesive * n;
-      if constexpr (Cohesion::cap_sees_cohesion) cap_force = hn.force + cohesive;
-    }
-    const V3<T> ft =
-        history_tangential(shear, vtr, n, hn.kt, hn.gamma_t, cap_force, c.friction, dt, update);
-    out.force += ft;
+    const V3<T> ft = normal_and_friction(c, hn, [&](auto slot) { return decltype(slot)::pair_area(r, ri, rj); }, n, vtr, dt,
+                                         update, shear, out.force);
     const V3<T> tor = cross(n, ft);
     out.torque_i = -cri * tor;
     out.torque_j = -crj * tor;
@@ -90,16 +102,8 @@ struct ContactLaw {
     const V3<T> vtr = vt - cross(wr, delta);
     const HertzNormal<T> hn = hertz_normal(c, overlap, ri, sqrt_mi, vn);
     ContactForce<T> out;
-    out.force = hn.force * n;
-    T cap_force = hn.force;
-    if constexpr (Cohesion::active) {
-      const T cohesive = -c.cohesion * Cohesion::wall_area(r, ri);
-      out.force += cohesive * n;
-      if constexpr (Cohesion::cap_sees_cohesion) cap_force = hn.force + cohesive;
-    }
-    const V3<T> ft =
-        history_tangential(shear, vtr, n, hn.kt, hn.gamma_t, cap_force, c.friction, dt, update);
-    out.force += ft;
+    const V3<T> ft = normal_and_friction(c, hn, [&](auto slot) { return decltype(slot)::wall_area(r, ri); }, n, vtr, dt, update,
+                                         shear, out.force);
     out.torque_i = -cr * cross(n, ft);
     const T zero = broadcast<T>(0.0);
     out.torque_j = V3<T>{zero, zero, zero};

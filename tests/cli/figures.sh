@@ -7,9 +7,7 @@ set -u
 here=$(cd "$(dirname "$0")" && pwd)
 fig=$(realpath "${1:-$here/../../tools/figures.py}")
 py=/usr/bin/python3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "$(realpath "$0")")/scratch.sh"
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 

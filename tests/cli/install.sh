@@ -4,15 +4,14 @@
 # for each run) finishes, and tpms_figures draws its runs with the study's curves.
 set -u
 build=$(realpath "$1")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+here=$(dirname "$(realpath "$0")")
+source "$here/scratch.sh"
 fail() { echo "FAIL: $*"; exit 1; }
 cmake --install "$build" --prefix "$work/prefix" > install.log 2>&1 || fail "cmake --install: $(tail -3 install.log)"
 export PATH="$work/prefix/bin:/usr/bin:/bin"
 share=$work/prefix/share/tpms_evacuation
 [ -f "$share/data/scenes/default.toml" ] || fail "no installed scenes in $share/data/scenes"
-want=$(sed -n 's/^project(tpms_evacuation LANGUAGES C CXX VERSION \([0-9.]*\)).*/\1/p' "$(dirname "$0")/../../CMakeLists.txt")
+want=$(sed -n 's/^project(tpms_evacuation LANGUAGES C CXX VERSION \([0-9.]*\)).*/\1/p' "$here/../../CMakeLists.txt")
 [ "$(tpms_dem --version)" = "tpms_dem $want" ] || fail "tpms_dem --version: '$(tpms_dem --version)', expected 'tpms_dem $want'"
 [ "$(tpms_mesh --version)" = "tpms_mesh $want" ] || fail "tpms_mesh --version: '$(tpms_mesh --version)'"
 # The test config with a few steps; `cd` away so nothing is found relative to a source tree.

@@ -7,9 +7,7 @@ set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
 source "$(dirname "$(realpath "$0")")/expect_error.sh"
 command -v liggghts >/dev/null || { echo "FAIL: liggghts not found (apt-get install liggghts)"; exit 1; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "$(realpath "$0")")/scratch.sh"
 "$bin" pack --config "$good" --out scene.h5 >/dev/null || { echo "FAIL: cannot pack the good config"; exit 1; }
 steps=1000
 for cap in repulsive net; do

@@ -3,9 +3,7 @@
 # I-WP and Gyroid shells headless to G-code.
 set -eu
 bin=$(realpath "$1")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "$(realpath "$0")")/scratch.sh"
 for type in iwp gyroid; do
   "$bin" build --type "$type" --out "$type.stl" >/dev/null 2>&1
   report=$(admesh "$type.stl")

@@ -4,9 +4,7 @@
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
 source "$(dirname "$(realpath "$0")")/expect_error.sh"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "$(realpath "$0")")/scratch.sh"
 "$bin" pack --config "$good" --out scene.h5 >/dev/null || { echo "FAIL: cannot pack the good config"; exit 1; }
 
 # A config with one line changed: bad <name> <sed expression>

@@ -5,9 +5,7 @@
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
 source "$(dirname "$(realpath "$0")")/expect_error.sh"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "$(realpath "$0")")/scratch.sh"
 
 # The round trip through the CLI: a packed scene exported, imported with the default types
 # (1 frozen, the others mobile) and exported again gives the same data file and script.

@@ -3,9 +3,7 @@
 # one of an uninterrupted run of the same scene.
 set -euo pipefail
 bin=$(realpath "$1"); config=$(realpath "$2")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "$(realpath "$0")")/scratch.sh"
 "$bin" pack --config "$config" --out scene.h5 >/dev/null
 # Long enough (a few seconds) to be killed part-way, whatever the machine's speed.
 steps=12000

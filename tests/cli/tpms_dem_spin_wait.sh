@@ -6,9 +6,7 @@
 # the results are the same either way.
 set -u
 bin=$(realpath "$1")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "$(realpath "$0")")/scratch.sh"
 fail() { echo "FAIL: $*"; exit 1; }
 traced() {  # log env-args... → runs tpms_dem contact-curve under strace, the execve record in log
   local log=$1; shift

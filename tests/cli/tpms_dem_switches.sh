@@ -4,9 +4,7 @@
 # the same packed scene to the same retention and the same paper-time slices, bit for bit.
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "$(realpath "$0")")/scratch.sh"
 fail() { echo "FAIL: $*"; exit 1; }
 "$bin" pack --config "$good" --out scene.h5 >/dev/null || fail "cannot pack"
 "$bin" evacuate --scene scene.h5 --out base --steps 3000 --output-every 300 --threads 2 >/dev/null 2>&1 ||

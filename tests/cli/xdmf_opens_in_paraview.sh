@@ -4,9 +4,7 @@
 set -euo pipefail
 bin=$(realpath "$1"); config=$(realpath "$2"); reader=$(realpath "$(dirname "$0")/read_xdmf.py")
 command -v pvpython >/dev/null || { echo "FAIL: pvpython not found (apt-get install paraview python3-paraview)"; exit 1; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+source "$(dirname "$(realpath "$0")")/scratch.sh"
 "$bin" pack --config "$config" --out scene.h5 >/dev/null
 "$bin" evacuate --scene scene.h5 --out run --steps 1200 --output-every 400 >/dev/null
 read -r snapshots count < <(pvpython "$reader" run/snapshots.xdmf 2>/dev/null | tail -n 1)

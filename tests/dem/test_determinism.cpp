@@ -182,6 +182,8 @@ TEST(Lanes, EveryLaneGivesTheBitsOfItsContactComputedAlone) {
   expect_lanes_equal_scalar<ContactLaw<SjkrCohesion, NoRolling>>();
   expect_lanes_equal_scalar<ContactLaw<NoCohesion, CdtRolling>>();
   expect_lanes_equal_scalar<ContactLaw<SjkrCohesion, CdtRolling>>();
+  expect_lanes_equal_scalar<ContactLaw<SjkrNetCapCohesion, NoRolling>>();
+  expect_lanes_equal_scalar<ContactLaw<SjkrNetCapCohesion, CdtRolling>>();
 }
 
 TEST(Checkpoint, ARestoredRunContinuesBitForBit) {
