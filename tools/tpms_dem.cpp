@@ -25,6 +25,8 @@
 #include "evacuation/evacuation_run.hpp"
 #include "liggghts/export.hpp"
 #include "evacuation/progress_bar.hpp"
+#include "evacuation/rest_watch.hpp"
+#include "evacuation/retention.hpp"
 #include "liggghts/import.hpp"
 #include "packing/scene.hpp"
 
@@ -368,6 +370,26 @@ int run_import(const std::string& file, const std::string& out, const std::strin
   return 0;
 }
 
+// For runs made to their end (--stop-at-rest false): where the rest rule would have ended
+// each, what it would have held, and what the run still lost after that point.
+int run_rest_check(const std::vector<std::string>& dirs) {
+  std::printf("run rest_t_norm retention_at_rest_percent final_percent lost_after_pp steps_saved_percent\n");
+  for (const std::string& d : dirs) {
+    const std::vector<evacuation::RetentionRow> rows = evacuation::read_retention(fs::path(d) / "retention.csv");
+    if (rows.empty()) throw Error("'" + d + "/retention.csv' has no rows");
+    const std::size_t k = evacuation::first_rest_row(rows);
+    const evacuation::RetentionRow& last = rows.back();
+    if (k == rows.size()) {
+      std::printf("%s never at rest (to t*=%.3f, %.4f %%)\n", d.c_str(), last.t_norm, last.percent);
+      continue;
+    }
+    const evacuation::RetentionRow& r = rows[k];
+    std::printf("%s %.3f %.4f %.4f %.4f %.1f\n", d.c_str(), r.t_norm, r.percent, last.percent, r.percent - last.percent,
+                100.0 * (1.0 - static_cast<double>(r.step) / static_cast<double>(last.step)));
+  }
+  return 0;
+}
+
 int run_contact_curve(const std::string& kcs, const std::string& config_path) {
   const packing::SceneConfig c =
       config_path.empty() ? packing::SceneConfig{} : packing::read_scene_config(config_path);
@@ -440,6 +462,11 @@ int main(int argc, char** argv) {
   curve->add_option("--kc", curve_kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
   curve->add_option("--config", config, "take the material from this scene config (default: the paper's)");
 
+  std::vector<std::string> rest_dirs;
+  CLI::App* rest = app.add_subcommand(
+      "rest-check", "for runs made to the end: where the stop-at-rest rule would have ended them, and what they lost after");
+  rest->add_option("run_dirs", rest_dirs, "run directories")->required();
+
   return run_command_line(app, argc, argv, "tpms_dem", [&] {
     if (threads < 0) throw Error("--threads " + std::to_string(threads) + " must be >= 0");
     if (pack->parsed()) return run_pack(config, out, seed, prov);
@@ -455,6 +482,7 @@ int main(int argc, char** argv) {
     if (sweep->parsed()) return run_sweep(config, types, kcs, out, o, jobs, "/proc/self/exe", prov);
     if (exp->parsed()) return run_export(scene, out, o);
     if (imp->parsed()) return run_import(data_file, out, frozen_types, mobile_types, units, config, prov);
+    if (rest->parsed()) return run_rest_check(rest_dirs);
     return run_contact_curve(curve_kcs, config);
   });
 }

@@ -14,4 +14,11 @@ bool RestWatch::observe(const RetentionRow& row) {
   return row.t_norm - moving_until_ >= kRestStretch;
 }
 
+std::size_t first_rest_row(const std::vector<RetentionRow>& rows) {
+  RestWatch watch;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (watch.observe(rows[k])) return k;
+  return rows.size();
+}
+
 }  // namespace tpms::evacuation

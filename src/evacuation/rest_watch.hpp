@@ -5,6 +5,9 @@
 // no trapped sphere has left and the kinetic energy of those still there has stayed below
 // kRestEnergyFraction of its peak so far. The decision depends on the rows alone, so a
 // resumed run, which reads its rows back, decides exactly as an uninterrupted one.
+#include <cstddef>
+#include <vector>
+
 #include "evacuation/retention.hpp"
 
 namespace tpms::evacuation {
@@ -23,5 +26,8 @@ class RestWatch {
   double peak_energy_ = 0.0;
   double moving_until_ = 0.0;  // t/√(2L/g) of the last row with a loss or energy above the fraction
 };
+
+// The first of a run's rows at which the watch finds it at rest; rows.size() if none.
+std::size_t first_rest_row(const std::vector<RetentionRow>& rows);
 
 }  // namespace tpms::evacuation
