@@ -30,3 +30,6 @@ set_tests_properties(liggghts_follows_the_exported_case_with_either_cap PROPERTI
 add_test(NAME installed_tools_run_from_path
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(installed_tools_run_from_path PROPERTIES TIMEOUT 300)
+add_test(NAME tpms_dem_run_at_rest_ends_there
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_stop_at_rest.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(tpms_dem_run_at_rest_ends_there PROPERTIES TIMEOUT 300)

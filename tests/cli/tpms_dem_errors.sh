@@ -22,6 +22,7 @@ bad thick 's/^thickness = .*/thickness = "1mm"/'; expect_error "too large" pack 
 bad syntax 's/^seed = 1/seed = = 1/';          expect_error "syntax.toml:" pack --config syntax.toml --out s.h5
 bad cap 's/^cohesion_kJ_per_m3 = .*/&\ncoulomb_cap = "gross"/'; expect_error "unknown Coulomb cap 'gross' (valid: repulsive" pack --config cap.toml --out s.h5
 bad cap_type 's/^cohesion_kJ_per_m3 = .*/&\ncoulomb_cap = 1/'; expect_error "material.coulomb_cap must be a string" pack --config cap_type.toml --out s.h5
+bad rest 's/^wall = .*/&\nstop_at_rest = "yes"/'; expect_error "run.stop_at_rest must be true or false" pack --config rest.toml --out s.h5
 bad switch 's/^wall = .*/&\nlist_frozen_pairs = 1/'; expect_error "run.list_frozen_pairs must be true or false" pack --config switch.toml --out s.h5
 bad dt 's/^time_step = .*/time_step = 3e-6/';   expect_error "Rayleigh time" evacuate --scene scene.h5 --config dt.toml --out run
 bad other_bed 's/^seed = 1/seed = 2/';          expect_error "different [cell] or [bed]" evacuate --scene scene.h5 --config other_bed.toml --out run
