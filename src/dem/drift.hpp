@@ -6,24 +6,42 @@
 // kernel as it completes the particle's force (Kick::CloseOpenDrift): one pass over the
 // particles per step instead of two.
 #include <algorithm>
+#include <cmath>
 
 #include "dem/engine_state.hpp"
 
 namespace tpms::dem {
 
 struct DriftWatch {
-  double max_d2 = 0.0;         // largest squared displacement since the last rebuild (m²)
-  double max_v2 = 0.0;         // largest squared speed (m²/s²)
-  double probe = 0.0;          // 0 while every drifted position and velocity is finite, else NaN
+  // The two largest squared displacements since the last rebuild (m²): the neighbour lists
+  // hold while the two largest displacements together stay within the skin (a pair left out
+  // was at least a skin apart, and no two particles have closed it by more than that).
+  double max_d2 = 0.0, second_d2 = 0.0;
+  double max_v2 = 0.0;          // largest squared speed (m²/s²)
+  double probe = 0.0;           // 0 while every drifted position and velocity is finite, else NaN
   long long newly_removed = 0;  // particles that left the removal box in this drift
 
+  void displaced(double d2) {
+    if (d2 > max_d2) {
+      second_d2 = max_d2;
+      max_d2 = d2;
+    } else if (d2 > second_d2) {
+      second_d2 = d2;
+    }
+  }
   void merge(const DriftWatch& o) {
-    max_d2 = std::max(max_d2, o.max_d2);
+    displaced(o.max_d2);
+    displaced(o.second_d2);
     max_v2 = std::max(max_v2, o.max_v2);
     probe += o.probe;
     newly_removed += o.newly_removed;
   }
+  // Whether some pair or wall contact left out of the lists may touch now.
+  bool lists_expired(double skin) const { return std::sqrt(max_d2) + std::sqrt(second_d2) > skin; }
 };
+
+// Threads' watches combined in an OpenMP reduction.
+#pragma omp declare reduction(merge_drift : DriftWatch : omp_out.merge(omp_in)) initializer(omp_priv = DriftWatch{})
 
 // Mobile particle i drifts by Δt v.
 inline void drift(EngineState& s, int i, DriftWatch& w) {
@@ -31,7 +49,7 @@ inline void drift(EngineState& s, int i, DriftWatch& w) {
   p.x[i] += s.config.time_step * p.v[i];
   // A non-finite ω shows in the force, and so in v, at the next step.
   w.probe += (p.x[i].sum() + p.v[i].sum()) * 0.0;
-  w.max_d2 = std::max(w.max_d2, (p.x[i] - s.x_at_build[i]).squaredNorm());
+  w.displaced((p.x[i] - s.x_at_build[i]).squaredNorm());
   w.max_v2 = std::max(w.max_v2, p.v[i].squaredNorm());
   if (s.config.removal_box && !s.removed[i] && !s.config.removal_box->contains(p.x[i])) {
     s.removed[i] = 1;

@@ -59,52 +59,61 @@ class ContactForces final : public ForceKernel {
     const int block = s.pairs.block_size;
     const int n_blocks = (n_mobile + block - 1) / block;
     long long bad_pair = LLONG_MAX, bad_wall = LLONG_MAX;
-    double max_d2 = 0.0, max_v2 = 0.0, probe = 0.0;
-    long long newly_removed = 0;
+    DriftWatch watch;
 
     pipeline_.reset(n_blocks);
 #pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
-    reduction(min : bad_pair, bad_wall) reduction(max : max_d2, max_v2) reduction(+ : probe, newly_removed)
+    reduction(min : bad_pair, bad_wall) reduction(merge_drift : watch)
     {
-      DriftWatch watch;
       // Each pair once, from its first particle, block by block (block_pipeline.hpp): a
       // block's pairs and wall contacts, and, once every block up to it is done, the
       // completion of its particles' forces.
+      // The partial sums of a block wait for its finish in one of this thread's slots.
+      thread_local BlockSums sums[BlockPipeline::kSlots];
       pipeline_.run(
-          [&](int b) {
+          [&](int b, int slot) {
             const int lo = b * block, hi = std::min(n_mobile, lo + block);
-            pair_forces(s, lo, hi, update, record, bad_pair);
+            sums[slot].resize(hi - lo);
+            pair_forces(s, lo, hi, update, record, sums[slot], bad_pair);
             if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
           },
-          [&](int b) {
-            for (int i = b * block, hi = std::min(n_mobile, i + block); i < hi; ++i) complete(s, i, kick, watch);
+          [&](int b, int slot) {
+            const int lo = b * block;
+            for (int i = lo, hi = std::min(n_mobile, lo + block); i < hi; ++i)
+              complete(s, i, sums[slot].force[i - lo], sums[slot].torque[i - lo], kick, watch);
           });
-      max_d2 = watch.max_d2;
-      max_v2 = watch.max_v2;
-      probe = watch.probe;
-      newly_removed = watch.newly_removed;
       const std::size_t n_frozen = s.frozen_pairs.size();
       if (n_frozen > 0) {
         const std::size_t thread = omp_get_thread_num(), nt = omp_get_num_threads();
         frozen_pair_forces(s, n_frozen * thread / nt, n_frozen * (thread + 1) / nt);
       }
     }
-    return ForceOutcome{{bad_pair == LLONG_MAX ? -1 : bad_pair, bad_wall == LLONG_MAX ? -1 : bad_wall},
-                        {max_d2, max_v2, probe, newly_removed}};
+    return ForceOutcome{{bad_pair == LLONG_MAX ? -1 : bad_pair, bad_wall == LLONG_MAX ? -1 : bad_wall}, watch};
   }
 
  private:
   BlockPipeline pipeline_;
 
-  // Particle i's force and torque: the shares of the pairs within its block (already in
-  // P.force, P.torque, summed in pair order), then those of its crossing pairs in pair order,
-  // its wall contacts and gravity. The blocks do not depend on the thread count, nor does
-  // the order of any sum, nor, so, any bit. Then the kick. Drifting i here is safe: every
-  // pair that reads x_i has its first particle in this block or an earlier one, all done.
-  static void complete(EngineState& s, int i, Kick kick, DriftWatch& watch) {
+  // Force and torque of a block's particles from the pairs within the block, before its
+  // completion: small, so they stay in cache, and only the complete force goes to Particles.
+  struct BlockSums {
+    std::vector<Vec3> force, torque;
+    void resize(int n) {
+      if (static_cast<int>(force.size()) < n) force.resize(n), torque.resize(n);
+    }
+  };
+
+  // Particle i's force and torque: the shares of the pairs within its block (f0, t0, summed in
+  // pair order), then those of its crossing pairs in pair order, its wall contacts and
+  // gravity. The blocks do not depend on the thread count, nor does the order of any sum,
+  // nor, so, any bit. Then the kick. Drifting i here is safe: every pair that reads x_i has
+  // its first particle in this block or an earlier one, all done. The complete force and
+  // torque are stored in Particles only where a later pass reads them: after a call's last
+  // step (the next call opens with a kick from them, a checkpoint saves them) and at set-up.
+  static void complete(EngineState& s, int i, const Vec3& f0, const Vec3& t0, Kick kick, DriftWatch& watch) {
     Particles& P = s.particles;
     const PairList& L = s.pairs;
-    Vec3 f = P.force[i], t = P.torque[i];
+    Vec3 f = f0, t = t0;
     for (int k = L.crossing_start[i]; k < L.crossing_start[i + 1]; ++k) {
       f += L.shares[k].force;
       t += L.shares[k].torque;
@@ -117,8 +126,10 @@ class ContactForces final : public ForceKernel {
       }
     }
     f += P.mass[i] * s.config.gravity;
-    P.force[i] = f;
-    P.torque[i] = t;
+    if (kick != Kick::CloseOpenDrift) {
+      P.force[i] = f;
+      P.torque[i] = t;
+    }
     if (kick == Kick::None) return;
     const double dtf = 0.5 * s.config.time_step;
     P.v[i] += dtf * P.inv_mass[i] * f;
@@ -148,8 +159,8 @@ class ContactForces final : public ForceKernel {
     sweep(P.inv_mass.data(), lo, hi);
   }
 
-  // The pairs of the block of first particles [lo, hi). Sets force and torque of lo..hi−1
-  // to the shares of the pairs within the block, in pair order. First the pairs are sorted
+  // The pairs of the block of first particles [lo, hi). Sets sums' force and torque of
+  // lo..hi−1 to the shares of the pairs within the block, in pair order. First the pairs are sorted
   // into touching and open ones (about a third of the listed pairs are open in a dense bed):
   // an open pair gets its history cleared (PHYSICS.md §2) and zero shares, and the touching ones
   // go through the law kLanes at a time, every lane a contact (a lane's result does not
@@ -160,15 +171,17 @@ class ContactForces final : public ForceKernel {
   // each way. Flattened: every call in it is inlined, so no lanes cross a call between code
   // built for different instruction sets (their ABIs differ).
   __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void pair_forces(
-      EngineState& s, int lo, int hi, bool update, bool record, long long& bad_pair) {
+      EngineState& s, int lo, int hi, bool update, bool record, BlockSums& sums, long long& bad_pair) {
     Particles& P = s.particles;
     PairList& L = s.pairs;
     const ContactConstants& c = s.law;
     const int n_mobile = static_cast<int>(P.mobile_count());
     const double dt = s.config.time_step, frac = s.config.max_overlap_fraction;
+    Vec3* const force = sums.force.data() - lo;  // indexed by particle, lo ≤ i < hi
+    Vec3* const torque = sums.torque.data() - lo;
     for (int i = lo; i < hi; ++i) {
-      P.force[i].setZero();
-      P.torque[i].setZero();
+      force[i].setZero();
+      torque[i].setZero();
     }
     prefetch_block(P, lo, hi);
     const int n_listed = L.row_start[hi] - L.row_start[lo];
@@ -227,11 +240,11 @@ class ContactForces final : public ForceKernel {
         const Vec3 f = lane(cf.force, l);
         L.shear[k] = lane(shear, l);
         L.has_history[k] = 1;
-        P.force[i] += f;
-        P.torque[i] += lane(cf.torque_i, l);
+        force[i] += f;
+        torque[i] += lane(cf.torque_i, l);
         if (j < hi) {
-          P.force[j] -= f;
-          P.torque[j] += lane(cf.torque_j, l);
+          force[j] -= f;
+          torque[j] += lane(cf.torque_j, l);
         } else if (j < n_mobile) {  // a crossing pair; a frozen j needs no share
           L.shares[L.share_slot[k]] = PairList::Share{-f, lane(cf.torque_j, l)};
         }

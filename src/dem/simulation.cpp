@@ -155,7 +155,6 @@ void Simulation::step(std::int64_t n) {
   EngineState& s = state_;
   Particles& p = s.particles;
   const double dtf = 0.5 * s.config.time_step;
-  const double trigger = 0.25 * s.config.skin * s.config.skin;  // moved more than half the skin
   using Clock = std::chrono::steady_clock;
   const auto seconds = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
@@ -167,21 +166,15 @@ void Simulation::step(std::int64_t n) {
       // A call's first step: the state is at a full step, so the opening half kick and the
       // drift take a pass of their own; the kernel does both for the steps after it.
       const int n_mobile = static_cast<int>(p.mobile_count());
-      double max_d2 = 0.0, max_v2 = 0.0, probe = 0.0;
-      long long newly_removed = 0;
-#pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
-    reduction(max : max_d2, max_v2) reduction(+ : probe, newly_removed)
-      {
-        DriftWatch w;
-#pragma omp for schedule(dynamic, kMaxPairBlock)
-        for (int i = 0; i < n_mobile; ++i) {
-          p.v[i] += dtf * p.inv_mass[i] * p.force[i];
-          p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
-          drift(s, i, w);
-        }
-        max_d2 = w.max_d2, max_v2 = w.max_v2, probe = w.probe, newly_removed = w.newly_removed;
+      DriftWatch opened;
+#pragma omp parallel for num_threads(s.threads) if (n_mobile >= kParallelMin) schedule(dynamic, kMaxPairBlock) \
+    reduction(merge_drift : opened)
+      for (int i = 0; i < n_mobile; ++i) {
+        p.v[i] += dtf * p.inv_mass[i] * p.force[i];
+        p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
+        drift(s, i, opened);
       }
-      watch = DriftWatch{max_d2, max_v2, probe, newly_removed};
+      watch = opened;
     }
     if (!(watch.probe == 0.0))  // some sum is not finite (or overflowed): find the first particle
       for (std::size_t i = 0; i < p.mobile_count(); ++i)
@@ -192,7 +185,7 @@ void Simulation::step(std::int64_t n) {
     removed_total_ += watch.newly_removed;
     removed_pending_ += watch.newly_removed;
     const Clock::time_point t1 = Clock::now();
-    if (watch.max_d2 > trigger) rebuild();
+    if (watch.lists_expired(s.config.skin)) rebuild();
     const Clock::time_point t2 = Clock::now();
     // The closing half kick, and, but after the call's last step, the next step's opening
     // kick and drift, are done by the kernel as it completes each force; contacts()

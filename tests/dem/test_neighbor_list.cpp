@@ -71,12 +71,52 @@ std::int64_t rebuilds_after(int steps) {
   return sim.neighbor_rebuilds();
 }
 
-TEST(NeighborList, RebuildsOnlyWhenAParticleMovedMoreThanHalfTheSkin) {
-  // Half the skin is 2.5 µm: 8 steps (2.4 µm) need no rebuild, the 9th (2.7 µm) does, and so
-  // on every 9 steps. The first build happens at start.
-  EXPECT_EQ(rebuilds_after(8), 1);
-  EXPECT_EQ(rebuilds_after(9), 2);
-  EXPECT_EQ(rebuilds_after(900), 101);
+TEST(NeighborList, RebuildsOnlyWhenTheTwoLargestDisplacementsTogetherExceedTheSkin) {
+  // One sphere moves, the others are frozen: the lists hold until it alone has moved a skin
+  // (5 µm): 16 steps (4.8 µm) need no rebuild, the 17th (5.1 µm) does, and so on every 17
+  // steps. The first build happens at start. (LIGGGHTS' rule, half the skin, rebuilds every 9.)
+  EXPECT_EQ(rebuilds_after(16), 1);
+  EXPECT_EQ(rebuilds_after(17), 2);
+  EXPECT_EQ(rebuilds_after(900), 53);
+}
+
+// Spheres flying at each other and into a frozen row at up to 1 m/s, from just beyond the
+// list's reach: with the skin of the study the lists expire between contacts, with a skin ten
+// times larger they hold far longer; a contact missed by the rule would change the bits.
+Snapshot collisions(double skin, std::int64_t& rebuilds) {
+  SimulationConfig config;
+  config.gravity = Vec3::Zero();
+  config.threads = 1;
+  config.skin = skin;
+  config.reorder_every = 0;  // the same storage order, so the same order of every sum
+  const double d = 2 * kRadius;
+  std::vector<ParticleInit> init;
+  for (int k = 0; k < 8; ++k) init.push_back({100 + k, Vec3(k * 1.001 * d, 0, 0), kRadius, true});
+  init.push_back({1, Vec3(0.2 * d, 0, 1.2 * d), kRadius, false, Vec3(0.1, 0, -1.0)});
+  init.push_back({2, Vec3(3.1 * d, 0, 1.3 * d), kRadius, false, Vec3(-0.8, 0.05, -0.6)});
+  init.push_back({3, Vec3(1.6 * d, 0.02 * d, 2.5 * d), kRadius, false, Vec3(0.05, 0, -0.9)});
+  init.push_back({4, Vec3(6.0 * d, 0, 1.2 * d), kRadius, false, Vec3(-0.3, 0, -0.2)});
+  Simulation sim(init, config);
+  sim.step(400);
+  rebuilds = sim.neighbor_rebuilds();
+  return sim.snapshot();
+}
+
+TEST(NeighborList, TheRebuildRuleMissesNoContact) {
+  std::int64_t tight = 0, loose = 0;
+  const Snapshot a = collisions(5e-6, tight), b = collisions(50e-6, loose);
+  std::printf("rebuilds: %lld with a 5 um skin, %lld with 50 um\n", static_cast<long long>(tight),
+              static_cast<long long>(loose));
+  EXPECT_GT(tight, 20);
+  EXPECT_LT(loose, tight / 4);
+  ASSERT_EQ(a.id, b.id);
+  double moved = 0;
+  for (std::size_t k = 0; k < a.id.size(); ++k) {
+    EXPECT_EQ(a.x[k], b.x[k]) << "id " << a.id[k];
+    EXPECT_EQ(a.v[k], b.v[k]) << "id " << a.id[k];
+    if (!a.frozen[k]) moved = std::max(moved, std::abs(a.v[k].z()));
+  }
+  EXPECT_LT(moved, 0.99) << "the spheres did not collide";
 }
 
 TEST(NeighborList, TangentialHistoryIsCarriedAcrossRebuilds) {
