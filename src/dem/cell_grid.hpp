@@ -24,16 +24,25 @@ class CellGrid {
   // Items of a cell, in increasing index order.
   const int* begin(int cell) const { return items_.data() + cell_start_[cell]; }
   const int* end(int cell) const { return items_.data() + cell_start_[cell + 1]; }
+  // The items in cell order: those of cell c are items()[start(c) .. start(c + 1)).
+  const std::vector<int>& items() const { return items_; }
+  int start(int cell) const { return cell_start_[cell]; }
+  // visit(lo, hi) for the runs of items()[lo .. hi) that make up item i's cell and the cells
+  // around it: up to nine runs, each three cells that follow each other along x.
+  template <class Visit>
+  void for_each_run_near(int i, Visit&& visit) const {
+    const auto c = coords(cell_of_item(i));
+    const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, dims_[0] - 1);
+    for (int cz = std::max(c[2] - 1, 0); cz <= std::min(c[2] + 1, dims_[2] - 1); ++cz)
+      for (int cy = std::max(c[1] - 1, 0); cy <= std::min(c[1] + 1, dims_[1] - 1); ++cy)
+        visit(cell_start_[index(x0, cy, cz)], cell_start_[index(x1, cy, cz) + 1]);
+  }
   // visit(j) for every item j in item i's cell and the cells around it.
   template <class Visit>
   void for_each_near(int i, Visit&& visit) const {
-    const auto c = coords(cell_of_item(i));
-    for (int cz = std::max(c[2] - 1, 0); cz <= std::min(c[2] + 1, dims_[2] - 1); ++cz)
-      for (int cy = std::max(c[1] - 1, 0); cy <= std::min(c[1] + 1, dims_[1] - 1); ++cy)
-        for (int cx = std::max(c[0] - 1, 0); cx <= std::min(c[0] + 1, dims_[0] - 1); ++cx) {
-          const int cell = index(cx, cy, cz);
-          for (const int* it = begin(cell); it != end(cell); ++it) visit(*it);
-        }
+    for_each_run_near(i, [&](int lo, int hi) {
+      for (int k = lo; k < hi; ++k) visit(items_[k]);
+    });
   }
 
  private:

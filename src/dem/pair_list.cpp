@@ -56,11 +56,47 @@ struct CarriedHistory {
 };
 }  // namespace
 
+namespace {
+// Whether old_to_new keeps the order of the particles it keeps (no storage re-sort since the
+// last build, only removals): then every old row maps to one new row, still sorted.
+bool keeps_order(const std::vector<int>& old_to_new) {
+  int last = -1;
+  for (const int m : old_to_new) {
+    if (m < 0) continue;
+    if (m <= last) return false;
+    last = m;
+  }
+  return true;
+}
+}  // namespace
+
 void PairList::build(const Particles& p, const CellGrid& grid, double skin,
                      const std::vector<int>& old_to_new, int threads) {
   const int n_mobile = static_cast<int>(p.mobile_count());
+  // The previous list's histories: read row by row in step with the new rows when the order
+  // is kept (the common case), else bucketed by their new first particle.
+  const bool carry = !old_to_new.empty();
+  const bool in_order = carry && keeps_order(old_to_new);
   CarriedHistory carried;
-  carried.build(*this, old_to_new, n_mobile);
+  if (carry && !in_order) carried.build(*this, old_to_new, n_mobile);
+  std::vector<int> old_second = std::move(second), old_row_start = std::move(row_start);
+  std::vector<Vec3> old_shear = std::move(shear);
+  std::vector<int> new_to_old;
+  if (in_order) {
+    new_to_old.assign(n_mobile, -1);
+    for (std::size_t o = 0; o < old_to_new.size(); ++o)
+      if (const int m = old_to_new[o]; m >= 0 && m < n_mobile) new_to_old[m] = static_cast<int>(o);
+  }
+
+  // Positions and radii in the grid's cell order, so the search reads them in runs.
+  const std::vector<int>& items = grid.items();
+  std::vector<Vec3> cell_x(items.size());
+  std::vector<double> cell_r(items.size());
+#pragma omp parallel for num_threads(threads) if (n_mobile >= kParallelMin) schedule(static)
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    cell_x[k] = p.x[items[k]];
+    cell_r[k] = p.radius[items[k]];
+  }
 
   std::vector<int> row_count(n_mobile, 0);
   std::vector<std::vector<int>> part_second(threads);
@@ -75,7 +111,7 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
     part_begin[t] = lo;
     std::vector<int>& out_j = part_second[t];
     std::vector<Vec3>& out_s = part_shear[t];
-    const std::size_t expected = size() / nt + size() / (8 * nt);  // the last list's share, and room
+    const std::size_t expected = old_second.size() / nt + old_second.size() / (8 * nt);  // the last list's share, and room
     out_j.reserve(expected);
     out_s.reserve(expected);
     std::vector<int> row;
@@ -83,15 +119,29 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
       row.clear();
       const Vec3 xi = p.x[i];
       const double ri = p.radius[i];
-      grid.for_each_near(i, [&](int j) {
-        if (j <= i) return;
-        const double cut = ri + p.radius[j] + skin;
-        if ((xi - p.x[j]).squaredNorm() < cut * cut) row.push_back(j);
+      grid.for_each_run_near(i, [&](int k0, int k1) {
+        for (int k = k0; k < k1; ++k) {
+          const double cut = ri + cell_r[k] + skin;
+          if ((xi - cell_x[k]).squaredNorm() < cut * cut && items[k] > i) row.push_back(items[k]);
+        }
       });
       std::sort(row.begin(), row.end());
-      for (int j : row) {
-        out_j.push_back(j);
-        out_s.push_back(carried.find(i, j));
+      if (in_order) {
+        // The old row of i, its partners mapped to new indices: increasing, as row is.
+        const int o = new_to_old[i];
+        int q = o >= 0 ? old_row_start[o] : 0;
+        const int q_end = o >= 0 ? old_row_start[o + 1] : 0;
+        for (const int j : row) {
+          while (q < q_end && old_to_new[old_second[q]] < j) ++q;  // a removed partner maps to −1
+          const bool kept = q < q_end && old_to_new[old_second[q]] == j;
+          out_j.push_back(j);
+          out_s.push_back(kept ? old_shear[q] : Vec3::Zero());
+        }
+      } else {
+        for (const int j : row) {
+          out_j.push_back(j);
+          out_s.push_back(carry ? carried.find(i, j) : Vec3::Zero());
+        }
       }
       row_count[i] = static_cast<int>(row.size());
     }
