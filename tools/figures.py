@@ -426,7 +426,41 @@ def study_curve(run):
     return np.array([float(r[0]) for r in rows]), np.array([float(r[k]) for r in rows])
 
 
-def fig_retention(runs, labels=None, logy=False, title=None, paper=False):
+def read_curve(spec):
+    """'LABEL=FILE.csv:COLUMN' -> (label, t_norm, retention %): a curve from a CSV with a
+    t_norm column (blank cells skipped), such as a LIGGGHTS run or a table kept in docs/."""
+    label, eq, rest = spec.partition("=")
+    path, colon, column = rest.rpartition(":")
+    if not eq or not colon or not label or not column:
+        raise FigError(f"--curve '{spec}': expected LABEL=FILE.csv:COLUMN")
+    try:
+        with open(path, "r", encoding="utf-8") as f:
+            lines = f.read().splitlines()
+    except OSError as e:
+        raise FigError(f"cannot read '{path}': {e.strerror}") from None
+    if not lines:
+        raise FigError(f"'{path}' is empty")
+    header = [c.strip() for c in lines[0].split(",")]
+    data = [(n, line.split(",")) for n, line in enumerate(lines[1:], start=2) if line.strip()]
+    if "t_norm" not in header or column not in header:
+        raise FigError(f"--curve '{spec}': '{path}' has no t_norm or no '{column}' column (it has {', '.join(header)})")
+    t, r = [], []
+    for n, cells in data:
+        if len(cells) != len(header):
+            raise FigError(f"'{path}': line {n} has {len(cells)} fields, expected {len(header)}")
+        a, b = cells[header.index("t_norm")], cells[header.index(column)]
+        if a.strip() and b.strip():
+            try:
+                t.append(float(a))
+                r.append(float(b))
+            except ValueError:
+                raise FigError(f"'{path}': line {n} is not numeric") from None
+    if not t:
+        raise FigError(f"--curve '{spec}': no values in column '{column}'")
+    return label, np.array(t), np.array(r)
+
+
+def fig_retention(runs, labels=None, logy=False, title=None, paper=False, curves=()):
     import_matplotlib()
     auto_labels, common = split_labels(runs)
     labels = labels or auto_labels
@@ -458,6 +492,9 @@ def fig_retention(runs, labels=None, logy=False, title=None, paper=False):
                 ax.plot(curve[0], curve[1], lw=1.0, ls="--", color="0.35" if len(runs) == 1 else colour,
                         label=f"study, {TYPE_NAMES.get(r.type, r.type)} $k_c$ = {r.kc:g} kJ/m$^3$")
                 tmax = max(tmax, curve[0][-1])
+    for k, (label, t, r) in enumerate(curves):
+        ax.plot(t, r, lw=1.0, ls="-.", marker="s", ms=3, mfc="none", color=f"C{(len(runs) + k) % 10}", label=label)
+        tmax = max(tmax, t[-1])
     ax.set_xlabel(T_LABEL)
     ax.set_ylabel("Particle Retention (%)")
     ax.set_xlim(-0.05 * tmax if tmax > 0 else -0.1, 1.05 * tmax if tmax > 0 else 1.0)
@@ -677,7 +714,8 @@ def cmd_retention(a):
     runs = load_runs(a.run_dirs)
     if a.labels is not None and len(a.labels) != len(runs):
         raise FigError(f"--labels gives {len(a.labels)} labels for {len(runs)} run directories")
-    print(save(fig_retention(runs, a.labels, a.logy, a.title, a.paper), a.out))
+    curves = [read_curve(c) for c in a.curve or []]
+    print(save(fig_retention(runs, a.labels, a.logy, a.title, a.paper, curves), a.out))
 
 
 def cmd_final(a):
@@ -754,6 +792,8 @@ def main(argv=None):
     s.add_argument("--logy", action="store_true", help="log retention axis (the paper: linear)")
     s.add_argument("--paper", action="store_true",
                    help="overlay the study's published curve of each run's type and k_c (data/paper)")
+    s.add_argument("--curve", action="append", metavar="LABEL=FILE.csv:COLUMN",
+                   help="overlay a curve from a CSV with a t_norm column (repeatable)")
     s.add_argument("--title")
     s.set_defaults(func=cmd_retention)
 

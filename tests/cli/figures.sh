@@ -110,6 +110,10 @@ is_png figs3/f.png
 "$py" "$fig" retention runs/p_kc0 runs/p_rest --paper --out figs3/rp.png >/dev/null 2>err ||
   fail "retention --paper -> $(cat err)"
 is_png figs3/rp.png
+printf 't_norm,a,b\n0,100,\n1,50,60\n2,20,30\n' > curves.csv
+"$py" "$fig" retention runs/p_kc0 --curve "a table=curves.csv:a" --curve "b=curves.csv:b" --out figs3/rc.png >/dev/null 2>err ||
+  fail "retention --curve -> $(cat err)"
+is_png figs3/rc.png
 "$py" - "$fig" <<'EOF' || fail "figures.py's reading of lengths or of the at-rest summary"
 import importlib.util, sys
 spec = importlib.util.spec_from_file_location("figures", sys.argv[1])
@@ -126,6 +130,8 @@ t, r = figures.study_curve(done)
 assert t[0] == 0 and r[0] == 100 and len(t) == 51, (len(t), r[:2])
 EOF
 
+expect_error "--curve 'x=curves.csv:c': 'curves.csv' has no t_norm or no 'c' column" retention runs/p_kc0 --curve x=curves.csv:c --out bad/r.png
+expect_error "expected LABEL=FILE.csv:COLUMN" retention runs/p_kc0 --curve curves.csv --out bad/r.png
 # Bad input. expect_error <text the one-line message must hold> <args...>; writes under bad/.
 mkdir -p bad notarun
 expect_error() {
