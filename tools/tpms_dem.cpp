@@ -27,6 +27,7 @@
 #include "evacuation/progress_bar.hpp"
 #include "evacuation/rest_watch.hpp"
 #include "evacuation/retention.hpp"
+#include "evacuation/scales.hpp"
 #include "liggghts/import.hpp"
 #include "packing/scene.hpp"
 
@@ -377,7 +378,9 @@ int run_rest_check(const std::vector<std::string>& dirs) {
   for (const std::string& d : dirs) {
     const std::vector<evacuation::RetentionRow> rows = evacuation::read_retention(fs::path(d) / "retention.csv");
     if (rows.empty()) throw Error("'" + d + "/retention.csv' has no rows");
-    const std::size_t k = evacuation::first_rest_row(rows);
+    const packing::SceneConfig c = packing::read_scene_config(fs::path(d) / "config.toml");
+    const std::size_t k =
+        evacuation::first_rest_row(rows, evacuation::still_energy_per_sphere(c.material.density, c.diameter, evacuation::kGravity));
     const evacuation::RetentionRow& last = rows.back();
     if (k == rows.size()) {
       std::printf("%s never at rest (to t*=%.3f, %.4f %%)\n", d.c_str(), last.t_norm, last.percent);

@@ -1,6 +1,7 @@
 #pragma once
 // The material of every particle and wall, and the paper's values (PHYSICS.md §1). One material
 // for particles and walls: the SDF wall and frozen particles take the particles' (PHYSICS.md §2).
+#include <numbers>
 #include <string>
 
 namespace tpms::dem {
@@ -31,5 +32,10 @@ Material paper_material(double cohesion_energy_density = 0.0);
 
 // Throws Error naming the first parameter out of range.
 void validate(const Material& material);
+
+// The mass of a sphere of diameter d (m) and density ρ (kg/m³): ρ π d³ / 6.
+inline double sphere_mass(double density, double diameter) {
+  return density * std::numbers::pi / 6.0 * diameter * diameter * diameter;
+}
 
 }  // namespace tpms::dem

@@ -1,10 +1,11 @@
 #include "evacuation/contact_curve.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <vector>
 
+#include "dem/material.hpp"
 #include "dem/simulation.hpp"
+#include "evacuation/scales.hpp"
 
 namespace tpms::evacuation {
 
@@ -26,7 +27,7 @@ ContactCurvePoint settle_cohesive_pair(const dem::Material& material, double dia
   const dem::Simulation at_rest({{1, s.x[0], r}, {2, s.x[1], r}}, hertz);
   const std::vector<dem::Contact> contacts = at_rest.contacts();
   const double force = contacts.empty() ? 0.0 : contacts.front().normal_force;
-  const double weight = material.density * std::numbers::pi / 6.0 * diameter * diameter * diameter * 9.81;
+  const double weight = dem::sphere_mass(material.density, diameter) * kGravity;
   return {overlap / diameter, force / weight};
 }
 

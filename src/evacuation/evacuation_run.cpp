@@ -55,7 +55,8 @@ class Run {
  public:
   Run(const fs::path& dir, const packing::SceneConfig& config, int threads)
       : dir_(dir), config_(config), threads_(threads),
-        scales_{config.shell.cell_size, 9.81} {}
+        scales_{config.shell.cell_size, kGravity},
+        rest_(still_energy_per_sphere(config.material.density, config.diameter, scales_.gravity)) {}
 
   RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
     write_text_atomically(dir_ / "config.toml", "# scene: " + fs::absolute(scene_path).string() + "\n" +

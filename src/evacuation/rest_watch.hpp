@@ -3,8 +3,10 @@
 // necks) or drained as far as it will goes on at full cost for nothing. At every output the
 // watch looks at the retention row: the run is at rest once, for kRestStretch of t/√(2L/g),
 // no trapped sphere has left and the kinetic energy of those still there has stayed below
-// kRestEnergyFraction of its peak so far. The decision depends on the rows alone, so a
-// resumed run, which reads its rows back, decides exactly as an uninterrupted one.
+// kRestEnergyFraction of its peak so far or below that of spheres moving at kRestSpeedFraction
+// of √(g d_p) (a bed that jams at once never has much of a peak to compare with). The decision
+// depends on the rows and the run's config alone, so a resumed run, which reads its rows back,
+// decides exactly as an uninterrupted one.
 #include <cstddef>
 #include <vector>
 
@@ -14,13 +16,24 @@ namespace tpms::evacuation {
 
 inline constexpr double kRestStretch = 0.5;          // of t/√(2L/g): three outputs at the study's spacing
 inline constexpr double kRestEnergyFraction = 1e-4;  // of the run's peak kinetic energy
+// A sphere at 0.01 √(g d_p) covers 0.005 √(2L/d_p) d_p in the stretch: under a tenth of d_p
+// in cells up to L = 200 d_p.
+inline constexpr double kRestSpeedFraction = 0.01;
+
+// ½ m (kRestSpeedFraction √(g d))², m the mass of a sphere of diameter d and density ρ.
+double still_energy_per_sphere(double density, double diameter, double gravity);
 
 class RestWatch {
  public:
+  // still_energy: the kinetic energy per sphere below which the bed counts as still whatever
+  // its peak (still_energy_per_sphere; 0 compares with the peak only).
+  explicit RestWatch(double still_energy) : still_energy_(still_energy) {}
+
   // Takes the next output row; true when the run is at rest at this row.
   bool observe(const RetentionRow& row);
 
  private:
+  double still_energy_;
   bool started_ = false;
   std::int64_t count_ = 0;
   double peak_energy_ = 0.0;
@@ -28,6 +41,6 @@ class RestWatch {
 };
 
 // The first of a run's rows at which the watch finds it at rest; rows.size() if none.
-std::size_t first_rest_row(const std::vector<RetentionRow>& rows);
+std::size_t first_rest_row(const std::vector<RetentionRow>& rows, double still_energy);
 
 }  // namespace tpms::evacuation

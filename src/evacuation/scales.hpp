@@ -6,6 +6,8 @@
 
 namespace tpms::evacuation {
 
+inline constexpr double kGravity = 9.81;  // g (m/s²), PHYSICS.md §1, along −z
+
 struct Scales {
   double cell_size;  // L (m)
   double gravity;    // g (m/s²)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A run that comes to rest ends there: the small cell at k_c = 45 kJ/m^3 jams within
 # t/sqrt(2L/g) = 0.5 and its kinetic energy decays; the run stops once no sphere has left for
-# t* 0.5 and the energy stays below 1e-4 of its peak, says so in summary.json, and holds its
+# t* 0.5 and the energy stays low (PHYSICS.md section 5.6), says so in summary.json, and holds its
 # retention. The same run with --stop-at-rest false goes to the end with the same rows up to
 # that point, and `tpms_dem rest-check` on it finds the same point and nothing lost after it.
 set -u

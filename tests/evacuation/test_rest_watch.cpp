@@ -1,5 +1,6 @@
 // The rest rule on made-up rows: at rest once, for t* 0.5, no sphere has left and the kinetic
-// energy stayed below 1e-4 of its peak; a loss or a stir starts the stretch again.
+// energy stayed below 1e-4 of its peak or below that of spheres at 0.01 sqrt(g d_p); a loss or
+// a stir starts the stretch again.
 #include <gtest/gtest.h>
 
 #include "evacuation/rest_watch.hpp"
@@ -20,25 +21,43 @@ TEST(RestWatch, AtRestAfterHalfAUnitOfQuiet) {
   // Peak 1 at t* 0.1, quiet (no loss, energy 1e-5) from t* 0.3: at rest at t* 0.8.
   const auto r = rows({{100, 0}, {90, 1}, {80, 0.5}, {80, 1e-5}, {80, 1e-5}, {80, 1e-5}, {80, 1e-5}, {80, 1e-5},
                        {80, 1e-5}, {80, 1e-5}});
-  EXPECT_EQ(first_rest_row(r), 7u);
+  EXPECT_EQ(first_rest_row(r, 0.0), 7u);
 }
 
 TEST(RestWatch, ALossOrAStirStartsTheStretchAgain) {
   // A sphere leaves at t* 0.5, and at t* 0.9 the energy rises to 1e-3 of the peak.
   const auto lost = rows({{100, 0}, {90, 1}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {89, 1e-6}, {89, 1e-6}, {89, 1e-6},
                           {89, 1e-6}, {89, 1e-6}, {89, 1e-6}, {89, 1e-6}});
-  EXPECT_EQ(first_rest_row(lost), 10u);
+  EXPECT_EQ(first_rest_row(lost, 0.0), 10u);
   const auto stirred = rows({{100, 0}, {90, 1}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {90, 1e-3},
                              {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}});
-  EXPECT_EQ(first_rest_row(stirred), 11u);
+  EXPECT_EQ(first_rest_row(stirred, 0.0), 11u);
 }
 
 TEST(RestWatch, NeverAtRestWhileDrainingOrWithoutMotion) {
   EXPECT_EQ(first_rest_row(rows({{100, 0}, {90, 1}, {80, 1e-6}, {70, 1e-6}, {60, 1e-6}, {50, 1e-6}, {40, 1e-6},
-                                 {30, 1e-6}})),
+                                 {30, 1e-6}}),
+                           1.0),
             8u);
-  // A scene in which nothing ever moves (no peak) is not called at rest: nothing to compare with.
-  EXPECT_EQ(first_rest_row(rows({{100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}})), 7u);
+  // Compared with the peak alone, a scene in which nothing ever moves is not called at rest.
+  EXPECT_EQ(first_rest_row(rows({{100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}}), 0.0), 7u);
+}
+
+TEST(RestWatch, ABedThatJammedAtOnceIsStillWithoutMuchOfAPeak) {
+  // The energy falls to 1e-2 of its peak and stays there: never 1e-4 of it, but from t* 0.3
+  // (the last loss at 0.2) below 0.02 per sphere, so at rest at t* 0.7 when that is the bound.
+  const auto r = rows({{100, 0}, {99, 100}, {98, 60}, {98, 1}, {98, 1}, {98, 1}, {98, 1}, {98, 1}, {98, 1},
+                       {98, 1}});
+  EXPECT_EQ(first_rest_row(r, 0.0), r.size());
+  EXPECT_EQ(first_rest_row(r, 0.02), 7u);  // 0.02 * 98 = 1.96 > 1
+  EXPECT_EQ(first_rest_row(r, 0.01), r.size());  // 0.98 < 1: still moving
+}
+
+TEST(RestWatch, TheStillEnergyIsThatOfASphereAtAHundredthOfSqrtGd) {
+  // 316L at 45 um: m = 3.807e-10 kg; 0.5 m (0.01)^2 g d = 8.40e-18 J.
+  const double m = 7980.0 * 3.14159265358979 / 6.0 * 45e-6 * 45e-6 * 45e-6;
+  EXPECT_NEAR(still_energy_per_sphere(7980.0, 45e-6, 9.81), 0.5 * m * 1e-4 * 9.81 * 45e-6, 1e-24);
+  EXPECT_NEAR(still_energy_per_sphere(7980.0, 45e-6, 9.81), 8.40e-18, 0.01e-18);
 }
 
 }  // namespace
