@@ -16,6 +16,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "cli_main.hpp"
 #include "common/error.hpp"
@@ -374,20 +376,27 @@ int run_import(const std::string& file, const std::string& out, const std::strin
 // For runs made to their end (--stop-at-rest false): where the rest rule would have ended
 // each, what it would have held, and what the run still lost after that point.
 int run_rest_check(const std::vector<std::string>& dirs) {
-  std::printf("run rest_t_norm retention_at_rest_percent final_percent lost_after_pp steps_saved_percent\n");
+  // Every run is read before anything is printed, so a bad one gives only its error.
+  std::vector<std::pair<std::vector<evacuation::RetentionRow>, std::size_t>> checked;
   for (const std::string& d : dirs) {
-    const std::vector<evacuation::RetentionRow> rows = evacuation::read_retention(fs::path(d) / "retention.csv");
+    std::vector<evacuation::RetentionRow> rows = evacuation::read_retention(fs::path(d) / "retention.csv");
     if (rows.empty()) throw Error("'" + d + "/retention.csv' has no rows");
     const packing::SceneConfig c = packing::read_scene_config(fs::path(d) / "config.toml");
-    const std::size_t k =
-        evacuation::first_rest_row(rows, evacuation::still_energy_per_sphere(c.material.density, c.diameter, evacuation::kGravity));
+    const double still = evacuation::still_energy_per_sphere(c.material.density, c.diameter, evacuation::kGravity);
+    const std::size_t k = evacuation::first_rest_row(rows, still);
+    checked.emplace_back(std::move(rows), k);
+  }
+  std::printf("run rest_t_norm retention_at_rest_percent final_percent lost_after_pp steps_saved_percent\n");
+  for (std::size_t n = 0; n < dirs.size(); ++n) {
+    const auto& [rows, k] = checked[n];
+    const char* d = dirs[n].c_str();
     const evacuation::RetentionRow& last = rows.back();
     if (k == rows.size()) {
-      std::printf("%s never at rest (to t*=%.3f, %.4f %%)\n", d.c_str(), last.t_norm, last.percent);
+      std::printf("%s never at rest (to t*=%.3f, %.4f %%)\n", d, last.t_norm, last.percent);
       continue;
     }
     const evacuation::RetentionRow& r = rows[k];
-    std::printf("%s %.3f %.4f %.4f %.4f %.1f\n", d.c_str(), r.t_norm, r.percent, last.percent, r.percent - last.percent,
+    std::printf("%s %.3f %.4f %.4f %.4f %.1f\n", d, r.t_norm, r.percent, last.percent, r.percent - last.percent,
                 100.0 * (1.0 - static_cast<double>(r.step) / static_cast<double>(last.step)));
   }
   return 0;

@@ -3,7 +3,8 @@
 # t/sqrt(2L/g) = 0.5 and its kinetic energy decays; the run stops once no sphere has left for
 # t* 0.5 and the energy stays low (PHYSICS.md section 5.6), says so in summary.json, and holds its
 # retention. The same run with --stop-at-rest false goes to the end with the same rows up to
-# that point, and `tpms_dem rest-check` on it finds the same point and nothing lost after it.
+# that point, and `tpms_dem rest-check` on it finds the same point and nothing lost after it;
+# rest-check on a directory that is not a run, or has no config, is a one-line error.
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
 source "$(dirname "$(realpath "$0")")/expect_error.sh"
@@ -31,5 +32,8 @@ read -r _ t _ _ lost _ <<<"$check"
 [ "$t" = "$want_t" ] || fail "rest-check finds t* $t, the run stopped at $want_t ($check)"
 [ "$lost" = "0.0000" ] || fail "rest-check: the run lost $lost pp after the rest point ($check)"
 expect_error "stop-at-rest = maybe" evacuate --scene scene.h5 --out bad --stop-at-rest maybe
+expect_error "nowhere/retention.csv' is not a retention.csv" rest-check full nowhere
+mkdir -p noconfig && cp full/retention.csv noconfig/
+expect_error "noconfig/config.toml" rest-check noconfig
 [ "$failures" -eq 0 ] && echo "PASS: the run at rest ends there, and rest-check agrees"
 exit "$failures"
