@@ -158,6 +158,21 @@ class ContactForces final : public ForceKernel {
     sweep(P.radius.data(), lo, hi);
     sweep(P.inv_mass.data(), lo, hi);
   }
+  // Asks for block b's partners beyond it (PairList::outside_partners) all at once: the
+  // position, velocity, spin, radius and inverse mass the pairs gather, and, for a mobile
+  // partner, the share slots the crossing pairs write. The memory system then fetches them
+  // side by side while the block's own particles are swept in.
+  static void prefetch_outside(const Particles& P, const PairList& L, int b) {
+    for (int k = L.outside_start[b], end = L.outside_start[b + 1]; k < end; ++k) {
+      const int j = L.outside_partners[k];
+      __builtin_prefetch(P.x.data() + j, 0, 2);
+      __builtin_prefetch(P.v.data() + j, 0, 2);
+      __builtin_prefetch(P.omega.data() + j, 0, 2);
+      __builtin_prefetch(P.radius.data() + j, 0, 2);
+      __builtin_prefetch(P.inv_mass.data() + j, 0, 2);
+      if (L.outside_share[k] >= 0) __builtin_prefetch(L.shares.data() + L.outside_share[k], 1, 2);
+    }
+  }
 
   // The pairs of the block of first particles [lo, hi). Sets sums' force and torque of
   // lo..hi−1 to the shares of the pairs within the block, in pair order. First the pairs are sorted
@@ -183,6 +198,7 @@ class ContactForces final : public ForceKernel {
       force[i].setZero();
       torque[i].setZero();
     }
+    prefetch_outside(P, L, lo / L.block_size);
     prefetch_block(P, lo, hi);
     const int n_listed = L.row_start[hi] - L.row_start[lo];
     thread_local std::vector<int> touching, touching_first, open;

@@ -182,6 +182,29 @@ void PairList::index(const Particles& p, int threads) {
   crossing_start = std::move(crossing.start);
   share_slot.assign(n_pairs, -1);
   for (std::size_t slot = 0; slot < crossing.items.size(); ++slot) share_slot[crossing.items[slot]] = static_cast<int>(slot);
+  // Each block's distinct partners past its end, blocks in parallel, then in block order.
+  const int n_pair_blocks = (n_mobile + block_size - 1) / block_size;
+  std::vector<std::vector<int>> beyond(n_pair_blocks);
+#pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_max_threads()) \
+    if (n_mobile >= kParallelMin) schedule(static)
+  for (int b = 0; b < n_pair_blocks; ++b) {
+    const int lo = b * block_size, hi = std::min(n_mobile, lo + block_size);
+    std::vector<int>& partners = beyond[b];
+    for (int k = row_start[lo]; k < row_start[hi]; ++k)
+      if (second[k] >= hi) partners.push_back(second[k]);
+    std::sort(partners.begin(), partners.end());
+    partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
+  }
+  outside_start.assign(n_pair_blocks + 1, 0);
+  outside_partners.clear();
+  outside_share.clear();
+  for (int b = 0; b < n_pair_blocks; ++b) {
+    for (const int j : beyond[b]) {
+      outside_partners.push_back(j);
+      outside_share.push_back(j < n_mobile ? crossing_start[j] : -1);
+    }
+    outside_start[b + 1] = static_cast<int>(outside_partners.size());
+  }
   // Every force computation writes the shares of every crossing pair before it reads them.
   shares.resize(crossing_start[n_mobile]);
   if (force.size() != n_pairs) force.assign(n_pairs, Vec3::Zero());

@@ -50,6 +50,13 @@ class PairList {
   };
   std::vector<int> crossing_start, share_slot;
   std::vector<Share> shares;
+  // The partners beyond each block, for the kernel to fetch into cache before the block's
+  // pairs read them (at the study's scale most lie outside every cache, and a gather meets
+  // them one miss at a time): for block b, outside_partners[outside_start[b] ..
+  // outside_start[b+1]) are the distinct second particles of its pairs that lie past its last
+  // particle (in later blocks, or frozen), in increasing order; outside_share[k] is the first
+  // share slot of that partner (crossing_start), −1 for a frozen one.
+  std::vector<int> outside_start, outside_partners, outside_share;
   // The contact force on the first particle at the last evaluation that recorded it (the
   // last of every Simulation::step call): what Simulation::contacts() reports.
   std::vector<Vec3> force;
