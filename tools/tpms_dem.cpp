@@ -21,6 +21,7 @@
 
 #include "cli_main.hpp"
 #include "common/error.hpp"
+#include "common/number_text.hpp"
 #include "common/output_file.hpp"
 #include "common/units.hpp"
 #include "evacuation/contact_curve.hpp"
@@ -29,6 +30,7 @@
 #include "evacuation/progress_bar.hpp"
 #include "evacuation/rest_watch.hpp"
 #include "evacuation/retention.hpp"
+#include "dem/simulation_config.hpp"
 #include "evacuation/scales.hpp"
 #include "liggghts/import.hpp"
 #include "packing/scene.hpp"
@@ -80,7 +82,7 @@ std::string provenance(int argc, char** argv) {
   return std::string("tpms_dem ") + TPMS_VERSION + ", " + date + ", " + command_line(argc, argv);
 }
 
-// Command-line overrides of a config's [run], cohesion and Coulomb cap.
+// Command-line overrides of a config's [run], cohesion, Coulomb cap and [protocol].
 struct Overrides {
   std::optional<double> kc;  // kJ/m³
   std::optional<std::string> coulomb_cap;
@@ -88,6 +90,9 @@ struct Overrides {
   std::optional<std::string> wall;
   std::optional<double> checkpoint_every;
   std::optional<bool> stop_at_rest;
+  std::optional<std::string> up, vibration_direction, vibration_amplitude;
+  std::optional<double> vibration_frequency, vibration_peak_acceleration, vibration_start, vibration_stop,
+      vibration_sweep_to;
   // with_kc false: the command has a k_c list of its own (sweep).
   void add(CLI::App& cmd, bool with_kc = true) {
     if (with_kc) cmd.add_option("--kc", kc, "cohesion energy density k_c (kJ/m^3), e.g. 35");
@@ -101,6 +106,16 @@ struct Overrides {
     cmd.add_option("--stop-at-rest", stop_at_rest,
                    "true (default) or false: end the run once no sphere has left for t* 0.5 and the kinetic "
                    "energy stays below 1e-4 of its peak");
+    cmd.add_option("--up", up, "the part's direction that points up, e.g. [111] or [0,1,1] (default [001])");
+    cmd.add_option("--vibration-frequency", vibration_frequency, "vibrate the part at this frequency (Hz)");
+    cmd.add_option("--vibration-amplitude", vibration_amplitude, "vibration amplitude, e.g. 50um");
+    cmd.add_option("--vibration-peak-acceleration", vibration_peak_acceleration,
+                   "vibration peak acceleration in g (instead of the amplitude)");
+    cmd.add_option("--vibration-direction", vibration_direction, "vibration direction, e.g. [001] (default: up)");
+    cmd.add_option("--vibration-start", vibration_start, "vibration start (s, default 0)");
+    cmd.add_option("--vibration-stop", vibration_stop, "vibration stop (s, default the run's end)");
+    cmd.add_option("--vibration-sweep-to", vibration_sweep_to,
+                   "sweep the frequency linearly to this value (Hz) at the stop");
   }
   packing::SceneConfig apply(packing::SceneConfig c) const {
     if (kc) c.material.cohesion_energy_density = joules_per_m3(*kc);
@@ -116,6 +131,32 @@ struct Overrides {
     if (wall) c.run.wall = packing::parse_wall_kind(*wall);
     if (checkpoint_every) c.run.checkpoint_every = *checkpoint_every;
     if (stop_at_rest) c.run.stop_at_rest = *stop_at_rest;
+    packing::Protocol& p = c.protocol;
+    if (up) p.up = packing::parse_direction(*up, "--up");
+    if (vibration_amplitude && vibration_peak_acceleration)
+      throw Error("give one of --vibration-amplitude and --vibration-peak-acceleration, not both");
+    if (vibration_frequency) {
+      if (!(*vibration_frequency > 0.0))
+        throw Error("--vibration-frequency " + exact(*vibration_frequency) + " Hz is not allowed (allowed: > 0)");
+      p.frequency = *vibration_frequency;
+    }
+    if (vibration_amplitude) p.amplitude = parse_length(*vibration_amplitude, "--vibration-amplitude"), p.peak_acceleration = 0.0;
+    if (vibration_peak_acceleration) p.peak_acceleration = *vibration_peak_acceleration, p.amplitude = 0.0;
+    if (vibration_direction) p.direction = packing::parse_direction(*vibration_direction, "--vibration-direction");
+    if (vibration_start) p.start = *vibration_start;
+    if (vibration_stop) {
+      if (!(*vibration_stop > 0.0))
+        throw Error("--vibration-stop " + exact(*vibration_stop) + " s is not allowed (allowed: > the start)");
+      p.stop = *vibration_stop;
+    }
+    if (vibration_sweep_to) {
+      if (!(*vibration_sweep_to > 0.0))
+        throw Error("--vibration-sweep-to " + exact(*vibration_sweep_to) + " Hz is not allowed (allowed: > 0)");
+      p.sweep_to = *vibration_sweep_to;
+    }
+    if (!p.vibrates() && (vibration_amplitude || vibration_peak_acceleration || vibration_direction ||
+                          vibration_start || vibration_stop || vibration_sweep_to))
+      throw Error("the vibration options need --vibration-frequency (or protocol.vibration_frequency in the config)");
     packing::validate(c);
     return c;
   }
@@ -132,6 +173,15 @@ struct Overrides {
       a.insert(a.end(), {"--checkpoint-every", text});
     }
     if (stop_at_rest) a.insert(a.end(), {"--stop-at-rest", *stop_at_rest ? "true" : "false"});
+    if (up) a.insert(a.end(), {"--up", *up});
+    if (vibration_direction) a.insert(a.end(), {"--vibration-direction", *vibration_direction});
+    if (vibration_amplitude) a.insert(a.end(), {"--vibration-amplitude", *vibration_amplitude});
+    for (const auto& [name, value] : {std::pair{"--vibration-frequency", vibration_frequency},
+                                      {"--vibration-peak-acceleration", vibration_peak_acceleration},
+                                      {"--vibration-start", vibration_start},
+                                      {"--vibration-stop", vibration_stop},
+                                      {"--vibration-sweep-to", vibration_sweep_to}})
+      if (value) a.insert(a.end(), {name, exact(*value)});
     return a;
   }
 };
@@ -173,16 +223,17 @@ int report(const evacuation::RunResult& r) {
   return 0;
 }
 
-// The scene's config with the [material] and [run] of the config file at path, whose [cell]
-// and [bed] must be the scene's: one packed bed, run with other physics or settings.
+// The scene's config with the [material], [run] and [protocol] of the config file at path,
+// whose [cell] and [bed] must be the scene's: one packed bed, run with other physics or settings.
 packing::SceneConfig with_material_and_run(const packing::SceneConfig& scene, const std::string& path) {
   packing::SceneConfig c = packing::read_scene_config(path);
   packing::SceneConfig same_bed = c;
   same_bed.material = scene.material;
   same_bed.run = scene.run;
+  same_bed.protocol = scene.protocol;
   if (packing::to_toml(same_bed) != packing::to_toml(scene))
-    throw Error("--config " + path + " has a different [cell] or [bed] than the scene (only [material] and "
-                "[run] may differ)");
+    throw Error("--config " + path + " has a different [cell] or [bed] than the scene (only [material], "
+                "[run] and [protocol] may differ)");
   return c;
 }
 
@@ -307,6 +358,7 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
 int run_export(const std::string& scene_path, const std::string& out, const Overrides& o) {
   const packing::Scene scene = packing::read_scene(scene_path);
   const packing::SceneConfig config = o.apply(scene.config);
+  liggghts::check_exportable(config);
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw Error("cannot create '" + out + "': " + ec.message());
@@ -382,8 +434,7 @@ int run_rest_check(const std::vector<std::string>& dirs) {
     std::vector<evacuation::RetentionRow> rows = evacuation::read_retention(fs::path(d) / "retention.csv");
     if (rows.empty()) throw Error("'" + d + "/retention.csv' has no rows");
     const packing::SceneConfig c = packing::read_scene_config(fs::path(d) / "config.toml");
-    const double still = evacuation::still_energy_per_sphere(c.material.density, c.diameter, evacuation::kGravity);
-    const std::size_t k = evacuation::first_rest_row(rows, still);
+    const std::size_t k = evacuation::first_rest_row(rows, evacuation::rest_watch_for(c));
     checked.emplace_back(std::move(rows), k);
   }
   std::printf("run rest_t_norm retention_at_rest_percent final_percent lost_after_pp steps_saved_percent\n");

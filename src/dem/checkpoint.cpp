@@ -13,7 +13,7 @@
 namespace tpms::dem {
 
 namespace {
-constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '4'};
+constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '5'};
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 static_assert(sizeof(int) == 4, "counts are stored as 32-bit integers");
 
@@ -114,6 +114,9 @@ void Simulation::checkpoint_fields(Io& io, Self& sim) {
   io.flag(net_cap);
   io.value(cfg.time_step);
   io.value(cfg.gravity);
+  auto& vib = cfg.vibration;
+  io.value(vib.direction);
+  for (auto* v : {&vib.amplitude, &vib.frequency, &vib.sweep_to, &vib.start, &vib.stop}) io.value(*v);
   io.value(cfg.skin);
   bool has_box = cfg.removal_box.has_value();
   RemovalBox box = cfg.removal_box.value_or(RemovalBox{Vec3::Zero(), Vec3::Zero()});

@@ -23,6 +23,9 @@ inline constexpr int kParallelMin = 512;
 struct EngineState {
   SimulationConfig config;  // as built (set_gravity may change its gravity)
   ContactConstants law;     // derived from config.material
+  // What every mobile particle's mass is accelerated by besides its contacts at the force
+  // evaluation under way: gravity, less the part's acceleration when it vibrates (vibration.hpp).
+  Vec3 body_acceleration = Vec3::Zero();
   int threads = 1;          // the thread count in use (config.threads, or OpenMP's default)
   Particles particles;
   PairList pairs;

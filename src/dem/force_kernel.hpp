@@ -105,7 +105,7 @@ class ContactForces final : public ForceKernel {
 
   // Particle i's force and torque: the shares of the pairs within its block (f0, t0, summed in
   // pair order), then those of its crossing pairs in pair order, its wall contacts and
-  // gravity. The blocks do not depend on the thread count, nor does the order of any sum,
+  // gravity (EngineState::body_acceleration). The blocks do not depend on the thread count, nor does the order of any sum,
   // nor, so, any bit. Then the kick. Drifting i here is safe: every pair that reads x_i has
   // its first particle in this block or an earlier one, all done. The complete force and
   // torque are stored in Particles only where a later pass reads them: after a call's last
@@ -125,7 +125,7 @@ class ContactForces final : public ForceKernel {
         t += W.torque[k];
       }
     }
-    f += P.mass[i] * s.config.gravity;
+    f += P.mass[i] * s.body_acceleration;
     if (kick != Kick::CloseOpenDrift) {
       P.force[i] = f;
       P.torque[i] = t;

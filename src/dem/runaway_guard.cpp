@@ -18,7 +18,9 @@ double runaway_speed(const EngineState& s) {
   const Particles& p = s.particles;
   const std::size_t n_mobile = p.mobile_count();
   if (n_mobile == 0) return std::numeric_limits<double>::infinity();
-  const double g = s.config.gravity.norm();
+  const Vibration& vibration = s.config.vibration;
+  const double g = s.config.gravity.norm() + (vibration.active() ? vibration.peak_acceleration() : 0.0);
+  const double wall_kick = vibration.active() ? 2.0 * vibration.peak_speed() : 0.0;
   if (g > 0.0 && !box) return std::numeric_limits<double>::infinity();
   double v2 = 0.0, r_max = 0.0, m_min = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n_mobile; ++i) {
@@ -43,7 +45,7 @@ double runaway_speed(const EngineState& s) {
   const double reff = 0.5 * r_max, pull = s.config.max_overlap_fraction * r_max;
   const double cohesive = 12.0 * s.law.cohesion * std::numbers::pi * reff * pull * pull;
   const double drop = box ? (box->hi - box->lo).norm() : 0.0;
-  return kRunawayFactor * std::sqrt(v2 + 2.0 * g * drop + 2.0 * (stored + cohesive) / m_min);
+  return kRunawayFactor * std::sqrt(v2 + 2.0 * g * drop + wall_kick * wall_kick + 2.0 * (stored + cohesive) / m_min);
 }
 
 }  // namespace tpms::dem

@@ -20,6 +20,10 @@ inline constexpr double kRunawayFactor = 4.0;
 //   the Hertz energy 8/15 E* √R* δ^{5/2} stored in any one particle's contacts (overlaps
 //     of the last force evaluation), and
 //   SJKR's work pulling twelve contacts in to the overlap guard, 12 k_c π R* δ_max².
+// A vibrating part (vibration.hpp) keeps putting energy in: gravity's work then takes g plus
+// the part's peak acceleration, and the sum gains (2 u̇_max)², the most one impact on a wall
+// moving at the part's peak speed u̇_max adds. That is a working bound, not a strict one (the
+// contacts' dissipation, not the start, limits a vibrated bed), still far below a diverging run.
 // Returns kRunawayFactor times the square root of their sum (m/s); infinity: no bound.
 double runaway_speed(const EngineState& s);
 

@@ -51,11 +51,18 @@ void Simulation::start(bool fresh) {
   double r_min = p.radius.empty() ? 0.0 : *std::min_element(p.radius.begin(), p.radius.end());
   double r_max = p.radius.empty() ? 0.0 : *std::max_element(p.radius.begin(), p.radius.end());
   std::string warning;
-  check_time_step(s.config.time_step, state_.config.material, r_min, warning);
   warnings_.clear();
-  if (!warning.empty()) {
+  const auto keep_warning = [&] {
+    if (warning.empty()) return;
     warnings_.push_back(warning);
     std::cerr << warning << "\n";
+  };
+  check_time_step(s.config.time_step, state_.config.material, r_min, warning);
+  keep_warning();
+  if (s.config.vibration.active()) {
+    validate(s.config.vibration);
+    check_vibration(s.config.time_step, s.config.material, r_min, s.config.vibration, warning);
+    keep_warning();
   }
   for (const auto& w : s.walls)
     if (!(w->reach() > r_max + s.config.skin))
@@ -125,6 +132,11 @@ void Simulation::rebuild() {
 }
 
 DriftWatch Simulation::compute_forces(bool update_history, bool record, Kick kick) {
+  // The forces are those at the end of the step under way (at the set-up evaluation, now).
+  const double t = static_cast<double>(step_ + (update_history ? 1 : 0)) * state_.config.time_step;
+  state_.body_acceleration = state_.config.vibration.active()
+                                 ? Vec3(state_.config.gravity - state_.config.vibration.acceleration(t))
+                                 : state_.config.gravity;
   const ForceOutcome outcome = kernel_->compute(state_, update_history, record, kick);
   const OverlapBreach& breach = outcome.breach;
   if (breach.pair < 0 && breach.wall_contact < 0) return outcome.drift;

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "common/error.hpp"
+#include "dem/contact_constants.hpp"
 
 namespace tpms::dem {
 
@@ -37,6 +38,43 @@ double check_time_step(double dt, const Material& m, double min_radius, std::str
     warning = std::string("warning: ") + text + note;
   }
   return fraction;
+}
+
+double hertz_contact_time(const Material& m, double radius, double speed) {
+  const double e_star = ContactConstants::from(m).e_star;
+  const double meff = 0.5 * sphere_mass(m.density, 2.0 * radius), reff = 0.5 * radius;
+  return 2.868 * std::pow(meff * meff / (reff * e_star * e_star * speed), 0.2);
+}
+
+void check_vibration(double dt, const Material& m, double min_radius, const Vibration& v, std::string& warning) {
+  warning.clear();
+  const double f_max = v.peak_speed() / (2.0 * std::numbers::pi * v.amplitude);
+  const double per_cycle = 1.0 / (f_max * dt);
+  const double impact = 2.0 * v.peak_speed();
+  const double per_impact = hertz_contact_time(m, min_radius, impact) / dt;
+  char text[400];
+  if (per_cycle < kMinStepsPerCycle) {
+    std::snprintf(text, sizeof text,
+                  "a vibration at %.4g Hz gives %.3g steps of %.3g us per cycle; at least %.0f are needed "
+                  "(allowed: up to %.4g Hz at this time step, or a smaller time step)",
+                  f_max, per_cycle, dt * 1e6, kMinStepsPerCycle, 1.0 / (kMinStepsPerCycle * dt));
+    throw Error(text);
+  }
+  if (per_impact < kMinStepsPerImpact) {
+    std::snprintf(text, sizeof text,
+                  "a vibration of peak speed %.3g m/s (amplitude %.3g um at %.4g Hz) makes impacts at %.3g m/s "
+                  "that last %.3g steps of %.3g us; at least %.0f are needed (allowed: a smaller amplitude or "
+                  "frequency, or a smaller time step)",
+                  v.peak_speed(), v.amplitude * 1e6, f_max, impact, per_impact, dt * 1e6, kMinStepsPerImpact);
+    throw Error(text);
+  }
+  if (per_cycle < kWarnStepsPerCycle || per_impact < kWarnStepsPerImpact) {
+    std::snprintf(text, sizeof text,
+                  "warning: the vibration is near what the time step resolves: %.3g steps per cycle (warned "
+                  "below %.0f), impacts at %.3g m/s last %.3g steps (warned below %.0f)",
+                  per_cycle, kWarnStepsPerCycle, impact, per_impact, kWarnStepsPerImpact);
+    warning = text;
+  }
 }
 
 }  // namespace tpms::dem

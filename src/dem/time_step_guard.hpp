@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dem/material.hpp"
+#include "dem/vibration.hpp"
 
 namespace tpms::dem {
 
@@ -18,5 +19,20 @@ double rayleigh_time(const Material& material, double radius);
 
 // Returns Δt / T_R and fills warning (empty when none); throws Error above the error fraction.
 double check_time_step(double dt, const Material& material, double min_radius, std::string& warning);
+
+// Δt against a vibration of the part (vibration.hpp), in two ways. Its fastest cycle (at the
+// highest frequency) must span at least kMinStepsPerCycle steps: velocity Verlet follows a
+// smooth forcing of angular frequency ω with a relative error of order (ωΔt)², 0.4 % at 100
+// steps. And the Hertz contact of two of the smallest spheres meeting at twice the part's peak
+// speed (a sphere the wall throws against another, or a wall coming at a sphere that moves
+// against it) must last at least kMinStepsPerImpact steps. Below the warn levels the run goes
+// on with a warning (filled in, else cleared); below the limits it is refused (Error).
+inline constexpr double kMinStepsPerCycle = 100.0, kWarnStepsPerCycle = 200.0;
+inline constexpr double kMinStepsPerImpact = 8.0, kWarnStepsPerImpact = 12.0;
+void check_vibration(double dt, const Material& material, double min_radius, const Vibration& vibration,
+                     std::string& warning);
+// Hertz (1882): the undamped contact time 2.868 (m*² / (R* E*² v))^{1/5} of two equal spheres
+// of radius R meeting at speed v (m* = m/2, R* = R/2).
+double hertz_contact_time(const Material& material, double radius, double speed);
 
 }  // namespace tpms::dem

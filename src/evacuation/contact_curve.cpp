@@ -27,7 +27,7 @@ ContactCurvePoint settle_cohesive_pair(const dem::Material& material, double dia
   const dem::Simulation at_rest({{1, s.x[0], r}, {2, s.x[1], r}}, hertz);
   const std::vector<dem::Contact> contacts = at_rest.contacts();
   const double force = contacts.empty() ? 0.0 : contacts.front().normal_force;
-  const double weight = dem::sphere_mass(material.density, diameter) * kGravity;
+  const double weight = dem::sphere_mass(material.density, diameter) * dem::kGravity;
   return {overlap / diameter, force / weight};
 }
 

@@ -55,8 +55,8 @@ class Run {
  public:
   Run(const fs::path& dir, const packing::SceneConfig& config, int threads)
       : dir_(dir), config_(config), threads_(threads),
-        scales_{config.shell.cell_size, kGravity},
-        rest_(still_energy_per_sphere(config.material.density, config.diameter, scales_.gravity)) {}
+        scales_{config.shell.cell_size, dem::kGravity},
+        rest_(rest_watch_for(config)) {}
 
   RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
     write_text_atomically(dir_ / "config.toml", "# scene: " + fs::absolute(scene_path).string() + "\n" +
@@ -240,6 +240,23 @@ class Run {
     j["wall_description"] = wall_description_;
     j["cohesion_kJ_per_m3"] = kilojoules_per_m3(config_.material.cohesion_energy_density);
     j["coulomb_cap"] = dem::coulomb_cap_name(config_.material.coulomb_cap);
+    const packing::Protocol& p = config_.protocol;
+    nlohmann::ordered_json protocol;
+    protocol["up"] = {p.up.x(), p.up.y(), p.up.z()};
+    if (p.vibrates()) {
+      const dem::Vibration v = packing::resolved_vibration(config_);
+      protocol["vibration"] = {{"direction", {v.direction.x(), v.direction.y(), v.direction.z()}},
+                               {"frequency_hz", v.frequency},
+                               {"sweep_to_hz", v.sweep_to},
+                               {"amplitude_m", v.amplitude},
+                               {"peak_acceleration_g", v.peak_acceleration() / dem::kGravity},
+                               {"start_s", v.start},
+                               {"stop_s", v.stop},
+                               {"end_s", v.end()}};
+    } else {
+      protocol["vibration"] = nullptr;
+    }
+    j["protocol"] = protocol;
     j["time_step_s"] = config_.run.time_step;
     j["steps"] = config_.run.steps;
     j["t_norm_end"] = last.t_norm;

@@ -22,8 +22,8 @@ struct RunResult {
   std::filesystem::path run_dir;
 };
 
-// The scene's config may differ from the one stored in it only in [run] and the cohesion
-// (the command-line overrides). Throws Error if run_dir exists and is not empty, or cannot
+// The scene's config may differ from the one stored in it only in [material], [run] and
+// [protocol] (a --config, the command-line overrides). Throws Error if run_dir exists and is not empty, or cannot
 // be written.
 RunResult run_evacuation(const packing::Scene& scene, const packing::SceneConfig& config,
                          const std::filesystem::path& scene_path, const std::filesystem::path& run_dir,

@@ -26,17 +26,25 @@ std::vector<std::shared_ptr<const dem::WallField>> make_walls(
   return {std::make_shared<const dem::SdfWall>(grid, 0.5 * c.diameter, surface::describe(c.shell))};
 }
 
+dem::SimulationConfig simulation_config(const packing::SceneConfig& c, int threads) {
+  dem::SimulationConfig config;
+  config.material = c.material;
+  config.time_step = c.run.time_step;
+  config.skin = c.run.skin;
+  config.threads = threads;
+  config.switches = {c.run.always_cohesion_kernel, c.run.always_rolling_kernel, c.run.list_frozen_pairs};
+  config.gravity = Vec3::Zero() - dem::kGravity * c.protocol.up;  // 0 − 0: no −0 components
+  config.vibration = packing::resolved_vibration(c);
+  const surface::Box cube = surface::clip_box(c.shell);
+  config.removal_box = dem::RemovalBox{cube.lo, cube.hi};
+  return config;
+}
+
 EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
                                 const std::function<void(const std::string&)>& progress) {
   const packing::SceneConfig& c = scene.config;
   EvacuationSetup s;
-  s.config.material = c.material;
-  s.config.time_step = c.run.time_step;
-  s.config.skin = c.run.skin;
-  s.config.threads = threads;
-  s.config.switches = {c.run.always_cohesion_kernel, c.run.always_rolling_kernel, c.run.list_frozen_pairs};
-  const surface::Box cube = surface::clip_box(c.shell);
-  s.config.removal_box = dem::RemovalBox{cube.lo, cube.hi};
+  s.config = simulation_config(c, threads);
   const bool particle_wall = c.run.wall == WallKind::Particles;
   for (std::size_t i = 0; i < scene.x.size(); ++i) {
     const bool wall = scene.role[i] == Role::Wall;

@@ -21,6 +21,10 @@ struct EvacuationSetup {
   std::size_t sdf_start_contacts = 0;   // trapped spheres touching the SDF wall at t = 0
 };
 
+// The engine's settings for a config: material, time step, skin, switches, the removal box
+// (the cube), and the protocol in the part's frame (PHYSICS.md §7): gravity −g·up, the vibration.
+dem::SimulationConfig simulation_config(const packing::SceneConfig& c, int threads);
+
 // The walls of a config and its shell (a restore needs them again); progress(stage) reports
 // the SDF build.
 std::vector<std::shared_ptr<const dem::WallField>> make_walls(

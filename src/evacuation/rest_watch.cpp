@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "dem/material.hpp"
+#include "dem/simulation_config.hpp"
+#include "evacuation/scales.hpp"
 
 namespace tpms::evacuation {
 
@@ -15,14 +17,20 @@ bool RestWatch::observe(const RetentionRow& row) {
   const bool lost = started_ && row.count != count_;
   const bool still = row.kinetic_energy < kRestEnergyFraction * peak_energy_ ||
                      row.kinetic_energy < still_energy_ * static_cast<double>(row.count);
-  if (!started_ || lost || !still) moving_until_ = row.t_norm;
+  if (!started_ || lost || !still) moving_until_ = std::max(moving_until_, row.t_norm);
   started_ = true;
   count_ = row.count;
   return row.t_norm - moving_until_ >= kRestStretch;
 }
 
-std::size_t first_rest_row(const std::vector<RetentionRow>& rows, double still_energy) {
-  RestWatch watch(still_energy);
+RestWatch rest_watch_for(const packing::SceneConfig& c) {
+  const Scales scales{c.shell.cell_size, dem::kGravity};
+  const dem::Vibration v = packing::resolved_vibration(c);
+  return RestWatch(still_energy_per_sphere(c.material.density, c.diameter, scales.gravity),
+                   v.active() ? v.end() / scales.time() : 0.0);
+}
+
+std::size_t first_rest_row(const std::vector<RetentionRow>& rows, RestWatch watch) {
   for (std::size_t k = 0; k < rows.size(); ++k)
     if (watch.observe(rows[k])) return k;
   return rows.size();

@@ -6,11 +6,13 @@
 // kRestEnergyFraction of its peak so far or below that of spheres moving at kRestSpeedFraction
 // of √(g d_p) (a bed that jams at once never has much of a peak to compare with). The decision
 // depends on the rows and the run's config alone, so a resumed run, which reads its rows back,
-// decides exactly as an uninterrupted one.
+// decides exactly as an uninterrupted one. While the part vibrates ([protocol], PHYSICS.md §7)
+// the powder counts as moving, so the stretch begins at the vibration's end at the earliest.
 #include <cstddef>
 #include <vector>
 
 #include "evacuation/retention.hpp"
+#include "packing/scene_config.hpp"
 
 namespace tpms::evacuation {
 
@@ -26,8 +28,10 @@ double still_energy_per_sphere(double density, double diameter, double gravity);
 class RestWatch {
  public:
   // still_energy: the kinetic energy per sphere below which the bed counts as still whatever
-  // its peak (still_energy_per_sphere; 0 compares with the peak only).
-  explicit RestWatch(double still_energy) : still_energy_(still_energy) {}
+  // its peak (still_energy_per_sphere; 0 compares with the peak only); shaken_until: the
+  // t/√(2L/g) up to which the part moves (its vibration's end; 0: it never moves).
+  explicit RestWatch(double still_energy, double shaken_until = 0.0)
+      : still_energy_(still_energy), moving_until_(shaken_until) {}
 
   // Takes the next output row; true when the run is at rest at this row.
   bool observe(const RetentionRow& row);
@@ -37,10 +41,15 @@ class RestWatch {
   bool started_ = false;
   std::int64_t count_ = 0;
   double peak_energy_ = 0.0;
-  double moving_until_ = 0.0;  // t/√(2L/g) of the last row with a loss or energy above the fraction
+  // t/√(2L/g) of the last row with a loss or energy above the fraction, or of the part's
+  // vibration's end if later
+  double moving_until_;
 };
 
+// The watch of a run of config c: spheres of c's diameter and density, and c's vibration.
+RestWatch rest_watch_for(const packing::SceneConfig& c);
+
 // The first of a run's rows at which the watch finds it at rest; rows.size() if none.
-std::size_t first_rest_row(const std::vector<RetentionRow>& rows, double still_energy);
+std::size_t first_rest_row(const std::vector<RetentionRow>& rows, RestWatch watch);
 
 }  // namespace tpms::evacuation

@@ -1,12 +1,11 @@
 #pragma once
 // The paper's scales (PHYSICS.md §5.5–6): time in units of √(2L/g), velocity in units of √(2gL),
-// L the cell edge; and the six times at which it shows slices and contact histograms.
+// L the cell edge, g = dem::kGravity; and the six times at which it shows slices and contact
+// histograms.
 #include <array>
 #include <cmath>
 
 namespace tpms::evacuation {
-
-inline constexpr double kGravity = 9.81;  // g (m/s²), PHYSICS.md §1, along −z
 
 struct Scales {
   double cell_size;  // L (m)

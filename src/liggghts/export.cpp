@@ -2,13 +2,22 @@
 
 #include <sstream>
 
+#include "common/error.hpp"
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
+#include "dem/simulation_config.hpp"
 #include "liggghts/data_file.hpp"
 
 namespace tpms::liggghts {
+void check_exportable(const packing::SceneConfig& c) {
+  if (c.protocol.vibrates())
+    throw Error("export --liggghts does not write a vibrated part yet ([protocol] vibration_*, --vibration-*); "
+                "the build orientation (up) it does");
+}
+
 void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
                      const std::filesystem::path& dir) {
+  check_exportable(c);
   const surface::Box cube = surface::clip_box(c.shell);
   liggghts::LammpsData data;
   data.density = c.material.density;
@@ -59,7 +68,8 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
   }
   s << model << "\npair_coeff * *\n"
     << "timestep " << exact(c.run.time_step) << "\n"
-    << "fix gravi all gravity 9.81 vector 0.0 0.0 -1.0\n"
+    << "fix gravi all gravity " << exact(dem::kGravity) << " vector " << exact(0.0 - c.protocol.up.x()) << " "
+    << exact(0.0 - c.protocol.up.y()) << " " << exact(0.0 - c.protocol.up.z()) << "\n"
     << "group wall type " << kStudyTypes.frozen << "\ngroup powder type " << kStudyTypes.mobile << "\n"
     << "fix freeze wall freeze\nfix integr powder nve/sphere\n"
     << "variable s equal step\nvariable n equal count(powder)\n"

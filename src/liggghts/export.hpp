@@ -15,7 +15,10 @@ namespace tpms::liggghts {
 inline constexpr liggghts::LammpsWriteTypes kStudyTypes{2, 1};
 
 // Writes dir/data.liggghts and dir/in.evacuate (dir must exist). The script uses the config
-// given (overrides applied), which may differ from the scene's in [run] and cohesion.
+// given (overrides applied), which may differ from the scene's in [run], cohesion and the
+// build orientation ([protocol] up: LIGGGHTS' gravity vector). A vibrated part is refused.
+// Throws Error for what the export cannot write (a vibrated part), before anything is written.
+void check_exportable(const packing::SceneConfig& config);
 void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& config,
                      const std::filesystem::path& dir);
 

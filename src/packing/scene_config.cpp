@@ -1,6 +1,8 @@
 #include "packing/scene_config.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -10,6 +12,7 @@
 #include "common/error.hpp"
 #include "common/number_text.hpp"
 #include "common/units.hpp"
+#include "dem/simulation_config.hpp"
 
 namespace tpms::packing {
 namespace {
@@ -80,6 +83,23 @@ class Table {
     }
   }
 
+  // A direction: "[hkl]" or three numbers (parse_direction).
+  Vec3 direction(const std::string& k) {
+    const toml::node* n = find(k, true);
+    if (n->is_string()) return convert(k, [&] { return parse_direction(*n->value<std::string>(), key(k)); });
+    if (const toml::array* a = n->as_array(); a && a->size() == 3) {
+      std::string text = "[";
+      for (std::size_t i = 0; i < 3; ++i) {
+        const auto d = (*a)[i].value<double>();
+        if (!d) break;
+        text += (i ? ", " : "") + exact(*d);
+        if (i == 2) return convert(k, [&] { return parse_direction(text + "]", key(k)); });
+      }
+    }
+    fail(key(k) + " must be a direction such as \"[111]\" or [1, 1, 1]");
+  }
+  bool has(const std::string& k) const { return table_ && table_->get(k) != nullptr; }
+
   void reject_unknown() const {
     for (const auto& [k, v] : *table_) {
       if (!seen_.count(std::string(k.str()))) fail("unknown key " + key(std::string(k.str())));
@@ -110,6 +130,57 @@ surface::Region parse_side(const std::string& name) {
   throw Error("unknown side '" + name + "' (valid: A (f < 0, below the band), B (f > 0))");
 }
 
+Vec3 parse_direction(const std::string& text, const std::string& what) {
+  const auto bad = [&]() -> Error {
+    return Error(what + " = \"" + text + "\" is not a direction (allowed: \"[hkl]\" with one-digit indices such as "
+                 "\"[001]\", \"[1-10]\" or \"[-1-1-1]\", or three numbers such as [0, 1, 1]; not all zero)");
+  };
+  if (text.size() < 2 || text.front() != '[' || text.back() != ']') throw bad();
+  const std::string inside = text.substr(1, text.size() - 2);
+  Vec3 v;
+  if (inside.find_first_of(", ") != std::string::npos) {  // three numbers
+    std::istringstream in(inside);
+    for (int d = 0; d < 3; ++d) {
+      if (d > 0 && !(in >> std::ws && in.peek() == ',' && in.get())) throw bad();
+      if (!(in >> v[d])) throw bad();
+    }
+    if (!(in >> std::ws).eof()) throw bad();
+  } else {  // Miller indices: an optional minus and one digit each
+    std::size_t k = 0;
+    for (int d = 0; d < 3; ++d) {
+      const bool minus = k < inside.size() && inside[k] == '-';
+      k += minus;
+      if (k >= inside.size() || !std::isdigit(static_cast<unsigned char>(inside[k]))) throw bad();
+      v[d] = (minus ? -1.0 : 1.0) * (inside[k++] - '0');
+    }
+    if (k != inside.size()) throw bad();
+  }
+  if (!v.allFinite() || !(v.norm() > 0.0)) throw bad();
+  // A unit vector written out by to_toml reads back to the same bits.
+  return std::abs(v.norm() - 1.0) <= 1e-15 ? v : Vec3(v / v.norm());
+}
+
+std::string direction_text(const Vec3& u) {
+  return "[" + exact(u.x()) + ", " + exact(u.y()) + ", " + exact(u.z()) + "]";
+}
+
+dem::Vibration Protocol::vibration(double run_end) const {
+  dem::Vibration v;
+  if (!vibrates()) return v;
+  v.direction = direction.value_or(up);
+  v.frequency = frequency;
+  v.sweep_to = sweep_to > 0.0 ? sweep_to : frequency;
+  const double omega = 2.0 * std::numbers::pi * frequency;
+  v.amplitude = amplitude > 0.0 ? amplitude : peak_acceleration * dem::kGravity / (omega * omega);
+  v.start = start;
+  v.stop = stop > 0.0 ? stop : run_end;
+  return v;
+}
+
+dem::Vibration resolved_vibration(const SceneConfig& c) {
+  return c.protocol.vibration(static_cast<double>(c.run.steps) * c.run.time_step);
+}
+
 SceneConfig parse_scene_config(const std::string& text, const std::string& source) {
   toml::table root;
   try {
@@ -120,8 +191,8 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
   }
   for (const auto& [k, v] : root) {
     const std::string name(k.str());
-    if (name != "cell" && name != "bed" && name != "material" && name != "run")
-      throw Error(source + ": unknown table [" + name + "] (valid: cell, bed, material, run)");
+    if (name != "cell" && name != "bed" && name != "material" && name != "run" && name != "protocol")
+      throw Error(source + ": unknown table [" + name + "] (valid: cell, bed, material, run, protocol)");
   }
   SceneConfig c;
   Table cell(root, "cell", source);
@@ -169,6 +240,33 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
   c.run.always_rolling_kernel = run.boolean("always_rolling_kernel", false);
   c.run.list_frozen_pairs = run.boolean("list_frozen_pairs", false);
   run.reject_unknown();
+
+  if (root.get("protocol")) {
+    Table pro(root, "protocol", source);
+    Protocol& p = c.protocol;
+    if (pro.has("up")) p.up = pro.direction("up");
+    const bool any_vibration_key = pro.has("vibration_amplitude") || pro.has("vibration_peak_acceleration") ||
+                                   pro.has("vibration_direction") || pro.has("vibration_start") ||
+                                   pro.has("vibration_stop") || pro.has("vibration_sweep_to");
+    if (pro.has("vibration_frequency")) {
+      p.frequency = pro.number("vibration_frequency", true, 0.0);
+      if (!(p.frequency > 0.0))
+        pro.fail("protocol.vibration_frequency = " + exact(p.frequency) + " Hz is not allowed (allowed: > 0)");
+      if (pro.has("vibration_amplitude") == pro.has("vibration_peak_acceleration"))
+        pro.fail("give exactly one of protocol.vibration_amplitude and protocol.vibration_peak_acceleration");
+      p.amplitude = pro.length("vibration_amplitude", false, 0.0);
+      p.peak_acceleration = pro.number("vibration_peak_acceleration", false, 0.0);
+      if (pro.has("vibration_direction")) p.direction = pro.direction("vibration_direction");
+      p.start = pro.number("vibration_start", false, 0.0);
+      p.stop = pro.number("vibration_stop", false, 0.0);
+      p.sweep_to = pro.number("vibration_sweep_to", false, 0.0);
+      if (pro.has("vibration_stop") && !(p.stop > 0.0)) pro.fail("protocol.vibration_stop = " + exact(p.stop) + " s is not allowed (allowed: > vibration_start)");
+      if (pro.has("vibration_sweep_to") && !(p.sweep_to > 0.0)) pro.fail("protocol.vibration_sweep_to = " + exact(p.sweep_to) + " Hz is not allowed (allowed: > 0)");
+    } else if (any_vibration_key) {
+      pro.fail("the vibration keys need protocol.vibration_frequency (Hz)");
+    }
+    pro.reject_unknown();
+  }
   try {
     validate(c);
   } catch (const Error& e) {
@@ -206,6 +304,29 @@ void validate(const SceneConfig& c) {
     throw Error("run.skin = " + exact(c.run.skin) + " m is not allowed (allowed: 0 < skin <= d_p)");
   if (!positive(c.run.checkpoint_every))
     throw Error("run.checkpoint_every = " + exact(c.run.checkpoint_every) + " s must be positive");
+  const Protocol& p = c.protocol;
+  if (!p.up.allFinite() || std::abs(p.up.norm() - 1.0) > 1e-12)
+    throw Error("protocol.up must be a unit direction");
+  if (!p.vibrates()) return;
+  if (!positive(p.frequency))
+    throw Error("protocol.vibration_frequency = " + exact(p.frequency) + " Hz is not allowed (allowed: > 0)");
+  if ((p.amplitude > 0.0) == (p.peak_acceleration > 0.0) || !std::isfinite(p.amplitude) ||
+      !std::isfinite(p.peak_acceleration) || p.amplitude < 0.0 || p.peak_acceleration < 0.0)
+    throw Error("protocol.vibration_amplitude = " + exact(p.amplitude) + " m, protocol.vibration_peak_acceleration = " +
+                exact(p.peak_acceleration) + " g: exactly one must be given, and > 0");
+  if (!(p.start >= 0.0) || !std::isfinite(p.start))
+    throw Error("protocol.vibration_start = " + exact(p.start) + " s is not allowed (allowed: >= 0)");
+  const dem::Vibration v = resolved_vibration(c);
+  if (!(v.stop > v.start) || !std::isfinite(v.stop))
+    throw Error("protocol.vibration_stop = " + exact(v.stop) + " s is not allowed (allowed: after vibration_start = " +
+                exact(v.start) + " s" + (p.stop > 0.0 ? "" : "; unset, it is the run's end") + ")");
+  if (!positive(v.sweep_to))
+    throw Error("protocol.vibration_sweep_to = " + exact(v.sweep_to) + " Hz is not allowed (allowed: > 0)");
+  try {
+    dem::validate(v);
+  } catch (const Error& e) {
+    throw Error(std::string("protocol: ") + e.what());
+  }
 }
 
 std::string to_toml(const SceneConfig& c) {
@@ -245,7 +366,21 @@ std::string to_toml(const SceneConfig& c) {
     << "stop_at_rest = " << yes(c.run.stop_at_rest) << "\n"
     << "always_cohesion_kernel = " << yes(c.run.always_cohesion_kernel) << "\n"
     << "always_rolling_kernel = " << yes(c.run.always_rolling_kernel) << "\n"
-    << "list_frozen_pairs = " << yes(c.run.list_frozen_pairs) << "\n";
+    << "list_frozen_pairs = " << yes(c.run.list_frozen_pairs) << "\n\n";
+  const Protocol& p = c.protocol;
+  s << "[protocol]\n"
+    << "up = \"" << direction_text(p.up) << "\"\n";
+  if (p.vibrates()) {
+    const dem::Vibration v = resolved_vibration(c);
+    if (p.peak_acceleration > 0.0)
+      s << "# vibration_peak_acceleration = " << exact(p.peak_acceleration) << " (g), as given: the amplitude below\n";
+    s << "vibration_frequency = " << exact(v.frequency) << "\n"
+      << "vibration_amplitude = " << len(v.amplitude) << "\n"
+      << "vibration_direction = \"" << direction_text(v.direction) << "\"\n"
+      << "vibration_start = " << exact(v.start) << "\n"
+      << "vibration_stop = " << exact(v.stop) << "\n"
+      << "vibration_sweep_to = " << exact(v.sweep_to) << "\n";
+  }
   return s.str();
 }
 

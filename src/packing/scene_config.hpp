@@ -6,9 +6,12 @@
 // "1.35mm") or bare numbers in millimetres; times are seconds.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
+#include "common/vec3.hpp"
 #include "dem/material.hpp"
+#include "dem/vibration.hpp"
 #include "surface/shell_spec.hpp"
 
 namespace tpms::packing {
@@ -34,6 +37,29 @@ struct RunSettings {
   bool list_frozen_pairs = false;       // frozen–frozen pairs listed and evaluated, as LIGGGHTS does
 };
 
+// The de-powdering protocol ([protocol], every key optional; PHYSICS.md §7): the build
+// orientation and a vibration of the part, both in the part's frame (x, y, z of the cell).
+// The vibration keys as given; vibration() resolves them for a run of `run_end` seconds.
+struct Protocol {
+  Vec3 up = Vec3::UnitZ();  // unit: the part's direction that points up; gravity is −g·up
+  double frequency = 0.0;   // f₀ (Hz); 0: no vibration
+  double amplitude = 0.0;   // A (m), or 0 when peak_acceleration is given instead
+  double peak_acceleration = 0.0;  // A (2π f₀)² in units of g, or 0 when amplitude is given
+  double sweep_to = 0.0;    // f₁ (Hz); 0: f₀, no sweep
+  double start = 0.0;       // s
+  double stop = 0.0;        // s; 0: the run's end
+  std::optional<Vec3> direction;  // unit; none: along up
+
+  bool vibrates() const { return frequency != 0.0; }
+  // The dem::Vibration this asks for (inactive when it does not vibrate).
+  dem::Vibration vibration(double run_end) const;
+};
+
+// A direction: "[hkl]" with signed one-digit indices ("[001]", "[1-10]", "[-1-1-1]") or three
+// numbers; the result is unit. Throws Error naming what (e.g. "protocol.up") and the text.
+Vec3 parse_direction(const std::string& text, const std::string& what);
+std::string direction_text(const Vec3& unit);  // "[0, 0, 1]"
+
 struct SceneConfig {
   surface::ShellSpec shell;
   surface::Region kept_side = surface::Region::SideA;  // PHYSICS.md §5.2: below the band
@@ -44,6 +70,7 @@ struct SceneConfig {
   bool keep_unreachable_wall = false;  // keep wall spheres no trapped sphere can reach (cost study)
   dem::Material material = dem::paper_material();
   RunSettings run;
+  Protocol protocol;
 };
 
 // Throws Error naming the source, the key and what is allowed.
@@ -51,6 +78,9 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
 SceneConfig read_scene_config(const std::filesystem::path& path);
 // The config with every value resolved, as TOML that parse_scene_config reads back exactly.
 std::string to_toml(const SceneConfig& config);
+// The vibration c's protocol asks for over c's run (inactive when it does not vibrate).
+dem::Vibration resolved_vibration(const SceneConfig& c);
+
 // Throws Error for a value out of range (also used after command-line overrides).
 void validate(const SceneConfig& config);
 

@@ -26,7 +26,41 @@ bad rest 's/^wall = .*/&\nstop_at_rest = "yes"/'; expect_error "run.stop_at_rest
 bad switch 's/^wall = .*/&\nlist_frozen_pairs = 1/'; expect_error "run.list_frozen_pairs must be true or false" pack --config switch.toml --out s.h5
 bad dt 's/^time_step = .*/time_step = 3e-6/';   expect_error "Rayleigh time" evacuate --scene scene.h5 --config dt.toml --out run
 bad other_bed 's/^seed = 1/seed = 2/';          expect_error "different [cell] or [bed]" evacuate --scene scene.h5 --config other_bed.toml --out run
+# A [protocol] table appended to the good config: proto <name> <its lines>
+proto() { { cat "$good"; printf '\n[protocol]\n%s\n' "$2"; } > "$1.toml"; }
+proto up_text 'up = "[12]"';                   expect_error 'protocol.up = "[12]" is not a direction' pack --config up_text.toml --out s.h5
+proto up_zero 'up = [0, 0, 0]';                expect_error 'is not a direction' pack --config up_zero.toml --out s.h5
+proto up_type 'up = 5';                        expect_error 'protocol.up must be a direction' pack --config up_type.toml --out s.h5
+proto typo 'vibration_freq = 50';              expect_error 'unknown key protocol.vibration_freq' pack --config typo.toml --out s.h5
+proto no_f 'vibration_amplitude = "50um"';     expect_error 'need protocol.vibration_frequency' pack --config no_f.toml --out s.h5
+proto both $'vibration_frequency = 50\nvibration_amplitude = "5um"\nvibration_peak_acceleration = 2'
+expect_error 'exactly one of protocol.vibration_amplitude and protocol.vibration_peak_acceleration' pack --config both.toml --out s.h5
+proto neither 'vibration_frequency = 50';      expect_error 'exactly one of protocol.vibration_amplitude' pack --config neither.toml --out s.h5
+proto f_neg $'vibration_frequency = -5\nvibration_peak_acceleration = 2'; expect_error 'protocol.vibration_frequency = -5 Hz' pack --config f_neg.toml --out s.h5
+proto a_neg $'vibration_frequency = 50\nvibration_peak_acceleration = -2'; expect_error 'vibration_peak_acceleration = -2 g: exactly one must be given, and > 0' pack --config a_neg.toml --out s.h5
+proto a_text $'vibration_frequency = 50\nvibration_amplitude = "lots"'; expect_error 'protocol.vibration_amplitude' pack --config a_text.toml --out s.h5
+proto dir $'vibration_frequency = 50\nvibration_peak_acceleration = 2\nvibration_direction = "[1x0]"'
+expect_error 'protocol.vibration_direction = "[1x0]" is not a direction' pack --config dir.toml --out s.h5
+proto start $'vibration_frequency = 50\nvibration_peak_acceleration = 2\nvibration_start = -1'; expect_error 'protocol.vibration_start = -1 s' pack --config start.toml --out s.h5
+proto stop $'vibration_frequency = 50\nvibration_peak_acceleration = 2\nvibration_start = 0.5\nvibration_stop = 0.1'
+expect_error 'protocol.vibration_stop = 0.1 s is not allowed' pack --config stop.toml --out s.h5
+proto stop0 $'vibration_frequency = 50\nvibration_peak_acceleration = 2\nvibration_stop = 0'; expect_error 'protocol.vibration_stop = 0 s' pack --config stop0.toml --out s.h5
+proto sweep $'vibration_frequency = 50\nvibration_peak_acceleration = 2\nvibration_sweep_to = 0'; expect_error 'protocol.vibration_sweep_to = 0 Hz' pack --config sweep.toml --out s.h5
+proto fast $'vibration_frequency = 20000\nvibration_peak_acceleration = 1'; expect_error 'per cycle; at least 100 are needed' evacuate --scene scene.h5 --config fast.toml --out run
+{ cat "$good"; printf '\n[protocl]\n'; } > table.toml; expect_error 'unknown table [protocl]' pack --config table.toml --out s.h5
 rm -f ./*.toml
+expect_error '--up = "[1x1]" is not a direction' evacuate --scene scene.h5 --out run --up '[1x1]'
+expect_error '--vibration-frequency -5 Hz' evacuate --scene scene.h5 --out run --vibration-frequency -5 --vibration-peak-acceleration 2
+expect_error 'need --vibration-frequency' evacuate --scene scene.h5 --out run --vibration-amplitude 50um
+expect_error 'not both' evacuate --scene scene.h5 --out run --vibration-frequency 50 --vibration-amplitude 5um --vibration-peak-acceleration 2
+expect_error 'exactly one must be given' evacuate --scene scene.h5 --out run --vibration-frequency 50
+expect_error '--vibration-amplitude' evacuate --scene scene.h5 --out run --vibration-frequency 50 --vibration-amplitude abc
+expect_error '--vibration-direction = "[000]" is not a direction' evacuate --scene scene.h5 --out run --vibration-frequency 50 --vibration-peak-acceleration 2 --vibration-direction '[000]'
+expect_error 'protocol.vibration_start = -1 s' evacuate --scene scene.h5 --out run --vibration-frequency 50 --vibration-peak-acceleration 2 --vibration-start -1
+expect_error '--vibration-stop 0 s' evacuate --scene scene.h5 --out run --vibration-frequency 50 --vibration-peak-acceleration 2 --vibration-stop 0
+expect_error '--vibration-sweep-to 0 Hz' evacuate --scene scene.h5 --out run --vibration-frequency 50 --vibration-peak-acceleration 2 --vibration-sweep-to 0
+expect_error 'per cycle; at least 100 are needed' evacuate --scene scene.h5 --out run --vibration-frequency 20000 --vibration-peak-acceleration 1
+expect_error 'export --liggghts does not write a vibrated part' export --liggghts --scene scene.h5 --out lig --vibration-frequency 50 --vibration-peak-acceleration 2
 expect_error "cannot read scene config" pack --config nowhere.toml --out s.h5
 expect_error "does not exist" pack --config "$good" --out nowhere/s.h5
 echo "not hdf5" > fake.h5

@@ -75,6 +75,18 @@ CohesiveEquilibrium cohesive_equilibrium(const Material& m, double radius) {
   return {d, hertz(d)};
 }
 
+FloorScene on_floor(Floor floor, const ParticleInit& sphere) {
+  FloorScene s;
+  s.init.push_back(sphere);
+  if (floor == Floor::SdfPlane)
+    s.walls.push_back(sdf_plane(0.0, 3e-3, 20e-6, 60e-6));
+  else
+    s.init.push_back({1000, Vec3(0, 0, -kBigRadius), kBigRadius, true});
+  return s;
+}
+
+const char* floor_name(Floor f) { return f == Floor::SdfPlane ? "SDF plane" : "frozen sphere"; }
+
 std::shared_ptr<const SdfWall> sdf_plane(double z_top, double half_size, double voxel, double band,
                                          double offset) {
   // Grids are slow to build and never change: one per parameter set per test binary.

@@ -43,6 +43,17 @@ CohesiveEquilibrium cohesive_equilibrium(const Material& m, double radius);
 std::shared_ptr<const SdfWall> sdf_plane(double z_top, double half_size, double voxel,
                                          double band, double offset = 0.0);
 
+// A horizontal floor under a sphere: an SDF plane at z = 0, or a frozen sphere of radius
+// 10 m whose top is at z = 0 (flat to 1e-4 over the millimetres the sphere travels).
+enum class Floor { SdfPlane, FrozenSphere };
+inline constexpr double kBigRadius = 10.0;
+struct FloorScene {
+  std::vector<ParticleInit> init;
+  std::vector<std::shared_ptr<const WallField>> walls;
+};
+FloorScene on_floor(Floor floor, const ParticleInit& sphere);
+const char* floor_name(Floor f);
+
 // The message of the tpms::Error that f throws; empty if it throws none.
 std::string error_of(const std::function<void()>& f);
 

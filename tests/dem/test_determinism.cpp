@@ -3,7 +3,9 @@
 // restored from a checkpoint continues bit for bit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <numbers>
 #include <fstream>
 #include <random>
 
@@ -186,7 +188,8 @@ TEST(Lanes, EveryLaneGivesTheBitsOfItsContactComputedAlone) {
   expect_lanes_equal_scalar<ContactLaw<SjkrNetCapCohesion, CdtRolling>>();
 }
 
-TEST(Checkpoint, ARestoredRunContinuesBitForBit) {
+// A run of 600 steps against one saved at step 300 and restored on one thread.
+void expect_restart_identical(const Vibration& vibration, const std::string& name) {
   const Scene scene = rain(true);
   SimulationConfig config;
   config.material = paper_material(35e3);
@@ -194,7 +197,8 @@ TEST(Checkpoint, ARestoredRunContinuesBitForBit) {
   config.removal_box = RemovalBox{Vec3(0.5 * kRadius, -1, -1), Vec3(1, 1, 1)};  // some leave
   config.reorder_every = 3;  // storage re-sorts often, so the restart must carry that too
   config.threads = 2;
-  const auto path = scratch_dir("checkpoint") / "run.ckpt";
+  config.vibration = vibration;
+  const auto path = scratch_dir(name) / "run.ckpt";
 
   Simulation straight(scene.init, config, scene.walls);
   straight.step(600);
@@ -211,6 +215,20 @@ TEST(Checkpoint, ARestoredRunContinuesBitForBit) {
   EXPECT_EQ(second.neighbor_rebuilds(), straight.neighbor_rebuilds());
   expect_identical({straight.snapshot(), straight.contacts()}, {second.snapshot(), second.contacts()},
                    "restart");
+}
+
+TEST(Checkpoint, ARestoredRunContinuesBitForBit) { expect_restart_identical(Vibration{}, "checkpoint"); }
+
+TEST(Checkpoint, ARestoredRunContinuesBitForBitInTheMiddleOfAVibrationSweep) {
+  // Saved at 300 µs, in the second cycle of a 4 kHz → 5 kHz sweep of 50 g along [011].
+  Vibration v;
+  v.direction = Vec3(0, 1, 1).normalized();
+  v.frequency = 4e3;
+  v.sweep_to = 5e3;
+  v.amplitude = 50 * 9.81 / std::pow(2 * std::numbers::pi * v.frequency, 2);
+  v.start = 20e-6;
+  v.stop = 500e-6;
+  expect_restart_identical(v, "checkpoint_vibration");
 }
 
 TEST(Checkpoint, ARestartWithOtherWallsOrAForeignFileIsRefused) {

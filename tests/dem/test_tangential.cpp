@@ -14,33 +14,12 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// A horizontal floor under the sphere: an SDF plane at z = 0, or a frozen sphere of radius
-// 10 m whose top is at z = 0 (flat to 1e-4 over the millimetres the sphere travels).
-enum class Floor { SdfPlane, FrozenSphere };
-constexpr double kBigRadius = 10.0;
-
-struct Scene {
-  std::vector<ParticleInit> init;
-  std::vector<std::shared_ptr<const WallField>> walls;
-};
-
-Scene on_floor(Floor floor, const ParticleInit& sphere) {
-  Scene s;
-  s.init.push_back(sphere);
-  if (floor == Floor::SdfPlane)
-    s.walls.push_back(sdf_plane(0.0, 3e-3, 20e-6, 60e-6));
-  else
-    s.init.push_back({1000, Vec3(0, 0, -kBigRadius), kBigRadius, true});
-  return s;
-}
-
-const char* floor_name(Floor f) { return f == Floor::SdfPlane ? "SDF plane" : "frozen sphere"; }
 
 TEST(Tangential, SlidingSphereEndsRollingAtFiveSeventhsOfItsSpeed) {
   for (Floor floor : {Floor::SdfPlane, Floor::FrozenSphere}) {
     const double v0 = 0.05;
     SimulationConfig config;
-    Scene scene = on_floor(floor, {1, Vec3(0, 0, kRadius), kRadius, false, Vec3(v0, 0, 0)});
+    FloorScene scene = on_floor(floor, {1, Vec3(0, 0, kRadius), kRadius, false, Vec3(v0, 0, 0)});
     Simulation sim(scene.init, config, scene.walls);
     const double slide_time = 2 * v0 / (7 * 0.5 * 9.81);  // μ = 0.5
     sim.step(static_cast<std::int64_t>(3 * slide_time / config.time_step));
@@ -62,7 +41,7 @@ bool slides_on_incline(Floor floor, double theta, bool block) {
   SimulationConfig config;
   ParticleInit p{1, Vec3(0, 0, kRadius), kRadius};
   p.rotation_locked = block;
-  Scene scene = on_floor(floor, p);
+  FloorScene scene = on_floor(floor, p);
   Simulation sim(scene.init, config, scene.walls);
   sim.step(3000);
   for (int k = 1; k <= 5000; ++k) {
@@ -118,7 +97,7 @@ TEST(Tangential, BlockAboveTheAngleSlidesWithCoulombDeceleration) {
   config.gravity = 9.81 * Vec3(std::sin(theta), 0, -std::cos(theta));
   ParticleInit p{1, Vec3(0, 0, kRadius), kRadius};
   p.rotation_locked = true;
-  Scene scene = on_floor(Floor::SdfPlane, p);
+  FloorScene scene = on_floor(Floor::SdfPlane, p);
   Simulation sim(scene.init, config, scene.walls);
   sim.step(5000);
   const double v1 = sim.snapshot().v[0].x();
@@ -134,7 +113,7 @@ TEST(Tangential, SphereBelowTheAngleRollsWithFiveSeventhsOfGravity) {
   const double theta = 45 * kPi / 180;
   SimulationConfig config;
   config.gravity = 9.81 * Vec3(std::sin(theta), 0, -std::cos(theta));
-  Scene scene = on_floor(Floor::SdfPlane, {1, Vec3(0, 0, kRadius), kRadius});
+  FloorScene scene = on_floor(Floor::SdfPlane, {1, Vec3(0, 0, kRadius), kRadius});
   Simulation sim(scene.init, config, scene.walls);
   sim.step(2000);
   const double v1 = sim.snapshot().v[0].x();

@@ -1,7 +1,9 @@
 // Scene configs (TOML) and scene files (HDF5): what is written is read back exactly.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 #include <unistd.h>
 
@@ -35,6 +37,40 @@ TEST(SceneConfig, BundledConfigsParseAndRoundTrip) {
   EXPECT_EQ(paper.run.steps, 250000);
   EXPECT_EQ(paper.run.output_every, 5000);
   EXPECT_EQ(paper.material.youngs_modulus, 2.11e6);
+}
+
+TEST(SceneConfig, AProtocolIsResolvedWrittenAndReadBackExactly) {
+  const std::string base = to_toml(read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes/test_small.toml"));
+  const auto with = [&](const std::string& protocol) {
+    std::string text = base;
+    text.replace(text.find("[protocol]"), std::string::npos, "[protocol]\n" + protocol);
+    return parse_scene_config(text, "protocol");
+  };
+  // The default: the study's orientation, no vibration, and [protocol] up = [0, 0, 1] written.
+  const SceneConfig plain = read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes/test_small.toml");
+  EXPECT_EQ(plain.protocol.up, Vec3(0, 0, 1));
+  EXPECT_FALSE(plain.protocol.vibrates());
+  // Miller indices and numbers give the same unit directions.
+  EXPECT_EQ(parse_direction("[1-10]", "d"), Vec3(1, -1, 0).normalized());
+  EXPECT_EQ(parse_direction("[-1-1-1]", "d"), parse_direction("[-1, -1, -1]", "d"));
+  const SceneConfig c = with("up = \"[111]\"\nvibration_frequency = 200\nvibration_peak_acceleration = 5\n"
+                             "vibration_start = 0.001\nvibration_sweep_to = 400\n");
+  const double run_end = static_cast<double>(c.run.steps) * c.run.time_step;
+  const dem::Vibration v = c.protocol.vibration(run_end);
+  EXPECT_EQ(v.direction, Vec3(1, 1, 1).normalized());  // along up unless given
+  EXPECT_NEAR(v.amplitude * std::pow(2 * std::numbers::pi * 200, 2), 5 * 9.81, 1e-12);  // Γg = A(2πf₀)²
+  EXPECT_EQ(v.stop, run_end);  // unset: the run's end
+  EXPECT_EQ(v.sweep_to, 400);
+  // config.toml holds the resolved values (the peak acceleration as given only as a comment),
+  // and reads back to the same run and the same text.
+  const SceneConfig back = parse_scene_config(to_toml(c), "round trip");
+  EXPECT_NE(to_toml(c).find("# vibration_peak_acceleration = 5 (g)"), std::string::npos);
+  EXPECT_EQ(to_toml(parse_scene_config(to_toml(back), "again")), to_toml(back));
+  const dem::Vibration w = back.protocol.vibration(run_end);
+  EXPECT_EQ(w.amplitude, v.amplitude);
+  EXPECT_EQ(w.direction, v.direction);
+  EXPECT_EQ(w.stop, v.stop);
+  EXPECT_EQ(back.protocol.up, c.protocol.up);
 }
 
 TEST(Scene, WrittenAndReadBackExactly) {

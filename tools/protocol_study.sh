@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# The de-powdering protocol study of docs/PROTOCOLS.md (a study, not a test): on the default
+# scene (Schwarz-P, L = 30 d_p, particle walls),
+#   1. build orientation: up = [001], [011], [111] at k_c = 0 and 35 kJ/m³;
+#   2. vibration map of the jammed cohesive cell (k_c = 35): peak acceleration 0.5, 1, 2, 5,
+#      10 g × 50, 200, 1000 Hz along up = [001], shaken from t = 0 to VIB_STOP (default 0.05 s,
+#      t* ≈ 3.0), then left to rest (the run ends at rest, or at t* = 8.25).
+# Each run is skipped when its summary.json exists, so the study resumes where it stopped.
+# Writes $OUT/protocols.csv (one row per run), $OUT/orientation.png (retention curves) and
+# $OUT/vibration_map.png (final retention over acceleration × frequency).
+# Environment: OUT (default out/protocols), THREADS (default 2), VIB_STOP (s).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+bin=$root/build/tools/tpms_dem
+out=$(realpath -m "${OUT:-$root/out/protocols}")
+threads=${THREADS:-2}
+vib_stop=${VIB_STOP:-0.05}
+[ -x "$bin" ] || { echo "protocol_study.sh: no $bin (tools/build.sh first)" >&2; exit 1; }
+mkdir -p "$out"
+scene=$out/default.h5
+[ -f "$scene" ] || { "$bin" pack --config "$root/data/scenes/default.toml" --out "$scene.tmp.h5" > "$out/pack.log" && mv "$scene.tmp.h5" "$scene"; }
+
+# run NAME ARGS...: one evacuation of the scene into $out/NAME, its wall time in NAME.seconds.
+run() {
+  local name=$1; shift
+  [ -f "$out/$name/summary.json" ] && return 0
+  rm -rf "${out:?}/$name"
+  echo "$(date +%H:%M:%S) $name: $*"
+  local t0; t0=$(date +%s.%N)
+  "$bin" evacuate --scene "$scene" --out "$out/$name" --threads "$threads" "$@" > "$out/$name.log" 2>&1
+  echo "$(date +%s.%N) - $t0" | bc > "$out/$name.seconds"
+}
+
+for kc in 0 35; do
+  for up in 001 011 111; do run "up${up}_kc${kc}" --kc "$kc" --up "[$up]"; done
+done
+for f in 50 200 1000; do
+  for g in 0.5 1 2 5 10; do
+    run "vib_f${f}_g${g}" --kc 35 --vibration-frequency "$f" --vibration-peak-acceleration "$g" --vibration-stop "$vib_stop"
+  done
+done
+
+/usr/bin/python3 - "$out" "$root" <<'PY'
+import csv, json, os, subprocess, sys
+out, root = sys.argv[1], sys.argv[2]
+rows = []
+for name in sorted(os.listdir(out)):
+    s_path = os.path.join(out, name, "summary.json")
+    if not os.path.isfile(s_path):
+        continue
+    s = json.load(open(s_path))
+    p = s["protocol"]
+    v = p["vibration"] or {}
+    rows.append({"run": name, "kc_kJ_per_m3": s["cohesion_kJ_per_m3"], "up": " ".join(f"{x:.4f}" for x in p["up"]),
+                 "frequency_hz": v.get("frequency_hz", 0), "peak_acceleration_g": v.get("peak_acceleration_g", 0),
+                 "amplitude_um": 1e6 * v.get("amplitude_m", 0), "vibration_end_s": v.get("end_s", 0),
+                 "final_retention_percent": s["final_retention_percent"], "t_norm_end": s["t_norm_end"],
+                 "stopped_at_rest": s["stopped_at_rest"],
+                 "wall_s": float(open(os.path.join(out, name + ".seconds")).read())})
+with open(os.path.join(out, "protocols.csv"), "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=list(rows[0]))
+    w.writeheader()
+    w.writerows(rows)
+for r in rows:
+    print(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in r.items()))
+orient = [os.path.join(out, r["run"]) for r in rows if r["run"].startswith("up")]
+subprocess.run(["/usr/bin/python3", os.path.join(root, "tools/figures.py"), "retention", *orient,
+                "--labels", *[os.path.basename(o) for o in orient], "--out", os.path.join(out, "orientation.png")], check=True)
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+vib = [r for r in rows if r["run"].startswith("vib")]
+fs = sorted({r["frequency_hz"] for r in vib}); gs = sorted({r["peak_acceleration_g"] for r in vib})
+fig, ax = plt.subplots(figsize=(6, 4))
+grid = [[next((r["final_retention_percent"] for r in vib if r["frequency_hz"] == f and abs(r["peak_acceleration_g"] - g) < 1e-9), float("nan"))
+         for g in gs] for f in fs]
+im = ax.imshow(grid, origin="lower", cmap="viridis_r", vmin=0, vmax=100, aspect="auto")
+for i, f in enumerate(fs):
+    for j, g in enumerate(gs):
+        ax.text(j, i, f"{grid[i][j]:.1f}", ha="center", va="center", color="w" if grid[i][j] > 50 else "k")
+ax.set_xticks(range(len(gs)), [f"{g:g}" for g in gs]); ax.set_yticks(range(len(fs)), [f"{f:g}" for f in fs])
+ax.set_xlabel("peak acceleration (g)"); ax.set_ylabel("frequency (Hz)")
+ax.set_title("Schwarz-P, 30 $d_p$, $k_c$ = 35 kJ/m$^3$: final retention (%)")
+fig.colorbar(im, ax=ax, label="retention (%)")
+fig.tight_layout(); fig.savefig(os.path.join(out, "vibration_map.png"), dpi=120)
+PY
