@@ -3,6 +3,8 @@
 // as theory says, on both wall kinds.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -49,6 +51,47 @@ TEST(Protocol, APartTiltedByItsUpRollsASphereAtFiveSeventhsGSinThetaAndSlipsBeyo
     EXPECT_NEAR(a_roll, want_roll, 0.005 * want_roll) << dem::test::floor_name(floor);
     EXPECT_NEAR(a_slip, want_slip, 0.005 * want_slip) << dem::test::floor_name(floor);
   }
+}
+
+TEST(Protocol, APartBuiltWithAnotherUpRunsAsTheSameSceneRotatedUnderTheStudysGravity) {
+  // Two spheres dropped into the pocket of three frozen ones, once in a part whose up is [111]
+  // and once with the whole scene rotated so that [111] points along z, under the default
+  // gravity: the same run up to the rotation (round-off in the sums; spins rotate like
+  // velocities).
+  const Vec3 up = Vec3(1, 1, 1).normalized();
+  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(up, Vec3::UnitZ()).toRotationMatrix();
+  const double d = 2 * kRadius;
+  const Vec3 e1 = Vec3(1, -1, 0).normalized(), e2 = up.cross(e1);
+  std::vector<dem::ParticleInit> init;
+  for (int k = 0; k < 3; ++k) {  // touching in a triangle, their centres d/√3 from the axis
+    const double a = 2 * std::numbers::pi * k / 3;
+    init.push_back({100 + k, d / std::sqrt(3.0) * (std::cos(a) * e1 + std::sin(a) * e2), kRadius, true});
+  }
+  const double seat = d * std::sqrt(2.0 / 3.0);  // the height of a sphere resting in the pocket
+  init.push_back({1, (seat + 0.05 * d) * up + 0.02 * d * e1, kRadius});
+  init.push_back({2, (seat + 1.2 * d) * up - 0.03 * d * e2, kRadius});
+  packing::SceneConfig tilted;
+  tilted.protocol.up = up;
+  dem::SimulationConfig a = simulation_config(tilted, 1), b = simulation_config(packing::SceneConfig{}, 1);
+  a.removal_box.reset();
+  b.removal_box.reset();
+  std::vector<dem::ParticleInit> rotated = init;
+  for (dem::ParticleInit& p : rotated) p.x = R * p.x;
+  dem::Simulation sa(init, a), sb(rotated, b);
+  std::size_t touching = 0;  // the most contacts seen at once
+  for (int k = 0; k < 30; ++k) {
+    sa.step(100);
+    sb.step(100);
+    touching = std::max(touching, sa.contacts().size());
+  }
+  const dem::Snapshot ta = sa.snapshot(), tb = sb.snapshot();
+  for (std::size_t i = 0; i < ta.id.size(); ++i) {
+    const auto j = std::find(tb.id.begin(), tb.id.end(), ta.id[i]) - tb.id.begin();
+    EXPECT_LT((R * ta.x[i] - tb.x[j]).norm(), 1e-9 * d) << "id " << ta.id[i];
+    EXPECT_LT((R * ta.v[i] - tb.v[j]).norm(), 1e-9 * std::max(1e-3, tb.v[j].norm())) << "id " << ta.id[i];
+    EXPECT_LT((R * ta.omega[i] - tb.omega[j]).norm(), 1e-9 * std::max(1.0, tb.omega[j].norm())) << "id " << ta.id[i];
+  }
+  EXPECT_GE(touching, 2u) << "the spheres hardly met the pile: the test would show little";
 }
 
 TEST(Protocol, TheDefaultPartHasTheStudysGravityAndNoVibration) {
