@@ -48,7 +48,7 @@ double hertz_contact_time(const Material& m, double radius, double speed) {
 
 void check_vibration(double dt, const Material& m, double min_radius, const Vibration& v, std::string& warning) {
   warning.clear();
-  const double f_max = v.peak_speed() / (2.0 * std::numbers::pi * v.amplitude);
+  const double f_max = v.max_frequency();
   const double per_cycle = 1.0 / (f_max * dt);
   const double impact = 2.0 * v.peak_speed();
   const double per_impact = hertz_contact_time(m, min_radius, impact) / dt;

@@ -36,15 +36,16 @@ Vec3 Vibration::acceleration(double t) const {
   return amplitude * (kTwoPi * k * std::sin(phase) + rate * rate * std::cos(phase)) * direction;
 }
 
+double Vibration::max_frequency() const {
+  return std::max(frequency, frequency + sweep_rate() * (end() - start));
+}
+
 double Vibration::peak_acceleration() const {
-  const double rate = peak_speed() / amplitude;
+  const double rate = kTwoPi * max_frequency();
   return amplitude * (kTwoPi * std::abs(sweep_rate()) + rate * rate);
 }
 
-double Vibration::peak_speed() const {
-  const double f_end = frequency + sweep_rate() * (end() - start);
-  return amplitude * kTwoPi * std::max(frequency, f_end);
-}
+double Vibration::peak_speed() const { return amplitude * kTwoPi * max_frequency(); }
 
 void validate(const Vibration& v) {
   if (!v.direction.allFinite() || std::abs(v.direction.norm() - 1.0) > 1e-12)

@@ -28,7 +28,9 @@ struct Vibration {
   // u(t), the part's displacement (m), and ü(t), its acceleration (m/s²).
   Vec3 displacement(double t) const;
   Vec3 acceleration(double t) const;
-  // Bounds over the whole vibration: the largest |ü| and |u̇|.
+  // The highest frequency (Hz): max(f₀, f at the end), and bounds over the whole vibration:
+  // the largest |ü| and |u̇|.
+  double max_frequency() const;
   double peak_acceleration() const;
   double peak_speed() const;
 };
