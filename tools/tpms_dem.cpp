@@ -93,6 +93,8 @@ struct Overrides {
   std::optional<std::string> up, vibration_direction, vibration_amplitude;
   std::optional<double> vibration_frequency, vibration_peak_acceleration, vibration_start, vibration_stop,
       vibration_sweep_to;
+  std::optional<double> rotation_rate;
+  std::optional<std::string> rotation_axis, tilt_axis, tilt;
   // with_kc false: the command has a k_c list of its own (sweep).
   void add(CLI::App& cmd, bool with_kc = true) {
     if (with_kc) cmd.add_option("--kc", kc, "cohesion energy density k_c (kJ/m^3), e.g. 35");
@@ -116,6 +118,12 @@ struct Overrides {
     cmd.add_option("--vibration-stop", vibration_stop, "vibration stop (s, default the run's end)");
     cmd.add_option("--vibration-sweep-to", vibration_sweep_to,
                    "sweep the frequency linearly to this value (Hz) at the stop");
+    cmd.add_option("--rotation-rate", rotation_rate, "spin the part at this rate (rpm) about --rotation-axis");
+    cmd.add_option("--rotation-axis", rotation_axis, "the spin axis, fixed in the part, e.g. [001] (default: up)");
+    cmd.add_option("--tilt-axis", tilt_axis, "the tilt axis, fixed in the station, e.g. [100] (default [100])");
+    cmd.add_option("--tilt", tilt,
+                   "tilt schedule \"time:degrees,...\" (s, degrees), smooth ramps between keys, e.g. "
+                   "\"0.02:90,0.06:90,0.08:0\"");
   }
   packing::SceneConfig apply(packing::SceneConfig c) const {
     if (kc) c.material.cohesion_energy_density = joules_per_m3(*kc);
@@ -157,6 +165,17 @@ struct Overrides {
     if (!p.vibrates() && (vibration_amplitude || vibration_peak_acceleration || vibration_direction ||
                           vibration_start || vibration_stop || vibration_sweep_to))
       throw Error("the vibration options need --vibration-frequency (or protocol.vibration_frequency in the config)");
+    if (rotation_rate) {
+      if (!std::isfinite(*rotation_rate))
+        throw Error("--rotation-rate " + exact(*rotation_rate) + " rpm is not allowed (allowed: a finite number)");
+      p.rotation_rate = *rotation_rate;
+    }
+    if (rotation_axis) p.rotation_axis = packing::parse_direction(*rotation_axis, "--rotation-axis");
+    if (tilt_axis) p.tilt_axis = packing::parse_direction(*tilt_axis, "--tilt-axis");
+    if (tilt) p.tilt = packing::parse_tilt(*tilt, "--tilt");
+    if (!p.rotates() && (rotation_axis || tilt_axis))
+      throw Error("--rotation-axis and --tilt-axis need --rotation-rate or --tilt (or protocol.rotation_rate or "
+                  "protocol.tilt in the config)");
     packing::validate(c);
     return c;
   }
@@ -180,8 +199,12 @@ struct Overrides {
                                       {"--vibration-peak-acceleration", vibration_peak_acceleration},
                                       {"--vibration-start", vibration_start},
                                       {"--vibration-stop", vibration_stop},
-                                      {"--vibration-sweep-to", vibration_sweep_to}})
+                                      {"--vibration-sweep-to", vibration_sweep_to},
+                                      {"--rotation-rate", rotation_rate}})
       if (value) a.insert(a.end(), {name, exact(*value)});
+    for (const auto& [name, value] :
+         {std::pair{"--rotation-axis", rotation_axis}, {"--tilt-axis", tilt_axis}, {"--tilt", tilt}})
+      if (value) a.insert(a.end(), {name, *value});
     return a;
   }
 };

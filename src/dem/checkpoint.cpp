@@ -13,7 +13,7 @@
 namespace tpms::dem {
 
 namespace {
-constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '5'};
+constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '6'};
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 static_assert(sizeof(int) == 4, "counts are stored as 32-bit integers");
 
@@ -117,6 +117,10 @@ void Simulation::checkpoint_fields(Io& io, Self& sim) {
   auto& vib = cfg.vibration;
   io.value(vib.direction);
   for (auto* v : {&vib.amplitude, &vib.frequency, &vib.sweep_to, &vib.start, &vib.stop}) io.value(*v);
+  auto& rot = cfg.rotation;
+  for (auto* v : {&rot.centre, &rot.spin_axis, &rot.tilt_axis}) io.value(*v);
+  io.value(rot.spin_rate);
+  io.array(rot.tilt);
   io.value(cfg.skin);
   bool has_box = cfg.removal_box.has_value();
   RemovalBox box = cfg.removal_box.value_or(RemovalBox{Vec3::Zero(), Vec3::Zero()});

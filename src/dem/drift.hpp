@@ -1,5 +1,5 @@
 #pragma once
-// The drift of velocity Verlet, x += Δt v (PHYSICS.md §3), and what the engine watches as each
+// The drift of velocity Verlet, x += Δt v (PHYSICS.md §3; §7 in a rotating part), and what the engine watches as each
 // particle moves: how far it went since the last neighbour rebuild (the rebuild trigger), how
 // fast it goes (the runaway guard), whether its state is finite, whether it left the removal
 // box. Done by the step's first pass or, for every step but a call's first, by the force
@@ -43,10 +43,20 @@ struct DriftWatch {
 // Threads' watches combined in an OpenMP reduction.
 #pragma omp declare reduction(merge_drift : DriftWatch : omp_out.merge(omp_in)) initializer(omp_priv = DriftWatch{})
 
-// Mobile particle i drifts by Δt v.
+// Mobile particle i drifts by Δt v, or, in a rotating part, by Δt times its lab velocity in
+// the frame of the step's start, carried into the frame of its end (EngineState::frame).
 inline void drift(EngineState& s, int i, DriftWatch& w) {
   Particles& p = s.particles;
-  p.x[i] += s.config.time_step * p.v[i];
+  if (s.frame.turning) {
+    const FrameStep& f = s.frame;
+    const Vec3 w_lab = p.v[i] + f.omega_from.cross(p.x[i] - f.centre);
+    const Vec3 r = f.turn * (p.x[i] - f.centre + s.config.time_step * w_lab);
+    p.x[i] = f.centre + r;
+    p.v[i] = f.turn * w_lab - f.omega_to.cross(r);
+    p.omega[i] = f.turn * (p.omega[i] + f.omega_from) - f.omega_to;
+  } else {
+    p.x[i] += s.config.time_step * p.v[i];
+  }
   // A non-finite ω shows in the force, and so in v, at the next step.
   w.probe += (p.x[i].sum() + p.v[i].sum()) * 0.0;
   w.displaced((p.x[i] - s.x_at_build[i]).squaredNorm());

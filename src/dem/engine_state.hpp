@@ -20,12 +20,26 @@ namespace tpms::dem {
 // Below this many mobile particles a loop runs on one thread: forking costs more than it saves.
 inline constexpr int kParallelMin = 512;
 
+// The part's rotation over the step whose drift is under way, [t₀, t₁] (rotation.hpp): the
+// drift x += Δt (v + Ω₀ × r) is taken in the frame at t₀ with the lab velocity, then carried
+// into the frame at t₁ by turn, and the velocity and spin made relative to the part again
+// with Ω₁. Off when the part does not turn over the step (no rotation, or a held tilt): the
+// drift is x += Δt v.
+struct FrameStep {
+  bool turning = false;
+  Vec3 centre = Vec3::Zero();
+  Vec3 omega_from = Vec3::Zero(), omega_to = Vec3::Zero();  // Ω(t₀), Ω(t₁)
+  Mat3 turn = Mat3::Identity();                             // frame_turn(t₀, t₁)
+};
+
 struct EngineState {
   SimulationConfig config;  // as built (set_gravity may change its gravity)
   ContactConstants law;     // derived from config.material
   // What every mobile particle's mass is accelerated by besides its contacts at the force
-  // evaluation under way: gravity, less the part's acceleration when it vibrates (vibration.hpp).
+  // evaluation under way: gravity (turned into the part's frame when it rotates), less the
+  // part's acceleration when it vibrates (vibration.hpp).
   Vec3 body_acceleration = Vec3::Zero();
+  FrameStep frame;  // the change of frame of the drift under way, when the part rotates
   int threads = 1;          // the thread count in use (config.threads, or OpenMP's default)
   Particles particles;
   PairList pairs;

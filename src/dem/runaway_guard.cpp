@@ -13,14 +13,33 @@ double hertz_energy(double e_star, double reff, double overlap) {
 }
 }  // namespace
 
+double rotation_reach(const EngineState& s) {
+  const Vec3& c = s.config.rotation.centre;
+  double reach = 0.0;
+  if (const std::optional<RemovalBox>& box = s.config.removal_box) {
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 q((corner & 1) ? box->hi.x() : box->lo.x(), (corner & 2) ? box->hi.y() : box->lo.y(),
+                   (corner & 4) ? box->hi.z() : box->lo.z());
+      reach = std::max(reach, (q - c).norm());
+    }
+    return reach;
+  }
+  for (const Vec3& x : s.particles.x) reach = std::max(reach, (x - c).norm());
+  return reach;
+}
+
 double runaway_speed(const EngineState& s) {
   const std::optional<RemovalBox>& box = s.config.removal_box;
   const Particles& p = s.particles;
   const std::size_t n_mobile = p.mobile_count();
   if (n_mobile == 0) return std::numeric_limits<double>::infinity();
   const Vibration& vibration = s.config.vibration;
-  const double g = s.config.gravity.norm() + (vibration.active() ? vibration.peak_acceleration() : 0.0);
-  const double wall_kick = vibration.active() ? 2.0 * vibration.peak_speed() : 0.0;
+  const Rotation& rotation = s.config.rotation;
+  const double reach = rotation.active() ? rotation_reach(s) : 0.0, rate = rotation.max_rate();
+  const double g = s.config.gravity.norm() + (vibration.active() ? vibration.peak_acceleration() : 0.0) +
+                   (rotation.active() ? (rate * rate + rotation.max_angular_acceleration()) * reach : 0.0);
+  const double wall_kick = (vibration.active() ? 2.0 * vibration.peak_speed() : 0.0) +
+                           (rotation.active() ? 2.0 * rate * reach : 0.0);
   if (g > 0.0 && !box) return std::numeric_limits<double>::infinity();
   double v2 = 0.0, r_max = 0.0, m_min = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n_mobile; ++i) {

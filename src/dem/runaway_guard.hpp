@@ -24,7 +24,13 @@ inline constexpr double kRunawayFactor = 4.0;
 // the part's peak acceleration, and the sum gains (2 u̇_max)², the most one impact on a wall
 // moving at the part's peak speed u̇_max adds. That is a working bound, not a strict one (the
 // contacts' dissipation, not the start, limits a vibrated bed), still far below a diverging run.
+// A rotating part (rotation.hpp) is bounded the same way, with the inertial accelerations
+// |Ω|²ρ + |Ω̇|ρ added to g and the wall speed 2|Ω|ρ as the kick, ρ = rotation_reach(s).
 // Returns kRunawayFactor times the square root of their sum (m/s); infinity: no bound.
 double runaway_speed(const EngineState& s);
+
+// The farthest a point of the scene lies from the rotation centre (m): a corner of the
+// removal box, or without one the farthest particle.
+double rotation_reach(const EngineState& s);
 
 }  // namespace tpms::dem

@@ -64,6 +64,11 @@ void Simulation::start(bool fresh) {
     check_vibration(s.config.time_step, s.config.material, r_min, s.config.vibration, warning);
     keep_warning();
   }
+  if (s.config.rotation.active()) {
+    validate(s.config.rotation);
+    check_rotation(s.config.time_step, s.config.material, r_min, s.config.rotation, rotation_reach(s), warning);
+    keep_warning();
+  }
   for (const auto& w : s.walls)
     if (!(w->reach() > r_max + s.config.skin))
       throw Error("wall '" + w->description() + "' resolves distances only up to " +
@@ -92,6 +97,20 @@ void Simulation::set_gravity(const Vec3& g) {
   if (!g.allFinite()) throw Error("gravity must be finite");
   state_.config.gravity = g;
   runaway_speed_ = runaway_speed(state_);
+}
+
+void Simulation::turn_frame(std::int64_t from_step) {
+  FrameStep& f = state_.frame;
+  const Rotation& r = state_.config.rotation;
+  const double dt = state_.config.time_step;
+  const double t0 = static_cast<double>(from_step) * dt, t1 = static_cast<double>(from_step + 1) * dt;
+  // A held tilt turns nothing: the plain drift, without the round-off of a change of frame.
+  f.turning = r.spin_rate != 0.0 || r.angle(t0) != r.angle(t1) || r.angle_rate(t0) != 0.0 || r.angle_rate(t1) != 0.0;
+  if (!f.turning) return;
+  f.centre = r.centre;
+  f.omega_from = r.angular_velocity(t0);
+  f.omega_to = r.angular_velocity(t1);
+  f.turn = frame_turn(r, t0, t1);
 }
 
 void Simulation::rebuild() {
@@ -133,10 +152,13 @@ void Simulation::rebuild() {
 
 DriftWatch Simulation::compute_forces(bool update_history, bool record, Kick kick) {
   // The forces are those at the end of the step under way (at the set-up evaluation, now).
-  const double t = static_cast<double>(step_ + (update_history ? 1 : 0)) * state_.config.time_step;
-  state_.body_acceleration = state_.config.vibration.active()
-                                 ? Vec3(state_.config.gravity - state_.config.vibration.acceleration(t))
-                                 : state_.config.gravity;
+  const std::int64_t at = step_ + (update_history ? 1 : 0);
+  const double t = static_cast<double>(at) * state_.config.time_step;
+  const SimulationConfig& c = state_.config;
+  const Vec3 gravity = c.rotation.active() ? Vec3(c.rotation.orientation(t).transpose() * c.gravity) : c.gravity;
+  state_.body_acceleration = c.vibration.active() ? Vec3(gravity - c.vibration.acceleration(t)) : gravity;
+  // The kernel drifts each particle into the next step (Kick::CloseOpenDrift) as it completes it.
+  if (kick == Kick::CloseOpenDrift) turn_frame(at);
   const ForceOutcome outcome = kernel_->compute(state_, update_history, record, kick);
   const OverlapBreach& breach = outcome.breach;
   if (breach.pair < 0 && breach.wall_contact < 0) return outcome.drift;
@@ -178,6 +200,7 @@ void Simulation::step(std::int64_t n) {
       // A call's first step: the state is at a full step, so the opening half kick and the
       // drift take a pass of their own; the kernel does both for the steps after it.
       const int n_mobile = static_cast<int>(p.mobile_count());
+      turn_frame(step_);
       DriftWatch opened;
 #pragma omp parallel for num_threads(s.threads) if (n_mobile >= kParallelMin) schedule(dynamic, kMaxPairBlock) \
     reduction(merge_drift : opened)

@@ -118,6 +118,8 @@ class Simulation {
   template <class Io, class Self>
   static void checkpoint_fields(Io& io, Self& sim);
   void start(bool fresh);
+  // Sets EngineState::frame for the drift from step from_step to the next (rotation.hpp).
+  void turn_frame(std::int64_t from_step);
   void rebuild();
   // The drift the kernel made (Kick::CloseOpenDrift).
   DriftWatch compute_forces(bool update_history, bool record, Kick kick);

@@ -1,11 +1,12 @@
 #pragma once
 // What a Simulation is built with: the material, the time step, gravity and the part's
-// vibration, the neighbour skin, the removal box, the guards and the cost-study switches.
+// vibration and rotation, the neighbour skin, the removal box, the guards and the cost-study switches.
 #include <optional>
 
 #include "common/vec3.hpp"
 #include "dem/material.hpp"
 #include "dem/removal_box.hpp"
+#include "dem/rotation.hpp"
 #include "dem/vibration.hpp"
 
 namespace tpms::dem {
@@ -21,8 +22,9 @@ struct KernelSwitches {
 struct SimulationConfig {
   Material material = paper_material();
   double time_step = 1e-6;                // Δt (s), PHYSICS.md §1
-  Vec3 gravity = Vec3(0.0, 0.0, -kGravity);  // (m/s²), PHYSICS.md §1, in the part's frame
+  Vec3 gravity = Vec3(0.0, 0.0, -kGravity);  // (m/s²), PHYSICS.md §1, in the part's frame at t = 0
   Vibration vibration;                    // of the part (PHYSICS.md §7); inactive by default
+  Rotation rotation;                      // of the part (PHYSICS.md §7); inactive by default
   double skin = 5e-6;                     // neighbour-list skin (m), PHYSICS.md §1
   std::optional<RemovalBox> removal_box;  // none: particles are never removed
   // An overlap beyond this fraction of the smaller radius stops the run with an Error. The

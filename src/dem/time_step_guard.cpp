@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "common/error.hpp"
@@ -73,6 +74,38 @@ void check_vibration(double dt, const Material& m, double min_radius, const Vibr
                   "warning: the vibration is near what the time step resolves: %.3g steps per cycle (warned "
                   "below %.0f), impacts at %.3g m/s last %.3g steps (warned below %.0f)",
                   per_cycle, kWarnStepsPerCycle, impact, per_impact, kWarnStepsPerImpact);
+    warning = text;
+  }
+}
+
+void check_rotation(double dt, const Material& m, double min_radius, const Rotation& r, double reach,
+                    std::string& warning) {
+  warning.clear();
+  const double per_ramp = r.shortest_ramp() / dt;
+  const double impact = 2.0 * r.max_rate() * reach;
+  const double per_impact = impact > 0.0 ? hertz_contact_time(m, min_radius, impact) / dt
+                                        : std::numeric_limits<double>::infinity();
+  char text[400];
+  if (per_ramp < kMinStepsPerCycle) {
+    std::snprintf(text, sizeof text,
+                  "a tilt ramp of %.3g s spans %.3g steps of %.3g us; at least %.0f are needed (allowed: "
+                  "ramps of %.3g s or longer at this time step)",
+                  r.shortest_ramp(), per_ramp, dt * 1e6, kMinStepsPerCycle, kMinStepsPerCycle * dt);
+    throw Error(text);
+  }
+  if (per_impact < kMinStepsPerImpact) {
+    std::snprintf(text, sizeof text,
+                  "a rotation of peak rate %.3g rad/s moves the walls %.3g mm from its centre at %.3g m/s: "
+                  "impacts at %.3g m/s last %.3g steps of %.3g us; at least %.0f are needed (allowed: a "
+                  "slower rotation or a smaller time step)",
+                  r.max_rate(), reach * 1e3, r.max_rate() * reach, impact, per_impact, dt * 1e6, kMinStepsPerImpact);
+    throw Error(text);
+  }
+  if (per_ramp < kWarnStepsPerCycle || per_impact < kWarnStepsPerImpact) {
+    std::snprintf(text, sizeof text,
+                  "warning: the rotation is near what the time step resolves: %.3g steps in the shortest tilt "
+                  "ramp (warned below %.0f), impacts at %.3g m/s last %.3g steps (warned below %.0f)",
+                  per_ramp, kWarnStepsPerCycle, impact, per_impact, kWarnStepsPerImpact);
     warning = text;
   }
 }

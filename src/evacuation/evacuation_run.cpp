@@ -256,6 +256,19 @@ class Run {
     } else {
       protocol["vibration"] = nullptr;
     }
+    if (p.rotates()) {
+      const dem::Rotation r = packing::resolved_rotation(config_);
+      nlohmann::ordered_json keys = nlohmann::ordered_json::array();
+      for (const packing::TiltAngle& k : p.tilt) keys.push_back({k.time, k.degrees});
+      protocol["rotation"] = {{"centre_m", {r.centre.x(), r.centre.y(), r.centre.z()}},
+                              {"rate_rpm", p.rotation_rate},
+                              {"axis", {r.spin_axis.x(), r.spin_axis.y(), r.spin_axis.z()}},
+                              {"tilt_axis", {r.tilt_axis.x(), r.tilt_axis.y(), r.tilt_axis.z()}},
+                              {"tilt_s_deg", keys},
+                              {"peak_rate_rad_s", r.max_rate()}};
+    } else {
+      protocol["rotation"] = nullptr;
+    }
     j["protocol"] = protocol;
     j["time_step_s"] = config_.run.time_step;
     j["steps"] = config_.run.steps;

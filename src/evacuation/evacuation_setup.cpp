@@ -35,6 +35,7 @@ dem::SimulationConfig simulation_config(const packing::SceneConfig& c, int threa
   config.switches = {c.run.always_cohesion_kernel, c.run.always_rolling_kernel, c.run.list_frozen_pairs};
   config.gravity = Vec3::Zero() - dem::kGravity * c.protocol.up;  // 0 − 0: no −0 components
   config.vibration = packing::resolved_vibration(c);
+  config.rotation = packing::resolved_rotation(c);
   const surface::Box cube = surface::clip_box(c.shell);
   config.removal_box = dem::RemovalBox{cube.lo, cube.hi};
   return config;

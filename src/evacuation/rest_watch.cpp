@@ -26,8 +26,9 @@ bool RestWatch::observe(const RetentionRow& row) {
 RestWatch rest_watch_for(const packing::SceneConfig& c) {
   const Scales scales{c.shell.cell_size, dem::kGravity};
   const dem::Vibration v = packing::resolved_vibration(c);
+  const double shaken_until = std::max(v.active() ? v.end() : 0.0, packing::resolved_rotation(c).moves_until());
   return RestWatch(still_energy_per_sphere(c.material.density, c.diameter, scales.gravity),
-                   v.active() ? v.end() / scales.time() : 0.0);
+                   shaken_until / scales.time());
 }
 
 std::size_t first_rest_row(const std::vector<RetentionRow>& rows, RestWatch watch) {

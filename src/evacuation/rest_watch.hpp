@@ -29,7 +29,8 @@ class RestWatch {
  public:
   // still_energy: the kinetic energy per sphere below which the bed counts as still whatever
   // its peak (still_energy_per_sphere; 0 compares with the peak only); shaken_until: the
-  // t/√(2L/g) up to which the part moves (its vibration's end; 0: it never moves).
+  // t/√(2L/g) up to which the part moves (the end of its vibration or tilts; infinity while it
+  // spins; 0: it never moves).
   explicit RestWatch(double still_energy, double shaken_until = 0.0)
       : still_energy_(still_energy), moving_until_(shaken_until) {}
 

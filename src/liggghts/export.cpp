@@ -13,6 +13,9 @@ void check_exportable(const packing::SceneConfig& c) {
   if (c.protocol.vibrates())
     throw Error("export --liggghts does not write a vibrated part yet ([protocol] vibration_*, --vibration-*); "
                 "the build orientation (up) it does");
+  if (c.protocol.rotates())
+    throw Error("export --liggghts does not write a rotating part ([protocol] rotation_rate / tilt, --rotation-rate, "
+                "--tilt): LIGGGHTS would need every wall sphere moved by fix move rotate about a moving axis");
 }
 
 void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,

@@ -100,6 +100,21 @@ class Table {
   }
   bool has(const std::string& k) const { return table_ && table_->get(k) != nullptr; }
 
+  // A tilt schedule: an array of [time (s), angle (degrees)] pairs.
+  std::vector<TiltAngle> tilt(const std::string& k) {
+    const toml::node* n = find(k, true);
+    std::vector<TiltAngle> keys;
+    if (const toml::array* a = n->as_array(); a && !a->empty()) {
+      for (const toml::node& item : *a) {
+        const toml::array* pair = item.as_array();
+        if (!pair || pair->size() != 2 || !(*pair)[0].value<double>() || !(*pair)[1].value<double>()) break;
+        keys.push_back({*(*pair)[0].value<double>(), *(*pair)[1].value<double>()});
+      }
+      if (keys.size() == a->size()) return keys;
+    }
+    fail(key(k) + " must be a list of [time (s), angle (degrees)] pairs such as [[0.02, 90], [0.06, 90]]");
+  }
+
   void reject_unknown() const {
     for (const auto& [k, v] : *table_) {
       if (!seen_.count(std::string(k.str()))) fail("unknown key " + key(std::string(k.str())));
@@ -179,6 +194,41 @@ dem::Vibration Protocol::vibration(double run_end) const {
 
 dem::Vibration resolved_vibration(const SceneConfig& c) {
   return c.protocol.vibration(static_cast<double>(c.run.steps) * c.run.time_step);
+}
+
+dem::Rotation Protocol::rotation(const Vec3& centre) const {
+  dem::Rotation r;
+  if (!rotates()) return r;
+  r.centre = centre;
+  r.spin_axis = rotation_axis.value_or(up);
+  r.spin_rate = rotation_rate * 2.0 * std::numbers::pi / 60.0;
+  r.tilt_axis = tilt_axis;
+  for (const TiltAngle& k : tilt) r.tilt.push_back({k.time, k.degrees * std::numbers::pi / 180.0});
+  return r;
+}
+
+dem::Rotation resolved_rotation(const SceneConfig& c) {
+  const surface::Box cube = surface::clip_box(c.shell);
+  return c.protocol.rotation(0.5 * (cube.lo + cube.hi));
+}
+
+std::vector<TiltAngle> parse_tilt(const std::string& text, const std::string& what) {
+  const auto bad = [&]() -> Error {
+    return Error(what + " = \"" + text + "\" is not a tilt schedule (allowed: keys \"time:degrees\" separated by "
+                 "commas, in seconds and degrees, such as \"0.02:90,0.06:90,0.08:0\")");
+  };
+  if (text.empty() || text.back() == ',') throw bad();
+  std::vector<TiltAngle> keys;
+  std::istringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    std::istringstream one(item);
+    TiltAngle k;
+    char colon = 0;
+    if (!(one >> k.time >> colon >> k.degrees) || colon != ':' || !(one >> std::ws).eof()) throw bad();
+    keys.push_back(k);
+  }
+  if (keys.empty()) throw bad();
+  return keys;
 }
 
 SceneConfig parse_scene_config(const std::string& text, const std::string& source) {
@@ -265,6 +315,10 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
     } else if (any_vibration_key) {
       pro.fail("the vibration keys need protocol.vibration_frequency (Hz)");
     }
+    p.rotation_rate = pro.number("rotation_rate", false, 0.0);
+    if (pro.has("rotation_axis")) p.rotation_axis = pro.direction("rotation_axis");
+    if (pro.has("tilt_axis")) p.tilt_axis = pro.direction("tilt_axis");
+    if (pro.has("tilt")) p.tilt = pro.tilt("tilt");
     pro.reject_unknown();
   }
   try {
@@ -282,6 +336,57 @@ SceneConfig read_scene_config(const std::filesystem::path& path) {
   text << in.rdbuf();
   return parse_scene_config(text.str(), path.string());
 }
+
+namespace {
+void validate_vibration(const SceneConfig& c) {
+  const Protocol& p = c.protocol;
+  const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+  if (!p.vibrates()) return;
+  if (!positive(p.frequency))
+    throw Error("protocol.vibration_frequency = " + exact(p.frequency) + " Hz is not allowed (allowed: > 0)");
+  if ((p.amplitude > 0.0) == (p.peak_acceleration > 0.0) || !std::isfinite(p.amplitude) ||
+      !std::isfinite(p.peak_acceleration) || p.amplitude < 0.0 || p.peak_acceleration < 0.0)
+    throw Error("protocol.vibration_amplitude = " + exact(p.amplitude) + " m, protocol.vibration_peak_acceleration = " +
+                exact(p.peak_acceleration) + " g: exactly one must be given, and > 0");
+  if (!(p.start >= 0.0) || !std::isfinite(p.start))
+    throw Error("protocol.vibration_start = " + exact(p.start) + " s is not allowed (allowed: >= 0)");
+  const dem::Vibration v = resolved_vibration(c);
+  if (!(v.stop > v.start) || !std::isfinite(v.stop))
+    throw Error("protocol.vibration_stop = " + exact(v.stop) + " s is not allowed (allowed: after vibration_start = " +
+                exact(v.start) + " s" + (p.stop > 0.0 ? "" : "; unset, it is the run's end") + ")");
+  if (!positive(v.sweep_to))
+    throw Error("protocol.vibration_sweep_to = " + exact(v.sweep_to) + " Hz is not allowed (allowed: > 0)");
+  try {
+    dem::validate(v);
+  } catch (const Error& e) {
+    throw Error(std::string("protocol: ") + e.what());
+  }
+}
+
+void validate_rotation(const SceneConfig& c) {
+  const Protocol& p = c.protocol;
+  if (!std::isfinite(p.rotation_rate))
+    throw Error("protocol.rotation_rate = " + exact(p.rotation_rate) + " rpm is not allowed (allowed: a finite number)");
+  const double run_end = static_cast<double>(c.run.steps) * c.run.time_step;
+  for (std::size_t k = 0; k < p.tilt.size(); ++k) {
+    const TiltAngle& key = p.tilt[k];
+    if (!std::isfinite(key.time) || key.time < 0.0 || (k > 0 && !(key.time > p.tilt[k - 1].time)) ||
+        key.time > run_end)
+      throw Error("protocol.tilt key " + std::to_string(k + 1) + " at " + exact(key.time) +
+                  " s is not allowed (allowed: 0 s to the run's end, " + exact(run_end) +
+                  " s, each later than the one before)");
+    if (!std::isfinite(key.degrees) || std::abs(key.degrees) > 3600.0)
+      throw Error("protocol.tilt key " + std::to_string(k + 1) + " angle " + exact(key.degrees) +
+                  " degrees is not allowed (allowed: -3600 to 3600)");
+  }
+  if (!p.rotates()) return;
+  try {
+    dem::validate(resolved_rotation(c));
+  } catch (const Error& e) {
+    throw Error(std::string("protocol: ") + e.what());
+  }
+}
+}  // namespace
 
 void validate(const SceneConfig& c) {
   surface::validate(c.shell);
@@ -307,26 +412,8 @@ void validate(const SceneConfig& c) {
   const Protocol& p = c.protocol;
   if (!p.up.allFinite() || std::abs(p.up.norm() - 1.0) > 1e-12)
     throw Error("protocol.up must be a unit direction");
-  if (!p.vibrates()) return;
-  if (!positive(p.frequency))
-    throw Error("protocol.vibration_frequency = " + exact(p.frequency) + " Hz is not allowed (allowed: > 0)");
-  if ((p.amplitude > 0.0) == (p.peak_acceleration > 0.0) || !std::isfinite(p.amplitude) ||
-      !std::isfinite(p.peak_acceleration) || p.amplitude < 0.0 || p.peak_acceleration < 0.0)
-    throw Error("protocol.vibration_amplitude = " + exact(p.amplitude) + " m, protocol.vibration_peak_acceleration = " +
-                exact(p.peak_acceleration) + " g: exactly one must be given, and > 0");
-  if (!(p.start >= 0.0) || !std::isfinite(p.start))
-    throw Error("protocol.vibration_start = " + exact(p.start) + " s is not allowed (allowed: >= 0)");
-  const dem::Vibration v = resolved_vibration(c);
-  if (!(v.stop > v.start) || !std::isfinite(v.stop))
-    throw Error("protocol.vibration_stop = " + exact(v.stop) + " s is not allowed (allowed: after vibration_start = " +
-                exact(v.start) + " s" + (p.stop > 0.0 ? "" : "; unset, it is the run's end") + ")");
-  if (!positive(v.sweep_to))
-    throw Error("protocol.vibration_sweep_to = " + exact(v.sweep_to) + " Hz is not allowed (allowed: > 0)");
-  try {
-    dem::validate(v);
-  } catch (const Error& e) {
-    throw Error(std::string("protocol: ") + e.what());
-  }
+  validate_vibration(c);
+  validate_rotation(c);
 }
 
 std::string to_toml(const SceneConfig& c) {
@@ -380,6 +467,17 @@ std::string to_toml(const SceneConfig& c) {
       << "vibration_start = " << exact(v.start) << "\n"
       << "vibration_stop = " << exact(v.stop) << "\n"
       << "vibration_sweep_to = " << exact(v.sweep_to) << "\n";
+  }
+  if (p.rotates()) {
+    s << "rotation_rate = " << exact(p.rotation_rate) << "\n"
+      << "rotation_axis = \"" << direction_text(p.rotation_axis.value_or(p.up)) << "\"\n"
+      << "tilt_axis = \"" << direction_text(p.tilt_axis) << "\"\n";
+    if (!p.tilt.empty()) {
+      s << "tilt = [";
+      for (std::size_t k = 0; k < p.tilt.size(); ++k)
+        s << (k ? ", " : "") << "[" << exact(p.tilt[k].time) << ", " << exact(p.tilt[k].degrees) << "]";
+      s << "]\n";
+    }
   }
   return s.str();
 }

@@ -8,9 +8,11 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/vec3.hpp"
 #include "dem/material.hpp"
+#include "dem/rotation.hpp"
 #include "dem/vibration.hpp"
 #include "surface/shell_spec.hpp"
 
@@ -37,9 +39,15 @@ struct RunSettings {
   bool list_frozen_pairs = false;       // frozen–frozen pairs listed and evaluated, as LIGGGHTS does
 };
 
+// A tilt key as given: the time (s) and the tilt angle (degrees).
+struct TiltAngle {
+  double time = 0.0, degrees = 0.0;
+  bool operator==(const TiltAngle&) const = default;
+};
+
 // The de-powdering protocol ([protocol], every key optional; PHYSICS.md §7): the build
-// orientation and a vibration of the part, both in the part's frame (x, y, z of the cell).
-// The vibration keys as given; vibration() resolves them for a run of `run_end` seconds.
+// orientation, a vibration and a rotation of the part, in the part's frame (x, y, z of the
+// cell). The vibration keys as given; vibration() resolves them for a run of `run_end` seconds.
 struct Protocol {
   Vec3 up = Vec3::UnitZ();  // unit: the part's direction that points up; gravity is −g·up
   double frequency = 0.0;   // f₀ (Hz); 0: no vibration
@@ -50,10 +58,22 @@ struct Protocol {
   double stop = 0.0;        // s; 0: the run's end
   std::optional<Vec3> direction;  // unit; none: along up
 
+  double rotation_rate = 0.0;           // ω_s (rpm, revolutions per minute); 0: no spin
+  std::optional<Vec3> rotation_axis;    // unit, fixed in the part; none: along up
+  Vec3 tilt_axis = Vec3::UnitX();       // unit, fixed in the station (the part's frame at t = 0)
+  std::vector<TiltAngle> tilt;          // keys (dem::Rotation); empty: no tilt
+
   bool vibrates() const { return frequency != 0.0; }
+  bool rotates() const { return rotation_rate != 0.0 || !tilt.empty(); }
   // The dem::Vibration this asks for (inactive when it does not vibrate).
   dem::Vibration vibration(double run_end) const;
+  // The dem::Rotation this asks for about `centre` (inactive when it does not rotate).
+  dem::Rotation rotation(const Vec3& centre) const;
 };
+
+// A tilt schedule as text, "t:deg,t:deg,..." (seconds and degrees, e.g. "0.02:90,0.06:90").
+// Throws Error naming what (e.g. "--tilt") and the text.
+std::vector<TiltAngle> parse_tilt(const std::string& text, const std::string& what);
 
 // A direction: "[hkl]" with signed one-digit indices ("[001]", "[1-10]", "[-1-1-1]") or three
 // numbers; the result is unit. Throws Error naming what (e.g. "protocol.up") and the text.
@@ -80,6 +100,8 @@ SceneConfig read_scene_config(const std::filesystem::path& path);
 std::string to_toml(const SceneConfig& config);
 // The vibration c's protocol asks for over c's run (inactive when it does not vibrate).
 dem::Vibration resolved_vibration(const SceneConfig& c);
+// The rotation c's protocol asks for, about the centre of c's cell box (inactive without one).
+dem::Rotation resolved_rotation(const SceneConfig& c);
 
 // Throws Error for a value out of range (also used after command-line overrides).
 void validate(const SceneConfig& config);

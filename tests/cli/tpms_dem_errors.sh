@@ -60,6 +60,21 @@ expect_error 'protocol.vibration_start = -1 s' evacuate --scene scene.h5 --out r
 expect_error '--vibration-stop 0 s' evacuate --scene scene.h5 --out run --vibration-frequency 50 --vibration-peak-acceleration 2 --vibration-stop 0
 expect_error '--vibration-sweep-to 0 Hz' evacuate --scene scene.h5 --out run --vibration-frequency 50 --vibration-peak-acceleration 2 --vibration-sweep-to 0
 expect_error 'per cycle; at least 100 are needed' evacuate --scene scene.h5 --out run --vibration-frequency 20000 --vibration-peak-acceleration 1
+proto rate 'rotation_rate = "fast"';          expect_error 'protocol.rotation_rate must be a number' pack --config rate.toml --out s.h5
+proto raxis $'rotation_rate = 10\nrotation_axis = "[0x1]"'; expect_error 'protocol.rotation_axis = "[0x1]" is not a direction' pack --config raxis.toml --out s.h5
+proto taxis $'tilt = [[0.001, 10]]\ntilt_axis = [0, 0, 0]'; expect_error 'protocol.tilt_axis' pack --config taxis.toml --out s.h5
+proto tilt_form 'tilt = [0.001, 10]';          expect_error 'protocol.tilt must be a list of [time (s), angle (degrees)] pairs' pack --config tilt_form.toml --out s.h5
+proto tilt_order 'tilt = [[0.002, 10], [0.001, 20]]'; expect_error 'protocol.tilt key 2 at 0.001 s is not allowed' pack --config tilt_order.toml --out s.h5
+proto tilt_late 'tilt = [[100, 10]]';          expect_error 'protocol.tilt key 1 at 100 s is not allowed' pack --config tilt_late.toml --out s.h5
+proto tilt_angle 'tilt = [[0.001, 1e9]]';      expect_error 'protocol.tilt key 1 angle 1e+09 degrees' pack --config tilt_angle.toml --out s.h5
+proto ramp 'tilt = [[0.00005, 10]]';           expect_error 'a tilt ramp of 5e-05 s spans' evacuate --scene scene.h5 --config ramp.toml --out run
+expect_error '--rotation-rate nan rpm' evacuate --scene scene.h5 --out run --rotation-rate nan
+expect_error '--rotation-axis = "[1]" is not a direction' evacuate --scene scene.h5 --out run --rotation-rate 10 --rotation-axis '[1]'
+expect_error '--tilt-axis = "[abc]" is not a direction' evacuate --scene scene.h5 --out run --tilt 0.001:10 --tilt-axis '[abc]'
+expect_error '--tilt = "0.001" is not a tilt schedule' evacuate --scene scene.h5 --out run --tilt 0.001
+expect_error 'need --rotation-rate or --tilt' evacuate --scene scene.h5 --out run --rotation-axis '[001]'
+expect_error 'impacts at' evacuate --scene scene.h5 --out run --rotation-rate 1e7
+expect_error 'export --liggghts does not write a rotating part' export --liggghts --scene scene.h5 --out lig --rotation-rate 10
 expect_error 'export --liggghts does not write a vibrated part' export --liggghts --scene scene.h5 --out lig --vibration-frequency 50 --vibration-peak-acceleration 2
 expect_error "cannot read scene config" pack --config nowhere.toml --out s.h5
 expect_error "does not exist" pack --config "$good" --out nowhere/s.h5

@@ -189,7 +189,7 @@ TEST(Lanes, EveryLaneGivesTheBitsOfItsContactComputedAlone) {
 }
 
 // A run of 600 steps against one saved at step 300 and restored on one thread.
-void expect_restart_identical(const Vibration& vibration, const std::string& name) {
+void expect_restart_identical(const Vibration& vibration, const std::string& name, const Rotation& rotation = {}) {
   const Scene scene = rain(true);
   SimulationConfig config;
   config.material = paper_material(35e3);
@@ -198,6 +198,8 @@ void expect_restart_identical(const Vibration& vibration, const std::string& nam
   config.reorder_every = 3;  // storage re-sorts often, so the restart must carry that too
   config.threads = 2;
   config.vibration = vibration;
+  config.rotation = rotation;
+  if (rotation.active()) config.removal_box = RemovalBox{Vec3(0.5 * kRadius, -0.5e-3, -0.5e-3), Vec3(1.5e-3, 1.5e-3, 1.5e-3)};
   const auto path = scratch_dir(name) / "run.ckpt";
 
   Simulation straight(scene.init, config, scene.walls);
@@ -229,6 +231,17 @@ TEST(Checkpoint, ARestoredRunContinuesBitForBitInTheMiddleOfAVibrationSweep) {
   v.start = 20e-6;
   v.stop = 500e-6;
   expect_restart_identical(v, "checkpoint_vibration");
+}
+
+TEST(Checkpoint, ARestoredRunContinuesBitForBitInTheMiddleOfATiltRampOfASpinningPart) {
+  // Saved at 300 µs, halfway up a 2° tilt about [100] from 100 to 500 µs, in a part spinning
+  // at 600 rpm about [011].
+  Rotation r;
+  r.centre = Vec3(0.5e-3, 0.5e-3, 0.3e-3);
+  r.spin_axis = Vec3(0, 1, 1).normalized();
+  r.spin_rate = 600.0 * 2.0 * std::numbers::pi / 60.0;
+  r.tilt = {{100e-6, 0.0}, {500e-6, 2.0 * std::numbers::pi / 180.0}};
+  expect_restart_identical(Vibration{}, "checkpoint_rotation", r);
 }
 
 TEST(Checkpoint, ARestartWithOtherWallsOrAForeignFileIsRefused) {

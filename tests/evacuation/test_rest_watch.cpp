@@ -81,5 +81,18 @@ TEST(RestWatch, WhileThePartVibratesThePowderCountsAsMoving) {
   EXPECT_LT(many[k - 1].t_norm, end + kRestStretch - 1e-12);
 }
 
+TEST(RestWatch, ARotatingPartIsNotAtRestBeforeItsLastTiltNorEverWhileItSpins) {
+  packing::SceneConfig c;
+  c.shell.cell_size = 1.35e-3;
+  c.protocol.tilt = {{0.01, 90.0}, {0.03, 90.0}};  // the last key at 0.03 s, t* 1.81
+  const auto many = rows(std::vector<std::pair<std::int64_t, double>>(40, {100, 0.0}));
+  const double end = 0.03 / std::sqrt(2.0 * c.shell.cell_size / 9.81);
+  const std::size_t k = first_rest_row(many, rest_watch_for(c));
+  EXPECT_GE(many[k].t_norm, end + kRestStretch - 1e-12);
+  EXPECT_LT(many[k - 1].t_norm, end + kRestStretch - 1e-12);
+  c.protocol.rotation_rate = 10.0;
+  EXPECT_EQ(first_rest_row(many, rest_watch_for(c)), many.size());
+}
+
 }  // namespace
 }  // namespace tpms::evacuation

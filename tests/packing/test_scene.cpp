@@ -73,6 +73,32 @@ TEST(SceneConfig, AProtocolIsResolvedWrittenAndReadBackExactly) {
   EXPECT_EQ(back.protocol.up, c.protocol.up);
 }
 
+TEST(SceneConfig, ARotationProgrammeIsResolvedWrittenAndReadBackExactly) {
+  const std::string base = to_toml(read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes/test_small.toml"));
+  std::string text = base;
+  text.replace(text.find("[protocol]"), std::string::npos,
+               "[protocol]\nup = \"[011]\"\nrotation_rate = 120\ntilt_axis = [1, 0, 0]\n"
+               "tilt = [[0.0005, 90], [0.001, 90.0], [0.0015, -45.5]]\n");
+  const SceneConfig c = parse_scene_config(text, "rotation");
+  EXPECT_TRUE(c.protocol.rotates());
+  const dem::Rotation r = resolved_rotation(c);
+  EXPECT_EQ(r.spin_axis, Vec3(0, 1, 1).normalized());  // along up unless given
+  EXPECT_NEAR(r.spin_rate, 120 * 2 * std::numbers::pi / 60, 1e-15);
+  ASSERT_EQ(r.tilt.size(), 3u);
+  EXPECT_NEAR(r.tilt[2].angle, -45.5 * std::numbers::pi / 180, 1e-15);
+  const surface::Box cube = surface::clip_box(c.shell);
+  EXPECT_EQ(r.centre, Vec3(0.5 * (cube.lo + cube.hi)));  // the cell's centre
+  const SceneConfig back = parse_scene_config(to_toml(c), "round trip");
+  EXPECT_EQ(back.protocol.tilt, c.protocol.tilt);
+  EXPECT_EQ(back.protocol.rotation_rate, c.protocol.rotation_rate);
+  EXPECT_EQ(resolved_rotation(back).spin_axis, r.spin_axis);
+  EXPECT_EQ(to_toml(parse_scene_config(to_toml(back), "again")), to_toml(back));
+  // The text form of the command line gives the same keys.
+  EXPECT_EQ(parse_tilt("0.0005:90,0.001:90.0,0.0015:-45.5", "--tilt"), c.protocol.tilt);
+  EXPECT_THROW(parse_tilt("0.002:90,", "--tilt"), Error);
+  EXPECT_THROW(parse_tilt("0.002;90", "--tilt"), Error);
+}
+
 TEST(Scene, WrittenAndReadBackExactly) {
   SceneConfig c = read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes/test_small.toml");
   const Scene s = make_scene(c, "test");
