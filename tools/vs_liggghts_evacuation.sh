@@ -9,6 +9,8 @@
 #                 config argument is not read)
 #   KC, CAP, STEPS, OUTPUT_EVERY   k_c (kJ/m^3), Coulomb cap (repulsive | net), steps and
 #                 steps between outputs for both codes (default: the scene's)
+#   PROTOCOL      de-powdering options for both codes, e.g. "--vibration-frequency 200
+#                 --vibration-peak-acceleration 2" (export --liggghts writes what LIGGGHTS can run)
 #   NP            LIGGGHTS MPI processes (default 1)
 #   SDF           0: no --wall sdf run
 #   MAX_PP        the exit status is 1 when particles and LIGGGHTS differ by more (default 3)
@@ -28,6 +30,8 @@ run_options=()
 [[ -n ${CAP:-} ]] && run_options+=(--coulomb-cap "$CAP")
 [[ -n ${STEPS:-} ]] && run_options+=(--steps "$STEPS")
 [[ -n ${OUTPUT_EVERY:-} ]] && run_options+=(--output-every "$OUTPUT_EVERY")
+# Word-split on purpose: PROTOCOL is a list of options.
+[[ -n ${PROTOCOL:-} ]] && read -r -a protocol_options <<< "$PROTOCOL" && run_options+=("${protocol_options[@]}")
 scene=$work/scene.h5
 if [[ -n ${SCENE:-} ]]; then
   [[ -f $SCENE ]] || { echo "SCENE=$SCENE: no such scene file" >&2; exit 1; }

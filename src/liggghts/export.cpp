@@ -1,5 +1,7 @@
 #include "liggghts/export.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -9,10 +11,16 @@
 #include "liggghts/data_file.hpp"
 
 namespace tpms::liggghts {
+namespace {
+// The largest divisor of n that is at most most.
+std::int64_t divisor_up_to(std::int64_t n, std::int64_t most) {
+  for (std::int64_t d = std::min(n, most); d > 1; --d)
+    if (n % d == 0) return d;
+  return 1;
+}
+}  // namespace
+
 void check_exportable(const packing::SceneConfig& c) {
-  if (c.protocol.vibrates())
-    throw Error("export --liggghts does not write a vibrated part yet ([protocol] vibration_*, --vibration-*); "
-                "the build orientation (up) it does");
   if (c.protocol.rotates())
     throw Error("export --liggghts does not write a rotating part ([protocol] rotation_rate / tilt, --rotation-rate, "
                 "--tilt): LIGGGHTS would need every wall sphere moved by fix move rotate about a moving axis");
@@ -22,10 +30,14 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
                      const std::filesystem::path& dir) {
   check_exportable(c);
   const surface::Box cube = surface::clip_box(c.shell);
+  const dem::Vibration vib = packing::resolved_vibration(c);
   liggghts::LammpsData data;
   data.density = c.material.density;
-  data.box_lo = cube.lo;
-  data.box_hi = cube.hi;
+  // A vibrated cube moves up to 2A along ê: LIGGGHTS' box holds its whole stroke, and the
+  // powder that leaves the moving cube is deleted by the script instead of by the box.
+  const double margin = vib.active() ? 2.0 * vib.amplitude + c.diameter : 0.0;
+  data.box_lo = cube.lo - Vec3::Constant(margin);
+  data.box_hi = cube.hi + Vec3::Constant(margin);
   for (std::size_t i = 0; i < scene.x.size(); ++i) {
     dem::ParticleInit p{scene.id[i], scene.x[i], scene.radius[i], scene.role[i] == packing::Role::Wall};
     if (!scene.v.empty()) p.v = scene.v[i], p.omega = scene.omega[i];
@@ -75,11 +87,69 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
     << exact(0.0 - c.protocol.up.y()) << " " << exact(0.0 - c.protocol.up.z()) << "\n"
     << "group wall type " << kStudyTypes.frozen << "\ngroup powder type " << kStudyTypes.mobile << "\n"
     << "fix freeze wall freeze\nfix integr powder nve/sphere\n"
-    << "variable s equal step\nvariable n equal count(powder)\n"
-    << "fix retention all print " << c.run.output_every << " \"${s} ${n}\" file retention_liggghts.txt screen no\n"
-    << "thermo " << c.run.output_every << "\nthermo_style custom step atoms ke cpu\n"
-    << "thermo_modify lost ignore norm no\n"
-    << "run " << c.run.steps << "\n";
+    << "variable s equal step\n";
+  if (!vib.active()) {
+    s << "variable n equal count(powder)\n"
+      << "fix retention all print " << c.run.output_every << " \"${s} ${n}\" file retention_liggghts.txt screen no\n"
+      << "thermo " << c.run.output_every << "\nthermo_style custom step atoms ke cpu\n"
+      << "thermo_modify lost ignore norm no\n"
+      << "run " << c.run.steps << "\n";
+  } else {
+    // The part's stroke u = A (1 − cos φ) ê, φ = 2π (f₀τ + ½kτ²), τ = t − t₀, on [t₀, t_end]
+    // (docs/PHYSICS.md section 7), and its velocity u̇ = A φ̇ sin φ ê: the wall spheres follow it
+    // (fix move variable), and the cube, the removal box, moves with them. fix move sets the
+    // wall's position at the step's time t and its velocity, which the contact law reads, at
+    // t − Δt/2: the powder's velocities it reads are half-step ones (velocity Verlet), so the
+    // relative velocity at a wall contact is the one tpms_dem has in the part's frame. With
+    // u̇(t) instead it would be off by Δt/2·ü (PHYSICS.md section 7).
+    const double k = vib.sweep_rate();
+    const auto component = [&](const char* name, const std::string& of, double e) {
+      s << "variable " << name << " equal " << exact(e) << "*v_" << of << "\n";
+    };
+    const auto stroke = [&](const std::string& at, const std::string& tag) {
+      s << "variable on" << tag << " equal (" << at << ">=" << exact(vib.start) << ")*(" << at
+        << "<=" << exact(vib.end()) << ")\n"
+        << "variable tau" << tag << " equal (" << at << "-" << exact(vib.start) << ")*v_on" << tag << "\n"
+        << "variable ph" << tag << " equal 2*PI*(" << exact(vib.frequency) << "*v_tau" << tag << "+"
+        << exact(0.5 * k) << "*v_tau" << tag << "*v_tau" << tag << ")\n";
+    };
+    s << "# The part vibrates (docs/PHYSICS.md section 7): the wall spheres follow its stroke, and the\n"
+      << "# powder that leaves the moving cube is deleted every few steps and not counted before.\n"
+      << "# The wall's velocity is taken half a step back, as the powder's velocities are.\n";
+    stroke("step*" + exact(c.run.time_step), "");
+    stroke("(step-0.5)*" + exact(c.run.time_step), "h");
+    s << "variable u equal " << exact(vib.amplitude) << "*(1-cos(v_ph))*v_on\n"
+      << "variable du equal " << exact(vib.amplitude) << "*2*PI*(" << exact(vib.frequency) << "+" << exact(k)
+      << "*v_tauh)*sin(v_phh)*v_onh\n";
+    component("ux", "u", vib.direction.x());
+    component("uy", "u", vib.direction.y());
+    component("uz", "u", vib.direction.z());
+    component("wx", "du", vib.direction.x());
+    component("wy", "du", vib.direction.y());
+    component("wz", "du", vib.direction.z());
+    const auto block = [&] {
+      return exact(cube.lo.x()) + " " + exact(cube.hi.x()) + " " + exact(cube.lo.y()) + " " + exact(cube.hi.y()) +
+             " " + exact(cube.lo.z()) + " " + exact(cube.hi.z());
+    };
+    const std::int64_t segment = divisor_up_to(c.run.output_every, 200);
+    s << "fix shake wall move variable v_ux v_uy v_uz v_wx v_wy v_wz\n"
+      << "region cube block " << block() << " move v_ux v_uy v_uz units box\n"
+      << "region outside block " << block() << " side out move v_ux v_uy v_uz units box\n"
+      << "variable n equal count(powder,cube)\n"
+      << "fix retention all print " << c.run.output_every << " \"${s} ${n}\" file retention_liggghts.txt screen no\n"
+      << "thermo " << c.run.output_every << "\nthermo_style custom step atoms ke cpu\n"
+      << "thermo_modify lost ignore norm no\n"
+      << "# A run's set-up evaluates the forces anew (with full-step velocities): only a segment after a\n"
+      << "# deletion needs it.\n"
+      << "variable gone equal count(powder,outside)\n"
+      << "run 0\n"
+      << "variable k loop " << c.run.steps / segment << "\n"
+      << "label segment\n"
+      << "if \"${gone} > 0\" then \"delete_atoms region outside compress no\" \"run " << segment
+      << "\" else \"run " << segment << " pre no post no\"\n"
+      << "next k\njump SELF segment\n";
+    if (c.run.steps % segment) s << "run " << c.run.steps % segment << "\n";
+  }
   const std::string script = s.str();
   write_text_atomically(dir / "in.evacuate", script);
 }

@@ -16,8 +16,10 @@ inline constexpr liggghts::LammpsWriteTypes kStudyTypes{2, 1};
 
 // Writes dir/data.liggghts and dir/in.evacuate (dir must exist). The script uses the config
 // given (overrides applied), which may differ from the scene's in [run], cohesion and the
-// build orientation ([protocol] up: LIGGGHTS' gravity vector). A vibrated part is refused.
-// Throws Error for what the export cannot write (a vibrated part), before anything is written.
+// protocol: the build orientation ([protocol] up: LIGGGHTS' gravity vector) and a vibration
+// (the wall spheres moved by fix move variable, the cube by a moving region, the powder that
+// leaves it deleted every few steps). A rotating part is refused.
+// Throws Error for what the export cannot write (a rotating part), before anything is written.
 void check_exportable(const packing::SceneConfig& config);
 void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& config,
                      const std::filesystem::path& dir);

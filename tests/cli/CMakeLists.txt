@@ -27,6 +27,9 @@ set_tests_properties(tpms_dem_cost_switches_change_no_bit PROPERTIES TIMEOUT 300
 add_test(NAME liggghts_follows_the_exported_case_with_either_cap
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_follows_export.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
 set_tests_properties(liggghts_follows_the_exported_case_with_either_cap PROPERTIES TIMEOUT 300)
+add_test(NAME liggghts_follows_the_exported_vibrated_case
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_follows_vibrated_export.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(liggghts_follows_the_exported_vibrated_case PROPERTIES TIMEOUT 300)
 add_test(NAME installed_tools_run_from_path
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(installed_tools_run_from_path PROPERTIES TIMEOUT 300)

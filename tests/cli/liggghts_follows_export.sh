@@ -28,22 +28,11 @@ for cap in repulsive net; do
   grep -q "\"coulomb_cap\": \"$cap\"" "run_$cap/summary.json" || fail "summary.json does not give the $cap cap"
   grep -q "^coulomb_cap = \"$cap\"" "run_$cap/config.toml" || fail "config.toml does not give the $cap cap"
 done
-/usr/bin/python3 - "$steps" <<'PY' || fail "positions"
-import sys, h5py, numpy as np
-steps = int(sys.argv[1])
-def liggghts(cap):
-    frame = open(f"lig_{cap}/dump.end").read().split("ITEM: ATOMS")[-1].split("\n")[1:]
-    return {int(w[0]): np.array([float(v) for v in w[1:4]]) for w in (l.split() for l in frame) if len(w) == 4}
-def engine(cap):
-    with h5py.File(f"run_{cap}/snapshots/step_{steps:09d}.h5") as f:
-        return dict(zip(f["id"][:].tolist(), f["x"][:]))
-d = 45e-6
-# A sphere whose centre left the cell is gone from tpms_dem at once and from LIGGGHTS at its
-# next neighbour rebuild: compare the spheres both still have.
-def deviation(a, b):
-    common = a.keys() & b.keys()
-    assert len(common) >= len(a) - 5 and len(common) >= len(b) - 5, "different spheres present"
-    return max(np.linalg.norm(a[k] - b[k]) for k in common) / d
+/usr/bin/python3 - "$steps" "$(dirname "$(realpath "$0")")" <<'PY' || fail "positions"
+import sys
+sys.path.insert(0, sys.argv[2])
+from final_positions import cases, deviation
+liggghts, engine = cases(int(sys.argv[1]))
 ok = True
 for cap, other in (("repulsive", "net"), ("net", "repulsive")):
     same, crossed = deviation(engine(cap), liggghts(cap)), deviation(engine(cap), liggghts(other))

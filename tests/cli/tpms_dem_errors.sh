@@ -75,7 +75,6 @@ expect_error '--tilt = "0.001" is not a tilt schedule' evacuate --scene scene.h5
 expect_error 'need --rotation-rate or --tilt' evacuate --scene scene.h5 --out run --rotation-axis '[001]'
 expect_error 'impacts at' evacuate --scene scene.h5 --out run --rotation-rate 1e7
 expect_error 'export --liggghts does not write a rotating part' export --liggghts --scene scene.h5 --out lig --rotation-rate 10
-expect_error 'export --liggghts does not write a vibrated part' export --liggghts --scene scene.h5 --out lig --vibration-frequency 50 --vibration-peak-acceleration 2
 expect_error "cannot read scene config" pack --config nowhere.toml --out s.h5
 expect_error "does not exist" pack --config "$good" --out nowhere/s.h5
 echo "not hdf5" > fake.h5
