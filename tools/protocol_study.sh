@@ -4,17 +4,24 @@
 #   1. build orientation: up = [001], [011], [111] at k_c = 0 and 35 kJ/m³;
 #   2. vibration map of the jammed cohesive cell (k_c = 35): peak acceleration 0.5, 1, 2, 5,
 #      10 g × 50, 200, 1000 Hz along up = [001], shaken from t = 0 to VIB_STOP (default 0.05 s,
-#      t* ≈ 3.0), then left to rest (the run ends at rest, or at t* = 8.25).
+#      t* ≈ 3.0), then left to rest (the run ends at rest, or at t* = 8.25);
+#   3. rotation programmes of the jammed cohesive cell (k_c = 35) over ROT_STEPS steps (default
+#      400 000, 0.4 s): a slow flip about [100] to 180° by 0.3 s; a two-axis programme (tilted
+#      to 90° about [100] by 0.1 s, held, while the part spins at 150 rpm about its up); the
+#      same with a 2 g, 200 Hz vibration along up; the 2 g vibration alone over 0.4 s; and a
+#      spin about [100] (across gravity) at 1000 and 3000 rpm, whose centrifugal acceleration
+#      at the cube's faces and edges is 0.75–1.07 g and 6.8–9.6 g.
 # Each run is skipped when its summary.json exists, so the study resumes where it stopped.
 # Writes $OUT/protocols.csv (one row per run), $OUT/orientation.png (retention curves) and
 # $OUT/vibration_map.png (final retention over acceleration × frequency).
-# Environment: OUT (default out/protocols), THREADS (default 2), VIB_STOP (s).
+# Environment: OUT (default out/protocols), THREADS (default 2), VIB_STOP (s), ROT_STEPS.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=$root/build/tools/tpms_dem
 out=$(realpath -m "${OUT:-$root/out/protocols}")
 threads=${THREADS:-2}
 vib_stop=${VIB_STOP:-0.05}
+rot_steps=${ROT_STEPS:-400000}
 [ -x "$bin" ] || { echo "protocol_study.sh: no $bin (tools/build.sh first)" >&2; exit 1; }
 mkdir -p "$out"
 scene=$out/default.h5
@@ -39,6 +46,12 @@ for f in 50 200 1000; do
     run "vib_f${f}_g${g}" --kc 35 --vibration-frequency "$f" --vibration-peak-acceleration "$g" --vibration-stop "$vib_stop"
   done
 done
+shake=(--vibration-frequency 200 --vibration-peak-acceleration 2)
+run rot_flip --kc 35 --steps "$rot_steps" --tilt-axis '[100]' --tilt 0.3:180
+run rot_twoaxis --kc 35 --steps "$rot_steps" --tilt-axis '[100]' --tilt 0.1:90 --rotation-rate 150
+run rot_twoaxis_vib --kc 35 --steps "$rot_steps" --tilt-axis '[100]' --tilt 0.1:90 --rotation-rate 150 "${shake[@]}"
+run rot_vib_only --kc 35 --steps "$rot_steps" "${shake[@]}"
+for rpm in 1000 3000; do run "rot_spin$rpm" --kc 35 --steps "$rot_steps" --rotation-axis '[100]' --rotation-rate "$rpm"; done
 
 /usr/bin/python3 - "$out" "$root" <<'PY'
 import csv, json, os, subprocess, sys
@@ -51,9 +64,13 @@ for name in sorted(os.listdir(out)):
     s = json.load(open(s_path))
     p = s["protocol"]
     v = p["vibration"] or {}
+    r = p.get("rotation") or {}
     rows.append({"run": name, "kc_kJ_per_m3": s["cohesion_kJ_per_m3"], "up": " ".join(f"{x:.4f}" for x in p["up"]),
                  "frequency_hz": v.get("frequency_hz", 0), "peak_acceleration_g": v.get("peak_acceleration_g", 0),
                  "amplitude_um": 1e6 * v.get("amplitude_m", 0), "vibration_end_s": v.get("end_s", 0),
+                 "rotation_rpm": r.get("rate_rpm", 0),
+                 "tilt_s_deg": " ".join(f"{t:g}:{a:g}" for t, a in r.get("tilt_s_deg", [])),
+                 "particle_steps_per_s": s["particle_steps_per_s"],
                  "final_retention_percent": s["final_retention_percent"], "t_norm_end": s["t_norm_end"],
                  "stopped_at_rest": s["stopped_at_rest"],
                  "wall_s": float(open(os.path.join(out, name + ".seconds")).read())})
@@ -66,6 +83,11 @@ for r in rows:
 orient = [os.path.join(out, r["run"]) for r in rows if r["run"].startswith("up")]
 subprocess.run(["/usr/bin/python3", os.path.join(root, "tools/figures.py"), "retention", *orient,
                 "--labels", *[os.path.basename(o) for o in orient], "--out", os.path.join(out, "orientation.png")], check=True)
+turned = [os.path.join(out, r["run"]) for r in rows if r["run"].startswith("rot")]
+if turned:
+    subprocess.run(["/usr/bin/python3", os.path.join(root, "tools/figures.py"), "retention", *turned,
+                    "--labels", *[os.path.basename(o) for o in turned], "--out", os.path.join(out, "rotation.png")],
+                   check=True)
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
