@@ -10,7 +10,9 @@
 #      to 90° about [100] by 0.1 s, held, while the part spins at 150 rpm about its up); the
 #      same with a 2 g, 200 Hz vibration along up; the 2 g vibration alone over 0.4 s; and a
 #      spin about [100] (across gravity) at 1000 and 3000 rpm, whose centrifugal acceleration
-#      at the cube's faces and edges is 0.75–1.07 g and 6.8–9.6 g.
+#      at the cube's faces and edges is 0.75–1.07 g and 6.8–9.6 g;
+#   4. build orientation of the 50 d_p Gyroid (data/scenes/gyroid_L50.toml, packed once):
+#      up = [001], [011], [111] at k_c = 0 and 35 (runs g50_up*).
 # Each run is skipped when its summary.json exists, so the study resumes where it stopped.
 # Writes $OUT/protocols.csv (one row per run), $OUT/orientation.png (retention curves) and
 # $OUT/vibration_map.png (final retention over acceleration × frequency).
@@ -24,10 +26,15 @@ vib_stop=${VIB_STOP:-0.05}
 rot_steps=${ROT_STEPS:-400000}
 [ -x "$bin" ] || { echo "protocol_study.sh: no $bin (tools/build.sh first)" >&2; exit 1; }
 mkdir -p "$out"
+# packed NAME CONFIG: the scene $out/NAME.h5 of data/scenes/CONFIG.toml, packed once.
+packed() {
+  [ -f "$out/$1.h5" ] || { "$bin" pack --config "$root/data/scenes/$2.toml" --out "$out/$1.tmp.h5" > "$out/pack_$1.log" &&
+    mv "$out/$1.tmp.h5" "$out/$1.h5"; }
+}
+packed default default
 scene=$out/default.h5
-[ -f "$scene" ] || { "$bin" pack --config "$root/data/scenes/default.toml" --out "$scene.tmp.h5" > "$out/pack.log" && mv "$scene.tmp.h5" "$scene"; }
 
-# run NAME ARGS...: one evacuation of the scene into $out/NAME, its wall time in NAME.seconds.
+# run NAME ARGS...: one evacuation of $scene into $out/NAME, its wall time in NAME.seconds.
 run() {
   local name=$1; shift
   [ -f "$out/$name/summary.json" ] && return 0
@@ -52,6 +59,11 @@ run rot_twoaxis --kc 35 --steps "$rot_steps" --tilt-axis '[100]' --tilt 0.1:90 -
 run rot_twoaxis_vib --kc 35 --steps "$rot_steps" --tilt-axis '[100]' --tilt 0.1:90 --rotation-rate 150 "${shake[@]}"
 run rot_vib_only --kc 35 --steps "$rot_steps" "${shake[@]}"
 for rpm in 1000 3000; do run "rot_spin$rpm" --kc 35 --steps "$rot_steps" --rotation-axis '[100]' --rotation-rate "$rpm"; done
+packed gyroid_L50 gyroid_L50
+scene=$out/gyroid_L50.h5
+for kc in 0 35; do
+  for up in 001 011 111; do run "g50_up${up}_kc${kc}" --kc "$kc" --up "[$up]"; done
+done
 
 /usr/bin/python3 - "$out" "$root" <<'PY'
 import csv, json, os, subprocess, sys
@@ -65,7 +77,8 @@ for name in sorted(os.listdir(out)):
     p = s["protocol"]
     v = p["vibration"] or {}
     r = p.get("rotation") or {}
-    rows.append({"run": name, "kc_kJ_per_m3": s["cohesion_kJ_per_m3"], "up": " ".join(f"{x:.4f}" for x in p["up"]),
+    rows.append({"run": name, "type": s["type"], "cell_size_mm": 1e3 * s["cell_size_m"],
+                 "kc_kJ_per_m3": s["cohesion_kJ_per_m3"], "up": " ".join(f"{x:.4f}" for x in p["up"]),
                  "frequency_hz": v.get("frequency_hz", 0), "peak_acceleration_g": v.get("peak_acceleration_g", 0),
                  "amplitude_um": 1e6 * v.get("amplitude_m", 0), "vibration_end_s": v.get("end_s", 0),
                  "rotation_rpm": r.get("rate_rpm", 0),
@@ -80,14 +93,15 @@ with open(os.path.join(out, "protocols.csv"), "w", newline="") as f:
     w.writerows(rows)
 for r in rows:
     print(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in r.items()))
-orient = [os.path.join(out, r["run"]) for r in rows if r["run"].startswith("up")]
-subprocess.run(["/usr/bin/python3", os.path.join(root, "tools/figures.py"), "retention", *orient,
-                "--labels", *[os.path.basename(o) for o in orient], "--out", os.path.join(out, "orientation.png")], check=True)
-turned = [os.path.join(out, r["run"]) for r in rows if r["run"].startswith("rot")]
-if turned:
-    subprocess.run(["/usr/bin/python3", os.path.join(root, "tools/figures.py"), "retention", *turned,
-                    "--labels", *[os.path.basename(o) for o in turned], "--out", os.path.join(out, "rotation.png")],
-                   check=True)
+def curves(prefix, figure):
+    runs = [os.path.join(out, r["run"]) for r in rows if r["run"].startswith(prefix)]
+    if runs:
+        subprocess.run(["/usr/bin/python3", os.path.join(root, "tools/figures.py"), "retention", *runs,
+                        "--labels", *[os.path.basename(o) for o in runs], "--out", os.path.join(out, figure)],
+                       check=True)
+curves("up", "orientation.png")
+curves("rot", "rotation.png")
+curves("g50_up", "orientation_gyroid_L50.png")
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
