@@ -49,15 +49,23 @@ Vec3 Rotation::angular_velocity(double t) const {
 }
 
 namespace {
+// Calls f(a, b) for every ramp, each pair of keys in turn from the implicit (0 s, 0 rad) on
+// (none before a first key at t = 0).
+template <class F>
+void each_ramp(const std::vector<TiltKey>& keys, F f) {
+  TiltKey before{0.0, 0.0};
+  for (const TiltKey& k : keys) {
+    if (k.time > before.time) f(before, k);
+    before = k;
+  }
+}
+
 // The largest |Δθ|/Δt^power over the ramps.
 double steepest(const std::vector<TiltKey>& keys, int power) {
   double most = 0.0;
-  TiltKey before{0.0, 0.0};
-  for (const TiltKey& k : keys) {
-    if (k.time > before.time)
-      most = std::max(most, std::abs(k.angle - before.angle) / std::pow(k.time - before.time, power));
-    before = k;
-  }
+  each_ramp(keys, [&](const TiltKey& a, const TiltKey& b) {
+    most = std::max(most, std::abs(b.angle - a.angle) / std::pow(b.time - a.time, power));
+  });
   return most;
 }
 }  // namespace
@@ -75,11 +83,9 @@ double Rotation::moves_until() const {
 
 double Rotation::shortest_ramp() const {
   double shortest = std::numeric_limits<double>::infinity();
-  TiltKey before{0.0, 0.0};
-  for (const TiltKey& k : tilt) {
-    if (k.time > before.time && k.angle != before.angle) shortest = std::min(shortest, k.time - before.time);
-    before = k;
-  }
+  each_ramp(tilt, [&](const TiltKey& a, const TiltKey& b) {
+    if (b.angle != a.angle) shortest = std::min(shortest, b.time - a.time);
+  });
   return shortest;
 }
 

@@ -47,12 +47,32 @@ double hertz_contact_time(const Material& m, double radius, double speed) {
   return 2.868 * std::pow(meff * meff / (reff * e_star * e_star * speed), 0.2);
 }
 
+namespace {
+// How many steps a Hertz impact of two of the smallest spheres at `speed` lasts (infinity
+// without one).
+double impact_steps(const Material& m, double min_radius, double speed, double dt) {
+  return speed > 0.0 ? hertz_contact_time(m, min_radius, speed) / dt : std::numeric_limits<double>::infinity();
+}
+
+// The warning for a motion of the part near what the time step resolves (empty when it is
+// not): `smooth` steps in its fastest smooth change (a cycle, a tilt ramp), named by `per`.
+std::string near_limits(const char* motion, double smooth, const char* per, double impact, double per_impact) {
+  if (smooth >= kWarnStepsPerCycle && per_impact >= kWarnStepsPerImpact) return {};
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "warning: the %s is near what the time step resolves: %.3g steps %s (warned below %.0f), "
+                "impacts at %.3g m/s last %.3g steps (warned below %.0f)",
+                motion, smooth, per, kWarnStepsPerCycle, impact, per_impact, kWarnStepsPerImpact);
+  return text;
+}
+}  // namespace
+
 void check_vibration(double dt, const Material& m, double min_radius, const Vibration& v, std::string& warning) {
   warning.clear();
   const double f_max = v.max_frequency();
   const double per_cycle = 1.0 / (f_max * dt);
   const double impact = 2.0 * v.peak_speed();
-  const double per_impact = hertz_contact_time(m, min_radius, impact) / dt;
+  const double per_impact = impact_steps(m, min_radius, impact, dt);
   char text[400];
   if (per_cycle < kMinStepsPerCycle) {
     std::snprintf(text, sizeof text,
@@ -69,13 +89,7 @@ void check_vibration(double dt, const Material& m, double min_radius, const Vibr
                   v.peak_speed(), v.amplitude * 1e6, f_max, impact, per_impact, dt * 1e6, kMinStepsPerImpact);
     throw Error(text);
   }
-  if (per_cycle < kWarnStepsPerCycle || per_impact < kWarnStepsPerImpact) {
-    std::snprintf(text, sizeof text,
-                  "warning: the vibration is near what the time step resolves: %.3g steps per cycle (warned "
-                  "below %.0f), impacts at %.3g m/s last %.3g steps (warned below %.0f)",
-                  per_cycle, kWarnStepsPerCycle, impact, per_impact, kWarnStepsPerImpact);
-    warning = text;
-  }
+  warning = near_limits("vibration", per_cycle, "per cycle", impact, per_impact);
 }
 
 void check_rotation(double dt, const Material& m, double min_radius, const Rotation& r, double reach,
@@ -83,8 +97,7 @@ void check_rotation(double dt, const Material& m, double min_radius, const Rotat
   warning.clear();
   const double per_ramp = r.shortest_ramp() / dt;
   const double impact = 2.0 * r.max_rate() * reach;
-  const double per_impact = impact > 0.0 ? hertz_contact_time(m, min_radius, impact) / dt
-                                        : std::numeric_limits<double>::infinity();
+  const double per_impact = impact_steps(m, min_radius, impact, dt);
   char text[400];
   if (per_ramp < kMinStepsPerCycle) {
     std::snprintf(text, sizeof text,
@@ -101,13 +114,7 @@ void check_rotation(double dt, const Material& m, double min_radius, const Rotat
                   r.max_rate(), reach * 1e3, r.max_rate() * reach, impact, per_impact, dt * 1e6, kMinStepsPerImpact);
     throw Error(text);
   }
-  if (per_ramp < kWarnStepsPerCycle || per_impact < kWarnStepsPerImpact) {
-    std::snprintf(text, sizeof text,
-                  "warning: the rotation is near what the time step resolves: %.3g steps in the shortest tilt "
-                  "ramp (warned below %.0f), impacts at %.3g m/s last %.3g steps (warned below %.0f)",
-                  per_ramp, kWarnStepsPerCycle, impact, per_impact, kWarnStepsPerImpact);
-    warning = text;
-  }
+  warning = near_limits("rotation", per_ramp, "in the shortest tilt ramp", impact, per_impact);
 }
 
 }  // namespace tpms::dem
