@@ -1,6 +1,6 @@
 // tpms_dem: pack a bed and carve it with a TPMS shell (a scene), run the evacuation, sweep
-// types × cohesion, export a scene to LIGGGHTS or import a LIGGGHTS data file as one, and
-// check the cohesive contact law.
+// types × cohesion, export a scene to LIGGGHTS, import a LIGGGHTS data file as a scene or a
+// LIGGGHTS run as a run directory, and check the cohesive contact law.
 #include <CLI/CLI.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,6 +33,7 @@
 #include "dem/simulation_config.hpp"
 #include "evacuation/scales.hpp"
 #include "liggghts/import.hpp"
+#include "liggghts/run_import.hpp"
 #include "packing/scene.hpp"
 
 namespace fs = std::filesystem;
@@ -386,8 +387,9 @@ int run_export(const std::string& scene_path, const std::string& out, const Over
   fs::create_directories(out, ec);
   if (ec) throw Error("cannot create '" + out + "': " + ec.message());
   liggghts::export_liggghts(scene, config, out);
-  std::printf("wrote %s/data.liggghts and %s/in.evacuate (run: cd %s && liggghts -in in.evacuate)\n",
-              out.c_str(), out.c_str(), out.c_str());
+  std::printf("wrote %s/data.liggghts and %s/in.evacuate (run: %s/run.sh [NP]; read back: tpms_dem import-run "
+              "--liggghts %s --out RUN_DIR)\n",
+              out.c_str(), out.c_str(), out.c_str(), out.c_str());
   return 0;
 }
 
@@ -476,6 +478,17 @@ int run_rest_check(const std::vector<std::string>& dirs) {
   return 0;
 }
 
+int run_import_run(const std::string& case_dir, const std::string& out) {
+  const liggghts::RunImport r = liggghts::import_liggghts_run(case_dir, out);
+  std::printf("read %s (LIGGGHTS on %d process%s): %zu outputs to step %lld, retention %.4f%%\n", case_dir.c_str(),
+              r.processes, r.processes == 1 ? "" : "es", r.outputs, static_cast<long long>(r.last_step),
+              r.final_retention);
+  if (!r.complete)
+    std::printf("note: the run stopped before the case's last step; %s has no summary.json\n", out.c_str());
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
+
 int run_contact_curve(const std::string& kcs, const std::string& config_path) {
   const packing::SceneConfig c =
       config_path.empty() ? packing::SceneConfig{} : packing::read_scene_config(config_path);
@@ -543,6 +556,11 @@ int main(int argc, char** argv) {
   imp->add_option("--config", config,
                   "scene config for the material, shell and run (default: the study's, the cell from the box)");
 
+  std::string case_dir;
+  CLI::App* imp_run = app.add_subcommand("import-run", "read a LIGGGHTS run of an exported case as a run directory");
+  imp_run->add_option("--liggghts", case_dir, "the case directory (export --liggghts), after ./run.sh")->required();
+  imp_run->add_option("--out", out, "run directory to create")->required();
+
   std::string curve_kcs = "10,20,25,30,35,37,38,39,40,45";
   CLI::App* curve = app.add_subcommand("contact-curve", "PHYSICS.md §2 check: equilibrium overlap and force against k_c");
   curve->add_option("--kc", curve_kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
@@ -568,6 +586,7 @@ int main(int argc, char** argv) {
     if (sweep->parsed()) return run_sweep(config, types, kcs, out, o, jobs, "/proc/self/exe", prov);
     if (exp->parsed()) return run_export(scene, out, o);
     if (imp->parsed()) return run_import(data_file, out, frozen_types, mobile_types, units, config, prov);
+    if (imp_run->parsed()) return run_import_run(case_dir, out);
     if (rest->parsed()) return run_rest_check(rest_dirs);
     return run_contact_curve(curve_kcs, config);
   });

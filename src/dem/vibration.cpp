@@ -28,6 +28,13 @@ Vec3 Vibration::displacement(double t) const {
   return amplitude * (1.0 - std::cos(kTwoPi * (frequency * tau + 0.5 * sweep_rate() * tau * tau))) * direction;
 }
 
+Vec3 Vibration::velocity(double t) const {
+  if (!active() || t < start || t > end()) return Vec3::Zero();
+  const double tau = t - start, k = sweep_rate();
+  const double phase = kTwoPi * (frequency * tau + 0.5 * k * tau * tau);
+  return amplitude * kTwoPi * (frequency + k * tau) * std::sin(phase) * direction;
+}
+
 Vec3 Vibration::acceleration(double t) const {
   if (!active() || t < start || t > end()) return Vec3::Zero();
   const double tau = t - start, k = sweep_rate();

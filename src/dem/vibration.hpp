@@ -25,8 +25,10 @@ struct Vibration {
   double sweep_rate() const { return (sweep_to - frequency) / (stop - start); }  // k (Hz/s)
   // t_end: the end of the cycle that t_stop falls in (t_stop itself when it ends one).
   double end() const;
-  // u(t), the part's displacement (m), and ü(t), its acceleration (m/s²).
+  // u(t), the part's displacement (m), u̇(t), its velocity (m/s), and ü(t), its acceleration
+  // (m/s²).
   Vec3 displacement(double t) const;
+  Vec3 velocity(double t) const;
   Vec3 acceleration(double t) const;
   // The highest frequency (Hz): max(f₀, f at the end), and bounds over the whole vibration:
   // the largest |ü| and |u̇|.

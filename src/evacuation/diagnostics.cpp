@@ -39,10 +39,10 @@ void write_histogram(std::FILE* f, const char* name, const Histogram& h) {
 
 }  // namespace
 
-PaperTimeRecord observe_paper_time(const dem::Simulation& sim, int index, const Scales& scales,
-                                   double diameter, const std::filesystem::path& dir) {
-  PaperTimeRecord r{index, sim.time() / scales.time(), sim.step_count(), 0.0, 0, 0};
-  const dem::Snapshot s = sim.snapshot();
+PaperTimeRecord observe_paper_time(const ObservedState& state, int index, const Scales& scales, double diameter,
+                                   double density, const std::filesystem::path& dir) {
+  PaperTimeRecord r{index, state.time / scales.time(), state.step, 0.0, 0, 0};
+  const dem::Snapshot& s = state.particles;
   const double v_scale = scales.velocity();
   for (std::size_t i = 0; i < s.id.size(); ++i)
     if (!s.frozen[i]) r.peak_speed = std::max(r.peak_speed, s.v[i].norm() / v_scale);
@@ -61,9 +61,8 @@ PaperTimeRecord observe_paper_time(const dem::Simulation& sim, int index, const 
   // δ/d_p linear in [0, 0.05), F/F_g logarithmic in [10⁻³, 10³).
   Histogram overlap{0.0, 0.05, false, std::vector<std::int64_t>(102, 0)};
   Histogram force{-3.0, 3.0, true, std::vector<std::int64_t>(122, 0)};
-  const double weight =
-      sim.config().material.density * M_PI / 6.0 * diameter * diameter * diameter * scales.gravity;
-  for (const dem::Contact& c : sim.contacts()) {
+  const double weight = density * M_PI / 6.0 * diameter * diameter * diameter * scales.gravity;
+  for (const dem::Contact& c : state.contacts) {
     ++r.contacts;
     overlap.add(c.overlap / diameter);
     force.add(c.force.norm() / weight);

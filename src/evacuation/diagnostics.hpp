@@ -26,10 +26,18 @@ struct PaperTimeRecord {
   std::size_t contacts;
 };
 
+// The state observed: the particles present and their touching contacts, at a step and time.
+struct ObservedState {
+  const dem::Snapshot& particles;
+  const std::vector<dem::Contact>& contacts;
+  std::int64_t step;
+  double time;  // s
+};
+
 // Writes slice_<index>.csv and histogram_<index>.csv into dir (atomically) and returns the
-// record. diameter is d_p of the monodisperse powder (F_g = ρ π d_p³/6 · g).
-PaperTimeRecord observe_paper_time(const dem::Simulation& sim, int index, const Scales& scales,
-                                   double diameter, const std::filesystem::path& dir);
+// record. diameter and density are those of the monodisperse powder (F_g = ρ π d_p³/6 · g).
+PaperTimeRecord observe_paper_time(const ObservedState& state, int index, const Scales& scales, double diameter,
+                                   double density, const std::filesystem::path& dir);
 
 // The record back from a slice file written earlier (resuming a run).
 PaperTimeRecord read_paper_time(const std::filesystem::path& dir, int index);

@@ -9,12 +9,9 @@
 #include <fstream>
 #include <optional>
 
-#include <nlohmann/json.hpp>
-
 #include "common/error.hpp"
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
-#include "common/units.hpp"
 #include "evacuation/diagnostics.hpp"
 #include "evacuation/evacuation_setup.hpp"
 #include "evacuation/leakage.hpp"
@@ -23,6 +20,7 @@
 #include "evacuation/retention.hpp"
 #include "evacuation/scales.hpp"
 #include "evacuation/snapshots.hpp"
+#include "evacuation/summary.hpp"
 
 namespace tpms::evacuation {
 namespace fs = std::filesystem;
@@ -72,7 +70,7 @@ class Run {
     wall_description_ = setup.wall_description;
     sim_.emplace(setup.particles, setup.config, setup.walls);
     initial_ = sim_->present_mobile_count();
-    write_wall(dir_, *sim_);
+    write_wall(dir_, sim_->snapshot());
     write_text_atomically(dir_ / "run_info.txt", "initial_trapped " + std::to_string(initial_) +
                                                      "\nsdf_start_contacts " + std::to_string(sdf_start_contacts_) +
                                                      "\nlevels " + exact(c2_) + " " + exact(c3_) + "\nwall " +
@@ -127,7 +125,8 @@ class Run {
                      s.kinetic_energy()});
     at_rest_ = rest_.observe(rows_.back());
     write_retention(dir_ / "retention.csv", rows_);
-    if (const std::size_t added = leaks_->look(s); added > 0) {
+    const dem::Snapshot now = s.snapshot();
+    if (const std::size_t added = leaks_->look(now); added > 0) {
       leaks_->save(dir_);
       std::fprintf(stderr,
                    "\ntpms_dem: warning: %zu more trapped particle(s) reached the far side of the shell by "
@@ -135,7 +134,7 @@ class Run {
                    "impacts, or around the wall's end along an open face of the cell\n",
                    added, rows_.back().t_norm, leaks_->ids().size(), (dir_ / "leaked_ids.txt").c_str());
     }
-    snapshots_.push_back(write_snapshot(dir_, s));
+    snapshots_.push_back(write_snapshot(dir_, now, s.step_count(), s.time()));
     write_snapshot_index(dir_, snapshots_);
   }
 
@@ -186,8 +185,13 @@ class Run {
       sim_->step(next - now);
       segment_particle_steps_ += present * static_cast<double>(next - now);
       for (int k = 0; k < static_cast<int>(kPaperTimes.size()); ++k)
-        if (paper_step(k) == next)
-          paper_.push_back(observe_paper_time(*sim_, k + 1, scales_, config_.diameter, dir_ / "paper_times"));
+        if (paper_step(k) == next) {
+          const dem::Snapshot particles = sim_->snapshot();
+          const std::vector<dem::Contact> contacts = sim_->contacts();
+          paper_.push_back(observe_paper_time({particles, contacts, sim_->step_count(), sim_->time()}, k + 1,
+                                              scales_, config_.diameter, config_.material.density,
+                                              dir_ / "paper_times"));
+        }
       if (next % every == 0 || next == total) output();
       const double rate = segment_particle_steps_ / std::max(1e-9, segment_seconds());
       char text[160];
@@ -230,74 +234,21 @@ class Run {
 
   void write_summary() {
     const Totals t = totals_now();
-    const RetentionRow& last = rows_.back();
-    nlohmann::ordered_json j;
-    j["type"] = surface::type_name(config_.shell.type);
-    j["cell_size_m"] = config_.shell.cell_size;
-    j["shell"] = surface::shell_kind_name(config_.shell.kind);
-    j["kept_side"] = packing::side_name(config_.kept_side);
-    j["wall"] = packing::wall_kind_name(config_.run.wall);
-    j["wall_description"] = wall_description_;
-    j["cohesion_kJ_per_m3"] = kilojoules_per_m3(config_.material.cohesion_energy_density);
-    j["coulomb_cap"] = dem::coulomb_cap_name(config_.material.coulomb_cap);
-    const packing::Protocol& p = config_.protocol;
-    nlohmann::ordered_json protocol;
-    protocol["up"] = {p.up.x(), p.up.y(), p.up.z()};
-    if (p.vibrates()) {
-      const dem::Vibration v = packing::resolved_vibration(config_);
-      protocol["vibration"] = {{"direction", {v.direction.x(), v.direction.y(), v.direction.z()}},
-                               {"frequency_hz", v.frequency},
-                               {"sweep_to_hz", v.sweep_to},
-                               {"amplitude_m", v.amplitude},
-                               {"peak_acceleration_g", v.peak_acceleration() / dem::kGravity},
-                               {"start_s", v.start},
-                               {"stop_s", v.stop},
-                               {"end_s", v.end()}};
-    } else {
-      protocol["vibration"] = nullptr;
-    }
-    if (p.rotates()) {
-      const dem::Rotation r = packing::resolved_rotation(config_);
-      nlohmann::ordered_json keys = nlohmann::ordered_json::array();
-      for (const packing::TiltAngle& k : p.tilt) keys.push_back({k.time, k.degrees});
-      protocol["rotation"] = {{"centre_m", {r.centre.x(), r.centre.y(), r.centre.z()}},
-                              {"rate_rpm", p.rotation_rate},
-                              {"axis", {r.spin_axis.x(), r.spin_axis.y(), r.spin_axis.z()}},
-                              {"tilt_axis", {r.tilt_axis.x(), r.tilt_axis.y(), r.tilt_axis.z()}},
-                              {"tilt_s_deg", keys},
-                              {"peak_rate_rad_s", r.max_rate()}};
-    } else {
-      protocol["rotation"] = nullptr;
-    }
-    j["protocol"] = protocol;
-    j["time_step_s"] = config_.run.time_step;
-    j["steps"] = config_.run.steps;
-    j["t_norm_end"] = last.t_norm;
-    j["t_norm_requested_end"] = static_cast<double>(config_.run.steps) * config_.run.time_step / scales_.time();
-    j["stopped_at_rest"] = last.step < config_.run.steps;
-    j["trapped_initial"] = initial_;
-    j["trapped_final"] = last.count;
-    j["final_retention_percent"] = last.percent;
-    j["sdf_start_contacts"] = sdf_start_contacts_;
-    j["leaked_through_wall"] = leaks_->ids().size();
-    j["kernel"] = sim_->kernel_name();
-    j["threads"] = sim_->threads();
-    j["wall_time_s"] = t.wall_seconds;
-    j["particle_steps_per_s"] = t.particle_steps / std::max(1e-9, t.wall_seconds);
-    j["segments"] = t.segments;
-    j["seconds_in"] = {{"integration", t.times.integration},
-                       {"neighbour_rebuilds", t.times.rebuilds},
-                       {"forces", t.times.forces}};
-    j["neighbour_rebuilds"] = sim_->neighbor_rebuilds();
-    nlohmann::ordered_json times = nlohmann::json::array(), peaks = nlohmann::json::array();
-    for (const PaperTimeRecord& r : paper_) {
-      times.push_back(r.t_norm);
-      peaks.push_back(r.peak_speed);
-    }
-    j["paper_times_t_norm"] = times;
-    j["peak_speed_norm"] = peaks;
-    j["version"] = std::string("tpms_dem ") + TPMS_VERSION;
-    write_text_atomically(dir_ / "summary.json", j.dump(2) + "\n");
+    RunFacts f;
+    f.engine = std::string("tpms_dem ") + TPMS_VERSION;
+    f.wall_description = wall_description_;
+    f.trapped_initial = initial_;
+    f.sdf_start_contacts = sdf_start_contacts_;
+    f.leaked_through_wall = leaks_->ids().size();
+    f.kernel = sim_->kernel_name();
+    f.threads = sim_->threads();
+    f.wall_seconds = t.wall_seconds;
+    f.particle_steps = t.particle_steps;
+    f.segments = t.segments;
+    f.times = t.times;
+    f.neighbour_rebuilds = sim_->neighbor_rebuilds();
+    f.paper = paper_;
+    evacuation::write_summary(dir_ / "summary.json", config_, rows_.back(), f);
   }
 
   fs::path dir_;
@@ -320,13 +271,13 @@ class Run {
   std::chrono::steady_clock::time_point start_, last_checkpoint_;
 };
 
-void prepare_run_dir(const fs::path& dir) {
+}  // namespace
+
+void prepare_run_dir(const fs::path& dir, const std::string& hint) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) throw Error("run directory '" + dir.string() + "' is a file");
-    if (!fs::is_empty(dir, ec))
-      throw Error("run directory '" + dir.string() +
-                  "' exists and is not empty (choose another --out, or continue it with --resume)");
+    if (!fs::is_empty(dir, ec)) throw Error("run directory '" + dir.string() + "' exists and is not empty (" + hint + ")");
     check_writable(dir / "config.toml");
     return;
   }
@@ -334,12 +285,10 @@ void prepare_run_dir(const fs::path& dir) {
   if (ec) throw Error("cannot create run directory '" + dir.string() + "': " + ec.message());
 }
 
-}  // namespace
-
 RunResult run_evacuation(const packing::Scene& scene, const packing::SceneConfig& config,
                          const fs::path& scene_path, const fs::path& run_dir, int threads) {
   packing::validate(config);
-  prepare_run_dir(run_dir);
+  prepare_run_dir(run_dir, "choose another --out, or continue it with --resume");
   try {
     return Run(run_dir, config, threads).fresh(scene, scene_path);
   } catch (...) {

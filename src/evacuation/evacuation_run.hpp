@@ -30,4 +30,8 @@ RunResult run_evacuation(const packing::Scene& scene, const packing::SceneConfig
                          int threads);
 RunResult resume_evacuation(const std::filesystem::path& run_dir, int threads);
 
+// Creates run_dir, or checks that it is an empty, writable directory. Throws Error otherwise;
+// hint says what to do when it is not empty.
+void prepare_run_dir(const std::filesystem::path& run_dir, const std::string& hint);
+
 }  // namespace tpms::evacuation

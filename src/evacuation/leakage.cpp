@@ -16,11 +16,10 @@ LeakWatch::LeakWatch(surface::Shell shell, surface::Region kept_side)
     : shell_(std::move(shell)),
       far_side_(kept_side == surface::Region::SideA ? surface::Region::SideB : surface::Region::SideA) {}
 
-std::size_t LeakWatch::look(const dem::Simulation& sim) {
-  const dem::Particles& p = sim.particles();
+std::size_t LeakWatch::look(const dem::Snapshot& s) {
   std::size_t added = 0;
-  for (std::size_t i = 0; i < p.mobile_count(); ++i)
-    if (!sim.is_removed(i) && shell_.classify(p.x[i]) == far_side_) added += ids_.insert(p.id[i]).second;
+  for (std::size_t i = 0; i < s.id.size(); ++i)
+    if (!s.frozen[i] && shell_.classify(s.x[i]) == far_side_) added += ids_.insert(s.id[i]).second;
   return added;
 }
 

@@ -19,8 +19,8 @@ class LeakWatch {
  public:
   // shell: the scene's (packing::stored_shell); kept_side: the side the trapped spheres are on.
   LeakWatch(surface::Shell shell, surface::Region kept_side);
-  // Adds the present mobile particles now on the far side; returns how many are new.
-  std::size_t look(const dem::Simulation& sim);
+  // Adds the mobile particles of s (those present) now on the far side; returns how many are new.
+  std::size_t look(const dem::Snapshot& s);
   const std::set<std::int64_t>& ids() const { return ids_; }
   // leaked_ids.txt of a run directory: one id per line (absent: none leaked).
   void save(const std::filesystem::path& run_dir) const;

@@ -65,20 +65,20 @@ const char* kXdmfTail = "  </Domain>\n</Xdmf>\n";
 
 }  // namespace
 
-SnapshotEntry write_snapshot(const std::filesystem::path& run_dir, const dem::Simulation& sim) {
-  const dem::Snapshot s = sim.snapshot();
+SnapshotEntry write_snapshot(const std::filesystem::path& run_dir, const dem::Snapshot& s, std::int64_t step,
+                             double time) {
   std::filesystem::create_directories(run_dir / "snapshots");
-  write_particles(run_dir / "snapshots" / snapshot_name(sim.step_count()), s, false,
-                  sim.step_count(), sim.time());
-  return {sim.step_count(), sim.time(), static_cast<std::size_t>(sim.present_mobile_count())};
+  write_particles(run_dir / "snapshots" / snapshot_name(step), s, false, step, time);
+  std::size_t mobile = 0;
+  for (std::uint8_t f : s.frozen) mobile += !f;
+  return {step, time, mobile};
 }
 
-void write_wall(const std::filesystem::path& run_dir, const dem::Simulation& sim) {
-  const dem::Snapshot s = sim.snapshot();
+void write_wall(const std::filesystem::path& run_dir, const dem::Snapshot& s) {
   std::size_t n = 0;
   for (std::uint8_t f : s.frozen) n += f;
   if (n == 0) return;
-  write_particles(run_dir / "wall.h5", s, true, sim.step_count(), sim.time());
+  write_particles(run_dir / "wall.h5", s, true, 0, 0.0);
   write_text_atomically(run_dir / "wall.xdmf",
              std::string(kXdmfHead) + xdmf_grid("wall.h5", n, "wall", "") + kXdmfTail);
 }

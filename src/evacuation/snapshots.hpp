@@ -17,10 +17,12 @@ struct SnapshotEntry {
   std::size_t count;   // particles in the file
 };
 
-// Writes snapshots/step_<step>.h5 (atomically) and returns its entry.
-SnapshotEntry write_snapshot(const std::filesystem::path& run_dir, const dem::Simulation& sim);
-// Writes wall.h5 and wall.xdmf with the frozen particles (nothing when there are none).
-void write_wall(const std::filesystem::path& run_dir, const dem::Simulation& sim);
+// Writes snapshots/step_<step>.h5 (atomically) with the mobile particles of s, the state at
+// step (time t), and returns its entry.
+SnapshotEntry write_snapshot(const std::filesystem::path& run_dir, const dem::Snapshot& s, std::int64_t step,
+                             double time);
+// Writes wall.h5 and wall.xdmf with the frozen particles of s (nothing when there are none).
+void write_wall(const std::filesystem::path& run_dir, const dem::Snapshot& s);
 // Rewrites snapshots.xdmf (atomically) for the given entries, in order.
 void write_snapshot_index(const std::filesystem::path& run_dir, const std::vector<SnapshotEntry>& entries);
 

@@ -1,6 +1,7 @@
 #include "liggghts/export.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <sstream>
 
@@ -8,10 +9,79 @@
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
 #include "dem/simulation_config.hpp"
+#include "evacuation/scales.hpp"
 #include "liggghts/data_file.hpp"
 
 namespace tpms::liggghts {
 namespace {
+// The dumps import-run reads (run_import.hpp): the powder at every output, and at the paper's
+// six times the powder again and every touching pair with its force and overlap.
+void write_dumps(std::ostringstream& s, const packing::SceneConfig& c) {
+  const evacuation::Scales scales{c.shell.cell_size, dem::kGravity};
+  // The next paper-time step after the current one (a dump's "every" variable must be later
+  // than the step it is evaluated at; after the last one, past the run's end).
+  std::string next;
+  std::int64_t previous = -1;
+  for (double t : evacuation::kPaperTimes) {
+    const std::int64_t k = std::llround(t * scales.time() / c.run.time_step);
+    next += "(step>=" + std::to_string(previous) + ")*(step<" + std::to_string(k) + ")*" + std::to_string(k) + "+";
+    previous = k;
+  }
+  next += "(step>=" + std::to_string(previous) + ")*(step+" + std::to_string(c.run.steps + 1) + ")";
+  // Ten significant digits: 0.1 nm on a mm cell, and a dump a third smaller than with 17.
+  std::string atoms_format = "%d", pair_format;
+  for (int k = 0; k < 10; ++k) atoms_format += " %.10g";
+  for (int k = 0; k < 7; ++k) pair_format += (k ? " " : "") + std::string("%.10g");
+  s << "# For tpms_dem import-run: the powder at every output, and at the paper's six times the powder\n"
+    << "# and every touching pair (ids, force on the first, overlap), in post/.\n"
+    << "dump powder powder custom " << c.run.output_every << " " << kPowderDump
+    << " id x y z vx vy vz omegax omegay omegaz radius\n"
+    << "dump_modify powder sort id format \"" << atoms_format << "\"\n"
+    << "variable paper equal " << next << "\n"
+    << "dump paper powder custom " << c.run.output_every << " " << kPaperDump
+    << " id x y z vx vy vz omegax omegay omegaz radius\n"
+    << "dump_modify paper every v_paper sort id format \"" << atoms_format << "\"\n"
+    << "compute pairs all pair/gran/local id force delta\n"
+    << "dump contacts all local " << c.run.output_every << " " << kContactDump;
+  for (int k = 1; k <= 7; ++k) s << " c_pairs[" << k << "]";
+  s << "\ndump_modify contacts every v_paper format \"" << pair_format << "\"\n";
+}
+
+// What else the case directory holds: the resolved config, what import-run needs of the scene
+// (case_info.txt), the post/ directory the dumps go to, a run script for N MPI processes, and a
+// Slurm batch template.
+void write_case(const packing::Scene& scene, const packing::SceneConfig& c, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir / "post");
+  write_text_atomically(dir / "config.toml", "# the case's scene config (overrides applied), written by tpms_dem "
+                                             "export --liggghts\n" + packing::to_toml(c));
+  write_text_atomically(dir / kCaseInfo, "levels " + exact(scene.c2) + " " + exact(scene.c3) + "\nwall " +
+                                             std::to_string(scene.counts.wall) + " frozen wall particles\n");
+  write_text_atomically(dir / "run.sh",
+                        "#!/bin/sh\n"
+                        "# Runs this case in LIGGGHTS 3.8.0 on NP MPI processes (default 1):  ./run.sh [NP]\n"
+                        "# then reads it back with:  tpms_dem import-run --liggghts . --out RUN_DIR\n"
+                        "# MPIRUN (default mpirun) launches the processes, e.g. MPIRUN=\"mpirun --oversubscribe\".\n"
+                        "set -e\ncd \"$(dirname \"$0\")\"\nnp=${1:-1}\n"
+                        "case $np in ''|*[!0-9]*|0) echo \"run.sh: NP '$np' is not allowed (allowed: an integer >= 1)\" >&2; "
+                        "exit 2 ;; esac\n"
+                        "mkdir -p post\n"
+                        "if [ \"$np\" -eq 1 ]; then exec liggghts -in in.evacuate -log log.liggghts\n"
+                        "else exec ${MPIRUN:-mpirun} -np \"$np\" liggghts -in in.evacuate -log log.liggghts; fi\n");
+  write_text_atomically(dir / "slurm.sh",
+                        "#!/bin/bash\n"
+                        "# A Slurm batch template for this case: set the tasks and time for your cluster, then\n"
+                        "#   sbatch slurm.sh        (from this directory)\n"
+                        "# and, once it has finished:  tpms_dem import-run --liggghts . --out RUN_DIR\n"
+                        "#SBATCH --job-name=tpms_evacuate\n#SBATCH --ntasks=16\n#SBATCH --time=24:00:00\n"
+                        "#SBATCH --output=slurm-%j.out\n"
+                        "set -e\ncd \"${SLURM_SUBMIT_DIR:-.}\"\nmkdir -p post\n"
+                        "srun liggghts -in in.evacuate -log log.liggghts\n");
+  for (const char* script : {"run.sh", "slurm.sh"})
+    std::filesystem::permissions(dir / script, std::filesystem::perms::owner_exec | std::filesystem::perms::group_exec |
+                                                   std::filesystem::perms::others_exec,
+                                 std::filesystem::perm_options::add);
+}
+
 // The largest divisor of n that is at most most.
 std::int64_t divisor_up_to(std::int64_t n, std::int64_t most) {
   for (std::int64_t d = std::min(n, most); d > 1; --d)
@@ -86,8 +156,9 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
     << "fix gravi all gravity " << exact(dem::kGravity) << " vector " << exact(0.0 - c.protocol.up.x()) << " "
     << exact(0.0 - c.protocol.up.y()) << " " << exact(0.0 - c.protocol.up.z()) << "\n"
     << "group wall type " << kStudyTypes.frozen << "\ngroup powder type " << kStudyTypes.mobile << "\n"
-    << "fix freeze wall freeze\nfix integr powder nve/sphere\n"
-    << "variable s equal step\n";
+    << "fix freeze wall freeze\nfix integr powder nve/sphere\n";
+  write_dumps(s, c);
+  s << "variable s equal step\n";
   if (!vib.active()) {
     s << "variable n equal count(powder)\n"
       << "fix retention all print " << c.run.output_every << " \"${s} ${n}\" file retention_liggghts.txt screen no\n"
@@ -152,6 +223,7 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
   }
   const std::string script = s.str();
   write_text_atomically(dir / "in.evacuate", script);
+  write_case(scene, c, dir);
 }
 
 }  // namespace tpms::liggghts

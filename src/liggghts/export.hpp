@@ -14,7 +14,15 @@ namespace tpms::liggghts {
 // The source study's atom types: 1 frozen wall particles, 2 mobile powder.
 inline constexpr liggghts::LammpsWriteTypes kStudyTypes{2, 1};
 
-// Writes dir/data.liggghts and dir/in.evacuate (dir must exist). The script uses the config
+// The case directory's files that import-run reads (run_import.hpp); '*' is the step.
+inline constexpr const char* kPowderDump = "post/powder.*.txt";
+inline constexpr const char* kPaperDump = "post/paper.*.txt";
+inline constexpr const char* kContactDump = "post/contacts.*.txt";
+inline constexpr const char* kCaseInfo = "case_info.txt";
+
+// Writes dir/data.liggghts and dir/in.evacuate (dir must exist), with config.toml (the config
+// given), case_info.txt (the scene's level-set levels and wall), run.sh (LIGGGHTS on N MPI
+// processes), slurm.sh (a batch template) and post/ for the dumps import-run reads back. The script uses the config
 // given (overrides applied), which may differ from the scene's in [run], cohesion and the
 // protocol: the build orientation ([protocol] up: LIGGGHTS' gravity vector) and a vibration
 // (the wall spheres moved by fix move variable, the cube by a moving region, the powder that

@@ -36,3 +36,6 @@ set_tests_properties(installed_tools_run_from_path PROPERTIES TIMEOUT 300)
 add_test(NAME tpms_dem_run_at_rest_ends_there
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_stop_at_rest.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
 set_tests_properties(tpms_dem_run_at_rest_ends_there PROPERTIES TIMEOUT 300)
+add_test(NAME liggghts_runs_read_back_as_run_directories
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_run_import.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(liggghts_runs_read_back_as_run_directories PROPERTIES TIMEOUT 300)

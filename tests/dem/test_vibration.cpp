@@ -36,6 +36,17 @@ TEST(Vibration, TheAccelerationIsTheSecondDerivativeOfTheStroke) {
   }
 }
 
+TEST(Vibration, TheVelocityIsTheFirstDerivativeOfTheStroke) {
+  const Vibration v = sweep();
+  const double h = 1e-7;
+  for (double t = v.start + 1e-4; t < v.end() - 1e-4; t += 7.3e-4) {
+    const Vec3 fd = (v.displacement(t + h) - v.displacement(t - h)) / (2.0 * h);
+    EXPECT_NEAR((fd - v.velocity(t)).norm(), 0.0, 1e-6 * v.peak_speed()) << "t = " << t;
+  }
+  EXPECT_EQ(v.velocity(v.start - 1e-3).norm(), 0.0);
+  EXPECT_EQ(v.velocity(v.end() + 1e-3).norm(), 0.0);
+}
+
 TEST(Vibration, ItStartsAndEndsAtRestAfterWholeCycles) {
   const Vibration v = sweep();
   const double h = 1e-6;

@@ -65,7 +65,7 @@ Outcome run_steps(const packing::Scene& s, std::int64_t steps) {
     dem::Simulation sim(setup.particles, setup.config, setup.walls);
     for (std::int64_t k = 0; k < steps; k += 250) {
       sim.step(250);
-      leaks.look(sim);
+      leaks.look(sim.snapshot());
     }
   } catch (const Error& e) {
     out.error = e.what();
@@ -196,7 +196,7 @@ TEST(ShellHardCases, SpheresOnTheSdfZeroLevelAtItsBandEdgeAndAtAClipEdgeRunFinit
   EXPECT_GT(away, 0.2);         // and bounced (e = 0.64 head on)
   EXPECT_TRUE(clip_sphere_left);  // the clip-edge sphere left through the face, removed
   LeakWatch leaks(packing::stored_shell(c, s.c2, s.c3), c.kept_side);
-  leaks.look(sim);
+  leaks.look(sim.snapshot());
   EXPECT_EQ(leaks.ids().size(), 0u);
 }
 

@@ -1,0 +1,86 @@
+#include "evacuation/summary.hpp"
+
+#include <algorithm>
+
+#include <nlohmann/json.hpp>
+
+#include "common/output_file.hpp"
+#include "common/units.hpp"
+#include "evacuation/scales.hpp"
+
+namespace tpms::evacuation {
+
+void write_summary(const std::filesystem::path& path, const packing::SceneConfig& config, const RetentionRow& last,
+                   const RunFacts& facts) {
+  nlohmann::ordered_json j;
+  j["type"] = surface::type_name(config.shell.type);
+  j["cell_size_m"] = config.shell.cell_size;
+  j["shell"] = surface::shell_kind_name(config.shell.kind);
+  j["kept_side"] = packing::side_name(config.kept_side);
+  j["wall"] = packing::wall_kind_name(config.run.wall);
+  j["wall_description"] = facts.wall_description;
+  j["cohesion_kJ_per_m3"] = kilojoules_per_m3(config.material.cohesion_energy_density);
+  j["coulomb_cap"] = dem::coulomb_cap_name(config.material.coulomb_cap);
+  const packing::Protocol& p = config.protocol;
+  nlohmann::ordered_json protocol;
+  protocol["up"] = {p.up.x(), p.up.y(), p.up.z()};
+  if (p.vibrates()) {
+    const dem::Vibration v = packing::resolved_vibration(config);
+    protocol["vibration"] = {{"direction", {v.direction.x(), v.direction.y(), v.direction.z()}},
+                             {"frequency_hz", v.frequency},
+                             {"sweep_to_hz", v.sweep_to},
+                             {"amplitude_m", v.amplitude},
+                             {"peak_acceleration_g", v.peak_acceleration() / dem::kGravity},
+                             {"start_s", v.start},
+                             {"stop_s", v.stop},
+                             {"end_s", v.end()}};
+  } else {
+    protocol["vibration"] = nullptr;
+  }
+  if (p.rotates()) {
+    const dem::Rotation r = packing::resolved_rotation(config);
+    nlohmann::ordered_json keys = nlohmann::ordered_json::array();
+    for (const packing::TiltAngle& k : p.tilt) keys.push_back({k.time, k.degrees});
+    protocol["rotation"] = {{"centre_m", {r.centre.x(), r.centre.y(), r.centre.z()}},
+                            {"rate_rpm", p.rotation_rate},
+                            {"axis", {r.spin_axis.x(), r.spin_axis.y(), r.spin_axis.z()}},
+                            {"tilt_axis", {r.tilt_axis.x(), r.tilt_axis.y(), r.tilt_axis.z()}},
+                            {"tilt_s_deg", keys},
+                            {"peak_rate_rad_s", r.max_rate()}};
+  } else {
+    protocol["rotation"] = nullptr;
+  }
+  j["protocol"] = protocol;
+  const Scales scales{config.shell.cell_size, dem::kGravity};
+  j["time_step_s"] = config.run.time_step;
+  j["steps"] = config.run.steps;
+  j["t_norm_end"] = last.t_norm;
+  j["t_norm_requested_end"] = static_cast<double>(config.run.steps) * config.run.time_step / scales.time();
+  j["stopped_at_rest"] = last.step < config.run.steps;
+  j["trapped_initial"] = facts.trapped_initial;
+  j["trapped_final"] = last.count;
+  j["final_retention_percent"] = last.percent;
+  j["sdf_start_contacts"] = facts.sdf_start_contacts;
+  j["leaked_through_wall"] = facts.leaked_through_wall;
+  j["kernel"] = facts.kernel;
+  j["threads"] = facts.threads;
+  j["wall_time_s"] = facts.wall_seconds;
+  j["particle_steps_per_s"] = facts.particle_steps / std::max(1e-9, facts.wall_seconds);
+  j["segments"] = facts.segments;
+  if (facts.times)
+    j["seconds_in"] = {{"integration", facts.times->integration},
+                       {"neighbour_rebuilds", facts.times->rebuilds},
+                       {"forces", facts.times->forces}};
+  if (facts.neighbour_rebuilds) j["neighbour_rebuilds"] = *facts.neighbour_rebuilds;
+  nlohmann::ordered_json times = nlohmann::json::array(), peaks = nlohmann::json::array();
+  for (const PaperTimeRecord& r : facts.paper) {
+    times.push_back(r.t_norm);
+    peaks.push_back(r.peak_speed);
+  }
+  j["paper_times_t_norm"] = times;
+  j["peak_speed_norm"] = peaks;
+  j["version"] = facts.engine;
+  write_text_atomically(path, j.dump(2) + "\n");
+}
+
+}  // namespace tpms::evacuation
