@@ -9,10 +9,8 @@ namespace tpms::evacuation {
 using packing::Role;
 using packing::WallKind;
 
-std::vector<std::shared_ptr<const dem::WallField>> make_walls(
-    const packing::SceneConfig& c, const surface::Shell& shell,
-    const std::function<void(const std::string&)>& progress) {
-  if (c.run.wall != WallKind::Sdf) return {};
+std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const packing::SceneConfig& c, const surface::Shell& shell,
+                                                       const std::function<void(const std::string&)>& progress) {
   const surface::Box clip = surface::clip_box(c.shell);
   if (progress) progress("meshing the shell");
   const surface::TriangleMesh mesh =
@@ -22,8 +20,15 @@ std::vector<std::shared_ptr<const dem::WallField>> make_walls(
   o.voxel = c.run.voxel;
   // Shrunk by R, the wall touches a sphere once its centre reaches the mesh (φ_grid < 0):
   // the default band (±30 µm) resolves everything from there to R + skin beyond it.
-  auto grid = std::make_shared<const surface::SdfGrid>(surface::shell_sdf(mesh, shell, clip, o));
-  return {std::make_shared<const dem::SdfWall>(grid, 0.5 * c.diameter, surface::describe(c.shell))};
+  return std::make_shared<const surface::SdfGrid>(surface::shell_sdf(mesh, shell, clip, o));
+}
+
+std::vector<std::shared_ptr<const dem::WallField>> make_walls(
+    const packing::SceneConfig& c, const surface::Shell& shell,
+    const std::function<void(const std::string&)>& progress) {
+  if (c.run.wall != WallKind::Sdf) return {};
+  return {std::make_shared<const dem::SdfWall>(shell_sdf_grid(c, shell, progress), 0.5 * c.diameter,
+                                               surface::describe(c.shell))};
 }
 
 dem::SimulationConfig simulation_config(const packing::SceneConfig& c, int threads) {

@@ -10,6 +10,7 @@
 
 #include "dem/simulation.hpp"
 #include "packing/scene.hpp"
+#include "surface/sdf_grid.hpp"
 
 namespace tpms::evacuation {
 
@@ -24,6 +25,11 @@ struct EvacuationSetup {
 // The engine's settings for a config: material, time step, skin, switches, the removal box
 // (the cube), and the protocol in the part's frame (PHYSICS.md §7): gravity −g·up, the vibration.
 dem::SimulationConfig simulation_config(const packing::SceneConfig& c, int threads);
+
+// The SDF wall's grid (PHYSICS.md §5.4): the shell of a config meshed and turned into a
+// narrow-band grid; progress(stage) reports the stages.
+std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const packing::SceneConfig& c, const surface::Shell& shell,
+                                                       const std::function<void(const std::string&)>& progress = {});
 
 // The walls of a config and its shell (a restore needs them again); progress(stage) reports
 // the SDF build.

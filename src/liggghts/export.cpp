@@ -9,7 +9,9 @@
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
 #include "dem/simulation_config.hpp"
+#include "evacuation/evacuation_setup.hpp"
 #include "evacuation/scales.hpp"
+#include "surface/stl.hpp"
 #include "liggghts/data_file.hpp"
 
 namespace tpms::liggghts {
@@ -45,6 +47,14 @@ void write_dumps(std::ostringstream& s, const packing::SceneConfig& c) {
     << "dump contacts all local " << c.run.output_every << " " << kContactDump;
   for (int k = 1; k <= 7; ++k) s << " c_pairs[" << k << "]";
   s << "\ndump_modify contacts every v_paper format \"" << pair_format << "\"\n";
+  if (c.run.wall != packing::WallKind::Sdf) return;
+  // Mesh-wall contacts: contact point, centre, (mesh, triangle, atom id), force, overlap.
+  std::string wall_format;
+  for (int k = 0; k < 13; ++k) wall_format += (k ? " " : "") + std::string("%.10g");
+  s << "compute wall_pairs all wall/gran/local pos id force delta\n"
+    << "dump wall_contacts all local " << c.run.output_every << " " << kWallContactDump;
+  for (int k = 1; k <= 13; ++k) s << " c_wall_pairs[" << k << "]";
+  s << "\ndump_modify wall_contacts every v_paper format \"" << wall_format << "\"\n";
 }
 
 // What else the case directory holds: the resolved config, what import-run needs of the scene
@@ -54,8 +64,15 @@ void write_case(const packing::Scene& scene, const packing::SceneConfig& c, cons
   std::filesystem::create_directories(dir / "post");
   write_text_atomically(dir / "config.toml", "# the case's scene config (overrides applied), written by tpms_dem "
                                              "export --liggghts\n" + packing::to_toml(c));
-  write_text_atomically(dir / kCaseInfo, "levels " + exact(scene.c2) + " " + exact(scene.c3) + "\nwall " +
-                                             std::to_string(scene.counts.wall) + " frozen wall particles\n");
+  std::string wall = std::to_string(scene.counts.wall) + " frozen wall particles";
+  if (c.run.wall == packing::WallKind::Sdf) {
+    const surface::SdfGrid grid = *evacuation::shell_sdf_grid(c, packing::stored_shell(c, scene.c2, scene.c3));
+    const surface::TriangleMesh mesh = grid.isosurface(-0.5 * c.diameter);
+    surface::write_binary_stl(dir / kWallMesh, mesh, "tpms_dem: the SDF wall's contact surface (shell shrunk by R)");
+    wall = "mesh wall " + std::string(kWallMesh) + ": " + std::to_string(mesh.triangles.size()) +
+           " triangles, the SDF grid (voxel " + exact(1e6 * grid.voxel_size()) + " um) at distance -R";
+  }
+  write_text_atomically(dir / kCaseInfo, "levels " + exact(scene.c2) + " " + exact(scene.c3) + "\nwall " + wall + "\n");
   write_text_atomically(dir / "run.sh",
                         "#!/bin/sh\n"
                         "# Runs this case in LIGGGHTS 3.8.0 on NP MPI processes (default 1):  ./run.sh [NP]\n"
@@ -91,6 +108,9 @@ std::int64_t divisor_up_to(std::int64_t n, std::int64_t most) {
 }  // namespace
 
 void check_exportable(const packing::SceneConfig& c) {
+  if (c.run.wall == packing::WallKind::Sdf && c.protocol.vibrates())
+    throw Error("export --liggghts does not write a vibrated SDF wall (--wall sdf with a vibration): it writes the "
+                "vibrated frozen-particle wall (--wall particles)");
   if (c.protocol.rotates())
     throw Error("export --liggghts does not write a rotating part ([protocol] rotation_rate / tilt, --rotation-rate, "
                 "--tilt): LIGGGHTS would need every wall sphere moved by fix move rotate about a moving axis");
@@ -108,8 +128,11 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
   const double margin = vib.active() ? 2.0 * vib.amplitude + c.diameter : 0.0;
   data.box_lo = cube.lo - Vec3::Constant(margin);
   data.box_hi = cube.hi + Vec3::Constant(margin);
+  const bool mesh_wall = c.run.wall == packing::WallKind::Sdf;
   for (std::size_t i = 0; i < scene.x.size(); ++i) {
-    dem::ParticleInit p{scene.id[i], scene.x[i], scene.radius[i], scene.role[i] == packing::Role::Wall};
+    const bool wall = scene.role[i] == packing::Role::Wall;
+    if (wall && mesh_wall) continue;
+    dem::ParticleInit p{scene.id[i], scene.x[i], scene.radius[i], wall};
     if (!scene.v.empty()) p.v = scene.v[i], p.omega = scene.omega[i];
     data.particles.push_back(p);
   }
@@ -151,12 +174,21 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
     s << "fix m6 all property/global coefficientRollingFriction " << pair(m.rolling_friction) << "\n";
     model += " rolling_friction cdt";
   }
-  s << model << "\npair_coeff * *\n"
-    << "timestep " << exact(c.run.time_step) << "\n"
+  s << model << "\npair_coeff * *\n";
+  if (mesh_wall) {
+    // The SDF wall's contact surface, the shell shrunk by R (PHYSICS.md §5.4), as a mesh wall
+    // of the wall's material (atom type 1) with the same contact law (PHYSICS.md §2.7).
+    s << "# The SDF wall as a mesh: the surface a sphere's surface touches, the shell shrunk by R (tpms_dem's\n"
+      << "# grid at distance -R); a sphere touches it when its centre is within R of it, as on the SDF wall.\n"
+      << "fix shell all mesh/surface file " << kWallMesh << " type " << kStudyTypes.frozen << " scale 0.001\n"
+      << "fix walls all wall/gran " << model.substr(std::string("pair_style gran ").size())
+      << " mesh n_meshes 1 meshes shell\n";
+  }
+  s << "timestep " << exact(c.run.time_step) << "\n"
     << "fix gravi all gravity " << exact(dem::kGravity) << " vector " << exact(0.0 - c.protocol.up.x()) << " "
     << exact(0.0 - c.protocol.up.y()) << " " << exact(0.0 - c.protocol.up.z()) << "\n"
     << "group wall type " << kStudyTypes.frozen << "\ngroup powder type " << kStudyTypes.mobile << "\n"
-    << "fix freeze wall freeze\nfix integr powder nve/sphere\n";
+    << (mesh_wall ? "" : "fix freeze wall freeze\n") << "fix integr powder nve/sphere\n";
   write_dumps(s, c);
   s << "variable s equal step\n";
   if (!vib.active()) {

@@ -18,6 +18,8 @@ inline constexpr liggghts::LammpsWriteTypes kStudyTypes{2, 1};
 inline constexpr const char* kPowderDump = "post/powder.*.txt";
 inline constexpr const char* kPaperDump = "post/paper.*.txt";
 inline constexpr const char* kContactDump = "post/contacts.*.txt";
+inline constexpr const char* kWallContactDump = "post/wall_contacts.*.txt";  // --wall sdf only
+inline constexpr const char* kWallMesh = "shell_wall.stl";                   // --wall sdf only
 inline constexpr const char* kCaseInfo = "case_info.txt";
 
 // Writes dir/data.liggghts and dir/in.evacuate (dir must exist), with config.toml (the config

@@ -34,8 +34,13 @@ namespace {
 
 const std::vector<std::string> kAtomColumns = {"id", "x", "y", "z", "vx", "vy", "vz", "omegax", "omegay", "omegaz",
                                                "radius"};
-const std::vector<std::string> kPairColumns = {"c_pairs[1]", "c_pairs[2]", "c_pairs[3]", "c_pairs[4]",
-                                               "c_pairs[5]", "c_pairs[6]", "c_pairs[7]"};
+std::vector<std::string> numbered(const std::string& compute, int n) {
+  std::vector<std::string> names;
+  for (int k = 1; k <= n; ++k) names.push_back("c_" + compute + "[" + std::to_string(k) + "]");
+  return names;
+}
+const std::vector<std::string> kPairColumns = numbered("pairs", 7);
+const std::vector<std::string> kWallPairColumns = numbered("wall_pairs", 13);
 
 // One frame of a LAMMPS text dump: ITEM: TIMESTEP, ITEM: NUMBER OF <what>, ITEM: BOX BOUNDS and
 // its three lines, ITEM: <what> and the column names, then the rows.
@@ -259,6 +264,22 @@ std::vector<dem::Contact> powder_contacts(const DumpFrame& f, const PowderState&
   return out;
 }
 
+// The touching mesh-wall contacts of a present powder sphere (compute wall/gran/local pos id
+// force delta: contact point, centre, mesh, triangle, atom id, force, overlap); the wall is
+// −1 − mesh, as dem::Simulation::contacts names its walls.
+void add_mesh_contacts(const DumpFrame& f, const PowderState& powder, std::vector<dem::Contact>& out) {
+  std::unordered_map<std::int64_t, std::size_t> index;
+  for (std::size_t i = 0; i < powder.present.id.size(); ++i) index[powder.present.id[i]] = i;
+  for (std::size_t r = 0; r < f.rows; ++r) {
+    const auto id = static_cast<std::int64_t>(f.at(r, 8));
+    const double overlap = f.at(r, 12);
+    if (!(overlap > 0.0) || !index.count(id)) continue;
+    const Vec3 n = (Vec3(f.at(r, 3), f.at(r, 4), f.at(r, 5)) - Vec3(f.at(r, 0), f.at(r, 1), f.at(r, 2))).normalized();
+    const Vec3 force(f.at(r, 9), f.at(r, 10), f.at(r, 11));
+    out.push_back({id, -1 - static_cast<std::int64_t>(f.at(r, 6)), false, overlap, n, force, force.dot(n)});
+  }
+}
+
 void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& result) {
   const packing::SceneConfig c = packing::read_scene_config(case_dir / "config.toml");
   const CaseInfo info = read_case_info(case_dir);
@@ -319,6 +340,8 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
   std::vector<evacuation::PaperTimeRecord> paper;
   const std::map<std::int64_t, fs::path> paper_dumps = dumps(case_dir, kPaperDump);
   const std::map<std::int64_t, fs::path> contact_dumps = dumps(case_dir, kContactDump);
+  const bool mesh_wall = c.run.wall == packing::WallKind::Sdf;
+  const std::map<std::int64_t, fs::path> wall_dumps = dumps(case_dir, kWallContactDump);
   const std::int64_t last = rows.back().step;
   for (int k = 0; k < static_cast<int>(evacuation::kPaperTimes.size()); ++k) {
     const std::int64_t step = std::llround(evacuation::kPaperTimes[k] * scales.time() / c.run.time_step);
@@ -329,8 +352,15 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
                   std::to_string(step) + ".txt (the paper time t* = " + std::to_string(evacuation::kPaperTimes[k]) +
                   " the run passed)");
     const PowderState s = powder_state(read_dump(p->second, "ATOMS", kAtomColumns), c, vibration, cube);
-    const std::vector<dem::Contact> contacts =
-        powder_contacts(read_dump(q->second, "ENTRIES", kPairColumns), s, wall);
+    std::vector<dem::Contact> contacts = powder_contacts(read_dump(q->second, "ENTRIES", kPairColumns), s, wall);
+    if (mesh_wall) {
+      const auto w = wall_dumps.find(step);
+      if (w == wall_dumps.end())
+        throw Error("'" + (case_dir / "post").string() + "' lacks wall_contacts." + std::to_string(step) +
+                    ".txt (the mesh wall's contacts at the paper time t* = " +
+                    std::to_string(evacuation::kPaperTimes[k]) + ")");
+      add_mesh_contacts(read_dump(w->second, "ENTRIES", kWallPairColumns), s, contacts);
+    }
     paper.push_back(evacuation::observe_paper_time({s.present, contacts, s.step, s.time}, k + 1, scales, c.diameter,
                                                    c.material.density, run_dir / "paper_times"));
   }

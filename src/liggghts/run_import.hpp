@@ -11,6 +11,8 @@
 //   post/paper.<step>.txt, post/contacts.<step>.txt   at the paper's six times, the powder and
 //                                               every touching pair (dump local of
 //                                               compute pair/gran/local id force delta)
+//   post/wall_contacts.<step>.txt               with --wall sdf (a mesh wall), its contacts
+//                                               there (compute wall/gran/local pos id force delta)
 //   log.liggghts (or log.lammps)                the run's loop times, MPI processes, neighbour
 //                                               list builds
 // A vibrated case's positions and velocities are taken into the part's frame (x − u(t),

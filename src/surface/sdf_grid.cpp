@@ -4,6 +4,7 @@
 #include <openvdb/io/File.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/tools/VolumeToMesh.h>
 
 #include <cmath>
 #include <mutex>
@@ -117,6 +118,25 @@ void SdfGrid::write(const std::filesystem::path& path, const std::string& descri
     file.write(grids, meta);
     file.close();
   });
+}
+
+TriangleMesh SdfGrid::isosurface(double level) const {
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> triangles;
+  std::vector<openvdb::Vec4I> quads;
+  openvdb::tools::volumeToMesh(*impl_->grid, points, triangles, quads, level * kMillimetresPerMetre, 0.0);
+  TriangleMesh mesh;
+  mesh.vertices.reserve(points.size());
+  for (const openvdb::Vec3s& p : points) mesh.vertices.push_back(Vec3(p.x(), p.y(), p.z()) / kMillimetresPerMetre);
+  const auto index = [](unsigned v) { return static_cast<int>(v); };
+  for (const openvdb::Vec3I& t : triangles) mesh.triangles.push_back({index(t[0]), index(t[1]), index(t[2])});
+  for (const openvdb::Vec4I& q : quads) {
+    mesh.triangles.push_back({index(q[0]), index(q[1]), index(q[2])});
+    mesh.triangles.push_back({index(q[0]), index(q[2]), index(q[3])});
+  }
+  if (mesh.volume() < 0.0)
+    for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+  return mesh;
 }
 
 double SdfGrid::voxel_size() const { return impl_->voxel; }

@@ -26,6 +26,11 @@ class SdfGrid {
   static SdfGrid read(const std::filesystem::path& path);  // throws Error if it is not one
   void write(const std::filesystem::path& path, const std::string& description) const;
 
+  // The surface where the interpolated distance equals level (m; negative: inside the solid),
+  // OpenVDB's dual-contouring of the voxel values (quads split into two triangles), in metres,
+  // oriented outward.
+  TriangleMesh isosurface(double level) const;
+
   double voxel_size() const;
   double half_width() const;
   std::size_t active_voxels() const;

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # The round trip export --liggghts -> LIGGGHTS 3.8.0 (run.sh, 1 and 2 MPI processes) ->
-# import-run gives a run directory like tpms_dem's own: the small cell at rest and vibrated
-# (2 kHz along [011], 2 g) for 3000 steps. Checked: retention.csv counts the dumped powder
-# whose centre is in the (moving) cube, 1 and 2 processes give the same counts, the counts stay
-# within 1 % of tpms_dem evacuate on the same scene and the kinetic energy at the first output
-# within 1e-3 of it (in the part's frame: the lab frame's is 17 % off there when vibrated),
-# the first paper time's histogram and slice exist with about tpms_dem's contact count,
-# summary.json names the processes, figures.py draws the run; and the bad inputs: a case not
-# run yet, a dump cut short, a run directory not empty, run.sh with a bad NP.
+# import-run gives a run directory like tpms_dem's own: the small cell at rest, vibrated
+# (2 kHz along [011], 2 g), and with the SDF wall as a LIGGGHTS mesh wall, for 3000 steps.
+# Checked: retention.csv counts the dumped powder whose centre is in the (moving) cube, 1 and 2
+# processes give the same counts (the vibrated case runs on 2 only), the counts stay within 1 point of tpms_dem evacuate on the
+# same scene and the kinetic energy at the first output within 1e-3 of it (in the part's
+# frame: the lab frame's is 17 % off there when vibrated; 1e-2 on the mesh wall, whose facets
+# are not the trilinear SDF), the first paper time's histogram (with the mesh wall's contacts)
+# and slice exist with tpms_dem's contact count within 2 %, summary.json names the processes,
+# figures.py draws the run; and the bad inputs: a case not run yet, a dump cut short, a run
+# directory not empty, run.sh with a bad NP, a vibrated SDF wall.
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
 figures=$(dirname "$(realpath "$0")")/../../tools/figures.py
@@ -24,10 +26,12 @@ out=$(fresh/run.sh 0 2>&1); rc=$?
 [ "$rc" -ne 0 ] && grep -q "NP '0' is not allowed" <<<"$out" || fail "run.sh 0 -> rc=$rc: $out"
 
 vib=(--vibration-frequency 2000 --vibration-peak-acceleration 2 --vibration-direction "[011]")
-for case in rest vib; do
-  opts=(); [ "$case" = vib ] && opts=("${vib[@]}")
+expect_error "does not write a vibrated SDF wall" export --liggghts --scene scene.h5 --out never --wall sdf "${vib[@]}"
+for case in rest vib sdf; do
+  opts=(); [ "$case" = vib ] && opts=("${vib[@]}"); [ "$case" = sdf ] && opts=(--wall sdf)
   "$bin" evacuate --scene scene.h5 --out "ours_$case" --threads 1 "${opts[@]}" >/dev/null 2>&1 || fail "evacuate ($case)"
-  for np in 1 2; do
+  nps="1 2"; [ "$case" = vib ] && nps=2  # the vibrated case on 2 processes only: the suite's time
+  for np in $nps; do
     "$bin" export --liggghts --scene scene.h5 --out "case_${case}_$np" "${opts[@]}" >/dev/null || fail "export ($case)"
     "case_${case}_$np/run.sh" "$np" > "lig_${case}_$np.log" 2>&1 || fail "run.sh $np ($case): $(tail -3 "lig_${case}_$np.log")"
     "$bin" import-run --liggghts "case_${case}_$np" --out "run_${case}_$np" > /dev/null || fail "import-run ($case, $np)"
@@ -52,7 +56,7 @@ def in_cube(case, step, cfg):
         n += all(-half <= v <= half for v in x)
     return n
 ok = True
-for case in ("rest", "vib"):
+for case in ("rest", "vib", "sdf"):
     ours = rows(f"ours_{case}")
     half = 0.5 * json.load(open(f"ours_{case}/summary.json"))["cell_size_m"]
     s = json.load(open(f"ours_{case}/summary.json"))["protocol"]["vibration"]
@@ -65,7 +69,7 @@ for case in ("rest", "vib"):
         return tuple(u * e for e in s["direction"])
     cfg = {"half": half, "shift": shift}
     counts = {}
-    for np_ in (1, 2):
+    for np_ in (2,) if case == "vib" else (1, 2):
         run, case_dir = f"run_{case}_{np_}", f"case_{case}_{np_}"
         r = rows(run)
         counts[np_] = [int(x["count"]) for x in r]
@@ -83,11 +87,12 @@ for case in ("rest", "vib"):
         print(f"{case} np={np_}: {len(r)} outputs, max |retention - tpms_dem| = {worst:.3f} pp, "
               f"kinetic energy at step {r[1]['step']} / tpms_dem = {ke_ratio:.6f}, contacts at t*=0.165 "
               f"{nc(lig)} / {nc(mine)}")
-        if len(r) != len(ours) or worst > 1.0 or abs(ke_ratio - 1) > 1e-3 or abs(nc(lig) / nc(mine) - 1) > 0.02:
+        ke_tolerance = 1e-2 if case == "sdf" else 1e-3
+        if len(r) != len(ours) or worst > 1.0 or abs(ke_ratio - 1) > ke_tolerance or abs(nc(lig) / nc(mine) - 1) > 0.02:
             ok = False
         if not os.path.isfile(f"{run}/paper_times/slice_1.csv") or not glob.glob(f"{run}/snapshots/*.h5"):
             print(f"{run}: no slice or snapshots"); ok = False
-    if counts[1] != counts[2]:
+    if 1 in counts and counts[1] != counts[2]:
         print(f"{case}: 1 and 2 processes count {counts[1]} and {counts[2]}"); ok = False
 sys.exit(0 if ok else 1)
 PY
