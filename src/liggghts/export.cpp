@@ -99,6 +99,11 @@ void write_case(const packing::Scene& scene, const packing::SceneConfig& c, cons
                                  std::filesystem::perm_options::add);
 }
 
+// LIGGGHTS' fix mesh/surface curvature (degrees) for the SDF wall's mesh: above the largest
+// angle between neighbouring facets of the dual-contoured surface away from the cube's faces
+// (under 10 degrees on the test cell), below the shell's cut edges at the faces.
+constexpr int kMeshCurvatureDegrees = 15;
+
 // The largest divisor of n that is at most most.
 std::int64_t divisor_up_to(std::int64_t n, std::int64_t most) {
   for (std::int64_t d = std::min(n, most); d > 1; --d)
@@ -180,7 +185,13 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
     // of the wall's material (atom type 1) with the same contact law (PHYSICS.md §2.7).
     s << "# The SDF wall as a mesh: the surface a sphere's surface touches, the shell shrunk by R (tpms_dem's\n"
       << "# grid at distance -R); a sphere touches it when its centre is within R of it, as on the SDF wall.\n"
-      << "fix shell all mesh/surface file " << kWallMesh << " type " << kStudyTypes.frozen << " scale 0.001\n"
+      << "# curvature " << kMeshCurvatureDegrees << ": the edges between facets that meet at less than " << kMeshCurvatureDegrees
+      << " degrees\n"
+      << "# are not contacts of their own (the default, 0.26 degrees, makes a sphere on this finely faceted\n"
+      << "# smooth surface touch several facets at once: several springs, dampers and cohesion areas for\n"
+      << "# one contact); curvature_tolerant: its slivers (angles under that) are not an error.\n"
+      << "fix shell all mesh/surface file " << kWallMesh << " type " << kStudyTypes.frozen << " scale 0.001 curvature "
+      << kMeshCurvatureDegrees << " curvature_tolerant yes\n"
       << "fix walls all wall/gran " << model.substr(std::string("pair_style gran ").size())
       << " mesh n_meshes 1 meshes shell\n";
   }

@@ -39,3 +39,6 @@ set_tests_properties(tpms_dem_run_at_rest_ends_there PROPERTIES TIMEOUT 300)
 add_test(NAME liggghts_runs_read_back_as_run_directories
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_run_import.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
 set_tests_properties(liggghts_runs_read_back_as_run_directories PROPERTIES TIMEOUT 300)
+add_test(NAME one_sphere_on_the_sdf_wall_follows_liggghts_on_its_mesh
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_mesh_wall_sphere.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(one_sphere_on_the_sdf_wall_follows_liggghts_on_its_mesh PROPERTIES TIMEOUT 300)

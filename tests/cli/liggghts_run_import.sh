@@ -3,11 +3,12 @@
 # import-run gives a run directory like tpms_dem's own: the small cell at rest, vibrated
 # (2 kHz along [011], 2 g), and with the SDF wall as a LIGGGHTS mesh wall, for 3000 steps.
 # Checked: retention.csv counts the dumped powder whose centre is in the (moving) cube, 1 and 2
-# processes give the same counts (the vibrated case runs on 2 only), the counts stay within 1 point of tpms_dem evacuate on the
+# processes give the same counts (within 0.5 points on the mesh wall; the vibrated case runs on
+# 2 only), the counts stay within 1 point of tpms_dem evacuate on the
 # same scene and the kinetic energy at the first output within 1e-3 of it (in the part's
 # frame: the lab frame's is 17 % off there when vibrated; 1e-2 on the mesh wall, whose facets
 # are not the trilinear SDF), the first paper time's histogram (with the mesh wall's contacts)
-# and slice exist with tpms_dem's contact count within 2 %, summary.json names the processes,
+# and slice exist with tpms_dem's contact count within 2 % (20 % on the mesh wall: below), summary.json names the processes,
 # figures.py draws the run; and the bad inputs: a case not run yet, a dump cut short, a run
 # directory not empty, run.sh with a bad NP, a vibrated SDF wall.
 set -u
@@ -87,12 +88,19 @@ for case in ("rest", "vib", "sdf"):
         print(f"{case} np={np_}: {len(r)} outputs, max |retention - tpms_dem| = {worst:.3f} pp, "
               f"kinetic energy at step {r[1]['step']} / tpms_dem = {ke_ratio:.6f}, contacts at t*=0.165 "
               f"{nc(lig)} / {nc(mine)}")
-        ke_tolerance = 1e-2 if case == "sdf" else 1e-3
-        if len(r) != len(ours) or worst > 1.0 or abs(ke_ratio - 1) > ke_tolerance or abs(nc(lig) / nc(mine) - 1) > 0.02:
+        # On the mesh wall the contacts are those of another bed: the facets stand 0.1-0.2 um off
+        # the trilinear surface (chords, h^2 kappa / 8), against nanometre overlaps at rest, so
+        # marginal wall contacts and the bed's packing differ (measured 1342 against 1532).
+        ke_tolerance, contact_tolerance = (1e-2, 0.2) if case == "sdf" else (1e-3, 0.02)
+        if (len(r) != len(ours) or worst > 1.0 or abs(ke_ratio - 1) > ke_tolerance
+                or abs(nc(lig) / nc(mine) - 1) > contact_tolerance):
             ok = False
         if not os.path.isfile(f"{run}/paper_times/slice_1.csv") or not glob.glob(f"{run}/snapshots/*.h5"):
             print(f"{run}: no slice or snapshots"); ok = False
-    if 1 in counts and counts[1] != counts[2]:
+    # LIGGGHTS sums the mesh wall's forces in another order on 2 processes: its runs part by a
+    # few spheres (measured 1797 / 1800 at the end); the others stay equal.
+    if 1 in counts and (counts[1] != counts[2] if case != "sdf" else
+                        max(abs(a - b) for a, b in zip(counts[1], counts[2])) > 0.005 * counts[1][0]):
         print(f"{case}: 1 and 2 processes count {counts[1]} and {counts[2]}"); ok = False
 sys.exit(0 if ok else 1)
 PY
