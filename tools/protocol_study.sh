@@ -12,7 +12,12 @@
 #      spin about [100] (across gravity) at 1000 and 3000 rpm, whose centrifugal acceleration
 #      at the cube's faces and edges is 0.75–1.07 g and 6.8–9.6 g;
 #   4. build orientation of the 50 d_p Gyroid (data/scenes/gyroid_L50.toml, packed once):
-#      up = [001], [011], [111] at k_c = 0 and 35 (runs g50_up*).
+#      up = [001], [011], [111] at k_c = 0 and 35 (runs g50_up*);
+#   5. vibration maps of the 50 d_p cells at k_c = 35 (data/scenes/schwarz_p_L50.toml and
+#      gyroid_L50.toml, runs p50_vib* and g50_vib*): peak acceleration 2, 5, 10 g × 50, 200,
+#      1000 Hz, and 1 g at 1000 Hz, shaken as in part 2. Left out, as each of these runs costs
+#      minutes to a quarter of an hour: 0.5 g, and 1 g at 50 and 200 Hz, where the 30 d_p map
+#      (and the lift-off test) show the powder moving with the part.
 # Each run is skipped when its summary.json exists, so the study resumes where it stopped.
 # Writes $OUT/protocols.csv (one row per run), $OUT/orientation.png (retention curves) and
 # $OUT/vibration_map.png (final retention over acceleration × frequency).
@@ -63,6 +68,16 @@ packed gyroid_L50 gyroid_L50
 scene=$out/gyroid_L50.h5
 for kc in 0 35; do
   for up in 001 011 111; do run "g50_up${up}_kc${kc}" --kc "$kc" --up "[$up]"; done
+done
+packed schwarz_p_L50 schwarz_p_L50
+for g in 5 2 10 1; do
+  for f in 50 1000 200; do
+    [ "$g" = 1 ] && [ "$f" != 1000 ] && continue
+    for cell in p50:schwarz_p_L50 g50:gyroid_L50; do
+      scene=$out/${cell#*:}.h5
+      run "${cell%%:*}_vib_f${f}_g${g}" --kc 35 --vibration-frequency "$f" --vibration-peak-acceleration "$g" --vibration-stop "$vib_stop"
+    done
+  done
 done
 
 /usr/bin/python3 - "$out" "$root" <<'PY'

@@ -3,8 +3,9 @@
 # import-run gives a run directory like tpms_dem's own: the small cell at rest, vibrated
 # (2 kHz along [011], 2 g), and with the SDF wall as a LIGGGHTS mesh wall, for 3000 steps.
 # Checked: retention.csv counts the dumped powder whose centre is in the (moving) cube, 1 and 2
-# processes give the same counts (within 0.5 points on the mesh wall; the vibrated case runs on
-# 2 only), the counts stay within 1 point of tpms_dem evacuate on the
+# processes give the same counts at rest (the vibrated and mesh cases run on 2 only: on a mesh
+# wall LIGGGHTS' runs on 1 and 2 processes part by a few spheres, 1797 / 1800 after 3000 steps,
+# its force sums being in another order), the counts stay within 1 point of tpms_dem evacuate on the
 # same scene and the kinetic energy at the first output within 1e-3 of it (in the part's
 # frame: the lab frame's is 17 % off there when vibrated; 1e-2 on the mesh wall, whose facets
 # are not the trilinear SDF), the first paper time's histogram (with the mesh wall's contacts)
@@ -31,7 +32,7 @@ expect_error "does not write a vibrated SDF wall" export --liggghts --scene scen
 for case in rest vib sdf; do
   opts=(); [ "$case" = vib ] && opts=("${vib[@]}"); [ "$case" = sdf ] && opts=(--wall sdf)
   "$bin" evacuate --scene scene.h5 --out "ours_$case" --threads 1 "${opts[@]}" >/dev/null 2>&1 || fail "evacuate ($case)"
-  nps="1 2"; [ "$case" = vib ] && nps=2  # the vibrated case on 2 processes only: the suite's time
+  nps="1 2"; [ "$case" != rest ] && nps=2  # the others on 2 processes only: the suite's time
   for np in $nps; do
     "$bin" export --liggghts --scene scene.h5 --out "case_${case}_$np" "${opts[@]}" >/dev/null || fail "export ($case)"
     "case_${case}_$np/run.sh" "$np" > "lig_${case}_$np.log" 2>&1 || fail "run.sh $np ($case): $(tail -3 "lig_${case}_$np.log")"
@@ -70,7 +71,7 @@ for case in ("rest", "vib", "sdf"):
         return tuple(u * e for e in s["direction"])
     cfg = {"half": half, "shift": shift}
     counts = {}
-    for np_ in (2,) if case == "vib" else (1, 2):
+    for np_ in (1, 2) if case == "rest" else (2,):
         run, case_dir = f"run_{case}_{np_}", f"case_{case}_{np_}"
         r = rows(run)
         counts[np_] = [int(x["count"]) for x in r]
@@ -97,10 +98,7 @@ for case in ("rest", "vib", "sdf"):
             ok = False
         if not os.path.isfile(f"{run}/paper_times/slice_1.csv") or not glob.glob(f"{run}/snapshots/*.h5"):
             print(f"{run}: no slice or snapshots"); ok = False
-    # LIGGGHTS sums the mesh wall's forces in another order on 2 processes: its runs part by a
-    # few spheres (measured 1797 / 1800 at the end); the others stay equal.
-    if 1 in counts and (counts[1] != counts[2] if case != "sdf" else
-                        max(abs(a - b) for a, b in zip(counts[1], counts[2])) > 0.005 * counts[1][0]):
+    if 1 in counts and counts[1] != counts[2]:
         print(f"{case}: 1 and 2 processes count {counts[1]} and {counts[2]}"); ok = False
 sys.exit(0 if ok else 1)
 PY
