@@ -161,6 +161,8 @@ struct LogFacts {
 LogFacts read_log(const fs::path& case_dir) {
   fs::path path = case_dir / "log.liggghts";
   if (!fs::exists(path)) path = case_dir / "log.lammps";
+  if (!fs::exists(path))
+    throw Error("'" + case_dir.string() + "' has no log.liggghts or log.lammps (run.sh writes log.liggghts)");
   LineReader in(path);
   LogFacts log;
   std::int64_t builds = 0;
