@@ -17,10 +17,11 @@
 #      gyroid_L50.toml, runs p50_vib* and g50_vib*): peak acceleration 2, 5, 10 g × 50, 200,
 #      1000 Hz, and 1 g at 1000 Hz, shaken as in part 2. Left out, as each of these runs costs
 #      minutes to a quarter of an hour: 0.5 g, and 1 g at 50 and 200 Hz, where the 30 d_p map
-#      (and the lift-off test) show the powder moving with the part.
+#      (and the lift-off test) show the powder moving with the part. The 50 d_p Schwarz-P at
+#      k_c = 35 under gravity alone is run p50_gravity_kc35 (the Gyroid's is g50_up001_kc35).
 # Each run is skipped when its summary.json exists, so the study resumes where it stopped.
 # Writes $OUT/protocols.csv (one row per run), $OUT/orientation.png (retention curves) and
-# $OUT/vibration_map.png (final retention over acceleration × frequency).
+# $OUT/vibration_map.png (final retention over acceleration × frequency, one panel per cell).
 # Environment: OUT (default out/protocols), THREADS (default 2), VIB_STOP (s), ROT_STEPS.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -70,6 +71,8 @@ for kc in 0 35; do
   for up in 001 011 111; do run "g50_up${up}_kc${kc}" --kc "$kc" --up "[$up]"; done
 done
 packed schwarz_p_L50 schwarz_p_L50
+scene=$out/schwarz_p_L50.h5
+run p50_gravity_kc35 --kc 35
 for g in 5 2 10 1; do
   for f in 50 1000 200; do
     [ "$g" = 1 ] && [ "$f" != 1000 ] && continue
@@ -120,18 +123,25 @@ curves("g50_up", "orientation_gyroid_L50.png")
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-vib = [r for r in rows if r["run"].startswith("vib")]
-fs = sorted({r["frequency_hz"] for r in vib}); gs = sorted({r["peak_acceleration_g"] for r in vib})
-fig, ax = plt.subplots(figsize=(6, 4))
-grid = [[next((r["final_retention_percent"] for r in vib if r["frequency_hz"] == f and abs(r["peak_acceleration_g"] - g) < 1e-9), float("nan"))
-         for g in gs] for f in fs]
-im = ax.imshow(grid, origin="lower", cmap="viridis_r", vmin=0, vmax=100, aspect="auto")
-for i, f in enumerate(fs):
-    for j, g in enumerate(gs):
-        ax.text(j, i, f"{grid[i][j]:.1f}", ha="center", va="center", color="w" if grid[i][j] > 50 else "k")
-ax.set_xticks(range(len(gs)), [f"{g:g}" for g in gs]); ax.set_yticks(range(len(fs)), [f"{f:g}" for f in fs])
-ax.set_xlabel("peak acceleration (g)"); ax.set_ylabel("frequency (Hz)")
-ax.set_title("Schwarz-P, 30 $d_p$, $k_c$ = 35 kJ/m$^3$: final retention (%)")
-fig.colorbar(im, ax=ax, label="retention (%)")
-fig.tight_layout(); fig.savefig(os.path.join(out, "vibration_map.png"), dpi=120)
+# The vibration maps, one panel per jammed cell: final retention over acceleration x frequency
+# (a blank square: a point not run).
+maps = [("vib_", "Schwarz-P, 30 $d_p$"), ("p50_vib_", "Schwarz-P, 50 $d_p$"), ("g50_vib_", "Gyroid, 50 $d_p$")]
+vib_all = [r for r in rows if any(r["run"].startswith(m) for m, _ in maps)]
+fs = sorted({r["frequency_hz"] for r in vib_all}); gs = sorted({r["peak_acceleration_g"] for r in vib_all})
+fig, axes = plt.subplots(1, len(maps), figsize=(5 * len(maps), 4), squeeze=False)
+for ax, (prefix, title) in zip(axes[0], maps):
+    vib = [r for r in rows if r["run"].startswith(prefix)]
+    grid = [[next((r["final_retention_percent"] for r in vib if r["frequency_hz"] == f and abs(r["peak_acceleration_g"] - g) < 1e-9), float("nan"))
+             for g in gs] for f in fs]
+    im = ax.imshow(grid, origin="lower", cmap="viridis_r", vmin=0, vmax=100, aspect="auto")
+    for i, f in enumerate(fs):
+        for j, g in enumerate(gs):
+            if grid[i][j] == grid[i][j]:
+                ax.text(j, i, f"{grid[i][j]:.1f}", ha="center", va="center", color="w" if grid[i][j] > 50 else "k")
+    ax.set_xticks(range(len(gs)), [f"{g:g}" for g in gs]); ax.set_yticks(range(len(fs)), [f"{f:g}" for f in fs])
+    ax.set_xlabel("peak acceleration (g)")
+    if ax is axes[0][0]: ax.set_ylabel("frequency (Hz)")
+    ax.set_title(f"{title}, $k_c$ = 35 kJ/m$^3$")
+fig.colorbar(im, ax=axes[0].tolist(), label="final retention (%)")
+fig.savefig(os.path.join(out, "vibration_map.png"), dpi=120, bbox_inches="tight")
 PY
