@@ -213,6 +213,7 @@ struct PowderState {
   std::int64_t step = 0;
   double time = 0.0;
   double kinetic_energy = 0.0;  // J, of the present spheres, in the part's frame
+  std::unordered_map<std::int64_t, std::size_t> index;  // id → position in present
 };
 
 PowderState powder_state(const DumpFrame& f, const packing::SceneConfig& c, const dem::Vibration& vibration,
@@ -235,6 +236,7 @@ PowderState powder_state(const DumpFrame& f, const packing::SceneConfig& c, cons
     s.present.omega.push_back(omega);
     s.present.radius.push_back(radius);
     s.present.frozen.push_back(0);
+    s.index[s.present.id.back()] = s.present.id.size() - 1;
   }
   return s;
 }
@@ -243,8 +245,7 @@ PowderState powder_state(const DumpFrame& f, const packing::SceneConfig& c, cons
 // powder sphere first (the force on it), as dem::Simulation::contacts gives them.
 std::vector<dem::Contact> powder_contacts(const DumpFrame& f, const PowderState& powder,
                                           const std::unordered_map<std::int64_t, Vec3>& wall) {
-  std::unordered_map<std::int64_t, std::size_t> index;
-  for (std::size_t i = 0; i < powder.present.id.size(); ++i) index[powder.present.id[i]] = i;
+  const std::unordered_map<std::int64_t, std::size_t>& index = powder.index;
   const auto position = [&](std::int64_t id) -> std::optional<Vec3> {
     if (const auto it = index.find(id); it != index.end()) return powder.present.x[it->second];
     if (const auto it = wall.find(id); it != wall.end()) return it->second;
@@ -270,12 +271,10 @@ std::vector<dem::Contact> powder_contacts(const DumpFrame& f, const PowderState&
 // force delta: contact point, centre, mesh, triangle, atom id, force, overlap); the wall is
 // −1 − mesh, as dem::Simulation::contacts names its walls.
 void add_mesh_contacts(const DumpFrame& f, const PowderState& powder, std::vector<dem::Contact>& out) {
-  std::unordered_map<std::int64_t, std::size_t> index;
-  for (std::size_t i = 0; i < powder.present.id.size(); ++i) index[powder.present.id[i]] = i;
   for (std::size_t r = 0; r < f.rows; ++r) {
     const auto id = static_cast<std::int64_t>(f.at(r, 8));
     const double overlap = f.at(r, 12);
-    if (!(overlap > 0.0) || !index.count(id)) continue;
+    if (!(overlap > 0.0) || !powder.index.count(id)) continue;
     const Vec3 n = (Vec3(f.at(r, 3), f.at(r, 4), f.at(r, 5)) - Vec3(f.at(r, 0), f.at(r, 1), f.at(r, 2))).normalized();
     const Vec3 force(f.at(r, 9), f.at(r, 10), f.at(r, 11));
     out.push_back({id, -1 - static_cast<std::int64_t>(f.at(r, 6)), false, overlap, n, force, force.dot(n)});

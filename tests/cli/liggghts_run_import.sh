@@ -11,7 +11,8 @@
 # are not the trilinear SDF), the first paper time's histogram (with the mesh wall's contacts)
 # and slice exist with tpms_dem's contact count within 2 % (20 % on the mesh wall: below), summary.json names the processes,
 # figures.py draws the run; and the bad inputs: a case not run yet, a dump cut short, a run
-# directory not empty, run.sh with a bad NP, a vibrated SDF wall.
+# directory not empty, a directory that is no case, a case without its log, run.sh with a bad
+# NP, a vibrated SDF wall.
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
 figures=$(dirname "$(realpath "$0")")/../../tools/figures.py
@@ -111,5 +112,8 @@ cp -r case_rest_1 cut
 last=$(ls cut/post/powder.*.txt | sort -t. -k2 -n | tail -1)
 head -n 20 "$last" > "$last.tmp" && mv "$last.tmp" "$last"
 expect_error "a dump cut short" import-run --liggghts cut --out cut_run
+expect_error "is not a case written by tpms_dem export --liggghts" import-run --liggghts busy --out not_a_case
+rm cut/log.liggghts
+expect_error "has no log.liggghts or log.lammps" import-run --liggghts cut --out no_log
 [ "$failures" -eq 0 ] && echo "PASS: LIGGGHTS runs of exported cases read back as run directories"
 exit "$failures"
