@@ -5,10 +5,12 @@
   figures.py final RUN_DIR... --out PNG [--paper]                      Fig. 6c
   figures.py histograms RUN_DIR --out PNG                              Fig. 10 / 11
   figures.py slices RUN_DIR --out PNG                                  Fig. 8 / 9
+  figures.py cells RUN_DIR --out PNG                    retention per cell of an array
   figures.py all RUN_DIR... --out-dir DIR
 
 A run directory is what `tpms_dem evacuate` writes (retention.csv, config.toml,
-summary.json once finished, paper_times/slice_<k>.csv and histogram_<k>.csv).
+summary.json once finished, paper_times/slice_<k>.csv and histogram_<k>.csv,
+retention_cells.csv).
 Every input is read and checked before any figure is drawn; a bad one gives a one-line
 error naming the path and exit status 1, and no PNG (each PNG is written under a temporary
 name in its directory and renamed into place).
@@ -318,6 +320,30 @@ class Run:
 
     def histograms(self):
         return [Histograms(p, k) for k, p in self._paper_files("histogram")]
+
+    def cells(self):
+        """retention_cells.csv as (t_norm, [(i, j, k)], percent array rows x cells), or None."""
+        p = os.path.join(self.path, "retention_cells.csv")
+        if not os.path.exists(p):
+            return None
+        try:
+            with open(p, "r", encoding="utf-8") as f:
+                header = f.readline().strip().split(",")
+        except (OSError, UnicodeDecodeError) as e:
+            raise FigError(f"cannot read '{p}': {e}") from None
+        index = []
+        for name in header[2:]:
+            m = re.fullmatch(r"cell_(\d+)_(\d+)_(\d+)", name)
+            if not m:
+                raise FigError(f"'{p}': column '{name}' is not cell_i_j_k")
+            index.append(tuple(int(g) for g in m.groups()))
+        if header[:2] != ["step", "t_norm"] or not index:
+            raise FigError(f"'{p}': header is '{','.join(header)}', expected 'step,t_norm,cell_i_j_k,...'")
+        _, rows = read_csv_table(p, header)
+        if not rows:
+            raise FigError(f"'{p}' has no rows")
+        a = np.array(rows, dtype=float)
+        return a[:, 1], index, a[:, 2:]
 
     def wall_slice(self):
         """Frozen wall particles cut by y = 0 as (x_mm, z_mm, cut diameter mm), or None."""
@@ -701,6 +727,38 @@ def fig_slices(run, slices):
     return fig
 
 
+def fig_cells(run, cells):
+    """One panel per layer of cells (k, along z, bottom first): each cell's retention against t*,
+    and in black the plain mean of the layer's cells (their initial counts differ by the bed's
+    noise only: every cell of the array has the same shape)."""
+    import_matplotlib()
+    t, index, pct = cells
+    layers = sorted({k for _, _, k in index})
+    n = len(layers)
+    cols = min(n, 3)
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.6 * rows), dpi=150, squeeze=False)
+    top = max(105.0, float(np.nanmax(pct)) * 1.05)
+    for ax, k in zip(axes.flat, layers):
+        cols_k = [c for c, (_, _, kk) in enumerate(index) if kk == k]
+        for m, c in enumerate(cols_k):
+            i, j, _ = index[c]
+            ax.plot(t, pct[:, c], lw=1.0, color=f"C{m % 10}", label=f"cell ({i},{j},{k})")
+        ax.plot(t, pct[:, cols_k].mean(axis=1), lw=2.0, color="k", label="layer mean")
+        ax.set_title(f"layer k = {k}" + (" (bottom)" if k == layers[0] and n > 1 else
+                                         " (top)" if k == layers[-1] and n > 1 else ""), fontsize=9)
+        ax.set_xlabel(T_LABEL)
+        ax.set_ylabel("retention of the cell (%)")
+        ax.set_ylim(-4.7, top)
+        ax.tick_params(direction="out")
+        ax.legend(frameon=False, fontsize=6, ncol=2 if len(cols_k) > 4 else 1)
+    for ax in list(axes.flat)[n:]:
+        ax.set_visible(False)
+    fig.suptitle(f"{run.label()}: where the powder stays (cell i, j, k along x, y, z)", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
 def need(items, what, run):
     if not items:
         raise FigError(f"'{run.path}' has no paper_times/{what}_<k>.csv (no paper time reached)")
@@ -733,6 +791,14 @@ def cmd_slices(a):
     print(save(fig_slices(run, need(run.slices(), "slice", run)), a.out))
 
 
+def cmd_cells(a):
+    run = Run(a.run_dir)
+    cells = run.cells()
+    if cells is None:
+        raise FigError(f"'{run.path}' has no retention_cells.csv (a run of an older tpms_dem)")
+    print(save(fig_cells(run, cells), a.out))
+
+
 def run_names(runs):
     paths = [os.path.normpath(os.path.abspath(r.path)) for r in runs]
     base = [os.path.basename(p) for p in paths]
@@ -753,7 +819,7 @@ def run_names(runs):
 def cmd_all(a):
     # Read and check everything first, so a bad input leaves no PNG at all.
     runs = load_runs(a.run_dirs)
-    paper = [(r, r.histograms(), r.slices()) for r in runs]
+    paper = [(r, r.histograms(), r.slices(), r.cells()) for r in runs]
     finished = [r for r in runs if r.finished]
     if len(runs) > 1:
         for r in finished:
@@ -765,8 +831,10 @@ def cmd_all(a):
         else:
             warn("no finished run (with summary.json): final.png not written")
     names = run_names(runs) if len(runs) > 1 else [None]
-    for (r, hists, slices), name in zip(paper, names):
+    for (r, hists, slices, cells), name in zip(paper, names):
         prefix = f"{name}_" if name else ""
+        if cells is not None and len(cells[1]) > 1:
+            jobs.append((prefix + "cells.png", lambda r=r, c=cells: fig_cells(r, c)))
         if hists:
             jobs.append((prefix + "histograms.png", lambda r=r, h=hists: fig_histograms(r, h)))
         else:
@@ -814,7 +882,12 @@ def main(argv=None):
     s.add_argument("--out", required=True, metavar="PNG")
     s.set_defaults(func=cmd_slices)
 
-    s = sub.add_parser("all", help="retention, histograms, slices (and final for several runs)")
+    s = sub.add_parser("cells", help="retention of each cell of an array, one panel per layer")
+    s.add_argument("run_dir", metavar="RUN_DIR")
+    s.add_argument("--out", required=True, metavar="PNG")
+    s.set_defaults(func=cmd_cells)
+
+    s = sub.add_parser("all", help="retention, histograms, slices, cells (and final for several runs)")
     s.add_argument("run_dirs", nargs="+", metavar="RUN_DIR")
     s.add_argument("--out-dir", required=True, metavar="DIR")
     s.set_defaults(func=cmd_all)

@@ -227,12 +227,13 @@ packing::Scene pack(const packing::SceneConfig& config, const std::string& prov)
 }
 
 int run_pack(const std::string& config_path, const std::string& out, std::optional<long long> seed,
-             const std::string& prov) {
+             const std::optional<std::string>& cells, const std::string& prov) {
   packing::SceneConfig config = packing::read_scene_config(config_path);
   if (seed) {
     if (*seed < 0) throw Error("--seed " + std::to_string(*seed) + " must be >= 0");
     config.seed = static_cast<std::uint64_t>(*seed);
   }
+  if (cells) config.shell.cells = surface::parse_cells(*cells);
   check_writable(out);
   const packing::Scene scene = pack(config, prov);
   packing::write_scene(out, scene);
@@ -514,6 +515,7 @@ int main(int argc, char** argv) {
 
   std::string config, out, scene, resume, types = "schwarz_p,gyroid", kcs = "0,35";
   std::optional<long long> seed;
+  std::optional<std::string> cells;
   int threads = 0, jobs = 0;
   bool liggghts = false;
   Overrides o;
@@ -522,6 +524,7 @@ int main(int argc, char** argv) {
   pack->add_option("--config", config, "scene config, e.g. data/scenes/default.toml")->required();
   pack->add_option("--out", out, "scene file to write")->required();
   pack->add_option("--seed", seed, "random seed (overrides the config's)");
+  pack->add_option("--cells", cells, "array of cells NxMxK (overrides the config's [cell] cells), e.g. 2x2x2");
 
   CLI::App* evac = app.add_subcommand("evacuate", "run the evacuation of a scene into a run directory");
   evac->add_option("--scene", scene, "scene file from 'tpms_dem pack'");
@@ -573,7 +576,7 @@ int main(int argc, char** argv) {
 
   return run_command_line(app, argc, argv, "tpms_dem", [&] {
     if (threads < 0) throw Error("--threads " + std::to_string(threads) + " must be >= 0");
-    if (pack->parsed()) return run_pack(config, out, seed, prov);
+    if (pack->parsed()) return run_pack(config, out, seed, cells, prov);
     if (evac->parsed()) {
       if (!resume.empty()) {
         if (!scene.empty() || !out.empty()) throw Error("--resume takes the run directory alone (no --scene/--out)");

@@ -12,6 +12,7 @@
 #include "common/error.hpp"
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
+#include "evacuation/cell_retention.hpp"
 #include "evacuation/diagnostics.hpp"
 #include "evacuation/evacuation_setup.hpp"
 #include "evacuation/leakage.hpp"
@@ -54,6 +55,7 @@ class Run {
   Run(const fs::path& dir, const packing::SceneConfig& config, int threads)
       : dir_(dir), config_(config), threads_(threads),
         scales_{config.shell.cell_size, dem::kGravity},
+        cells_(config.shell.cell_size, config.shell.cells),
         rest_(rest_watch_for(config)) {}
 
   RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
@@ -70,11 +72,15 @@ class Run {
     wall_description_ = setup.wall_description;
     sim_.emplace(setup.particles, setup.config, setup.walls);
     initial_ = sim_->present_mobile_count();
-    write_wall(dir_, sim_->snapshot());
+    const dem::Snapshot start = sim_->snapshot();
+    initial_cells_ = cells_.count(start);
+    write_wall(dir_, start);
+    std::string cells_initial;
+    for (std::int64_t n : initial_cells_) cells_initial += " " + std::to_string(n);
     write_text_atomically(dir_ / "run_info.txt", "initial_trapped " + std::to_string(initial_) +
                                                      "\nsdf_start_contacts " + std::to_string(sdf_start_contacts_) +
                                                      "\nlevels " + exact(c2_) + " " + exact(c3_) + "\nwall " +
-                                                     wall_description_ + "\n");
+                                                     wall_description_ + "\ncells_initial" + cells_initial + "\n");
     output();
     return loop();
   }
@@ -97,6 +103,10 @@ class Run {
       snapshots_.push_back({r.step, r.time, static_cast<std::size_t>(r.count)});
     }
     if (rows_.empty()) throw Error("cannot resume: '" + (dir_ / "retention.csv").string() + "' has no rows");
+    for (CellCountRow& r : read_cell_retention(dir_ / "retention_cells.csv", cells_, initial_cells_))
+      if (r.step <= at) cell_rows_.push_back(std::move(r));
+    if (cell_rows_.size() != rows_.size())
+      throw Error("cannot resume: '" + (dir_ / "retention_cells.csv").string() + "' and retention.csv differ in rows");
     initial_ = rows_.front().count;
     for (int k = 0; k < static_cast<int>(kPaperTimes.size()); ++k)
       if (paper_step(k) <= at) paper_.push_back(read_paper_time(dir_ / "paper_times", k + 1));
@@ -114,7 +124,10 @@ class Run {
     std::string key;
     in >> key >> initial_ >> key >> sdf_start_contacts_ >> key >> c2_ >> c3_ >> key;
     std::getline(in >> std::ws, wall_description_);
-    if (!in) throw Error("cannot resume: '" + (dir_ / "run_info.txt").string() + "' is missing or damaged");
+    initial_cells_.assign(static_cast<std::size_t>(cells_.size()), 0);
+    in >> key;
+    for (std::int64_t& n : initial_cells_) in >> n;
+    if (!in || key != "cells_initial") throw Error("cannot resume: '" + (dir_ / "run_info.txt").string() + "' is missing or damaged");
   }
 
   void output() {
@@ -126,6 +139,8 @@ class Run {
     at_rest_ = rest_.observe(rows_.back());
     write_retention(dir_ / "retention.csv", rows_);
     const dem::Snapshot now = s.snapshot();
+    cell_rows_.push_back({s.step_count(), rows_.back().t_norm, cells_.count(now)});
+    write_cell_retention(dir_ / "retention_cells.csv", cells_, cell_rows_);
     if (const std::size_t added = leaks_->look(now); added > 0) {
       leaks_->save(dir_);
       std::fprintf(stderr,
@@ -248,6 +263,8 @@ class Run {
     f.times = t.times;
     f.neighbour_rebuilds = sim_->neighbor_rebuilds();
     f.paper = paper_;
+    f.cells_initial = cell_rows_.front().count;
+    f.cells_final = cell_rows_.back().count;
     evacuation::write_summary(dir_ / "summary.json", config_, rows_.back(), f);
   }
 
@@ -255,6 +272,9 @@ class Run {
   packing::SceneConfig config_;
   int threads_;
   Scales scales_;
+  ArrayCells cells_;
+  std::vector<std::int64_t> initial_cells_;  // trapped spheres in each cell at t = 0 (run_info.txt)
+  std::vector<CellCountRow> cell_rows_;
   double c2_ = 0.0, c3_ = 0.0;  // the scene's level-set levels (run_info.txt)
   std::optional<LeakWatch> leaks_;
   std::optional<dem::Simulation> sim_;

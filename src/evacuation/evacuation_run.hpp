@@ -2,13 +2,14 @@
 // One evacuation run into a run directory (DESIGN "One data path"):
 //   config.toml        the resolved scene config (overrides applied)
 //   retention.csv      one row per output (retention.hpp)
+//   retention_cells.csv  the same rows for each cell of the array (cell_retention.hpp)
 //   snapshots/, snapshots.xdmf, wall.h5, wall.xdmf   (snapshots.hpp)
 //   paper_times/slice_<k>.csv, histogram_<k>.csv    at the paper's six times (diagnostics.hpp)
 //   checkpoint.bin, checkpoint.state   written every run.checkpoint_every seconds of wall
 //                                      time and on SIGINT/SIGTERM
 //   summary.json       at the end
 // A run stopped in any way (even kill -9) continues with resume_evacuation from its last
-// checkpoint and writes the same retention.csv, bit for bit, as an uninterrupted run.
+// checkpoint and writes the same retention.csv and retention_cells.csv, bit for bit, as an uninterrupted run.
 #include <filesystem>
 #include <string>
 

@@ -6,6 +6,7 @@
 
 #include "common/output_file.hpp"
 #include "common/units.hpp"
+#include "evacuation/cell_retention.hpp"
 #include "evacuation/scales.hpp"
 
 namespace tpms::evacuation {
@@ -60,6 +61,20 @@ void write_summary(const std::filesystem::path& path, const packing::SceneConfig
   j["trapped_initial"] = facts.trapped_initial;
   j["trapped_final"] = last.count;
   j["final_retention_percent"] = last.percent;
+  const std::array<int, 3>& n = config.shell.cells;
+  j["cells"] = std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" + std::to_string(n[2]);
+  const ArrayCells cells(config.shell.cell_size, n);
+  nlohmann::ordered_json per_cell = nlohmann::ordered_json::array();
+  for (std::size_t c = 0; c < facts.cells_initial.size(); ++c) {
+    const std::int64_t start = facts.cells_initial[c], end = facts.cells_final[c];
+    const std::array<int, 3> i = cells.index(static_cast<int>(c));
+    per_cell.push_back({{"cell", {i[0], i[1], i[2]}},
+                        {"trapped_initial", start},
+                        {"trapped_final", end},
+                        {"final_retention_percent",
+                         start > 0 ? 100.0 * static_cast<double>(end) / static_cast<double>(start) : 0.0}});
+  }
+  j["cell_retention"] = per_cell;
   j["sdf_start_contacts"] = facts.sdf_start_contacts;
   j["leaked_through_wall"] = facts.leaked_through_wall;
   j["kernel"] = facts.kernel;

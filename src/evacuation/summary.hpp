@@ -30,6 +30,9 @@ struct RunFacts {
   std::optional<dem::StepTimes> times;  // where the wall time went (tpms_dem)
   std::optional<std::int64_t> neighbour_rebuilds;  // absent where the engine's log does not say
   std::vector<PaperTimeRecord> paper;
+  // The trapped spheres in each cell of the array (cell_retention.hpp's order) at t = 0 and at
+  // the end.
+  std::vector<std::int64_t> cells_initial, cells_final;
 };
 
 // Writes path atomically; last is the run's last retention row.

@@ -16,6 +16,7 @@
 #include "common/output_file.hpp"
 #include "dem/removal_box.hpp"
 #include "dem/simulation_config.hpp"
+#include "evacuation/cell_retention.hpp"
 #include "evacuation/diagnostics.hpp"
 #include "evacuation/evacuation_run.hpp"
 #include "evacuation/leakage.hpp"
@@ -317,6 +318,8 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
   evacuation::write_wall(run_dir, wall_spheres);
 
   std::vector<evacuation::RetentionRow> rows;
+  const evacuation::ArrayCells cells(c.shell.cell_size, c.shell.cells);
+  std::vector<evacuation::CellCountRow> cell_rows;
   std::vector<evacuation::SnapshotEntry> snapshots;
   double particle_steps = 0.0;
   std::int64_t initial = 0;
@@ -330,10 +333,12 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
     rows.push_back({step, s.time, s.time / scales.time(), count,
                     initial > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(initial) : 0.0,
                     s.kinetic_energy});
+    cell_rows.push_back({step, rows.back().t_norm, cells.count(s.present)});
     leaks.look(s.present);
     snapshots.push_back(evacuation::write_snapshot(run_dir, s.present, s.step, s.time));
   }
   evacuation::write_retention(run_dir / "retention.csv", rows);
+  evacuation::write_cell_retention(run_dir / "retention_cells.csv", cells, cell_rows);
   evacuation::write_snapshot_index(run_dir, snapshots);
   leaks.save(run_dir);
 
@@ -386,6 +391,8 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
   f.segments = log.runs;
   f.neighbour_rebuilds = log.neighbour_builds;
   f.paper = paper;
+  f.cells_initial = cell_rows.front().count;
+  f.cells_final = cell_rows.back().count;
   evacuation::write_summary(run_dir / "summary.json", c, rows.back(), f);
 }
 

@@ -151,6 +151,7 @@ cp -r runs/p_kc0 broken_hist && sed -i '5s/.*/overlap_over_d,0.001,0.0015,many/'
 cp -r runs/p_kc0 broken_ret && sed -i '3s/.*/0,0,0.1,oops,1/' broken_ret/retention.csv
 cp -r runs/p_kc0 bad_json && printf '{"type": ' >bad_json/summary.json
 cp -r runs/p_kc0 no_paper && rm -r no_paper/paper_times
+cp -r runs/p_kc0 bad_cells && printf 'step,t_norm,cell_0_0_0,cell_1_0_0\n0,0,100,100\n300,0.1,99,what\n' >bad_cells/retention_cells.csv
 
 expect_error "runs/nowhere" all runs/nowhere --out-dir bad
 expect_error "does not exist" retention runs/nowhere --out bad/r.png
@@ -162,6 +163,9 @@ expect_error "broken_ret/retention.csv" retention runs/p_kc0 broken_ret --out ba
 expect_error "bad_json/summary.json" final runs/p_kc0 bad_json --out bad/f.png
 expect_error "no_paper" slices no_paper --out bad/s.png
 expect_error "runs/g_running" final runs/g_running --out bad/f.png
+expect_error "has no retention_cells.csv" cells runs/p_kc0 --out bad/c.png
+expect_error "bad_cells/retention_cells.csv" cells bad_cells --out bad/c.png
+expect_error "bad_cells/retention_cells.csv" all bad_cells --out-dir bad
 expect_error "--labels" retention runs/p_kc0 runs/g_kc35 --labels one --out bad/r.png
 
 [ "$failures" -eq 0 ] && echo "figures: all checks passed"

@@ -61,6 +61,49 @@ TEST(Carve, EverySphereGetsTheRoleOfWhereItsCentreLies) {
   }
 }
 
+TEST(Carve, AnArrayIsCarvedInEveryCellAsItsFirstCellIs) {
+  // The bed of a 2 x 1 x 2 array, carved whole, gives every sphere the role its centre has
+  // when moved by whole cells into the first cell and carved there (the surface is periodic):
+  // the kept side, the wall and the dropped core in every cell, none favoured.
+  BedOptions o;
+  {
+    surface::ShellSpec spec = small_cell(surface::TpmsType::SchwarzP, surface::ShellKind::LevelSet);
+    spec.cells = {2, 1, 2};
+    o.box = surface::clip_box(spec);
+  }
+  const Bed bed = pack_random_bed(o);  // one bed: the box is the same for every type and kind
+  for (const auto type : {surface::TpmsType::SchwarzP, surface::TpmsType::Gyroid}) {
+    for (const auto kind : {surface::ShellKind::LevelSet, surface::ShellKind::Distance}) {
+      surface::ShellSpec spec = small_cell(type, kind);
+      spec.cells = {2, 1, 2};
+      const surface::Shell shell = surface::make_shell(spec);
+      const CarvedBed whole = carve(bed.centres, kD, shell, surface::Region::SideA);
+      const double L = spec.cell_size, a = 0.5 * L;
+      std::vector<Vec3> folded = bed.centres;
+      std::vector<int> cell_of(bed.centres.size());
+      for (std::size_t i = 0; i < folded.size(); ++i) {
+        const int cx = folded[i].x() >= a ? 1 : 0, cz = folded[i].z() >= a ? 1 : 0;
+        cell_of[i] = cx + 2 * cz;
+        folded[i] -= L * Vec3(cx, 0, cz);
+      }
+      const CarvedBed first = carve(folded, kD, shell, surface::Region::SideA);
+      ASSERT_EQ(whole.counts.trapped, first.counts.trapped);
+      ASSERT_EQ(whole.counts.wall, first.counts.wall);
+      ASSERT_EQ(whole.counts.wall_dropped, first.counts.wall_dropped);
+      std::vector<int> role_whole(bed.centres.size(), -1), role_first(bed.centres.size(), -1);
+      for (std::size_t k = 0; k < whole.ids.size(); ++k) role_whole[whole.ids[k] - 1] = static_cast<int>(whole.roles[k]);
+      for (std::size_t k = 0; k < first.ids.size(); ++k) role_first[first.ids[k] - 1] = static_cast<int>(first.roles[k]);
+      EXPECT_EQ(role_whole, role_first);
+      // Each cell holds a quarter of the trapped spheres, within the bed's noise.
+      std::vector<double> trapped(4, 0.0);
+      for (std::size_t k = 0; k < whole.counts.trapped; ++k) trapped[cell_of[whole.ids[k] - 1]] += 1.0;
+      for (double n : trapped)
+        EXPECT_NEAR(n, 0.25 * static_cast<double>(whole.counts.trapped), 0.1 * static_cast<double>(whole.counts.trapped))
+            << surface::type_name(type) << " " << surface::shell_kind_name(kind);
+    }
+  }
+}
+
 TEST(Carve, SideDistanceIsTheDepthBelowTheFace) {
   // Distance shell: a wall point at signed distance s from f = 0 lies s + t/2 below side A's
   // face and t/2 − s below side B's.
