@@ -296,60 +296,119 @@ std::vector<double> kc_list(const std::string& list, bool zero_allowed) {
   return values;
 }
 
-// Packs one scene per type, then runs every type × k_c as its own tpms_dem process, as many
-// at once as there are cores (each with one thread), and prints the final retentions.
+// A --sizes list "20,30,50" (cell edges in d_p, each > 0).
+std::vector<double> size_list(const std::string& list) {
+  std::vector<double> values;
+  for (const std::string& k : split(list)) {
+    char* end = nullptr;
+    const double v = std::strtod(k.c_str(), &end);
+    if (end == k.c_str() || *end != '\0' || !std::isfinite(v) || !(v > 0.0))
+      throw Error("--sizes list: '" + k + "' is not a cell edge in particle diameters (a number > 0)");
+    values.push_back(v);
+  }
+  if (values.empty()) throw Error("--sizes list: '" + list + "' names no cell edge");
+  return values;
+}
+
+// The config at another cell edge L' = size_dp · d_p: the same shell thickness, and steps and
+// outputs scaled by √(L'/L), so the run ends and outputs at the same t* = t/√(2L/g).
+packing::SceneConfig at_size(packing::SceneConfig c, double size_dp) {
+  const double ratio = size_dp * c.diameter / c.shell.cell_size;
+  c.shell.cell_size = size_dp * c.diameter;
+  c.run.steps = std::max<std::int64_t>(1, std::llround(static_cast<double>(c.run.steps) * std::sqrt(ratio)));
+  c.run.output_every =
+      std::max<std::int64_t>(1, std::llround(static_cast<double>(c.run.output_every) * std::sqrt(ratio)));
+  return c;
+}
+
+// Packs one scene per type (and cell size), then runs every type × size × k_c as its own
+// tpms_dem process, as many at once as there are cores (each with one thread), and prints the
+// final retentions. What is already there is reused: a scene file of the same [cell] and [bed],
+// a finished run (summary.json), a stopped one (resumed from its checkpoint).
 int run_sweep(const std::string& config_path, const std::string& types, const std::string& kcs,
-              const std::string& out, const Overrides& o, int jobs, const char* self, const std::string& prov) {
-  const packing::SceneConfig base = packing::read_scene_config(config_path);
+              const std::string& sizes, const std::optional<std::string>& cells, const std::string& out,
+              const Overrides& o, int jobs, const char* self, const std::string& prov) {
+  packing::SceneConfig base = packing::read_scene_config(config_path);
+  if (cells) base.shell.cells = surface::parse_cells(*cells);
   o.apply(base);  // a bad override fails here, before any packing
   const std::vector<double> kc_values = kc_list(kcs, true);
   std::vector<surface::TpmsType> type_values;
   for (const std::string& t : split(types)) type_values.push_back(surface::parse_type(t));
   if (kc_values.empty() || type_values.empty()) throw Error("sweep needs at least one type and one k_c");
+  const std::vector<double> size_values =
+      sizes.empty() ? std::vector<double>{base.shell.cell_size / base.diameter} : size_list(sizes);
+  for (double n : size_values) {
+    packing::SceneConfig c = at_size(base, n);
+    try {
+      packing::validate(c);
+    } catch (const Error& e) {
+      throw Error("--sizes " + exact(n) + ": " + e.what());
+    }
+  }
   fs::create_directories(out);
   check_writable(fs::path(out) / "sweep.csv");
   struct Job {
     std::string scene, run, type;
-    double kc;
+    double size_dp, kc;
+    bool done, resume;
   };
   std::vector<Job> todo;
-  for (surface::TpmsType t : type_values) {
-    packing::SceneConfig c = base;
-    c.shell.type = t;
-    const std::string name(surface::type_name(t));
-    const std::string scene_path = (fs::path(out) / (name + ".h5")).string();
-    if (!fs::exists(scene_path)) packing::write_scene(scene_path, pack(c, prov));
-    for (double kc : kc_values) {
-      char run[64];
-      std::snprintf(run, sizeof run, "%s_kc%g", name.c_str(), kc);
-      todo.push_back({scene_path, (fs::path(out) / run).string(), name, kc});
+  for (double n : size_values) {
+    for (surface::TpmsType t : type_values) {
+      packing::SceneConfig c = at_size(base, n);
+      c.shell.type = t;
+      const std::string name = std::string(surface::type_name(t)) + (sizes.empty() ? "" : "_L" + exact(n));
+      const std::string scene_path = (fs::path(out) / (name + ".h5")).string();
+      if (!fs::exists(scene_path)) {
+        packing::write_scene(scene_path, pack(c, prov));
+      } else if (packing::SceneConfig stored = packing::read_scene(scene_path).config;
+                 (stored.material = c.material, stored.run = c.run, stored.protocol = c.protocol,
+                  packing::to_toml(stored) != packing::to_toml(c))) {
+        throw Error("sweep: '" + scene_path + "' exists with another [cell] or [bed] (remove it, or choose another --out)");
+      }
+      for (double kc : kc_values) {
+        const std::string run = (fs::path(out) / (name + "_kc" + exact(kc))).string();
+        const bool done = fs::exists(fs::path(run) / "summary.json");
+        todo.push_back({scene_path, run, std::string(surface::type_name(t)), n, kc, done,
+                        !done && fs::exists(fs::path(run) / "checkpoint.bin")});
+      }
     }
   }
   if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::printf("sweep: %zu runs, %d at a time\n", todo.size(), jobs);
+  for (const Job& j : todo)
+    if (j.done) std::printf("reused %s (finished)\n", j.run.c_str());
   std::size_t next = 0, running = 0;
   int failures = 0;
   std::vector<std::pair<pid_t, std::size_t>> children;
   while (next < todo.size() || running > 0) {
     while (running < static_cast<std::size_t>(jobs) && next < todo.size()) {
       const Job& j = todo[next];
-      std::vector<std::string> args = {self, "evacuate", "--scene", j.scene, "--out", j.run, "--threads", "1",
-                                       "--kc", std::to_string(j.kc)};
-      const std::vector<std::string> forwarded = o.arguments();
-      args.insert(args.end(), forwarded.begin(), forwarded.end());
+      if (j.done) {
+        ++next;
+        continue;
+      }
+      std::vector<std::string> args = {self, "evacuate", "--threads", "1"};
+      if (j.resume) {
+        args.insert(args.end(), {"--resume", j.run});
+      } else {
+        args.insert(args.end(), {"--scene", j.scene, "--out", j.run, "--kc", std::to_string(j.kc)});
+        const std::vector<std::string> forwarded = o.arguments();
+        args.insert(args.end(), forwarded.begin(), forwarded.end());
+      }
       const pid_t pid = fork();
       if (pid == 0) {
         std::vector<char*> argv;
         for (std::string& a : args) argv.push_back(a.data());
         argv.push_back(nullptr);
         const std::string log = j.run + ".log";
-        std::freopen(log.c_str(), "w", stdout);
+        std::freopen(log.c_str(), j.resume ? "a" : "w", stdout);
         std::freopen(log.c_str(), "a", stderr);
         execv(self, argv.data());
         _exit(127);
       }
       children.push_back({pid, next});
-      std::printf("started %s (k_c = %g)\n", j.run.c_str(), j.kc);
+      std::printf("%s %s (k_c = %g)\n", j.resume ? "resumed" : "started", j.run.c_str(), j.kc);
       std::fflush(stdout);
       ++next, ++running;
     }
@@ -364,7 +423,7 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
       }
   }
   write_file_atomically(fs::path(out) / "sweep.csv", [&](std::FILE* f) {
-    std::fprintf(f, "type,kc_kJ_per_m3,run_dir,final_retention_percent\n");
+    std::fprintf(f, "type,size_dp,kc_kJ_per_m3,run_dir,final_retention_percent\n");
     for (const Job& j : todo) {
       double final = NAN;
       std::ifstream summary(fs::path(j.run) / "summary.json");
@@ -372,8 +431,9 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
         const nlohmann::json s = nlohmann::json::parse(summary, nullptr, false);
         if (s.is_object() && s.contains("final_retention_percent")) final = s["final_retention_percent"].get<double>();
       }
-      std::fprintf(f, "%s,%g,%s,%.6f\n", j.type.c_str(), j.kc, j.run.c_str(), final);
-      std::printf("%-10s k_c = %5g kJ/m^3  final retention %.3f %%\n", j.type.c_str(), j.kc, final);
+      std::fprintf(f, "%s,%g,%g,%s,%.6f\n", j.type.c_str(), j.size_dp, j.kc, j.run.c_str(), final);
+      std::printf("%-10s L = %4g d_p  k_c = %5g kJ/m^3  final retention %.3f %%\n", j.type.c_str(), j.size_dp, j.kc,
+                  final);
     }
   });
   std::printf("wrote %s\n", (fs::path(out) / "sweep.csv").c_str());
@@ -513,7 +573,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::string prov = provenance(argc, argv);
 
-  std::string config, out, scene, resume, types = "schwarz_p,gyroid", kcs = "0,35";
+  std::string config, out, scene, resume, types = "schwarz_p,gyroid", kcs = "0,35", sizes;
   std::optional<long long> seed;
   std::optional<std::string> cells;
   int threads = 0, jobs = 0;
@@ -534,12 +594,15 @@ int main(int argc, char** argv) {
   evac->add_option("--config", config, "take [material] and [run] from this scene config (same [cell] and [bed])");
   o.add(*evac);
 
-  CLI::App* sweep = app.add_subcommand("sweep", "types x k_c, independent runs in parallel");
+  CLI::App* sweep = app.add_subcommand("sweep", "types x cell sizes x k_c, independent runs in parallel (finished ones reused)");
   sweep->add_option("--config", config, "scene config the runs share")->required();
   sweep->add_option("--types", types, "comma-separated types")->capture_default_str();
   sweep->add_option("--kc", kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
   sweep->add_option("--out", out, "directory for the scenes and run directories")->required();
   sweep->add_option("--jobs", jobs, "runs at once (default: the core count)");
+  sweep->add_option("--sizes", sizes, "comma-separated cell edges in particle diameters, e.g. 20,30,50 (default: the "
+                                      "config's; steps and outputs scaled to the same t*)");
+  sweep->add_option("--cells", cells, "array of cells NxMxK (overrides the config's [cell] cells)");
   o.add(*sweep, false);
 
   CLI::App* exp = app.add_subcommand("export", "write a scene as a LIGGGHTS case");
@@ -586,7 +649,7 @@ int main(int argc, char** argv) {
       return run_evacuate(scene, out, o, threads, config);
     }
     // The runs start this very program again, wherever it was started from (PATH, a build tree).
-    if (sweep->parsed()) return run_sweep(config, types, kcs, out, o, jobs, "/proc/self/exe", prov);
+    if (sweep->parsed()) return run_sweep(config, types, kcs, sizes, cells, out, o, jobs, "/proc/self/exe", prov);
     if (exp->parsed()) return run_export(scene, out, o);
     if (imp->parsed()) return run_import(data_file, out, frozen_types, mobile_types, units, config, prov);
     if (imp_run->parsed()) return run_import_run(case_dir, out);

@@ -50,3 +50,6 @@ add_test(NAME liggghts_runs_an_exported_array_and_reads_back_its_cells
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_array_round_trip.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE}
                  ${PROJECT_SOURCE_DIR}/tools/figures.py)
 set_tests_properties(liggghts_runs_an_exported_array_and_reads_back_its_cells PROPERTIES TIMEOUT 300)
+add_test(NAME tpms_dem_sweep_over_sizes_reuses_and_resumes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_sweep.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(tpms_dem_sweep_over_sizes_reuses_and_resumes PROPERTIES TIMEOUT 300)

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# sweep with cell sizes as an axis: --sizes 12,16 packs a scene per size, runs to the same t*
+# (steps and outputs scaled by sqrt(L'/L)), writes sweep.csv with the sizes; run again it
+# reuses the finished runs and resumes a stopped one; bad sizes and a scene of another array
+# are refused in one line.
+set -u
+bin=$(realpath "$1"); good=$(realpath "$2")
+source "$(dirname "$(realpath "$0")")/expect_error.sh"
+source "$(dirname "$(realpath "$0")")/scratch.sh"
+"$bin" sweep --config "$good" --types p --sizes 12,16 --kc 0 --jobs 2 --out sw > sweep1.log 2>&1 || fail "sweep: $(tail -3 sweep1.log)"
+/usr/bin/python3 - <<'PY' || fail "the sized runs"
+import csv, json, tomllib
+rows = list(csv.DictReader(open("sw/sweep.csv")))
+assert [(r["type"], r["size_dp"], r["kc_kJ_per_m3"]) for r in rows] == [("schwarz_p", "12", "0"), ("schwarz_p", "16", "0")], rows
+ends = []
+for r, L, steps, every in ((rows[0], 0.54e-3, 2598, 260), (rows[1], 0.72e-3, 3000, 300)):
+    s = json.load(open(f"{r['run_dir']}/summary.json"))
+    c = tomllib.load(open(f"{r['run_dir']}/config.toml", "rb"))
+    assert abs(s["cell_size_m"] - L) < 1e-12 and c["run"]["steps"] == steps and c["run"]["output_every"] == every, (s["cell_size_m"], c["run"])
+    assert abs(float(c["cell"]["thickness"].rstrip("m")) - 90e-6) < 1e-12, c["cell"]
+    ends.append(s["t_norm_requested_end"])
+assert abs(ends[0] - ends[1]) < 1e-3, ends
+print(f"PASS: L = 12 and 16 d_p run to the same t* ({ends[0]:.4f} / {ends[1]:.4f})")
+PY
+before=$(stat -c %Y sw/schwarz_p_L12_kc0/summary.json)
+# A stopped run (SIGINT: checkpoint, no summary.json) for the second sweep to resume.
+"$bin" evacuate --scene sw/schwarz_p_L12.h5 --out sw/schwarz_p_L12_kc35 --kc 35 --threads 1 > stop.log 2>&1 &
+pid=$!
+for _ in $(seq 1 1000); do
+  [ -f sw/schwarz_p_L12_kc35/retention.csv ] && [ "$(wc -l < sw/schwarz_p_L12_kc35/retention.csv)" -ge 3 ] && break
+  sleep 0.01
+done
+kill -INT "$pid"; wait "$pid" 2>/dev/null
+[ -f sw/schwarz_p_L12_kc35/checkpoint.bin ] && [ ! -f sw/schwarz_p_L12_kc35/summary.json ] || fail "no stopped run to resume"
+"$bin" sweep --config "$good" --types p --sizes 12,16 --kc 0,35 --jobs 2 --out sw > sweep2.log 2>&1 || fail "second sweep: $(tail -3 sweep2.log)"
+grep -q "reused .*schwarz_p_L12_kc0 (finished)" sweep2.log && grep -q "reused .*schwarz_p_L16_kc0 (finished)" sweep2.log ||
+  fail "finished runs not reused: $(cat sweep2.log)"
+grep -q "resumed .*schwarz_p_L12_kc35" sweep2.log && grep -q "started .*schwarz_p_L16_kc35" sweep2.log ||
+  fail "stopped run not resumed: $(cat sweep2.log)"
+[ "$(stat -c %Y sw/schwarz_p_L12_kc0/summary.json)" = "$before" ] || fail "a finished run was run again"
+[ -f sw/schwarz_p_L12_kc35/summary.json ] && [ "$(grep -c '^schwarz_p' sw/sweep.csv)" = 4 ] || fail "sweep.csv: $(cat sw/sweep.csv)"
+[ "$failures" -eq 0 ] && echo "PASS: the second sweep reused 2 finished runs, resumed 1, started 1"
+
+expect_error "--sizes 10: thickness 0.09 mm is too large for a 0.45 mm cell" sweep --config "$good" --types p --sizes 10 --kc 0 --out sw
+expect_error "--sizes list: 'big' is not a cell edge" sweep --config "$good" --types p --sizes 12,big --kc 0 --out sw
+expect_error "exists with another [cell] or [bed]" sweep --config "$good" --types p --sizes 12 --cells 2x1x1 --kc 0 --out sw
+[ "$failures" -eq 0 ] && echo "PASS: sweep with sizes"
+exit "$failures"
