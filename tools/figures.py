@@ -728,7 +728,8 @@ def fig_slices(run, slices):
 
 
 def fig_cells(run, cells):
-    """One panel per layer of cells (k, along z, bottom first): each cell's retention against t*,
+    """One panel per layer of cells (k, along z, lowest first; the bottom when up is +z): each
+    cell's retention against t*,
     and in black the plain mean of the layer's cells (their initial counts differ by the bed's
     noise only: every cell of the array has the same shape)."""
     import_matplotlib()
@@ -745,8 +746,8 @@ def fig_cells(run, cells):
             i, j, _ = index[c]
             ax.plot(t, pct[:, c], lw=1.0, color=f"C{m % 10}", label=f"cell ({i},{j},{k})")
         ax.plot(t, pct[:, cols_k].mean(axis=1), lw=2.0, color="k", label="layer mean")
-        ax.set_title(f"layer k = {k}" + (" (bottom)" if k == layers[0] and n > 1 else
-                                         " (top)" if k == layers[-1] and n > 1 else ""), fontsize=9)
+        ax.set_title(f"layer k = {k}" + (" (lowest z)" if k == layers[0] and n > 1 else
+                                         " (highest z)" if k == layers[-1] and n > 1 else ""), fontsize=9)
         ax.set_xlabel(T_LABEL)
         ax.set_ylabel("retention of the cell (%)")
         ax.set_ylim(-4.7, top)

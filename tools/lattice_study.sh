@@ -31,10 +31,10 @@ for n in ${CELLS:-1 2 3}; do
       [ -f "$run/summary.json" ] && continue
       echo "$(date +%H:%M:%S) $name k_c = $kc"
       if [ -f "$run/checkpoint.bin" ]; then
-        "$bin" evacuate --resume "$run" --threads "$threads" >> "$run.log" 2>&1
+        "$bin" evacuate --resume "$run" --threads "$threads" >> "$run.log" 2>&1 || true
       else
         rm -rf "$run"
-        "$bin" evacuate --scene "$out/$name.h5" --out "$run" --kc "$kc" --threads "$threads" > "$run.log" 2>&1
+        "$bin" evacuate --scene "$out/$name.h5" --out "$run" --kc "$kc" --threads "$threads" > "$run.log" 2>&1 || true
       fi
       [ -f "$run/summary.json" ] || { echo "$(date +%H:%M:%S) $name k_c = $kc stopped (resume: run this again)"; exit 130; }
       /usr/bin/python3 "$root/tools/figures.py" cells "$run" --out "$run/cells.png" > /dev/null || true

@@ -180,34 +180,6 @@ struct Overrides {
     packing::validate(c);
     return c;
   }
-  // The same overrides as arguments of an `evacuate` command line (the k_c excepted).
-  std::vector<std::string> arguments() const {
-    std::vector<std::string> a;
-    char text[40];
-    if (coulomb_cap) a.insert(a.end(), {"--coulomb-cap", *coulomb_cap});
-    if (steps) a.insert(a.end(), {"--steps", std::to_string(*steps)});
-    if (output_every) a.insert(a.end(), {"--output-every", std::to_string(*output_every)});
-    if (wall) a.insert(a.end(), {"--wall", *wall});
-    if (checkpoint_every) {
-      std::snprintf(text, sizeof text, "%.17g", *checkpoint_every);
-      a.insert(a.end(), {"--checkpoint-every", text});
-    }
-    if (stop_at_rest) a.insert(a.end(), {"--stop-at-rest", *stop_at_rest ? "true" : "false"});
-    if (up) a.insert(a.end(), {"--up", *up});
-    if (vibration_direction) a.insert(a.end(), {"--vibration-direction", *vibration_direction});
-    if (vibration_amplitude) a.insert(a.end(), {"--vibration-amplitude", *vibration_amplitude});
-    for (const auto& [name, value] : {std::pair{"--vibration-frequency", vibration_frequency},
-                                      {"--vibration-peak-acceleration", vibration_peak_acceleration},
-                                      {"--vibration-start", vibration_start},
-                                      {"--vibration-stop", vibration_stop},
-                                      {"--vibration-sweep-to", vibration_sweep_to},
-                                      {"--rotation-rate", rotation_rate}})
-      if (value) a.insert(a.end(), {name, exact(*value)});
-    for (const auto& [name, value] :
-         {std::pair{"--rotation-axis", rotation_axis}, {"--tilt-axis", tilt_axis}, {"--tilt", tilt}})
-      if (value) a.insert(a.end(), {name, *value});
-    return a;
-  }
 };
 
 packing::Scene pack(const packing::SceneConfig& config, const std::string& prov) {
@@ -296,7 +268,7 @@ std::vector<double> kc_list(const std::string& list, bool zero_allowed) {
   return values;
 }
 
-// A --sizes list "20,30,50" (cell edges in d_p, each > 0).
+// A --sizes list "20,30,50" (cell edges in d_p, each > 0, none twice).
 std::vector<double> size_list(const std::string& list) {
   std::vector<double> values;
   for (const std::string& k : split(list)) {
@@ -304,6 +276,8 @@ std::vector<double> size_list(const std::string& list) {
     const double v = std::strtod(k.c_str(), &end);
     if (end == k.c_str() || *end != '\0' || !std::isfinite(v) || !(v > 0.0))
       throw Error("--sizes list: '" + k + "' is not a cell edge in particle diameters (a number > 0)");
+    if (std::find(values.begin(), values.end(), v) != values.end())
+      throw Error("--sizes list: '" + k + "' is given twice");
     values.push_back(v);
   }
   if (values.empty()) throw Error("--sizes list: '" + list + "' names no cell edge");
@@ -321,58 +295,93 @@ packing::SceneConfig at_size(packing::SceneConfig c, double size_dp) {
   return c;
 }
 
+// A run directory's config.toml and the scene it names, as `evacuate` wrote them.
+std::pair<std::string, packing::SceneConfig> run_config(const fs::path& run) {
+  std::ifstream in(run / "config.toml");
+  std::string first;
+  std::getline(in, first);
+  const std::string tag = "# scene: ";
+  return {first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "", packing::read_scene_config(run / "config.toml")};
+}
+
 // Packs one scene per type (and cell size), then runs every type × size × k_c as its own
-// tpms_dem process, as many at once as there are cores (each with one thread), and prints the
-// final retentions. What is already there is reused: a scene file of the same [cell] and [bed],
-// a finished run (summary.json), a stopped one (resumed from its checkpoint).
+// tpms_dem process (`evacuate --config` with the job's whole config, written beside the run), as
+// many at once as there are cores (each with one thread), and prints the final retentions.
+// What is already there is reused where it is what this sweep would make: a scene file of the
+// same [cell] and [bed], a finished run (summary.json) or a stopped one (resumed from its
+// checkpoint) of the same scene and config (checkpoint_every aside); anything else is refused.
 int run_sweep(const std::string& config_path, const std::string& types, const std::string& kcs,
               const std::string& sizes, const std::optional<std::string>& cells, const std::string& out,
               const Overrides& o, int jobs, const char* self, const std::string& prov) {
   packing::SceneConfig base = packing::read_scene_config(config_path);
   if (cells) base.shell.cells = surface::parse_cells(*cells);
-  o.apply(base);  // a bad override fails here, before any packing
-  const std::vector<double> kc_values = kc_list(kcs, true);
+  base = o.apply(base);  // a bad override fails here, before any packing
+  std::vector<double> kc_values = kc_list(kcs, true);
   std::vector<surface::TpmsType> type_values;
   for (const std::string& t : split(types)) type_values.push_back(surface::parse_type(t));
   if (kc_values.empty() || type_values.empty()) throw Error("sweep needs at least one type and one k_c");
-  const std::vector<double> size_values =
-      sizes.empty() ? std::vector<double>{base.shell.cell_size / base.diameter} : size_list(sizes);
+  std::sort(kc_values.begin(), kc_values.end());
+  if (std::adjacent_find(kc_values.begin(), kc_values.end()) != kc_values.end())
+    throw Error("--kc list '" + kcs + "' gives a k_c twice");
+  for (std::size_t i = 0; i < type_values.size(); ++i)
+    if (std::find(type_values.begin(), type_values.begin() + static_cast<std::ptrdiff_t>(i), type_values[i]) !=
+        type_values.begin() + static_cast<std::ptrdiff_t>(i))
+      throw Error("--types list '" + types + "' gives " + std::string(surface::type_name(type_values[i])) + " twice");
+  const std::vector<double> size_values = sizes.empty() ? std::vector<double>{0.0} : size_list(sizes);
+  struct Job {
+    std::string scene, run, type;
+    double size_dp, kc;
+    packing::SceneConfig config;
+    bool done = false, resume = false;
+  };
+  std::vector<Job> todo;
+  std::vector<std::pair<std::string, packing::SceneConfig>> scenes;  // to pack
   for (double n : size_values) {
-    packing::SceneConfig c = at_size(base, n);
-    try {
-      packing::validate(c);
-    } catch (const Error& e) {
-      throw Error("--sizes " + exact(n) + ": " + e.what());
+    for (surface::TpmsType t : type_values) {
+      packing::SceneConfig c = n > 0.0 ? at_size(base, n) : base;
+      c.shell.type = t;
+      try {
+        packing::validate(c);
+      } catch (const Error& e) {
+        throw Error((n > 0.0 ? "--sizes " + exact(n) + ": " : std::string()) + e.what());
+      }
+      const std::string name = std::string(surface::type_name(t)) + (n > 0.0 ? "_L" + exact(n) : "");
+      const std::string scene_path = (fs::path(out) / (name + ".h5")).string();
+      if (!fs::exists(scene_path)) {
+        scenes.push_back({scene_path, c});
+      } else if (packing::SceneConfig stored = packing::read_scene(scene_path).config;
+                 (stored.material = c.material, stored.run = c.run, stored.protocol = c.protocol,
+                  packing::to_toml(stored) != packing::to_toml(c))) {
+        throw Error("sweep: '" + scene_path + "' exists with another [cell] or [bed] (remove it and its runs, or "
+                    "choose another --out)");
+      }
+      for (double kc : kc_values) {
+        Job j{scene_path, (fs::path(out) / (name + "_kc" + exact(kc))).string(), std::string(surface::type_name(t)),
+              n > 0.0 ? n : c.shell.cell_size / c.diameter, kc, c};
+        j.config.material.cohesion_energy_density = joules_per_m3(kc);
+        const fs::path run(j.run);
+        j.done = fs::exists(run / "summary.json");
+        j.resume = !j.done && fs::exists(run / "checkpoint.bin");
+        if (j.done || j.resume) {
+          auto [scene_of_run, made] = run_config(run);
+          made.run.checkpoint_every = j.config.run.checkpoint_every;
+          if (scene_of_run != fs::absolute(scene_path).string() || packing::to_toml(made) != packing::to_toml(j.config))
+            throw Error("sweep: '" + j.run + "' was made from another scene or with other settings than this sweep's "
+                        "(remove it, or choose another --out)");
+        }
+        todo.push_back(std::move(j));
+      }
     }
   }
   fs::create_directories(out);
   check_writable(fs::path(out) / "sweep.csv");
-  struct Job {
-    std::string scene, run, type;
-    double size_dp, kc;
-    bool done, resume;
-  };
-  std::vector<Job> todo;
-  for (double n : size_values) {
-    for (surface::TpmsType t : type_values) {
-      packing::SceneConfig c = at_size(base, n);
-      c.shell.type = t;
-      const std::string name = std::string(surface::type_name(t)) + (sizes.empty() ? "" : "_L" + exact(n));
-      const std::string scene_path = (fs::path(out) / (name + ".h5")).string();
-      if (!fs::exists(scene_path)) {
-        packing::write_scene(scene_path, pack(c, prov));
-      } else if (packing::SceneConfig stored = packing::read_scene(scene_path).config;
-                 (stored.material = c.material, stored.run = c.run, stored.protocol = c.protocol,
-                  packing::to_toml(stored) != packing::to_toml(c))) {
-        throw Error("sweep: '" + scene_path + "' exists with another [cell] or [bed] (remove it, or choose another --out)");
-      }
-      for (double kc : kc_values) {
-        const std::string run = (fs::path(out) / (name + "_kc" + exact(kc))).string();
-        const bool done = fs::exists(fs::path(run) / "summary.json");
-        todo.push_back({scene_path, run, std::string(surface::type_name(t)), n, kc, done,
-                        !done && fs::exists(fs::path(run) / "checkpoint.bin")});
-      }
-    }
+  for (const auto& [path, c] : scenes) packing::write_scene(path, pack(c, prov));
+  for (const Job& j : todo) {
+    if (j.done || j.resume) continue;
+    // A run that died before its first checkpoint leaves a directory nothing can continue.
+    std::error_code ec;
+    fs::remove_all(j.run, ec);
+    write_text_atomically(j.run + ".toml", packing::to_toml(j.config));
   }
   if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::printf("sweep: %zu runs, %d at a time\n", todo.size(), jobs);
@@ -389,13 +398,8 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
         continue;
       }
       std::vector<std::string> args = {self, "evacuate", "--threads", "1"};
-      if (j.resume) {
-        args.insert(args.end(), {"--resume", j.run});
-      } else {
-        args.insert(args.end(), {"--scene", j.scene, "--out", j.run, "--kc", std::to_string(j.kc)});
-        const std::vector<std::string> forwarded = o.arguments();
-        args.insert(args.end(), forwarded.begin(), forwarded.end());
-      }
+      if (j.resume) args.insert(args.end(), {"--resume", j.run});
+      else args.insert(args.end(), {"--scene", j.scene, "--out", j.run, "--config", j.run + ".toml"});
       const pid_t pid = fork();
       if (pid == 0) {
         std::vector<char*> argv;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -45,8 +46,11 @@ std::string header(const ArrayCells& cells) {
   return h;
 }
 
-double percent(std::int64_t count, std::int64_t initial) {
-  return initial > 0 ? 100.0 * static_cast<double>(count) / static_cast<double>(initial) : 0.0;
+// A cell that started empty has no retention: "nan" (every cell of a lattice starts with
+// powder; a cell of another kind of part might not).
+void print_percent(std::FILE* f, std::int64_t count, std::int64_t initial) {
+  if (initial > 0) std::fprintf(f, ",%.6f", 100.0 * static_cast<double>(count) / static_cast<double>(initial));
+  else std::fprintf(f, ",nan");
 }
 
 }  // namespace
@@ -57,7 +61,7 @@ void write_cell_retention(const std::filesystem::path& path, const ArrayCells& c
     std::fprintf(f, "%s\n", header(cells).c_str());
     for (const CellCountRow& r : rows) {
       std::fprintf(f, "%lld,%.6f", static_cast<long long>(r.step), r.t_norm);
-      for (std::size_t c = 0; c < r.count.size(); ++c) std::fprintf(f, ",%.6f", percent(r.count[c], rows.front().count[c]));
+      for (std::size_t c = 0; c < r.count.size(); ++c) print_percent(f, r.count[c], rows.front().count[c]);
       std::fprintf(f, "\n");
     }
   });
@@ -80,10 +84,11 @@ std::vector<CellCountRow> read_cell_retention(const std::filesystem::path& path,
     fields >> step >> r.t_norm;
     r.step = step;
     for (std::size_t c = 0; c < initial.size(); ++c) {
-      double p = 0.0;
+      std::string p;
       fields >> p;
-      // %.6f of a count over a count below 10^8 identifies the count.
-      r.count[c] = std::llround(p * static_cast<double>(initial[c]) / 100.0);
+      // %.6f of a count over a count below 10^8 identifies the count; a cell that started
+      // empty ("nan") gives none back.
+      if (initial[c] > 0) r.count[c] = std::llround(std::strtod(p.c_str(), nullptr) * static_cast<double>(initial[c]) / 100.0);
     }
     std::string rest;
     if (!fields || (fields >> rest)) throw Error("'" + path.string() + "':" + std::to_string(number) + ": damaged row");

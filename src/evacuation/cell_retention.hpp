@@ -1,11 +1,11 @@
 #pragma once
-// retention_cells.csv (PHYSICS.md §5.5): for an array of N x M x K cells, the retention of each
+// retention_cells.csv (PHYSICS.md §5.7): for an array of N x M x K cells, the retention of each
 // cell, the trapped spheres whose centres are in that cell now over those that were in it at
 // t = 0, in percent, one column per cell (cell_i_j_k, i along x, j along y, k along z). Powder
 // that falls from one cell into another counts in the cell it is in, so a cell below others
-// can go above 100 %. Each present sphere is in exactly one cell (a centre on a face between
-// two cells belongs to the upper one, the array's outer hi faces to the last), so the cells'
-// counts add up to retention.csv's count.
+// can go above 100 % (a cell that started empty reads "nan"). Each present sphere is in exactly
+// one cell (a centre on a face between two cells belongs to the upper one, the array's outer hi
+// faces to the last), so the cells' counts add up to retention.csv's count.
 #include <array>
 #include <cstdint>
 #include <filesystem>

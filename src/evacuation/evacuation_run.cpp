@@ -103,8 +103,14 @@ class Run {
       snapshots_.push_back({r.step, r.time, static_cast<std::size_t>(r.count)});
     }
     if (rows_.empty()) throw Error("cannot resume: '" + (dir_ / "retention.csv").string() + "' has no rows");
-    for (CellCountRow& r : read_cell_retention(dir_ / "retention_cells.csv", cells_, initial_cells_))
-      if (r.step <= at) cell_rows_.push_back(std::move(r));
+    if (initial_cells_.empty()) {
+      // A run of an older tpms_dem (one cell, no retention_cells.csv): its one cell is the cube.
+      initial_cells_ = {initial_};
+      for (const RetentionRow& r : rows_) cell_rows_.push_back({r.step, r.t_norm, {r.count}});
+    } else {
+      for (CellCountRow& r : read_cell_retention(dir_ / "retention_cells.csv", cells_, initial_cells_))
+        if (r.step <= at) cell_rows_.push_back(std::move(r));
+    }
     if (cell_rows_.size() != rows_.size())
       throw Error("cannot resume: '" + (dir_ / "retention_cells.csv").string() + "' and retention.csv differ in rows");
     initial_ = rows_.front().count;
@@ -124,10 +130,16 @@ class Run {
     std::string key;
     in >> key >> initial_ >> key >> sdf_start_contacts_ >> key >> c2_ >> c3_ >> key;
     std::getline(in >> std::ws, wall_description_);
-    initial_cells_.assign(static_cast<std::size_t>(cells_.size()), 0);
-    in >> key;
-    for (std::int64_t& n : initial_cells_) in >> n;
-    if (!in || key != "cells_initial") throw Error("cannot resume: '" + (dir_ / "run_info.txt").string() + "' is missing or damaged");
+    if (!in) throw Error("cannot resume: '" + (dir_ / "run_info.txt").string() + "' is missing or damaged");
+    initial_cells_.clear();
+    if (in >> key) {  // absent in runs of an older tpms_dem, which ran one cell
+      initial_cells_.assign(static_cast<std::size_t>(cells_.size()), 0);
+      for (std::int64_t& n : initial_cells_) in >> n;
+    } else if (cells_.size() == 1) {
+      return;
+    }
+    if (!in || key != "cells_initial")
+      throw Error("cannot resume: '" + (dir_ / "run_info.txt").string() + "' is missing or damaged");
   }
 
   void output() {
@@ -263,8 +275,8 @@ class Run {
     f.times = t.times;
     f.neighbour_rebuilds = sim_->neighbor_rebuilds();
     f.paper = paper_;
-    f.cells_initial = cell_rows_.front().count;
-    f.cells_final = cell_rows_.back().count;
+    f.cells_initial = initial_cells_;
+    f.cells_final = cells_.count(sim_->snapshot());
     evacuation::write_summary(dir_ / "summary.json", config_, rows_.back(), f);
   }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Kill -9 during an evacuation, then --resume: retention.csv must equal, byte for byte, the
-# one of an uninterrupted run of the same scene.
+# Kill -9 during an evacuation, then --resume: retention.csv and retention_cells.csv must equal,
+# byte for byte, those of an uninterrupted run of the same scene.
 set -euo pipefail
 bin=$(realpath "$1"); config=$(realpath "$2")
 source "$(dirname "$(realpath "$0")")/scratch.sh"
@@ -22,11 +22,13 @@ wait "$pid" 2>/dev/null || true
 at=$(tail -n 1 cut/retention.csv | cut -d, -f1)
 echo "killed after step $at of $(tail -n 1 whole/retention.csv | cut -d, -f1)"
 "$bin" evacuate --resume cut --threads 1 >/dev/null
-if cmp -s whole/retention.csv cut/retention.csv; then
-  echo "PASS: resumed retention.csv is identical ($(wc -l < cut/retention.csv) lines)"
-else
-  echo "FAIL: retention.csv differs after resume"; diff whole/retention.csv cut/retention.csv | head; exit 1
-fi
+for f in retention.csv retention_cells.csv; do
+  if cmp -s whole/$f cut/$f; then
+    echo "PASS: resumed $f is identical ($(wc -l < cut/$f) lines)"
+  else
+    echo "FAIL: $f differs after resume"; diff whole/$f cut/$f | head; exit 1
+  fi
+done
 for k in 1 2 3 4 5 6; do
   [ -f whole/paper_times/slice_$k.csv ] || continue
   cmp -s whole/paper_times/slice_$k.csv cut/paper_times/slice_$k.csv || { echo "FAIL: slice_$k.csv differs"; exit 1; }

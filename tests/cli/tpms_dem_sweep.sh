@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # sweep with cell sizes as an axis: --sizes 12,16 packs a scene per size, runs to the same t*
-# (steps and outputs scaled by sqrt(L'/L)), writes sweep.csv with the sizes; run again it
-# reuses the finished runs and resumes a stopped one; bad sizes and a scene of another array
-# are refused in one line.
+# (steps and outputs scaled by sqrt(L'/L), also when --steps and --output-every are given), writes
+# sweep.csv with the sizes; run again it reuses the finished runs and resumes a stopped one;
+# a second sweep with other settings, bad sizes, a size or k_c given twice and a scene of
+# another array are refused in one line.
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
 source "$(dirname "$(realpath "$0")")/expect_error.sh"
@@ -22,7 +23,7 @@ for r, L, steps, every in ((rows[0], 0.54e-3, 2598, 260), (rows[1], 0.72e-3, 300
 assert abs(ends[0] - ends[1]) < 1e-3, ends
 print(f"PASS: L = 12 and 16 d_p run to the same t* ({ends[0]:.4f} / {ends[1]:.4f})")
 PY
-before=$(stat -c %Y sw/schwarz_p_L12_kc0/summary.json)
+before=$(stat -c %.9Y sw/schwarz_p_L12_kc0/summary.json)
 # A stopped run (SIGINT: checkpoint, no summary.json) for the second sweep to resume.
 "$bin" evacuate --scene sw/schwarz_p_L12.h5 --out sw/schwarz_p_L12_kc35 --kc 35 --threads 1 > stop.log 2>&1 &
 pid=$!
@@ -37,12 +38,24 @@ grep -q "reused .*schwarz_p_L12_kc0 (finished)" sweep2.log && grep -q "reused .*
   fail "finished runs not reused: $(cat sweep2.log)"
 grep -q "resumed .*schwarz_p_L12_kc35" sweep2.log && grep -q "started .*schwarz_p_L16_kc35" sweep2.log ||
   fail "stopped run not resumed: $(cat sweep2.log)"
-[ "$(stat -c %Y sw/schwarz_p_L12_kc0/summary.json)" = "$before" ] || fail "a finished run was run again"
+[ "$(stat -c %.9Y sw/schwarz_p_L12_kc0/summary.json)" = "$before" ] || fail "a finished run was run again"
 [ -f sw/schwarz_p_L12_kc35/summary.json ] && [ "$(grep -c '^schwarz_p' sw/sweep.csv)" = 4 ] || fail "sweep.csv: $(cat sw/sweep.csv)"
 [ "$failures" -eq 0 ] && echo "PASS: the second sweep reused 2 finished runs, resumed 1, started 1"
 
+expect_error "was made from another scene or with other settings than this sweep's" sweep --config "$good" --types p --sizes 12,16 --kc 0 --steps 500 --out sw
+expect_error "--sizes list: '12' is given twice" sweep --config "$good" --types p --sizes 12,16,12 --kc 0 --out sw
+expect_error "gives a k_c twice" sweep --config "$good" --types p --kc 0,35,0 --out sw
 expect_error "--sizes 10: thickness 0.09 mm is too large for a 0.45 mm cell" sweep --config "$good" --types p --sizes 10 --kc 0 --out sw
 expect_error "--sizes list: 'big' is not a cell edge" sweep --config "$good" --types p --sizes 12,big --kc 0 --out sw
 expect_error "exists with another [cell] or [bed]" sweep --config "$good" --types p --sizes 12 --cells 2x1x1 --kc 0 --out sw
+# --steps and --output-every are for the config's cell and scaled for the others.
+"$bin" sweep --config "$good" --types p --sizes 12,16 --kc 0 --steps 600 --output-every 200 --out sw2 > sweep3.log 2>&1 ||
+  fail "sweep with --steps: $(tail -3 sweep3.log)"
+/usr/bin/python3 - <<'PY' || fail "--steps with --sizes"
+import tomllib
+for L, steps, every in ((12, 520, 173), (16, 600, 200)):
+    r = tomllib.load(open(f"sw2/schwarz_p_L{L}_kc0/config.toml", "rb"))["run"]
+    assert (r["steps"], r["output_every"]) == (steps, every), (L, r)
+PY
 [ "$failures" -eq 0 ] && echo "PASS: sweep with sizes"
 exit "$failures"

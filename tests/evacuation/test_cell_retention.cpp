@@ -1,4 +1,4 @@
-// Arrays of cells (PHYSICS.md §5.5): every present sphere is counted in exactly one cell,
+// Arrays of cells (PHYSICS.md §5.7): every present sphere is counted in exactly one cell,
 // retention_cells.csv gives back the counts it was written from, and an array loses powder
 // only through its outer faces, not through the faces between its cells; its SDF wall is the
 // same in every cell.
@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "common/error.hpp"
 #include "common/splitmix.hpp"
@@ -72,6 +73,17 @@ TEST(CellRetention, TheFileGivesBackTheCountsItWasWrittenFrom) {
   }
   write_cell_retention(path, cells, back);
   EXPECT_EQ(read_cell_retention(path, cells, rows.front().count)[2].count, rows[2].count);
+  // A cell that started empty reads "nan" and gives back no count.
+  const std::vector<CellCountRow> empty_start{{0, 0.0, {5, 0, 1, 1}}, {300, 0.165, {3, 2, 1, 0}}};
+  write_cell_retention(path, cells, empty_start);
+  {
+    std::ifstream in(path);
+    std::string header, first, second;
+    std::getline(in, header), std::getline(in, first), std::getline(in, second);
+    EXPECT_EQ(second, "300,0.165000,60.000000,nan,100.000000,0.000000");
+  }
+  EXPECT_EQ(read_cell_retention(path, cells, empty_start.front().count)[1].count,
+            (std::vector<std::int64_t>{3, 0, 1, 0}));
   // The file of another array is refused.
   EXPECT_THROW(read_cell_retention(path, ArrayCells(kL, {4, 1, 1}), {1, 1, 1, 1}), Error);
   std::filesystem::remove(path);
