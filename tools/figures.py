@@ -6,6 +6,7 @@
   figures.py histograms RUN_DIR --out PNG                              Fig. 10 / 11
   figures.py slices RUN_DIR --out PNG                                  Fig. 8 / 9
   figures.py cells RUN_DIR --out PNG                    retention per cell of an array
+  figures.py chart RUN_DIR... --out PNG [--paper]       design chart: one panel per type
   figures.py all RUN_DIR... --out-dir DIR
 
 A run directory is what `tpms_dem evacuate` writes (retention.csv, config.toml,
@@ -270,6 +271,7 @@ class Run:
             self.L = parse_length_m(c["cell"]["size"], f"'{cp}' [cell] size")
         else:
             self.L = None
+        self.array = s.get("cells") or c.get("cell", {}).get("cells") or "1x1x1"  # NxMxK
         d = c.get("bed", {}).get("diameter")
         self.d = parse_length_m(d, f"'{cp}' [bed] diameter") if d is not None else None
 
@@ -612,6 +614,52 @@ def fig_final(runs, paper=False, title=None):
     return fig
 
 
+def fig_chart(runs, paper=False, title=None):
+    """The design chart: one panel per type, final retention against k_c, one line per cell
+    size L/d_p (and array of cells; finished runs only), the study's L = 100 d_p values
+    (Fig. 6c) marked."""
+    import_matplotlib()
+    done = [r for r in runs if r.finished and r.type and r.kc is not None and r.L and r.d]
+    if not done:
+        raise FigError("no finished run (with summary.json) among " + ", ".join(f"'{r.path}'" for r in runs))
+    for r in runs:
+        if r not in done:
+            warn(f"'{r.path}': not finished, or its type, k_c, L or d_p unknown; skipped")
+    order = list(TYPE_STYLE)
+    types = sorted({r.type for r in done}, key=lambda t: order.index(t) if t in order else 99)
+    # One line per cell size and array of cells.
+    sizes = sorted({(round(r.L / r.d, 3), r.array) for r in done})
+    cols = min(3, len(types))
+    rows = (len(types) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(4.0 * cols, 3.4 * rows), dpi=150, squeeze=False)
+    floor = 1e-2
+    for ax, typ in zip(axes.flat, types):
+        for m, (size, cells) in enumerate(sizes):
+            pts = sorted((r.kc, max(r.final_retention(), floor)) for r in done
+                         if r.type == typ and (round(r.L / r.d, 3), r.array) == (size, cells))
+            if pts:
+                label = f"L = {size:g} $d_p$" + (f", {cells} cells" if cells != "1x1x1" else "")
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], ls="-", lw=1.2, color=f"C{m % 10}",
+                        marker=CURVE_MARKERS[m % len(CURVE_MARKERS)], ms=6, mfc="none", label=label)
+        if paper and typ in PAPER_FINAL:
+            pts = PAPER_FINAL[typ]
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], ls=":", lw=1, color="k", marker="s", ms=4,
+                    label="study, L = 100 $d_p$")
+        ax.set_yscale("log")
+        ax.set_ylim(floor / 1.5, 150)
+        ax.set_title(TYPE_NAMES.get(typ, typ), fontsize=10)
+        ax.set_xlabel(r"$k_c$ (kJ/m$^3$)")
+        ax.set_ylabel("final retention (%)")
+        ax.tick_params(direction="out")
+        ax.legend(frameon=False, fontsize=7)
+    for ax in list(axes.flat)[len(types):]:
+        ax.set_visible(False)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
 def _hist_panel(ax, hists, name, logx):
     hi_edge, lo_edge = 0.0, math.inf
     for h in hists:
@@ -792,6 +840,11 @@ def cmd_slices(a):
     print(save(fig_slices(run, need(run.slices(), "slice", run)), a.out))
 
 
+def cmd_chart(a):
+    runs = load_runs(a.run_dirs)
+    print(save(fig_chart(runs, a.paper, a.title), a.out))
+
+
 def cmd_cells(a):
     run = Run(a.run_dir)
     cells = run.cells()
@@ -882,6 +935,13 @@ def main(argv=None):
     s.add_argument("run_dir", metavar="RUN_DIR")
     s.add_argument("--out", required=True, metavar="PNG")
     s.set_defaults(func=cmd_slices)
+
+    s = sub.add_parser("chart", help="design chart: final retention against k_c, a panel per type, a line per L")
+    s.add_argument("run_dirs", nargs="+", metavar="RUN_DIR")
+    s.add_argument("--out", required=True, metavar="PNG")
+    s.add_argument("--paper", action="store_true", help="mark the study's L = 100 d_p values (Fig. 6c)")
+    s.add_argument("--title")
+    s.set_defaults(func=cmd_chart)
 
     s = sub.add_parser("cells", help="retention of each cell of an array, one panel per layer")
     s.add_argument("run_dir", metavar="RUN_DIR")

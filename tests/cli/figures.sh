@@ -106,6 +106,10 @@ is_png figs3/r.png
 "$py" "$fig" final runs/p_kc0 runs/g_kc35 --paper --out figs3/f.png >/dev/null 2>err ||
   fail "final -> $(cat err)"
 is_png figs3/f.png
+"$py" "$fig" chart runs/p_kc0 runs/g_kc35 runs/g_running --paper --out figs3/c.png >/dev/null 2>err ||
+  fail "chart -> $(cat err)"
+is_png figs3/c.png
+grep -q "runs/g_running.*skipped" err || fail "chart: no warning about the unfinished run: $(cat err)"
 # The study's curves overlaid, and a run that ended at rest (its value held to the end).
 "$py" "$fig" retention runs/p_kc0 runs/p_rest --paper --out figs3/rp.png >/dev/null 2>err ||
   fail "retention --paper -> $(cat err)"
@@ -163,6 +167,7 @@ expect_error "broken_ret/retention.csv" retention runs/p_kc0 broken_ret --out ba
 expect_error "bad_json/summary.json" final runs/p_kc0 bad_json --out bad/f.png
 expect_error "no_paper" slices no_paper --out bad/s.png
 expect_error "runs/g_running" final runs/g_running --out bad/f.png
+expect_error "no finished run" chart runs/g_running --out bad/c.png
 expect_error "has no retention_cells.csv" cells runs/p_kc0 --out bad/c.png
 expect_error "bad_cells/retention_cells.csv" cells bad_cells --out bad/c.png
 expect_error "bad_cells/retention_cells.csv" all bad_cells --out-dir bad
