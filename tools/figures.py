@@ -643,8 +643,8 @@ def fig_chart(runs, paper=False, title=None):
                         marker=CURVE_MARKERS[m % len(CURVE_MARKERS)], ms=6, mfc="none", label=label)
         if paper and typ in PAPER_FINAL:
             pts = PAPER_FINAL[typ]
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], ls=":", lw=1, color="k", marker="s", ms=4,
-                    label="study, L = 100 $d_p$")
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], ls=":" if len(pts) > 2 else "none", lw=1, color="k",
+                    marker="s", ms=4, label="study, L = 100 $d_p$")  # joined only where it swept k_c
         ax.set_yscale("log")
         ax.set_ylim(floor / 1.5, 150)
         ax.set_title(TYPE_NAMES.get(typ, typ), fontsize=10)

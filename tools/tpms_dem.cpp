@@ -96,6 +96,12 @@ struct Overrides {
       vibration_sweep_to;
   std::optional<double> rotation_rate;
   std::optional<std::string> rotation_axis, tilt_axis, tilt;
+  bool any() const {
+    return kc || coulomb_cap || steps || output_every || wall || checkpoint_every || stop_at_rest || up ||
+           vibration_direction || vibration_amplitude || vibration_frequency || vibration_peak_acceleration ||
+           vibration_start || vibration_stop || vibration_sweep_to || rotation_rate || rotation_axis || tilt_axis ||
+           tilt;
+  }
   // with_kc false: the command has a k_c list of its own (sweep).
   void add(CLI::App& cmd, bool with_kc = true) {
     if (with_kc) cmd.add_option("--kc", kc, "cohesion energy density k_c (kJ/m^3), e.g. 35");
@@ -400,6 +406,9 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
       std::vector<std::string> args = {self, "evacuate", "--threads", "1"};
       if (j.resume) args.insert(args.end(), {"--resume", j.run});
       else args.insert(args.end(), {"--scene", j.scene, "--out", j.run, "--config", j.run + ".toml"});
+      // What this process has printed but not yet written would be written again by the child.
+      std::fflush(stdout);
+      std::fflush(stderr);
       const pid_t pid = fork();
       if (pid == 0) {
         std::vector<char*> argv;
@@ -593,7 +602,9 @@ int main(int argc, char** argv) {
   CLI::App* evac = app.add_subcommand("evacuate", "run the evacuation of a scene into a run directory");
   evac->add_option("--scene", scene, "scene file from 'tpms_dem pack'");
   evac->add_option("--out", out, "run directory to create");
-  evac->add_option("--resume", resume, "continue a stopped run from its run directory");
+  evac->add_option("--resume", resume,
+                   "continue a stopped run from its run directory (with --steps N: take a run, also a finished one, "
+                   "on to step N)");
   evac->add_option("--threads", threads, "threads (default: all cores)");
   evac->add_option("--config", config, "take [material] and [run] from this scene config (same [cell] and [bed])");
   o.add(*evac);
@@ -646,8 +657,14 @@ int main(int argc, char** argv) {
     if (pack->parsed()) return run_pack(config, out, seed, cells, prov);
     if (evac->parsed()) {
       if (!resume.empty()) {
-        if (!scene.empty() || !out.empty()) throw Error("--resume takes the run directory alone (no --scene/--out)");
-        return report(evacuation::resume_evacuation(resume, threads));
+        if (!scene.empty() || !out.empty() || !config.empty())
+          throw Error("--resume takes the run directory alone (no --scene/--out/--config)");
+        Overrides others = o;
+        others.steps.reset();
+        if (others.any())
+          throw Error("--resume continues the run with its own settings: only --steps (a later end) and --threads "
+                      "may be given with it");
+        return report(evacuation::resume_evacuation(resume, threads, o.steps));
       }
       if (scene.empty() || out.empty()) throw Error("evacuate needs --scene and --out (or --resume RUN_DIR)");
       return run_evacuate(scene, out, o, threads, config);

@@ -331,13 +331,31 @@ RunResult run_evacuation(const packing::Scene& scene, const packing::SceneConfig
   }
 }
 
-RunResult resume_evacuation(const fs::path& run_dir, int threads) {
+RunResult resume_evacuation(const fs::path& run_dir, int threads, std::optional<std::int64_t> steps) {
   if (!fs::exists(run_dir / "checkpoint.bin"))
     throw Error("cannot resume '" + run_dir.string() + "': no checkpoint.bin in it (not a run directory, or "
                 "stopped before its first checkpoint)");
-  if (fs::exists(run_dir / "summary.json"))
-    throw Error("cannot resume '" + run_dir.string() + "': the run is complete (summary.json exists)");
-  const packing::SceneConfig config = packing::read_scene_config(run_dir / "config.toml");
+  packing::SceneConfig config = packing::read_scene_config(run_dir / "config.toml");
+  const bool finished = fs::exists(run_dir / "summary.json");
+  if (finished && !steps)
+    throw Error("cannot resume '" + run_dir.string() + "': the run is complete (summary.json exists; --steps N beyond " +
+                std::to_string(config.run.steps) + " takes it further)");
+  if (steps) {
+    if (*steps <= config.run.steps)
+      throw Error("--steps " + std::to_string(*steps) + " is not beyond the run's end, step " +
+                  std::to_string(config.run.steps) + " (--resume with --steps takes a run further)");
+    const std::vector<RetentionRow> rows = read_retention(run_dir / "retention.csv");
+    if (finished && (rows.empty() || rows.back().step < config.run.steps))
+      throw Error("cannot take '" + run_dir.string() + "' further: it ended at rest (run.stop_at_rest), so nothing "
+                  "more would happen");
+    // The config first: a run stopped before summary.json goes is then one with the later end.
+    std::ifstream in(run_dir / "config.toml");
+    std::string first;
+    std::getline(in, first);
+    config.run.steps = *steps;
+    write_text_atomically(run_dir / "config.toml", (first.rfind("#", 0) == 0 ? first + "\n" : "") + packing::to_toml(config));
+    fs::remove(run_dir / "summary.json");
+  }
   return Run(run_dir, config, threads).resume();
 }
 

@@ -10,7 +10,9 @@
 //   summary.json       at the end
 // A run stopped in any way (even kill -9) continues with resume_evacuation from its last
 // checkpoint and writes the same retention.csv and retention_cells.csv, bit for bit, as an uninterrupted run.
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "packing/scene.hpp"
@@ -29,7 +31,11 @@ struct RunResult {
 RunResult run_evacuation(const packing::Scene& scene, const packing::SceneConfig& config,
                          const std::filesystem::path& scene_path, const std::filesystem::path& run_dir,
                          int threads);
-RunResult resume_evacuation(const std::filesystem::path& run_dir, int threads);
+// steps: a later end than the run's (its config's [run] steps), to take a run, stopped or
+// finished, further; the result is the run that had been asked for with that end from the start
+// (retention.csv the same, bit for bit). A run that ended at rest is not taken further.
+RunResult resume_evacuation(const std::filesystem::path& run_dir, int threads,
+                            std::optional<std::int64_t> steps = std::nullopt);
 
 // Creates run_dir, or checks that it is an empty, writable directory. Throws Error otherwise;
 // hint says what to do when it is not empty.

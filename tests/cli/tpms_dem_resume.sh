@@ -33,3 +33,18 @@ for k in 1 2 3 4 5 6; do
   [ -f whole/paper_times/slice_$k.csv ] || continue
   cmp -s whole/paper_times/slice_$k.csv cut/paper_times/slice_$k.csv || { echo "FAIL: slice_$k.csv differs"; exit 1; }
 done
+
+# A finished run taken further (--resume RUN --steps N): the same files as the run asked for
+# with that end from the start.
+"$bin" evacuate --scene scene.h5 --out short --threads 2 --steps 6000 >/dev/null 2>&1
+[ -f short/summary.json ] || { echo "FAIL: the short run did not finish"; exit 1; }
+err=$("$bin" evacuate --resume short --steps 6000 2>&1 >/dev/null) && { echo "FAIL: --steps 6000 accepted"; exit 1; }
+grep -q "is not beyond the run's end, step 6000" <<<"$err" || { echo "FAIL: $err"; exit 1; }
+err=$("$bin" evacuate --resume short --steps 9000 --kc 3 2>&1 >/dev/null) && { echo "FAIL: --kc accepted with --resume"; exit 1; }
+grep -q "only --steps (a later end) and --threads" <<<"$err" || { echo "FAIL: $err"; exit 1; }
+"$bin" evacuate --resume short --threads 1 --steps $steps >/dev/null 2>&1
+for f in retention.csv retention_cells.csv; do
+  cmp -s whole/$f short/$f || { echo "FAIL: $f of the run taken further differs"; diff whole/$f short/$f | head; exit 1; }
+done
+grep -q "\"steps\": $steps" short/summary.json || { echo "FAIL: summary.json of the run taken further"; exit 1; }
+echo "PASS: a finished run of 6000 steps taken on to $steps gives the same files as the run of $steps"

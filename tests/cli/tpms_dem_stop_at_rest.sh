@@ -31,6 +31,7 @@ want_t=$(/usr/bin/python3 -c "import json; print(f\"{json.load(open('rest/summar
 read -r _ t _ _ lost _ <<<"$check"
 [ "$t" = "$want_t" ] || fail "rest-check finds t* $t, the run stopped at $want_t ($check)"
 [ "$lost" = "0.0000" ] || fail "rest-check: the run lost $lost pp after the rest point ($check)"
+expect_error "it ended at rest (run.stop_at_rest), so nothing more would happen" evacuate --resume rest --steps 50000
 expect_error "stop-at-rest = maybe" evacuate --scene scene.h5 --out bad --stop-at-rest maybe
 expect_error "nowhere/retention.csv' is not a retention.csv" rest-check full nowhere
 mkdir -p noconfig && cp full/retention.csv noconfig/

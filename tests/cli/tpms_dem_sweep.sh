@@ -9,6 +9,9 @@ bin=$(realpath "$1"); good=$(realpath "$2")
 source "$(dirname "$(realpath "$0")")/expect_error.sh"
 source "$(dirname "$(realpath "$0")")/scratch.sh"
 "$bin" sweep --config "$good" --types p --sizes 12,16 --kc 0 --jobs 2 --out sw > sweep1.log 2>&1 || fail "sweep: $(tail -3 sweep1.log)"
+# Printed once: what the sweep printed before it started its runs is not printed again by them.
+[ "$(grep -c '^sweep: 2 runs' sweep1.log)" = 1 ] && [ "$(grep -c '^carved:' sweep1.log)" = 2 ] ||
+  fail "sweep's output repeated: $(cat sweep1.log)"
 /usr/bin/python3 - <<'PY' || fail "the sized runs"
 import csv, json, tomllib
 rows = list(csv.DictReader(open("sw/sweep.csv")))
