@@ -919,34 +919,27 @@ def main(argv=None):
     s.add_argument("--title")
     s.set_defaults(func=cmd_retention)
 
-    s = sub.add_parser("final", help="final retention against k_c, one line per type (Fig. 6c)")
-    s.add_argument("run_dirs", nargs="+", metavar="RUN_DIR")
-    s.add_argument("--out", required=True, metavar="PNG")
-    s.add_argument("--paper", action="store_true", help="overlay the paper's Fig. 6c values")
-    s.add_argument("--title")
-    s.set_defaults(func=cmd_final)
+    def runs_figure(name, help, func, paper_help):  # several run directories, --paper, --title
+        s = sub.add_parser(name, help=help)
+        s.add_argument("run_dirs", nargs="+", metavar="RUN_DIR")
+        s.add_argument("--out", required=True, metavar="PNG")
+        s.add_argument("--paper", action="store_true", help=paper_help)
+        s.add_argument("--title")
+        s.set_defaults(func=func)
 
-    s = sub.add_parser("histograms", help="delta/d_p and F/F_g histograms (Figs. 10, 11)")
-    s.add_argument("run_dir", metavar="RUN_DIR")
-    s.add_argument("--out", required=True, metavar="PNG")
-    s.set_defaults(func=cmd_histograms)
+    def run_figure(name, help, func):  # one run directory
+        s = sub.add_parser(name, help=help)
+        s.add_argument("run_dir", metavar="RUN_DIR")
+        s.add_argument("--out", required=True, metavar="PNG")
+        s.set_defaults(func=func)
 
-    s = sub.add_parser("slices", help="v_z in the slice y = 0 at the paper's times (Figs. 8, 9)")
-    s.add_argument("run_dir", metavar="RUN_DIR")
-    s.add_argument("--out", required=True, metavar="PNG")
-    s.set_defaults(func=cmd_slices)
-
-    s = sub.add_parser("chart", help="design chart: final retention against k_c, a panel per type, a line per L")
-    s.add_argument("run_dirs", nargs="+", metavar="RUN_DIR")
-    s.add_argument("--out", required=True, metavar="PNG")
-    s.add_argument("--paper", action="store_true", help="mark the study's L = 100 d_p values (Fig. 6c)")
-    s.add_argument("--title")
-    s.set_defaults(func=cmd_chart)
-
-    s = sub.add_parser("cells", help="retention of each cell of an array, one panel per layer")
-    s.add_argument("run_dir", metavar="RUN_DIR")
-    s.add_argument("--out", required=True, metavar="PNG")
-    s.set_defaults(func=cmd_cells)
+    runs_figure("final", "final retention against k_c, one line per type (Fig. 6c)", cmd_final,
+                "overlay the paper's Fig. 6c values")
+    run_figure("histograms", "delta/d_p and F/F_g histograms (Figs. 10, 11)", cmd_histograms)
+    run_figure("slices", "v_z in the slice y = 0 at the paper's times (Figs. 8, 9)", cmd_slices)
+    runs_figure("chart", "design chart: final retention against k_c, a panel per type, a line per L", cmd_chart,
+                "mark the study's L = 100 d_p values (Fig. 6c)")
+    run_figure("cells", "retention of each cell of an array, one panel per layer", cmd_cells)
 
     s = sub.add_parser("all", help="retention, histograms, slices, cells (and final for several runs)")
     s.add_argument("run_dirs", nargs="+", metavar="RUN_DIR")
