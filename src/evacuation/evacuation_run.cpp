@@ -344,6 +344,12 @@ RunResult resume_evacuation(const fs::path& run_dir, int threads, std::optional<
     if (*steps <= config.run.steps)
       throw Error("--steps " + std::to_string(*steps) + " is not beyond the run's end, step " +
                   std::to_string(config.run.steps) + " (--resume with --steps takes a run further)");
+    // A run writes an output at its end even off the output schedule; a longer run would not
+    // have it there, so such a run is not the first part of one.
+    if (config.run.steps % config.run.output_every != 0)
+      throw Error("cannot take '" + run_dir.string() + "' further: its end, step " + std::to_string(config.run.steps) +
+                  ", is not a multiple of its output_every " + std::to_string(config.run.output_every) +
+                  " (its last output is off the schedule a longer run keeps)");
     const std::vector<RetentionRow> rows = read_retention(run_dir / "retention.csv");
     if (finished && (rows.empty() || rows.back().step < config.run.steps))
       throw Error("cannot take '" + run_dir.string() + "' further: it ended at rest (run.stop_at_rest), so nothing "

@@ -33,7 +33,8 @@ RunResult run_evacuation(const packing::Scene& scene, const packing::SceneConfig
                          int threads);
 // steps: a later end than the run's (its config's [run] steps), to take a run, stopped or
 // finished, further; the result is the run that had been asked for with that end from the start
-// (retention.csv the same, bit for bit). A run that ended at rest is not taken further.
+// (retention.csv the same, bit for bit). A run that ended at rest, or whose end is off its
+// output schedule (steps not a multiple of output_every), is not taken further.
 RunResult resume_evacuation(const std::filesystem::path& run_dir, int threads,
                             std::optional<std::int64_t> steps = std::nullopt);
 

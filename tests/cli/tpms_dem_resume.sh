@@ -42,6 +42,9 @@ err=$("$bin" evacuate --resume short --steps 6000 2>&1 >/dev/null) && { echo "FA
 grep -q "is not beyond the run's end, step 6000" <<<"$err" || { echo "FAIL: $err"; exit 1; }
 err=$("$bin" evacuate --resume short --steps 9000 --kc 3 2>&1 >/dev/null) && { echo "FAIL: --kc accepted with --resume"; exit 1; }
 grep -q "only --steps (a later end) and --threads" <<<"$err" || { echo "FAIL: $err"; exit 1; }
+"$bin" evacuate --scene scene.h5 --out odd --threads 2 --steps 450 >/dev/null 2>&1
+err=$("$bin" evacuate --resume odd --steps 900 2>&1 >/dev/null) && { echo "FAIL: an end off the output schedule taken further"; exit 1; }
+grep -q "is not a multiple of its output_every 300" <<<"$err" || { echo "FAIL: $err"; exit 1; }
 "$bin" evacuate --resume short --threads 1 --steps $steps >/dev/null 2>&1
 for f in retention.csv retention_cells.csv; do
   cmp -s whole/$f short/$f || { echo "FAIL: $f of the run taken further differs"; diff whole/$f short/$f | head; exit 1; }
