@@ -619,12 +619,20 @@ def fig_chart(runs, paper=False, title=None):
     size L/d_p (and array of cells; finished runs only), the study's L = 100 d_p values
     (Fig. 6c) marked."""
     import_matplotlib()
-    done = [r for r in runs if r.finished and r.type and r.kc is not None and r.L and r.d]
+    done, seen, skipped = [], {}, []
+    for r in runs:
+        key = (r.type, round(r.L / r.d, 3), r.array, r.kc) if r.L and r.d else None
+        if not (r.finished and r.type and r.kc is not None and key):
+            skipped.append(f"'{r.path}': not finished, or its type, k_c, L or d_p unknown; skipped")
+        elif key in seen:  # one point per type, size, array and k_c
+            skipped.append(f"'{r.path}': the same type, cell size, cells and k_c as '{seen[key]}'; skipped")
+        else:
+            seen[key] = r.path
+            done.append(r)
     if not done:
         raise FigError("no finished run (with summary.json) among " + ", ".join(f"'{r.path}'" for r in runs))
-    for r in runs:
-        if r not in done:
-            warn(f"'{r.path}': not finished, or its type, k_c, L or d_p unknown; skipped")
+    for msg in skipped:
+        warn(msg)
     order = list(TYPE_STYLE)
     types = sorted({r.type for r in done}, key=lambda t: order.index(t) if t in order else 99)
     # One line per cell size and array of cells.
@@ -793,7 +801,9 @@ def fig_cells(run, cells):
         for m, c in enumerate(cols_k):
             i, j, _ = index[c]
             ax.plot(t, pct[:, c], lw=1.0, color=f"C{m % 10}", label=f"cell ({i},{j},{k})")
-        ax.plot(t, pct[:, cols_k].mean(axis=1), lw=2.0, color="k", label="layer mean")
+        with np.errstate(all="ignore"):  # a cell that started empty is nan: left out of the mean
+            mean = np.nanmean(pct[:, cols_k], axis=1)
+        ax.plot(t, mean, lw=2.0, color="k", label="layer mean")
         ax.set_title(f"layer k = {k}" + (" (lowest z)" if k == layers[0] and n > 1 else
                                          " (highest z)" if k == layers[-1] and n > 1 else ""), fontsize=9)
         ax.set_xlabel(T_LABEL)

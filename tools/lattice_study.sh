@@ -30,13 +30,17 @@ for n in ${CELLS:-1 2 3}; do
       run=$out/${name}_kc$kc
       [ -f "$run/summary.json" ] && continue
       echo "$(date +%H:%M:%S) $name k_c = $kc"
+      rc=0
       if [ -f "$run/checkpoint.bin" ]; then
-        "$bin" evacuate --resume "$run" --threads "$threads" >> "$run.log" 2>&1 || true
+        "$bin" evacuate --resume "$run" --threads "$threads" >> "$run.log" 2>&1 || rc=$?
       else
         rm -rf "$run"
-        "$bin" evacuate --scene "$out/$name.h5" --out "$run" --kc "$kc" --threads "$threads" > "$run.log" 2>&1 || true
+        "$bin" evacuate --scene "$out/$name.h5" --out "$run" --kc "$kc" --threads "$threads" > "$run.log" 2>&1 || rc=$?
       fi
-      [ -f "$run/summary.json" ] || { echo "$(date +%H:%M:%S) $name k_c = $kc stopped (resume: run this again)"; exit 130; }
+      if [ ! -f "$run/summary.json" ]; then
+        [ "$rc" = 130 ] && { echo "$(date +%H:%M:%S) $name k_c = $kc stopped (resume: run this again)"; exit 130; }
+        echo "$(date +%H:%M:%S) $name k_c = $kc failed (exit $rc, see $run.log)"; exit 1
+      fi
       /usr/bin/python3 "$root/tools/figures.py" cells "$run" --out "$run/cells.png" > /dev/null || true
     done
   done

@@ -365,13 +365,18 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
         Job j{scene_path, (fs::path(out) / (name + "_kc" + exact(kc))).string(), std::string(surface::type_name(t)),
               n > 0.0 ? n : c.shell.cell_size / c.diameter, kc, c};
         j.config.material.cohesion_energy_density = joules_per_m3(kc);
+        // As the run will read it back from <run>.toml (a vibration given by its peak
+        // acceleration comes back as its amplitude), so that a second sweep compares like with like.
+        j.config = packing::parse_scene_config(packing::to_toml(j.config), j.run + ".toml");
         const fs::path run(j.run);
         j.done = fs::exists(run / "summary.json");
         j.resume = !j.done && fs::exists(run / "checkpoint.bin");
         if (j.done || j.resume) {
           auto [scene_of_run, made] = run_config(run);
           made.run.checkpoint_every = j.config.run.checkpoint_every;
-          if (scene_of_run != fs::absolute(scene_path).string() || packing::to_toml(made) != packing::to_toml(j.config))
+          std::error_code ec;
+          if (fs::weakly_canonical(scene_of_run, ec) != fs::weakly_canonical(scene_path, ec) ||
+              packing::to_toml(made) != packing::to_toml(j.config))
             throw Error("sweep: '" + j.run + "' was made from another scene or with other settings than this sweep's "
                         "(remove it, or choose another --out)");
         }
@@ -384,9 +389,12 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
   for (const auto& [path, c] : scenes) packing::write_scene(path, pack(c, prov));
   for (const Job& j : todo) {
     if (j.done || j.resume) continue;
-    // A run that died before its first checkpoint leaves a directory nothing can continue.
+    // A run of this sweep that died before its first checkpoint leaves a directory nothing can
+    // continue: it goes. Anything else in the way is left alone (and evacuate refuses it).
     std::error_code ec;
-    fs::remove_all(j.run, ec);
+    if (fs::exists(fs::path(j.run) / "config.toml", ec) && !fs::exists(fs::path(j.run) / "checkpoint.bin", ec) &&
+        fs::weakly_canonical(run_config(j.run).first, ec) == fs::weakly_canonical(j.scene, ec))
+      fs::remove_all(j.run, ec);
     write_text_atomically(j.run + ".toml", packing::to_toml(j.config));
   }
   if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -606,7 +614,8 @@ int main(int argc, char** argv) {
                    "continue a stopped run from its run directory (with --steps N: take a run, also a finished one, "
                    "on to step N)");
   evac->add_option("--threads", threads, "threads (default: all cores)");
-  evac->add_option("--config", config, "take [material] and [run] from this scene config (same [cell] and [bed])");
+  evac->add_option("--config", config,
+                   "take [material], [run] and [protocol] from this scene config (same [cell] and [bed])");
   o.add(*evac);
 
   CLI::App* sweep = app.add_subcommand("sweep", "types x cell sizes x k_c, independent runs in parallel (finished ones reused)");

@@ -85,7 +85,8 @@ class Run {
     return loop();
   }
 
-  RunResult resume() {
+  // extend: config_ has a later end than the run's config.toml (resume_evacuation checked it).
+  RunResult resume(bool extend = false) {
     read_info();
     const surface::Shell shell = packing::stored_shell(config_, c2_, c3_);
     auto walls = make_walls(config_, shell, [](const std::string& stage) {
@@ -116,6 +117,15 @@ class Run {
     initial_ = rows_.front().count;
     for (int k = 0; k < static_cast<int>(kPaperTimes.size()); ++k)
       if (paper_step(k) <= at) paper_.push_back(read_paper_time(dir_ / "paper_times", k + 1));
+    if (extend) {
+      // Taken on to a later end, now that everything is read back: summary.json first, so that
+      // a stop between the two leaves a stopped run at its old end.
+      fs::remove(dir_ / "summary.json");
+      std::ifstream in(dir_ / "config.toml");
+      std::string first;
+      std::getline(in, first);
+      write_text_atomically(dir_ / "config.toml", (first.rfind("#", 0) == 0 ? first + "\n" : "") + packing::to_toml(config_));
+    }
     std::fprintf(stderr, "tpms_dem: resuming %s at step %lld\n", dir_.c_str(), static_cast<long long>(at));
     return loop();
   }
@@ -350,19 +360,18 @@ RunResult resume_evacuation(const fs::path& run_dir, int threads, std::optional<
       throw Error("cannot take '" + run_dir.string() + "' further: its end, step " + std::to_string(config.run.steps) +
                   ", is not a multiple of its output_every " + std::to_string(config.run.output_every) +
                   " (its last output is off the schedule a longer run keeps)");
+    // A vibration that lasts to the run's end would stop at the old end, not the new one.
+    if (config.protocol.vibrates() &&
+        packing::resolved_vibration(config).stop >= static_cast<double>(config.run.steps) * config.run.time_step * (1.0 - 1e-12))
+      throw Error("cannot take '" + run_dir.string() + "' further: its vibration lasts to its end, and would stop "
+                  "there instead of at the new end");
     const std::vector<RetentionRow> rows = read_retention(run_dir / "retention.csv");
     if (finished && (rows.empty() || rows.back().step < config.run.steps))
       throw Error("cannot take '" + run_dir.string() + "' further: it ended at rest (run.stop_at_rest), so nothing "
                   "more would happen");
-    // The config first: a run stopped before summary.json goes is then one with the later end.
-    std::ifstream in(run_dir / "config.toml");
-    std::string first;
-    std::getline(in, first);
-    config.run.steps = *steps;
-    write_text_atomically(run_dir / "config.toml", (first.rfind("#", 0) == 0 ? first + "\n" : "") + packing::to_toml(config));
-    fs::remove(run_dir / "summary.json");
+    config.run.steps = *steps;  // config.toml is rewritten once the run is restored (Run::resume)
   }
-  return Run(run_dir, config, threads).resume();
+  return Run(run_dir, config, threads).resume(steps.has_value());
 }
 
 }  // namespace tpms::evacuation

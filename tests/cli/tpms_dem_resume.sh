@@ -45,6 +45,11 @@ grep -q "only --steps (a later end) and --threads" <<<"$err" || { echo "FAIL: $e
 "$bin" evacuate --scene scene.h5 --out odd --threads 2 --steps 450 >/dev/null 2>&1
 err=$("$bin" evacuate --resume odd --steps 900 2>&1 >/dev/null) && { echo "FAIL: an end off the output schedule taken further"; exit 1; }
 grep -q "is not a multiple of its output_every 300" <<<"$err" || { echo "FAIL: $err"; exit 1; }
+"$bin" evacuate --scene scene.h5 --out vib --threads 2 --steps 600 --vibration-frequency 2000 \
+  --vibration-peak-acceleration 1 >/dev/null 2>&1
+err=$("$bin" evacuate --resume vib --steps 1200 2>&1 >/dev/null) && { echo "FAIL: a vibration to the end taken further"; exit 1; }
+grep -q "its vibration lasts to its end" <<<"$err" || { echo "FAIL: $err"; exit 1; }
+[ -f vib/summary.json ] || { echo "FAIL: the refused run lost its summary.json"; exit 1; }
 "$bin" evacuate --resume short --threads 1 --steps $steps >/dev/null 2>&1
 for f in retention.csv retention_cells.csv; do
   cmp -s whole/$f short/$f || { echo "FAIL: $f of the run taken further differs"; diff whole/$f short/$f | head; exit 1; }

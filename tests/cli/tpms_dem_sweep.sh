@@ -51,6 +51,11 @@ expect_error "gives a k_c twice" sweep --config "$good" --types p --kc 0,35,0 --
 expect_error "--sizes 10: thickness 0.09 mm is too large for a 0.45 mm cell" sweep --config "$good" --types p --sizes 10 --kc 0 --out sw
 expect_error "--sizes list: 'big' is not a cell edge" sweep --config "$good" --types p --sizes 12,big --kc 0 --out sw
 expect_error "exists with another [cell] or [bed]" sweep --config "$good" --types p --sizes 12 --cells 2x1x1 --kc 0 --out sw
+# A vibration given by its peak acceleration: the second sweep reuses the run as well.
+vib=(--vibration-frequency 2000 --vibration-peak-acceleration 1)
+"$bin" sweep --config "$good" --types p --sizes 12 --kc 0 "${vib[@]}" --out sw3 > sweep4.log 2>&1 || fail "vibrated sweep: $(tail -3 sweep4.log)"
+"$bin" sweep --config "$good" --types p --sizes 12 --kc 0 "${vib[@]}" --out sw3 > sweep5.log 2>&1 || fail "second vibrated sweep: $(tail -3 sweep5.log)"
+grep -q "reused .*schwarz_p_L12_kc0 (finished)" sweep5.log || fail "the vibrated run not reused: $(cat sweep5.log)"
 # --steps and --output-every are for the config's cell and scaled for the others.
 "$bin" sweep --config "$good" --types p --sizes 12,16 --kc 0 --steps 600 --output-every 200 --out sw2 > sweep3.log 2>&1 ||
   fail "sweep with --steps: $(tail -3 sweep3.log)"
