@@ -2,7 +2,7 @@
 # An array of cells through the pipeline: pack --cells 2x1x2 fills the array's box, evacuate
 # writes retention_cells.csv whose cells' counts add up to retention.csv's count in every row,
 # 1 and 2 threads give the same bits, a run stopped by a signal and resumed gives the same
-# files, the SDF wall runs on the array, and figures.py draws the cells.
+# files, and figures.py draws the cells. (The SDF wall over an array: CellRetention.TheSdfWall…)
 set -euo pipefail
 bin=$(realpath "$1"); config=$(realpath "$2"); figures=$(realpath "$3")
 source "$(dirname "$(realpath "$0")")/scratch.sh"
@@ -86,13 +86,3 @@ echo "PASS: stopped after step $at and resumed: the same retention.csv and reten
 "$figures" all t1 --out-dir figs >/dev/null 2>&1
 [ -s figs/cells.png ] || { echo "FAIL: figures.py all drew no cells.png"; exit 1; }
 echo "PASS: figures.py draws the cells"
-
-# The SDF wall on the array: the shell meshed over the array's box, every cell walled.
-"$bin" evacuate --scene array.h5 --out sdf --wall sdf --threads 2 --steps 600 --output-every 300 >/dev/null 2>&1
-$py - <<'PY'
-import json
-s = json.load(open("sdf/summary.json"))
-assert s["wall"] == "sdf" and s["cells"] == "2x1x2", s
-print("PASS: the SDF wall runs on the array (%d trapped spheres touch it at t = 0; %.2f %% left at t*=%.3f)" %
-      (s["sdf_start_contacts"], s["final_retention_percent"], s["t_norm_end"]))
-PY

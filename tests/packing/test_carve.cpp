@@ -65,17 +65,21 @@ TEST(Carve, AnArrayIsCarvedInEveryCellAsItsFirstCellIs) {
   // The bed of a 2 x 1 x 2 array, carved whole, gives every sphere the role its centre has
   // when moved by whole cells into the first cell and carved there (the surface is periodic):
   // the kept side, the wall and the dropped core in every cell, none favoured.
-  BedOptions o;
-  {
-    surface::ShellSpec spec = small_cell(surface::TpmsType::SchwarzP, surface::ShellKind::LevelSet);
+  // Cells of 16 d_p with a 2 d_p shell: a bed of 19 000 spheres (the test's time is the
+  // distance shell's classification).
+  const auto array_cell = [](surface::TpmsType type, surface::ShellKind kind) {
+    surface::ShellSpec spec = small_cell(type, kind);
+    spec.cell_size = 16 * kD;
+    spec.thickness = 2 * kD;
     spec.cells = {2, 1, 2};
-    o.box = surface::clip_box(spec);
-  }
+    return spec;
+  };
+  BedOptions o;
+  o.box = surface::clip_box(array_cell(surface::TpmsType::SchwarzP, surface::ShellKind::LevelSet));
   const Bed bed = pack_random_bed(o);  // one bed: the box is the same for every type and kind
   for (const auto type : {surface::TpmsType::SchwarzP, surface::TpmsType::Gyroid}) {
     for (const auto kind : {surface::ShellKind::LevelSet, surface::ShellKind::Distance}) {
-      surface::ShellSpec spec = small_cell(type, kind);
-      spec.cells = {2, 1, 2};
+      const surface::ShellSpec spec = array_cell(type, kind);
       const surface::Shell shell = surface::make_shell(spec);
       const CarvedBed whole = carve(bed.centres, kD, shell, surface::Region::SideA);
       const double L = spec.cell_size, a = 0.5 * L;
