@@ -12,6 +12,8 @@ bad() { sed -e "$2" "$good" > "$1.toml"; }
 bad missing_key '/^youngs_modulus/d';          expect_error "missing key material.youngs_modulus" pack --config missing_key.toml --out s.h5
 bad missing_table '/^\[run\]/,$d';             expect_error "missing table [run]" pack --config missing_table.toml --out s.h5
 bad negative 's/^density = .*/density = -7980.0/'; expect_error "density" pack --config negative.toml --out s.h5
+expect_error "cells '2x0x1': 0 cells along an axis is not allowed (allowed: 1 to 16)" pack --config "$good" --cells 2x0x1 --out s.h5
+expect_error "cells 'two' is malformed (expected NxMxK" pack --config "$good" --cells two --out s.h5
 bad text 's/^friction = .*/friction = "lots"/'; expect_error "material.friction must be a number" pack --config text.toml --out s.h5
 bad type 's/^type = .*/type = "octet"/';       expect_error "octet" pack --config type.toml --out s.h5
 bad wall 's/^wall = .*/wall = "glass"/';       expect_error "glass" pack --config wall.toml --out s.h5
