@@ -15,6 +15,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figures  # noqa: E402  (its reading of lengths, as the configs read them)
+
 
 def row(run):
     rows = list(csv.DictReader(open(os.path.join(run, "retention.csv"))))
@@ -35,11 +38,7 @@ def diameter(run):
     import tomllib
     with open(os.path.join(run, "config.toml"), "rb") as f:
         d = tomllib.load(f)["bed"]["diameter"]
-    units = {"um": 1e-6, "mm": 1e-3, "m": 1.0}
-    for u in ("um", "mm", "m"):
-        if isinstance(d, str) and d.endswith(u):
-            return float(d[: -len(u)]) * units[u]
-    return float(d) * 1e-3  # a bare number is millimetres, as the configs read it
+    return figures.parse_length_m(d, f"'{run}/config.toml' [bed] diameter")
 
 
 if __name__ == "__main__":
