@@ -101,10 +101,12 @@ int run_bed(const std::string& path, double kc, int threads, int steps, bool sjk
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   const double rate = static_cast<double>(data.particles.size()) * steps / seconds;
+  const StepTimes& t = sim.step_times();
   std::printf("particles %zu steps %d threads %d seconds %.4f cpu_seconds %.4f particle_steps_per_s %.6e "
-              "rebuilds %lld pairs %zu kernel '%s'\n",
+              "rebuilds %lld pairs %zu integration_s %.4f rebuilds_s %.4f forces_s %.4f kernel '%s'\n",
               data.particles.size(), steps, threads, seconds, cpu_seconds, rate,
-              static_cast<long long>(sim.neighbor_rebuilds()), sim.pair_count(), sim.kernel_name().c_str());
+              static_cast<long long>(sim.neighbor_rebuilds()), sim.pair_count(), t.integration, t.rebuilds,
+              t.forces, sim.kernel_name().c_str());
   return 0;
 }
 
