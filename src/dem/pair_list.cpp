@@ -173,7 +173,9 @@ void PairList::index(const Particles& p, int threads) {
     if (n_mobile >= kParallelMin) schedule(static)
   for (std::size_t k = 0; k < n_pairs; ++k) has_history[k] = !shear[k].isZero(0.0);
   row_start = row_starts(n_mobile, n_pairs, [&](std::size_t k) { return first[k]; });
-  const int n_blocks = std::max(2, (n_mobile + kMaxPairBlock - 1) / kMaxPairBlock);
+  // A multiple of kBlockMultiple, so that 2 or 4 threads taking equal blocks end together.
+  const int fewest = (n_mobile + kMaxPairBlock - 1) / kMaxPairBlock;
+  const int n_blocks = std::max(1, (fewest + kBlockMultiple - 1) / kBlockMultiple) * kBlockMultiple;
   block_size = std::max(1, (n_mobile + n_blocks - 1) / n_blocks);
   auto crosses = [&](std::size_t k) {
     return second[k] < n_mobile && second[k] / block_size != first[k] / block_size;

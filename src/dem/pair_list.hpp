@@ -13,14 +13,17 @@
 
 namespace tpms::dem {
 
-// The force kernels go through the first particles in blocks of equal size, at least two
-// of at most kMaxPairBlock particles: a pair whose second particle lies in the same block
-// adds its share straight to that particle; one reaching into a later block is a crossing
-// pair and leaves its share for that block's completion (block_pipeline.hpp). The blocks
-// depend on the particle count only, never on the thread count. Small enough that threads
-// taking them one at a time end close together (11 blocks for the 45 000-sphere benchmark
-// bed), large enough that most pairs stay within their block.
+// The force kernels go through the first particles in blocks of equal size, of at most
+// kMaxPairBlock particles, their number a multiple of kBlockMultiple: a pair whose second
+// particle lies in the same block adds its share straight to that particle; one reaching into
+// a later block is a crossing pair and leaves its share for that block's completion
+// (block_pipeline.hpp). The blocks depend on the particle count only, never on the thread
+// count. Large enough that most pairs stay within their block; their number a multiple of 4
+// so that 2 or 4 threads taking them one at a time end together (12 blocks for the 45 000-sphere
+// benchmark bed: with 11, one of two threads waited about 9 % of each force pass for the other,
+// docs/BENCHMARKS.md "Two threads on the dense bed").
 inline constexpr int kMaxPairBlock = 4096;
+inline constexpr int kBlockMultiple = 4;
 
 class PairList {
  public:
