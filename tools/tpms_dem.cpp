@@ -339,15 +339,16 @@ std::pair<std::string, packing::SceneConfig> run_config(const fs::path& run) {
   return {first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "", packing::read_scene_config(run / "config.toml")};
 }
 
-// Packs one scene per type (and cell size), then runs every type × size × k_c as its own
+// Packs one scene per type (and cell size; with fit_shell a size too small for the config's
+// shell gets the thickest it allows, L/6), then runs every type × size × k_c as its own
 // tpms_dem process (`evacuate --config` with the job's whole config, written beside the run), as
 // many at once as there are cores (each with one thread), and prints the final retentions.
 // What is already there is reused where it is what this sweep would make: a scene file of the
 // same [cell] and [bed], a finished run (summary.json) or a stopped one (resumed from its
 // checkpoint) of the same scene and config (checkpoint_every aside); anything else is refused.
 int run_sweep(const std::string& config_path, const std::string& types, const std::string& kcs,
-              const std::string& sizes, const std::optional<std::string>& cells, const std::string& out,
-              const Overrides& o, int jobs, const char* self, const std::string& prov) {
+              const std::string& sizes, const std::optional<std::string>& cells, bool fit_shell,
+              const std::string& out, const Overrides& o, int jobs, const char* self, const std::string& prov) {
   packing::SceneConfig base = packing::read_scene_config(config_path);
   if (base.shell.part)
     throw Error("--config " + config_path + " is a part (cell.stl): sweep varies TPMS types and cell sizes (run pack "
@@ -378,6 +379,13 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
     for (surface::TpmsType t : type_values) {
       packing::SceneConfig c = n > 0.0 ? at_size(base, n) : base;
       c.shell.type = t;
+      // --fit-shell: a shell thicker than this size allows becomes the thickest allowed, L/6.
+      if (const double t_max = surface::max_thickness(c.shell.cell_size); fit_shell && c.shell.thickness > t_max) {
+        if (t == type_values.front())
+          std::printf("sweep: L = %g d_p takes a shell of at most L/6 = %.4g d_p: its shell is that, not %.4g d_p\n",
+                      c.shell.cell_size / c.diameter, t_max / c.diameter, c.shell.thickness / c.diameter);
+        c.shell.thickness = t_max;
+      }
       try {
         packing::validate(c);
       } catch (const Error& e) {
@@ -693,7 +701,7 @@ int main(int argc, char** argv) {
   std::optional<long long> seed;
   std::optional<std::string> cells, stl;
   int threads = 0, jobs = 0;
-  bool liggghts = false;
+  bool liggghts = false, fit_shell = false;
   Overrides o;
 
   CLI::App* pack = app.add_subcommand("pack", "pack and carve a bed: scene config (TOML) -> scene file (HDF5)");
@@ -724,6 +732,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--sizes", sizes, "comma-separated cell edges in particle diameters, e.g. 20,30,50 (default: the "
                                       "config's; steps and outputs scaled to the same t*)");
   sweep->add_option("--cells", cells, "array of cells NxMxK (overrides the config's [cell] cells)");
+  sweep->add_flag("--fit-shell", fit_shell,
+                  "where a size's thickest allowed shell (L/6) is thinner than the config's, use it (default: refuse)");
   o.add(*sweep, false);
 
   CLI::App* exp = app.add_subcommand("export", "write a scene as a LIGGGHTS case");
@@ -790,7 +800,8 @@ int main(int argc, char** argv) {
       return run_evacuate(scene, out, o, threads, config);
     }
     // The runs start this very program again, wherever it was started from (PATH, a build tree).
-    if (sweep->parsed()) return run_sweep(config, types, kcs, sizes, cells, out, o, jobs, "/proc/self/exe", prov);
+    if (sweep->parsed())
+      return run_sweep(config, types, kcs, sizes, cells, fit_shell, out, o, jobs, "/proc/self/exe", prov);
     if (exp->parsed()) return run_export(scene, out, o);
     if (imp->parsed()) return run_import(data_file, out, frozen_types, mobile_types, units, config, prov);
     if (imp_run->parsed()) return run_import_run(case_dir, out);

@@ -3,7 +3,8 @@
 # (steps and outputs scaled by sqrt(L'/L), also when --steps and --output-every are given), writes
 # sweep.csv with the sizes; run again it reuses the finished runs and resumes a stopped one;
 # a second sweep with other settings, bad sizes, a size or k_c given twice and a scene of
-# another array are refused in one line.
+# another array are refused in one line; --fit-shell gives a size too small for the shell the
+# thickest shell it allows.
 set -u
 bin=$(realpath "$1"); good=$(realpath "$2")
 source "$(dirname "$(realpath "$0")")/expect_error.sh"
@@ -49,6 +50,17 @@ expect_error "was made from another scene or with other settings than this sweep
 expect_error "--sizes list: '12' is given twice" sweep --config "$good" --types p --sizes 12,16,12 --kc 0 --out sw
 expect_error "gives a k_c twice" sweep --config "$good" --types p --kc 0,35,0 --out sw
 expect_error "--sizes 10: thickness 0.09 mm is too large for a 0.45 mm cell" sweep --config "$good" --types p --sizes 10 --kc 0 --out sw
+# --fit-shell: that size gets the thickest shell it allows, L/6 = 0.075 mm, and says so; 12 d_p keeps 0.09 mm.
+"$bin" sweep --config "$good" --types p --sizes 10,12 --fit-shell --kc 0 --steps 300 --out sw4 > sweep6.log 2>&1 ||
+  fail "sweep --fit-shell: $(tail -3 sweep6.log)"
+[ "$(grep -c '^sweep: L = 10 d_p takes a shell of at most L/6 = 1.667 d_p: its shell is that, not 2 d_p$' sweep6.log)" = 1 ] &&
+  ! grep -q "L = 12 d_p takes" sweep6.log || fail "--fit-shell did not say what it did: $(cat sweep6.log)"
+/usr/bin/python3 - <<'PY' || fail "--fit-shell thickness"
+import tomllib
+for L, t in ((10, 75e-6), (12, 90e-6)):
+    c = tomllib.load(open(f"sw4/schwarz_p_L{L}_kc0/config.toml", "rb"))["cell"]
+    assert abs(float(c["thickness"].rstrip("m")) - t) < 1e-12, (L, c)
+PY
 expect_error "--sizes list: 'big' is not a cell edge" sweep --config "$good" --types p --sizes 12,big --kc 0 --out sw
 expect_error "exists with another [cell] or [bed]" sweep --config "$good" --types p --sizes 12 --cells 2x1x1 --kc 0 --out sw
 # A vibration given by its peak acceleration: the second sweep reuses the run as well.
