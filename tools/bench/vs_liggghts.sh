@@ -147,6 +147,15 @@ echo "two cores on pure arithmetic (dem_bench cores, each repeat): 1 thread${cor
   "they deliver $(ratio "$(echo "${cores[1]}" | median | awk '{print 2 * $1}')" "$(echo "${cores[2]}" | median)")× one core" \
   "(LIGGGHTS: 2 processes vs 1 at k_c = 0: $(ratio "${rates["liggghts 0 2"]}" "${rates["liggghts 0 1"]}")×, at 35 kJ/m³: $(ratio "${rates["liggghts 35000 2"]}" "${rates["liggghts 35000 1"]}")×)"
 
+# Each 1-thread run ran right before its 2-thread twin: the median of those pairs' ratios,
+# which a slow spell that covers one pair moves less than it moves a median of each column.
+for kc in 0 35000; do
+  read -ra one <<<"${times["engine $kc 1"]}"
+  read -ra two <<<"${times["engine $kc 2"]}"
+  pairs=$(for ((r = 0; r < repeats; ++r)); do ratio "${one[r]}" "${two[r]}"; echo; done)
+  echo "engine at k_c = $kc J/m³, two threads over one in each repeat: $(echo $pairs); median $(echo "$pairs" | median)"
+done
+
 x=1e300 y=1e300
 for kc in 0 35000; do
   x=$(awk -v a="$x" -v b="$(ratio "${rates["engine $kc 1"]}" "${rates["liggghts $kc 1"]}")" 'BEGIN {print (b < a) ? b : a}')
