@@ -36,6 +36,7 @@
 #include "evacuation/scales.hpp"
 #include "liggghts/import.hpp"
 #include "liggghts/run_import.hpp"
+#include "packing/openings.hpp"
 #include "packing/scene.hpp"
 
 namespace fs = std::filesystem;
@@ -313,20 +314,25 @@ std::vector<double> kc_list(const std::string& list, bool zero_allowed) {
   return values;
 }
 
-// A --sizes list "20,30,50" (cell edges in d_p, each > 0, none twice).
-std::vector<double> size_list(const std::string& list) {
+// A list of positive numbers, none twice: --sizes "20,30,50" (cell edges in d_p), --widths.
+// noun: what one item is ("cell edge in particle diameters").
+std::vector<double> positive_list(const std::string& list, const std::string& option, const std::string& noun) {
   std::vector<double> values;
   for (const std::string& k : split(list)) {
     char* end = nullptr;
     const double v = std::strtod(k.c_str(), &end);
     if (end == k.c_str() || *end != '\0' || !std::isfinite(v) || !(v > 0.0))
-      throw Error("--sizes list: '" + k + "' is not a cell edge in particle diameters (a number > 0)");
+      throw Error(option + " list: '" + k + "' is not a " + noun + " (a number > 0)");
     if (std::find(values.begin(), values.end(), v) != values.end())
-      throw Error("--sizes list: '" + k + "' is given twice");
+      throw Error(option + " list: '" + k + "' is given twice");
     values.push_back(v);
   }
-  if (values.empty()) throw Error("--sizes list: '" + list + "' names no cell edge");
+  if (values.empty()) throw Error(option + " list: '" + list + "' names no " + noun);
   return values;
+}
+
+std::vector<double> size_list(const std::string& list) {
+  return positive_list(list, "--sizes", "cell edge in particle diameters");
 }
 
 
@@ -499,6 +505,45 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
   });
   std::printf("wrote %s\n", (fs::path(out) / "sweep.csv").c_str());
   return failures == 0 ? 0 : 1;
+}
+
+// openings: the narrowest gap on each trapped sphere's widest way out, from the geometry alone
+// (packing/openings.hpp, docs/OPENINGS.md): the share of the powder behind each width.
+int run_openings(const std::string& scene_path, double voxel, const std::string& widths, const std::string& out) {
+  const std::vector<double> below = positive_list(widths, "--widths", "width in particle diameters");
+  const packing::Scene scene = packing::read_scene(scene_path);
+  const double d = scene.config.diameter;
+  packing::OpeningsGrid grid;
+  const auto started = std::chrono::steady_clock::now();
+  const std::vector<double> width = packing::exit_widths(scene, voxel, &grid, [](const std::string& stage) {
+    std::fprintf(stderr, "openings: %s\n", stage.c_str());
+  });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const std::size_t n = width.size();
+  std::printf("openings of %s: %zu trapped spheres, voxel %g d_p, %dx%dx%d voxels, %.1f s\n", scene_path.c_str(), n,
+              voxel, grid.n[0], grid.n[1], grid.n[2], seconds);
+  if (n == 0) return 0;
+  std::size_t sealed = 0, open = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sealed += width[i] < 2.0 * scene.radius[i];
+    open += std::isinf(width[i]);
+  }
+  const auto percent = [n](std::size_t k) { return 100.0 * static_cast<double>(k) / static_cast<double>(n); };
+  std::printf("sealed (exit narrower than the sphere itself): %.2f %%\n", percent(sealed));
+  std::printf("exit_width_below_dp percent_of_trapped\n");
+  for (const double w : below)
+    std::printf("%g %.2f\n", w, percent(std::count_if(width.begin(), width.end(), [&](double x) { return x < w * d; })));
+  std::printf("pocket opens onto a box face: %.2f %%\n", percent(open));
+  if (out.empty()) return 0;
+  write_file_atomically(out, [&](std::FILE* f) {
+    std::fprintf(f, "id,x_m,y_m,z_m,diameter_m,exit_width_dp\n");
+    for (std::size_t i = 0; i < n; ++i)
+      std::fprintf(f, "%lld,%.9g,%.9g,%.9g,%.9g,%s\n", static_cast<long long>(scene.id[i]), scene.x[i][0],
+                   scene.x[i][1], scene.x[i][2], 2.0 * scene.radius[i],
+                   std::isinf(width[i]) ? "inf" : std::to_string(width[i] / d).c_str());
+  });
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
 }
 
 int run_export(const std::string& scene_path, const std::string& out, const Overrides& o) {
@@ -742,6 +787,15 @@ int main(int argc, char** argv) {
   exp->add_option("--out", out, "directory to write into")->required();
   o.add(*exp);
 
+  double openings_voxel = 0.25;
+  std::string openings_widths = "1,2,3,5,10";
+  CLI::App* opn = app.add_subcommand(
+      "openings", "the narrowest gap on each trapped sphere's way out, from the scene's geometry (no run)");
+  opn->add_option("--scene", scene, "scene file")->required();
+  opn->add_option("--voxel", openings_voxel, "voxel edge in d_p (0 < voxel <= 1)")->capture_default_str();
+  opn->add_option("--widths", openings_widths, "exit widths (d_p) to count the powder behind")->capture_default_str();
+  opn->add_option("--out", out, "CSV to write: each trapped sphere's exit width (d_p; inf: open)");
+
   std::string data_file, frozen_types = "1", mobile_types, units = "si";
   CLI::App* imp = app.add_subcommand("import", "read a LIGGGHTS data file (atom_style granular) as a scene file");
   imp->add_option("--liggghts", data_file, "the LIGGGHTS data file")->required();
@@ -803,6 +857,7 @@ int main(int argc, char** argv) {
     if (sweep->parsed())
       return run_sweep(config, types, kcs, sizes, cells, fit_shell, out, o, jobs, "/proc/self/exe", prov);
     if (exp->parsed()) return run_export(scene, out, o);
+    if (opn->parsed()) return run_openings(scene, openings_voxel, openings_widths, out);
     if (imp->parsed()) return run_import(data_file, out, frozen_types, mobile_types, units, config, prov);
     if (imp_run->parsed()) return run_import_run(case_dir, out);
     if (rest->parsed()) return run_rest_check(rest_dirs);

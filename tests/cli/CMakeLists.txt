@@ -64,3 +64,5 @@ add_test(NAME tpms_dem_stl_part_is_the_built_in_cell_and_runs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_stl_part.sh $<TARGET_FILE:tpms_dem_cli> $<TARGET_FILE:tpms_mesh>
                  ${TEST_SCENE} ${PROJECT_SOURCE_DIR}/tools/figures.py)
 set_tests_properties(tpms_dem_stl_part_is_the_built_in_cell_and_runs PROPERTIES TIMEOUT 300)
+add_test(NAME tpms_dem_openings_finds_the_sealed_frd_chamber
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_openings.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
