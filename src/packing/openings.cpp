@@ -186,11 +186,11 @@ std::vector<std::uint16_t> widest_exit(const Grid& g, const std::vector<std::uin
 // The pocket core of voxel v: steepest ascent of the level over the 26 neighbours (the first
 // of equal ones, in a fixed order) to a local maximum, or to a box face (returned as -1).
 // Cores found are remembered along the way (core[v] = -2: not yet known).
-std::int64_t pocket_core(const Grid& g, const std::vector<std::uint16_t>& level, std::vector<std::int64_t>& core,
+std::int32_t pocket_core(const Grid& g, const std::vector<std::uint16_t>& level, std::vector<std::int32_t>& core,
                          std::size_t start) {
   std::vector<std::size_t> path;
   std::size_t v = start;
-  std::int64_t found;
+  std::int32_t found;
   for (;;) {
     if (core[v] != -2) {
       found = core[v];
@@ -211,7 +211,7 @@ std::int64_t pocket_core(const Grid& g, const std::vector<std::uint16_t>& level,
           if (level[u] > top) top = level[u], up = u;
         }
     if (up == v) {
-      found = static_cast<std::int64_t>(v);
+      found = static_cast<std::int32_t>(v);
       break;
     }
     v = up;
@@ -226,7 +226,7 @@ std::vector<double> exit_widths(const surface::Box& box, const WallSpheres& wall
                                 double voxel, OpeningsGrid* grid, const std::function<void(const std::string&)>& progress) {
   if (!(voxel > 0.0)) throw Error("the openings voxel must be positive");
   const Grid g(box, voxel);
-  if (g.count() >= std::numeric_limits<std::uint32_t>::max())
+  if (g.count() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw Error("the openings grid of " + std::to_string(g.count()) + " voxels is too large: take a larger voxel");
   if (grid) *grid = OpeningsGrid{g.n(), voxel};
   if (progress) progress("distances to the wall");
@@ -234,12 +234,12 @@ std::vector<double> exit_widths(const surface::Box& box, const WallSpheres& wall
   if (progress) progress("widest ways out");
   const std::vector<std::uint16_t> best = widest_exit(g, level);
   if (progress) progress("pockets");
-  std::vector<std::int64_t> core(g.count(), -2);
+  std::vector<std::int32_t> core(g.count(), -2);
   std::vector<double> width;
   width.reserve(trapped.size());
   const double step = voxel / kStepsPerVoxel;
   for (const Vec3& x : trapped) {
-    const std::int64_t c = pocket_core(g, level, core, g.index_of(x));
+    const std::int32_t c = pocket_core(g, level, core, g.index_of(x));
     // A core with no wall within the levels' range is as open as one on a face.
     const bool open = c < 0 || best[c] == kMaxLevel;
     width.push_back(open ? std::numeric_limits<double>::infinity() : 2.0 * step * best[c]);
