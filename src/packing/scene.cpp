@@ -109,7 +109,7 @@ Scene read_scene(const std::filesystem::path& path) {
   if (!f.has_attribute("format") || f.get_string("format") != kFormat)
     throw Error("'" + path.string() + "' is not a scene file (no '" + kFormat + "' format tag)");
   Scene s;
-  s.config = parse_scene_config(f.get_string("config_toml"), path.string() + " (config)");
+  s.config = parse_scene_config(f.get_string("config_toml"), path.string() + " (config)", path.parent_path());
   s.provenance = f.get_string("provenance");
   s.c2 = f.get_double("c2");
   s.c3 = f.get_double("c3");

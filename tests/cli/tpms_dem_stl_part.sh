@@ -85,6 +85,18 @@ print(f"evacuate: {part[0]} trapped, {part[max(part)]} left; within {worst:.2f} 
       "1 and 2 threads and a resume the same bits; removal at the box's faces only")
 PY
 
+# A scene moved to another folder together with its STL finds the part beside itself.
+mkdir moved && cp part.h5 moved/ && mv cell.stl moved/
+"$dem" evacuate --scene moved/part.h5 --out moved/run --steps 300 --output-every 300 >/dev/null 2>&1 ||
+  { echo "FAIL: a scene moved with its STL does not find it"; exit 1; }
+grep -q "^stl = '$(realpath moved)/cell.stl'" moved/run/config.toml ||
+  { echo "FAIL: the moved scene's run does not record where its part is now"; grep stl moved/run/config.toml; exit 1; }
+if err=$("$dem" evacuate --scene part.h5 --out lost --steps 300 2>&1 >/dev/null); then
+  echo "FAIL: a scene whose STL is gone ran"; exit 1
+fi
+grep -q "cannot open STL '.*cell.stl', nor '.*cell.stl'" <<<"$err" && [ ! -e lost ] ||
+  { echo "FAIL: a scene without its STL: $err"; exit 1; }
+mv moved/cell.stl .
 "$dem" evacuate --scene part.h5 --out sdf --wall sdf --threads 2 --steps 300 --output-every 300 >/dev/null 2>&1
 $py -c "import json; s = json.load(open('sdf/summary.json')); assert s['sdf_start_contacts'] == 0 and s['type'] == 'part', s"
 # LIGGGHTS 3.8.0 on the exported part keeps the same powder (the first 600 steps).
