@@ -511,6 +511,9 @@ int run_sweep(const std::string& config_path, const std::string& types, const st
 // (packing/openings.hpp, docs/OPENINGS.md): the share of the powder behind each width.
 int run_openings(const std::string& scene_path, double voxel, const std::string& widths, const std::string& out) {
   const std::vector<double> below = positive_list(widths, "--widths", "width in particle diameters");
+  // At most half a diameter: two wall centres never share a voxel then (docs/OPENINGS.md).
+  if (!(voxel > 0.0 && voxel <= 0.5))
+    throw Error("--voxel " + exact(voxel) + " is not allowed (allowed: 0 < voxel <= 0.5 d_p)");
   const packing::Scene scene = packing::read_scene(scene_path);
   const double d = scene.config.diameter;
   packing::OpeningsGrid grid;
@@ -519,7 +522,7 @@ int run_openings(const std::string& scene_path, double voxel, const std::string&
     std::fprintf(stderr, "openings: %s\n", stage.c_str());
   });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const std::size_t n = width.size();
+  const std::size_t n = width.size();  // the trapped spheres: the scene's first n
   std::printf("openings of %s: %zu trapped spheres, voxel %g d_p, %dx%dx%d voxels, %.1f s\n", scene_path.c_str(), n,
               voxel, grid.n[0], grid.n[1], grid.n[2], seconds);
   if (n == 0) return 0;
@@ -538,9 +541,12 @@ int run_openings(const std::string& scene_path, double voxel, const std::string&
   write_file_atomically(out, [&](std::FILE* f) {
     std::fprintf(f, "id,x_m,y_m,z_m,diameter_m,exit_width_dp\n");
     for (std::size_t i = 0; i < n; ++i)
-      std::fprintf(f, "%lld,%.9g,%.9g,%.9g,%.9g,%s\n", static_cast<long long>(scene.id[i]), scene.x[i][0],
-                   scene.x[i][1], scene.x[i][2], 2.0 * scene.radius[i],
-                   std::isinf(width[i]) ? "inf" : std::to_string(width[i] / d).c_str());
+      if (std::isinf(width[i]))
+        std::fprintf(f, "%lld,%.9g,%.9g,%.9g,%.9g,inf\n", static_cast<long long>(scene.id[i]), scene.x[i][0],
+                     scene.x[i][1], scene.x[i][2], 2.0 * scene.radius[i]);
+      else
+        std::fprintf(f, "%lld,%.9g,%.9g,%.9g,%.9g,%.4f\n", static_cast<long long>(scene.id[i]), scene.x[i][0],
+                     scene.x[i][1], scene.x[i][2], 2.0 * scene.radius[i], width[i] / d);
   });
   std::printf("wrote %s\n", out.c_str());
   return 0;
@@ -792,7 +798,7 @@ int main(int argc, char** argv) {
   CLI::App* opn = app.add_subcommand(
       "openings", "the narrowest gap on each trapped sphere's way out, from the scene's geometry (no run)");
   opn->add_option("--scene", scene, "scene file")->required();
-  opn->add_option("--voxel", openings_voxel, "voxel edge in d_p (0 < voxel <= 1)")->capture_default_str();
+  opn->add_option("--voxel", openings_voxel, "voxel edge in d_p (0 < voxel <= 0.5)")->capture_default_str();
   opn->add_option("--widths", openings_widths, "exit widths (d_p) to count the powder behind")->capture_default_str();
   opn->add_option("--out", out, "CSV to write: each trapped sphere's exit width (d_p; inf: open)");
 

@@ -5,13 +5,14 @@
 // sealed); one a few diameters wide jams by arching unless something breaks the arches.
 //
 // On a voxel grid over the box (edge `voxel`): g, the distance from each voxel centre to the
-// nearest wall sphere's surface (the nearest centre found by an exact Euclidean distance
-// transform of the wall centres' voxels, then measured to the centre itself); b, the largest
-// g that a path from the voxel to a box face can keep everywhere (a widest-path flood from the
-// faces); and each trapped sphere's pocket, the voxel its centre reaches by climbing g
-// (steepest ascent over the 26 neighbours) to a local maximum, the pocket's core. The sphere's
-// exit width is 2 b of that core; a climb that reaches a box face is open (+infinity). The
-// result is good to about one voxel.
+// nearest wall sphere's surface (among the nearest centres of the voxel and of its 26
+// neighbours, found by an exact Euclidean distance transform of the voxels that hold wall
+// centres, common/distance_transform.hpp); b, the largest g that a path from the voxel to a box
+// face can keep everywhere (a widest-path flood from the faces); and each trapped sphere's
+// pocket, the voxel its centre reaches by climbing g (steepest ascent over the 26 neighbours)
+// to a local maximum, the pocket's core. The sphere's exit width is 2 b of that core; where b
+// equals the core's own g (no gap on the way out narrower than the pocket itself: it opens onto
+// a face) it is open, +infinity. Good to about two voxels in width.
 #include <array>
 #include <functional>
 #include <string>

@@ -254,19 +254,24 @@ std::vector<TiltAngle> parse_tilt(const std::string& text, const std::string& wh
 
 namespace {
 
-// Where a config's part is: its stl path, relative to base_dir. A stored config (one with the
-// part's fingerprint: a scene file's, a run directory's) names the STL it was packed from; moved
-// to another folder or machine together with its STL, it finds that by its file name beside
-// itself (the fingerprint then checks it is the same part).
-std::filesystem::path part_path(const std::filesystem::path& stl, const std::string& fingerprint,
-                                const std::filesystem::path& base_dir) {
+// A config's part: its stl path, relative to base_dir. A stored config (one with the part's
+// fingerprint: a scene file's, a run directory's) names the STL it was packed from; moved to
+// another folder or machine together with its STL, it finds that by its file name beside
+// itself, also where the old path now holds another file (the fingerprint checks each).
+std::shared_ptr<const surface::Part> load_config_part(const std::filesystem::path& stl, const std::string& fingerprint,
+                                                      const std::filesystem::path& base_dir) {
   const std::filesystem::path given = stl.is_relative() ? base_dir / stl : stl;
-  std::error_code ec;
-  if (fingerprint.empty() || std::filesystem::exists(given, ec)) return given;
   const std::filesystem::path beside = base_dir / stl.filename();
-  if (std::filesystem::exists(beside, ec)) return beside;
-  throw Error("cannot open STL '" + given.string() + "', nor '" + beside.string() +
-              "' (a scene or run directory finds its part where it was packed from or beside itself)");
+  if (fingerprint.empty() || beside == given) return surface::load_part(given, fingerprint);
+  std::error_code ec;
+  try {
+    return surface::load_part(given, fingerprint);
+  } catch (const Error&) {
+    if (std::filesystem::exists(beside, ec)) return surface::load_part(beside, fingerprint);
+    if (std::filesystem::exists(given, ec)) throw;
+    throw Error("cannot open STL '" + given.string() + "', nor '" + beside.string() +
+                "' (a scene or run directory finds its part where it was packed from or beside itself)");
+  }
 }
 
 }  // namespace
@@ -293,7 +298,7 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
         cell.fail(std::string("cell.") + k + " does not apply to a part (cell.stl; allowed with it: size, thickness, stl_fingerprint)");
     const std::filesystem::path stl = cell.text("stl", true, "");
     const std::string fingerprint = cell.text("stl_fingerprint", false, "");
-    c.shell.part = cell.convert("stl", [&] { return surface::load_part(part_path(stl, fingerprint, base_dir), fingerprint); });
+    c.shell.part = cell.convert("stl", [&] { return load_config_part(stl, fingerprint, base_dir); });
     c.shell.cell_size = cell.has("size") ? cell.length("size", true, 0.0) : c.shell.part->box.size().maxCoeff();
   } else {
     c.shell.type = cell.convert("type", [&] { return surface::parse_type(cell.text("type", true, "")); });

@@ -100,7 +100,7 @@ expect_error "is not empty" evacuate --scene scene.h5 --out full
 expect_error "no checkpoint.bin" evacuate --resume full
 expect_error "--kc list" contact-curve --kc 10,abc
 expect_error "octet" sweep --config "$good" --types p,octet --kc 0 --out sweep
-expect_error "--voxel 2 is not allowed (allowed: 0 < voxel <= 1 d_p)" openings --scene scene.h5 --voxel 2 --out widths.csv
+expect_error "--voxel 0.75 is not allowed (allowed: 0 < voxel <= 0.5 d_p)" openings --scene scene.h5 --voxel 0.75 --out widths.csv
 expect_error "--widths list: 'wide' is not a width in particle diameters" openings --scene scene.h5 --widths 1,wide --out widths.csv
 expect_error "is not a scene file" openings --scene fake.h5 --out widths.csv
 [ "$failures" -eq 0 ] && echo "PASS: every bad input refused cleanly"

@@ -22,11 +22,13 @@ restart_has default.log '"GOMP_SPINCOUNT=10000"' || fail "the restart does not c
 restart_has default.log '"GLIBC_TUNABLES=glibc.malloc.hugetlb=1"' || fail "the restart does not ask for huge pages"
 
 traced passive.log OMP_WAIT_POLICY=PASSIVE
-[ "$(restarts passive.log)" = 1 ] || fail "OMP_WAIT_POLICY set: expected one restart (for the tunable)"
+[ "$(restarts passive.log)" = 1 ] ||
+  fail "OMP_WAIT_POLICY set: expected one restart (for the tunable), got $(restarts passive.log): $(grep execve passive.log)"
 grep -q '"GOMP_SPINCOUNT=' passive.log && fail "OMP_WAIT_POLICY set: GOMP_SPINCOUNT was added"
 
 traced spin.log GOMP_SPINCOUNT=5 GLIBC_TUNABLES=glibc.malloc.hugetlb=0
-[ "$(restarts spin.log)" = 0 ] || fail "GOMP_SPINCOUNT and the tunable set: expected no restart"
+[ "$(restarts spin.log)" = 0 ] ||
+  fail "GOMP_SPINCOUNT and the tunable set: expected no restart, got $(restarts spin.log): $(grep execve spin.log)"
 grep -q '"GOMP_SPINCOUNT=5"' spin.log || fail "GOMP_SPINCOUNT=5 was not kept"
 grep -q '"GLIBC_TUNABLES=glibc.malloc.hugetlb=0"' spin.log || fail "the user's GLIBC_TUNABLES was not kept"
 
