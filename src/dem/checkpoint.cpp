@@ -1,6 +1,7 @@
 // Checkpoints: the complete engine state in one binary file, so a restored run continues bit
 // for bit (particles, tangential histories, neighbour lists, forces, counters). The fields are
 // listed once (Simulation::checkpoint_fields), for the writer and the reader alike.
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <type_traits>
@@ -13,7 +14,7 @@
 namespace tpms::dem {
 
 namespace {
-constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '6'};
+constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '7'};
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 static_assert(sizeof(int) == 4, "counts are stored as 32-bit integers");
 
@@ -156,6 +157,9 @@ void Simulation::checkpoint_fields(Io& io, Self& sim) {
   std::uint64_t n_mobile = p.n_mobile;
   io.value(n_mobile);
   if constexpr (Io::reading) p.n_mobile = n_mobile;
+  std::uint64_t side_split = p.side_split;
+  io.value(side_split);
+  if constexpr (Io::reading) p.side_split = side_split;
   auto& l = sim.state_.pairs;
   auto& c = sim.state_.wall_contacts;
   for (auto* a : {&p.x, &p.v, &p.omega, &p.force, &p.torque}) io.array(*a);
@@ -194,7 +198,7 @@ Simulation Simulation::restore(const std::filesystem::path& path,
   const WallContactList& c = sim.state_.wall_contacts;
   const std::size_t n = p.x.size();
   const std::size_t n_walls = sim.state_.walls.size();
-  if (p.n_mobile > n || p.v.size() != n || p.id.size() != n || sim.state_.removed.size() != p.n_mobile ||
+  if (p.n_mobile > n || p.side_split >= std::max<std::size_t>(p.n_mobile, 1) || p.v.size() != n || p.id.size() != n || sim.state_.removed.size() != p.n_mobile ||
       sim.state_.x_at_build.size() != p.n_mobile || l.second.size() != l.first.size() ||
       l.shear.size() != l.first.size() || l.force.size() != l.first.size() ||
       c.wall.size() != c.particle.size())

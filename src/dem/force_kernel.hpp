@@ -56,12 +56,11 @@ class ContactForces final : public ForceKernel {
 
   ForceOutcome compute(EngineState& s, bool update, bool record, Kick kick) override {
     const int n_mobile = static_cast<int>(s.particles.mobile_count());
-    const int block = s.pairs.block_size;
-    const int n_blocks = (n_mobile + block - 1) / block;
+    const PairList& L = s.pairs;
     long long bad_pair = LLONG_MAX, bad_wall = LLONG_MAX;
     DriftWatch watch;
 
-    pipeline_.reset(n_blocks);
+    pipeline_.reset(L.block_count(), L.second_side_block, L.feeder_start.data(), L.feeders.data());
 #pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
     reduction(min : bad_pair, bad_wall) reduction(merge_drift : watch)
     {
@@ -72,14 +71,14 @@ class ContactForces final : public ForceKernel {
       thread_local BlockSums sums[BlockPipeline::kSlots];
       pipeline_.run(
           [&](int b, int slot) {
-            const int lo = b * block, hi = std::min(n_mobile, lo + block);
+            const int lo = L.block_start[b], hi = L.block_start[b + 1];
             sums[slot].resize(hi - lo);
-            pair_forces(s, lo, hi, update, record, sums[slot], bad_pair);
+            pair_forces(s, b, update, record, sums[slot], bad_pair);
             if constexpr (kWalls) wall_forces(s, lo, hi, update, bad_wall);
           },
           [&](int b, int slot) {
-            const int lo = b * block;
-            for (int i = lo, hi = std::min(n_mobile, lo + block); i < hi; ++i)
+            const int lo = L.block_start[b];
+            for (int i = lo, hi = L.block_start[b + 1]; i < hi; ++i)
               complete(s, i, sums[slot].force[i - lo], sums[slot].torque[i - lo], kick, watch);
           });
       const std::size_t n_frozen = s.frozen_pairs.size();
@@ -174,7 +173,7 @@ class ContactForces final : public ForceKernel {
     }
   }
 
-  // The pairs of the block of first particles [lo, hi). Sets sums' force and torque of
+  // The pairs of block b, of first particles [lo, hi). Sets sums' force and torque of
   // lo..hi−1 to the shares of the pairs within the block, in pair order. First the pairs are sorted
   // into touching and open ones (about a third of the listed pairs are open in a dense bed):
   // an open pair gets its history cleared (PHYSICS.md §2) and zero shares, and the touching ones
@@ -186,9 +185,10 @@ class ContactForces final : public ForceKernel {
   // each way. Flattened: every call in it is inlined, so no lanes cross a call between code
   // built for different instruction sets (their ABIs differ).
   __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void pair_forces(
-      EngineState& s, int lo, int hi, bool update, bool record, BlockSums& sums, long long& bad_pair) {
+      EngineState& s, int b, bool update, bool record, BlockSums& sums, long long& bad_pair) {
     Particles& P = s.particles;
     PairList& L = s.pairs;
+    const int lo = L.block_start[b], hi = L.block_start[b + 1];
     const ContactConstants& c = s.law;
     const int n_mobile = static_cast<int>(P.mobile_count());
     const double dt = s.config.time_step, frac = s.config.max_overlap_fraction;
@@ -198,7 +198,7 @@ class ContactForces final : public ForceKernel {
       force[i].setZero();
       torque[i].setZero();
     }
-    prefetch_outside(P, L, lo / L.block_size);
+    prefetch_outside(P, L, b);
     prefetch_block(P, lo, hi);
     const int n_listed = L.row_start[hi] - L.row_start[lo];
     thread_local std::vector<int> touching, touching_first, open;

@@ -173,39 +173,65 @@ void PairList::index(const Particles& p, int threads) {
     if (n_mobile >= kParallelMin) schedule(static)
   for (std::size_t k = 0; k < n_pairs; ++k) has_history[k] = !shear[k].isZero(0.0);
   row_start = row_starts(n_mobile, n_pairs, [&](std::size_t k) { return first[k]; });
-  // A multiple of kBlockMultiple, so that 2 or 4 threads taking equal blocks end together.
-  const int fewest = (n_mobile + kMaxPairBlock - 1) / kMaxPairBlock;
-  const int n_blocks = std::max(1, (fewest + kBlockMultiple - 1) / kBlockMultiple) * kBlockMultiple;
-  block_size = std::max(1, (n_mobile + n_blocks - 1) / n_blocks);
+  // The blocks: each side (Particles::side_split) cut into the same number of equal blocks,
+  // a multiple of kBlockMultiple in all.
+  const int split = p.side_split > 0 && p.side_split < p.mobile_count() ? static_cast<int>(p.side_split) : 0;
+  const int sides = split > 0 ? 2 : 1;
+  const int side_begin[3] = {0, split > 0 ? split : n_mobile, n_mobile};
+  int per_side = 1;
+  for (int side = 0; side < sides; ++side)
+    per_side = std::max(per_side, (side_begin[side + 1] - side_begin[side] + kMaxPairBlock - 1) / kMaxPairBlock);
+  const int multiple = kBlockMultiple / sides;
+  per_side = (per_side + multiple - 1) / multiple * multiple;
+  block_start.assign(1, 0);
+  for (int side = 0; side < sides; ++side) {
+    const long long lo = side_begin[side], count = side_begin[side + 1] - lo;
+    for (int k = 1; k <= per_side; ++k) block_start.push_back(static_cast<int>(lo + count * k / per_side));
+  }
+  second_side_block = split > 0 ? per_side : 0;
+  const int n_blocks = block_count();
+  std::vector<int> block_of(n_mobile);
+  for (int b = 0; b < n_blocks; ++b)
+    std::fill(block_of.begin() + block_start[b], block_of.begin() + block_start[b + 1], b);
   auto crosses = [&](std::size_t k) {
-    return second[k] < n_mobile && second[k] / block_size != first[k] / block_size;
+    return second[k] < n_mobile && block_of[second[k]] != block_of[first[k]];
   };
   Buckets crossing = bucket_by(n_mobile, n_pairs, [&](std::size_t k) { return crosses(k) ? second[k] : -1; });
   crossing_start = std::move(crossing.start);
   share_slot.assign(n_pairs, -1);
   for (std::size_t slot = 0; slot < crossing.items.size(); ++slot) share_slot[crossing.items[slot]] = static_cast<int>(slot);
-  // Each block's distinct partners past its end, blocks in parallel, then in block order.
-  const int n_pair_blocks = (n_mobile + block_size - 1) / block_size;
-  std::vector<std::vector<int>> beyond(n_pair_blocks);
+  // Each block's distinct partners past its end, and the earlier blocks with pairs into it:
+  // blocks in parallel, then in block order.
+  std::vector<std::vector<int>> beyond(n_blocks), into(n_blocks);
 #pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_max_threads()) \
     if (n_mobile >= kParallelMin) schedule(static)
-  for (int b = 0; b < n_pair_blocks; ++b) {
-    const int lo = b * block_size, hi = std::min(n_mobile, lo + block_size);
+  for (int b = 0; b < n_blocks; ++b) {
+    const int lo = block_start[b], hi = block_start[b + 1];
     std::vector<int>& partners = beyond[b];
     for (int k = row_start[lo]; k < row_start[hi]; ++k)
       if (second[k] >= hi) partners.push_back(second[k]);
     std::sort(partners.begin(), partners.end());
     partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
+    std::vector<int>& from = into[b];
+    for (int j = lo; j < hi; ++j)
+      for (int slot = crossing_start[j]; slot < crossing_start[j + 1]; ++slot)
+        from.push_back(block_of[first[crossing.items[slot]]]);
+    std::sort(from.begin(), from.end());
+    from.erase(std::unique(from.begin(), from.end()), from.end());
   }
-  outside_start.assign(n_pair_blocks + 1, 0);
+  outside_start.assign(n_blocks + 1, 0);
   outside_partners.clear();
   outside_share.clear();
-  for (int b = 0; b < n_pair_blocks; ++b) {
+  feeder_start.assign(n_blocks + 1, 0);
+  feeders.clear();
+  for (int b = 0; b < n_blocks; ++b) {
     for (const int j : beyond[b]) {
       outside_partners.push_back(j);
       outside_share.push_back(j < n_mobile ? crossing_start[j] : -1);
     }
     outside_start[b + 1] = static_cast<int>(outside_partners.size());
+    feeders.insert(feeders.end(), into[b].begin(), into[b].end());
+    feeder_start[b + 1] = static_cast<int>(feeders.size());
   }
   // Every force computation writes the shares of every crossing pair before it reads them.
   shares.resize(crossing_start[n_mobile]);

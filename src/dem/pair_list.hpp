@@ -13,15 +13,17 @@
 
 namespace tpms::dem {
 
-// The force kernels go through the first particles in blocks of equal size, of at most
+// The force kernels go through the first particles in blocks, of at most about
 // kMaxPairBlock particles, their number a multiple of kBlockMultiple: a pair whose second
 // particle lies in the same block adds its share straight to that particle; one reaching into
 // a later block is a crossing pair and leaves its share for that block's completion
-// (block_pipeline.hpp). The blocks depend on the particle count only, never on the thread
-// count. Large enough that most pairs stay within their block; their number a multiple of 4
-// so that 2 or 4 threads taking them one at a time end together (12 blocks for the 45 000-sphere
-// benchmark bed: with 11, one of two threads waited about 9 % of each force pass for the other,
-// docs/BENCHMARKS.md "Two threads on the dense bed").
+// (block_pipeline.hpp). Each side of the storage (Particles::side_split) is cut into the same
+// number of equal blocks, so no block straddles the two: the blocks depend on the particles
+// and their order only, never on the thread count. Large enough that most pairs stay within
+// their block; their number a multiple of 4 so that 2 or 4 threads taking them one at a time
+// end together (12 blocks for the 45 000-sphere benchmark bed: with 11, one of two threads
+// waited about 9 % of each force pass for the other, docs/BENCHMARKS.md "Two threads on the
+// dense bed").
 inline constexpr int kMaxPairBlock = 4096;
 inline constexpr int kBlockMultiple = 4;
 
@@ -39,7 +41,15 @@ class PairList {
   void index(const Particles& p, int threads);
   // Pairs [row_start[i], row_start[i+1]) have first == i (i < mobile count).
   std::vector<int> first, second, row_start;
-  int block_size = 1;  // first particles per block
+  // Block b holds the first particles [block_start[b], block_start[b+1]); the second side's
+  // blocks begin at second_side_block (0: one side).
+  std::vector<int> block_start{0};
+  int second_side_block = 0;
+  int block_count() const { return static_cast<int>(block_start.size()) - 1; }
+  // The earlier blocks with pairs into block b, its feeders, in increasing order:
+  // feeders[feeder_start[b] .. feeder_start[b+1]). Block b is complete once they and it have
+  // their pairs done.
+  std::vector<int> feeder_start, feeders;
   std::vector<Vec3> shear;  // ξ, the tangential spring of the pair (PHYSICS.md §2)
   // 0 only where shear is zero: an open pair's history is cleared without reading it.
   std::vector<std::uint8_t> has_history;

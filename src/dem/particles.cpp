@@ -53,15 +53,17 @@ Particles::Particles(const std::vector<ParticleInit>& init, double density) {
 
 std::vector<int> Particles::compact(const std::vector<std::uint8_t>& keep) {
   std::vector<int> order, old_to_new(size(), -1);
-  std::size_t mobile = 0;
+  std::size_t mobile = 0, first_side = 0;
   for (std::size_t i = 0; i < size(); ++i) {
     if (!keep[i]) continue;
     old_to_new[i] = static_cast<int>(order.size());
     order.push_back(static_cast<int>(i));
     if (i < n_mobile) ++mobile;
+    if (i < side_split) ++first_side;
   }
   permute(order);
   n_mobile = mobile;
+  side_split = first_side < mobile ? first_side : 0;
   return old_to_new;
 }
 

@@ -35,6 +35,7 @@ class Particles {
   bool is_frozen(std::size_t i) const { return i >= n_mobile; }
 
   // Keeps, in order, the particles i with keep[i]; returns old index → new index (−1: gone).
+  // side_split becomes 0 when a side has no particle left.
   std::vector<int> compact(const std::vector<std::uint8_t>& keep);
   // New storage order: order[k] is the old index of the particle stored at k. It must keep
   // mobile particles before frozen ones.
@@ -44,6 +45,10 @@ class Particles {
   std::vector<double> radius, mass, inv_mass, inv_inertia;  // inverses are 0 for frozen ones
   std::vector<std::int64_t> id;
   std::size_t n_mobile = 0;
+  // The storage's two sides (spatial_order.hpp): mobile particles [0, side_split) and
+  // [side_split, n_mobile), which the force kernel's blocks never straddle; 0: one side.
+  // Set with the order, kept through compaction.
+  std::size_t side_split = 0;
 };
 
 }  // namespace tpms::dem

@@ -135,10 +135,12 @@ void Simulation::rebuild() {
   const double cell = 2.0 * r_max + s.config.skin;
   if (state_.config.reorder_every > 0 && rebuilds_ % state_.config.reorder_every == 0) {
     grid_.build(p.x, p.size(), cell);
-    const std::vector<int> order = spatial_order(p, grid_);
+    const SpatialOrder sorted = spatial_order(p, grid_, gravity_at(step_));
+    const std::vector<int>& order = sorted.order;
     std::vector<int> position(p.size());
     for (std::size_t k = 0; k < order.size(); ++k) position[order[k]] = static_cast<int>(k);
     p.permute(order);
+    p.side_split = sorted.side_split;
     for (int& m : map)
       if (m >= 0) m = position[m];
   }
@@ -150,12 +152,18 @@ void Simulation::rebuild() {
   ++rebuilds_;
 }
 
+Vec3 Simulation::gravity_at(std::int64_t at) const {
+  const SimulationConfig& c = state_.config;
+  const double t = static_cast<double>(at) * c.time_step;
+  return c.rotation.active() ? Vec3(c.rotation.orientation(t).transpose() * c.gravity) : c.gravity;
+}
+
 DriftWatch Simulation::compute_forces(bool update_history, bool record, Kick kick) {
   // The forces are those at the end of the step under way (at the set-up evaluation, now).
   const std::int64_t at = step_ + (update_history ? 1 : 0);
   const double t = static_cast<double>(at) * state_.config.time_step;
   const SimulationConfig& c = state_.config;
-  const Vec3 gravity = c.rotation.active() ? Vec3(c.rotation.orientation(t).transpose() * c.gravity) : c.gravity;
+  const Vec3 gravity = gravity_at(at);
   state_.body_acceleration = c.vibration.active() ? Vec3(gravity - c.vibration.acceleration(t)) : gravity;
   // The kernel drifts each particle into the next step (Kick::CloseOpenDrift) as it completes it.
   if (kick == Kick::CloseOpenDrift) turn_frame(at);

@@ -123,6 +123,8 @@ class Simulation {
   void rebuild();
   // The drift the kernel made (Kick::CloseOpenDrift).
   DriftWatch compute_forces(bool update_history, bool record, Kick kick);
+  // Gravity in the cell's frame at the end of step at (rotation.hpp), without the shaking.
+  Vec3 gravity_at(std::int64_t at) const;
   [[noreturn]] void runaway(double max_v2) const;
 
   EngineState state_;

@@ -1,7 +1,9 @@
 #include "dem/spatial_order.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 
 namespace tpms::dem {
 
@@ -16,9 +18,49 @@ std::uint64_t spread3(std::uint64_t v) {
   v = (v | v << 2) & 0x1249249249249249ULL;
   return v;
 }
+
+// The axis the separator is cut across, and its layer (−1: one side).
+struct Separator {
+  int axis = 0, layer = -1;
+};
+
+Separator find_separator(const Particles& p, const CellGrid& grid, const Vec3& gravity) {
+  const std::size_t n = p.mobile_count();
+  const auto dims = grid.dims();
+  int lo[3] = {dims[0], dims[1], dims[2]}, hi[3] = {-1, -1, -1};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = grid.coords(grid.cell_of_item(static_cast<int>(i)));
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
+  }
+  int vertical = -1;  // the axis most along gravity
+  if (!gravity.isZero(0.0)) {
+    vertical = 0;
+    for (int a = 1; a < 3; ++a)
+      if (std::abs(gravity[a]) > std::abs(gravity[vertical])) vertical = a;
+  }
+  Separator s;
+  int span = -1;
+  for (int a = 0; a < 3; ++a)
+    if (a != vertical && hi[a] - lo[a] > span) span = hi[a] - lo[a], s.axis = a;
+  if (span < 2) return s;
+  std::vector<std::size_t> count(dims[s.axis], 0);
+  for (std::size_t i = 0; i < n; ++i) ++count[grid.coords(grid.cell_of_item(static_cast<int>(i)))[s.axis]];
+  // The layer m where (below m and m) against (above m) is most even, strictly inside the span.
+  std::size_t below = 0;
+  long long best = -1;
+  for (int m = lo[s.axis]; m <= hi[s.axis]; ++m) {
+    const std::size_t above = n - below - count[m];
+    if (m > lo[s.axis] && m < hi[s.axis]) {
+      const long long gap = std::llabs(static_cast<long long>(below + count[m]) - static_cast<long long>(above));
+      if (best < 0 || gap < best) best = gap, s.layer = m;
+    }
+    below += count[m];
+  }
+  return s;
+}
 }  // namespace
 
-std::vector<int> spatial_order(const Particles& p, const CellGrid& grid) {
+SpatialOrder spatial_order(const Particles& p, const CellGrid& grid, const Vec3& gravity) {
   const int n_cells = grid.cell_count();
   std::vector<std::uint64_t> key(n_cells);
   for (int c = 0; c < n_cells; ++c) {
@@ -28,13 +70,24 @@ std::vector<int> spatial_order(const Particles& p, const CellGrid& grid) {
   std::vector<int> cells(n_cells);
   for (int c = 0; c < n_cells; ++c) cells[c] = c;
   std::sort(cells.begin(), cells.end(), [&](int a, int b) { return key[a] < key[b]; });
-  std::vector<int> order;
-  order.reserve(p.size());
-  for (int pass = 0; pass < 2; ++pass)
+  const Separator sep = find_separator(p, grid, gravity);
+  // The part a particle goes to: 0 the separator, 1 the lower side, 2 the upper side, 3 frozen.
+  const auto part = [&](int i, int c) {
+    if (p.is_frozen(i)) return 3;
+    if (sep.layer < 0) return 0;
+    const int layer = grid.coords(c)[sep.axis];
+    return layer == sep.layer ? 0 : layer < sep.layer ? 1 : 2;
+  };
+  SpatialOrder result;
+  result.order.reserve(p.size());
+  for (int pass = 0; pass < 4; ++pass) {
+    if (pass == 2 && sep.layer >= 0) result.side_split = result.order.size();
     for (int c : cells)
       for (const int* it = grid.begin(c); it != grid.end(c); ++it)
-        if (p.is_frozen(*it) == (pass == 1)) order.push_back(*it);
-  return order;
+        if (part(*it, c) == pass) result.order.push_back(*it);
+  }
+  if (result.side_split >= p.mobile_count()) result.side_split = 0;
+  return result;
 }
 
 }  // namespace tpms::dem

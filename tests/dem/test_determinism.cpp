@@ -1,5 +1,5 @@
 // Threads and restarts (DESIGN "determinism"): the same scene gives the same
-// bits with 1 and 2 threads and from run to run, for every compiled kernel, and a run
+// bits with 1, 2 and 3 threads and from run to run, for every compiled kernel, and a run
 // restored from a checkpoint continues bit for bit.
 #include <gtest/gtest.h>
 
@@ -88,7 +88,7 @@ struct Kernel {
 
 class Determinism : public ::testing::TestWithParam<Kernel> {};
 
-TEST_P(Determinism, OneAndTwoThreadsAndRepeatedRunsGiveTheSameBits) {
+TEST_P(Determinism, OneTwoAndThreeThreadsAndRepeatedRunsGiveTheSameBits) {
   const Kernel k = GetParam();
   const Scene scene = rain(k.walls);
   SimulationConfig config;
@@ -97,6 +97,7 @@ TEST_P(Determinism, OneAndTwoThreadsAndRepeatedRunsGiveTheSameBits) {
   const State one = run(scene, config, 1, 400);
   const State two = run(scene, config, 2, 400);
   const State again = run(scene, config, 2, 400);
+  const State three = run(scene, config, 3, 400);  // an odd count: the storage's sides take 2 and 1
   std::size_t wall_contacts = 0;
   for (const Contact& c : one.contacts) wall_contacts += c.id_j < 0;
   EXPECT_GT(one.contacts.size(), 50u);
@@ -105,6 +106,7 @@ TEST_P(Determinism, OneAndTwoThreadsAndRepeatedRunsGiveTheSameBits) {
   }
   expect_identical(one, two, "1 vs 2 threads");
   expect_identical(two, again, "run to run");
+  expect_identical(one, three, "1 vs 3 threads");
   // Frozen particles never move.
   for (std::size_t i = 0; i < two.snapshot.id.size(); ++i) {
     if (two.snapshot.frozen[i]) {

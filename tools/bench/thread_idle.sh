@@ -5,7 +5,7 @@
 # in every wait), then runs STEPS steps of vs_liggghts.sh's bed at k_c = 0 on one and on two
 # threads, REPEATS times, interleaved. Per two-thread run it prints each thread's share of the
 # force pass spent
-#   wait: spinning until an earlier block's pairs are done (block_pipeline.hpp),
+#   wait: spinning until a feeder block's pairs are done (block_pipeline.hpp),
 #   tail: at the end of the pass, done, waiting for the other thread,
 # and the run's two-over-one ratio (against the one-thread run just before it). The rest of
 # each thread's time is work; if wait and tail are small, what two threads lose against one is
