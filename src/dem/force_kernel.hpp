@@ -65,8 +65,8 @@ class ContactForces final : public ForceKernel {
     reduction(min : bad_pair, bad_wall) reduction(merge_drift : watch)
     {
       // Each pair once, from its first particle, block by block (block_pipeline.hpp): a
-      // block's pairs and wall contacts, and, once every block up to it is done, the
-      // completion of its particles' forces.
+      // block's pairs and wall contacts, and, once its feeders (the earlier blocks with pairs
+      // into it) have theirs done, the completion of its particles' forces.
       // The partial sums of a block wait for its finish in one of this thread's slots.
       thread_local BlockSums sums[BlockPipeline::kSlots];
       pipeline_.run(
@@ -97,8 +97,8 @@ class ContactForces final : public ForceKernel {
   // completion: small, so they stay in cache, and only the complete force goes to Particles.
   struct BlockSums {
     std::vector<Vec3> force, torque;
-    void resize(int n) {
-      if (static_cast<int>(force.size()) < n) force.resize(n), torque.resize(n);
+    void resize(int n) {  // at least one, so that an empty block's buffer has an address too
+      if (static_cast<int>(force.size()) < std::max(n, 1)) force.resize(std::max(n, 1)), torque.resize(std::max(n, 1));
     }
   };
 
@@ -106,7 +106,7 @@ class ContactForces final : public ForceKernel {
   // pair order), then those of its crossing pairs in pair order, its wall contacts and
   // gravity (EngineState::body_acceleration). The blocks do not depend on the thread count, nor does the order of any sum,
   // nor, so, any bit. Then the kick. Drifting i here is safe: every pair that reads x_i has
-  // its first particle in this block or an earlier one, all done. The complete force and
+  // its first particle in this block or in one of its feeders, all done. The complete force and
   // torque are stored in Particles only where a later pass reads them: after a call's last
   // step (the next call opens with a kick from them, a checkpoint saves them) and at set-up.
   static void complete(EngineState& s, int i, const Vec3& f0, const Vec3& t0, Kick kick, DriftWatch& watch) {

@@ -16,11 +16,11 @@ namespace {
 double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 TEST(StorageSides, OnlyTheSeparatorHasPairsIntoTheSecondSide) {
-  // 8000 spheres (R from 20 to 30 µm) in a box 1.5 mm wide along x, 1 mm along y and 3 mm
+  // 10 000 spheres (R from 20 to 30 µm) in a box 1.5 mm wide along x, 1 mm along y and 3 mm
   // tall: the separator goes across x, the longest extent not along gravity.
   std::mt19937_64 rng(7);
   std::vector<ParticleInit> init;
-  for (int k = 0; k < 8000; ++k)
+  for (int k = 0; k < 10000; ++k)
     init.push_back({k + 1, Vec3(1.5e-3 * uniform(rng), 1e-3 * uniform(rng), 3e-3 * uniform(rng)),
                     20e-6 + 10e-6 * uniform(rng)});
   SimulationConfig config;
@@ -35,7 +35,8 @@ TEST(StorageSides, OnlyTheSeparatorHasPairsIntoTheSecondSide) {
   EXPECT_LT(split, 0.6 * n);
 
   // The first particles of the pairs into the second side: few, in one layer of cells
-  // across x (cells are 2 R_max + skin wide, or a little wider to divide the box evenly).
+  // across x. Cells are 2 R_max + skin wide, or wider where the box would need more than
+  // 2n + 64 of them (CellGrid::build): about 18 000 of the 20 064 allowed here.
   const double layer = 1.1 * (2 * 30e-6 + config.skin);
   double lo = 1.0, hi = -1.0;
   int joining = 0;
@@ -94,10 +95,16 @@ TEST(StorageSides, CompactionKeepsTheSidesAndDropsAnEmptiedOne) {
   p.compact(keep);
   EXPECT_EQ(p.mobile_count(), 5u);
   EXPECT_EQ(p.side_split, 3u);  // 0, 2, 4 before it; 5, 7 after
+  Particles q = p;
   keep.assign(p.size(), 1);
   keep[0] = keep[1] = keep[2] = 0;  // the first side drains
   p.compact(keep);
   EXPECT_EQ(p.side_split, 0u);
+  keep.assign(q.size(), 1);
+  keep[3] = keep[4] = 0;  // the second side drains
+  q.compact(keep);
+  EXPECT_EQ(q.mobile_count(), 3u);
+  EXPECT_EQ(q.side_split, 0u);
 }
 
 }  // namespace
