@@ -1,9 +1,10 @@
 #pragma once
 // Shared by the DEM tests: the PHYSICS.md §2 theory the tests compare against (written out again
-// here, independently of src/dem), an SDF plane, and running LIGGGHTS.
+// here, independently of src/dem), an SDF plane, running LIGGGHTS, and random numbers.
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@
 namespace tpms::dem::test {
 
 inline constexpr double kRadius = 22.5e-6;  // d_p / 2, PHYSICS.md §1
+
+// Uniform in [0, 1), from the top 53 bits: the same numbers on every platform.
+inline double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 double sphere_mass(double radius, double density = 7980.0);
 double effective_modulus(const Material& m);  // E*

@@ -13,8 +13,6 @@
 namespace tpms::dem::test {
 namespace {
 
-double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
 TEST(NeighborList, ListsEveryPairWithinTheSkinOnceAndNoFrozenPair) {
   // 3000 polydisperse spheres (R from 15 to 30 µm), a third of them frozen, packed densely
   // enough that many are within the skin of each other.

@@ -13,8 +13,6 @@
 namespace tpms::dem::test {
 namespace {
 
-double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
 TEST(StorageSides, OnlyTheSeparatorHasPairsIntoTheSecondSide) {
   // 10 000 spheres (R from 20 to 30 µm) in a box 1.5 mm wide along x, 1 mm along y and 3 mm
   // tall: the separator goes across x, the longest extent not along gravity.
