@@ -540,13 +540,12 @@ int run_openings(const std::string& scene_path, double voxel, const std::string&
   if (out.empty()) return 0;
   write_file_atomically(out, [&](std::FILE* f) {
     std::fprintf(f, "id,x_m,y_m,z_m,diameter_m,exit_width_dp\n");
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::isinf(width[i]))
-        std::fprintf(f, "%lld,%.9g,%.9g,%.9g,%.9g,inf\n", static_cast<long long>(scene.id[i]), scene.x[i][0],
-                     scene.x[i][1], scene.x[i][2], 2.0 * scene.radius[i]);
-      else
-        std::fprintf(f, "%lld,%.9g,%.9g,%.9g,%.9g,%.4f\n", static_cast<long long>(scene.id[i]), scene.x[i][0],
-                     scene.x[i][1], scene.x[i][2], 2.0 * scene.radius[i], width[i] / d);
+    for (std::size_t i = 0; i < n; ++i) {
+      char exit_width[32] = "inf";
+      if (!std::isinf(width[i])) std::snprintf(exit_width, sizeof exit_width, "%.4f", width[i] / d);
+      std::fprintf(f, "%lld,%.9g,%.9g,%.9g,%.9g,%s\n", static_cast<long long>(scene.id[i]), scene.x[i][0],
+                   scene.x[i][1], scene.x[i][2], 2.0 * scene.radius[i], exit_width);
+    }
   });
   std::printf("wrote %s\n", out.c_str());
   return 0;

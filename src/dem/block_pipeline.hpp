@@ -37,7 +37,6 @@ class BlockPipeline {
       capacity_ = n_blocks;
     }
     for (int b = 0; b < n_blocks; ++b) done_[b].store(false, std::memory_order_relaxed);
-    n_ = n_blocks;
     ranges_ = second_range > 0 && second_range < n_blocks ? 2 : 1;
     range_end_[0] = ranges_ == 2 ? second_range : n_blocks;
     range_end_[1] = n_blocks;
@@ -109,7 +108,7 @@ class BlockPipeline {
 #endif
   }
 
-  int n_ = 0, capacity_ = 0, ranges_ = 1;
+  int capacity_ = 0, ranges_ = 1;
   int range_end_[2] = {0, 0};
   std::unique_ptr<std::atomic<bool>[]> done_;
   std::atomic<int> next_[2];

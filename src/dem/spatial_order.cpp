@@ -71,20 +71,23 @@ SpatialOrder spatial_order(const Particles& p, const CellGrid& grid, const Vec3&
   for (int c = 0; c < n_cells; ++c) cells[c] = c;
   std::sort(cells.begin(), cells.end(), [&](int a, int b) { return key[a] < key[b]; });
   const Separator sep = find_separator(p, grid, gravity);
-  // The part a particle goes to: 0 the separator, 1 the lower side, 2 the upper side, 3 frozen.
-  const auto part = [&](int i, int c) {
-    if (p.is_frozen(i)) return 3;
-    if (sep.layer < 0) return 0;
-    const int layer = grid.coords(c)[sep.axis];
-    return layer == sep.layer ? 0 : layer < sep.layer ? 1 : 2;
-  };
+  // The part each particle goes to: 0 the separator, 1 the lower side, 2 the upper side, 3 frozen.
+  std::vector<std::uint8_t> part(p.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.is_frozen(i)) {
+      part[i] = 3;
+    } else if (sep.layer >= 0) {
+      const int layer = grid.coords(grid.cell_of_item(static_cast<int>(i)))[sep.axis];
+      part[i] = layer == sep.layer ? 0 : layer < sep.layer ? 1 : 2;
+    }
+  }
   SpatialOrder result;
   result.order.reserve(p.size());
   for (int pass = 0; pass < 4; ++pass) {
     if (pass == 2 && sep.layer >= 0) result.side_split = result.order.size();
     for (int c : cells)
       for (const int* it = grid.begin(c); it != grid.end(c); ++it)
-        if (part(*it, c) == pass) result.order.push_back(*it);
+        if (part[*it] == pass) result.order.push_back(*it);
   }
   if (result.side_split >= p.mobile_count()) result.side_split = 0;
   return result;
