@@ -57,6 +57,17 @@ struct CarriedHistory {
 }  // namespace
 
 namespace {
+// v sized n, its elements to be overwritten: a reused buffer too small is replaced by one
+// with an eighth of room, not grown by resize (which doubles it and copies what it held).
+template <class T>
+void fit(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n) {
+    v.clear();
+    v.reserve(n + n / 8);
+  }
+  v.resize(n);
+}
+
 // Whether old_to_new keeps the order of the particles it keeps (no storage re-sort since the
 // last build, only removals): then every old row maps to one new row, still sorted.
 bool keeps_order(const std::vector<int>& old_to_new) {
@@ -79,8 +90,13 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
   const bool in_order = carry && keeps_order(old_to_new);
   CarriedHistory carried;
   if (carry && !in_order) carried.build(*this, old_to_new, n_mobile);
-  std::vector<int> old_second = std::move(second), old_row_start = std::move(row_start);
-  std::vector<Vec3> old_shear = std::move(shear);
+  // The previous list moves to the spare buffers, and the new one is written into the memory
+  // of the list before it (see spare_second_).
+  second.swap(spare_second_);
+  row_start.swap(spare_row_start_);
+  shear.swap(spare_shear_);
+  const std::vector<int>&old_second = spare_second_, &old_row_start = spare_row_start_;
+  const std::vector<Vec3>& old_shear = spare_shear_;
   std::vector<int> new_to_old;
   if (in_order) {
     new_to_old.assign(n_mobile, -1);
@@ -90,27 +106,28 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
 
   // Positions and radii in the grid's cell order, so the search reads them in runs.
   const std::vector<int>& items = grid.items();
-  std::vector<Vec3> cell_x(items.size());
-  std::vector<double> cell_r(items.size());
+  std::vector<Vec3>& cell_x = cell_x_;
+  std::vector<double>& cell_r = cell_r_;
+  fit(cell_x, items.size());
+  fit(cell_r, items.size());
 #pragma omp parallel for num_threads(threads) if (n_mobile >= kParallelMin) schedule(static)
   for (std::size_t k = 0; k < items.size(); ++k) {
     cell_x[k] = p.x[items[k]];
     cell_r[k] = p.radius[items[k]];
   }
 
-  std::vector<int> row_count(n_mobile, 0);
-  std::vector<std::vector<int>> part_second(threads);
-  std::vector<std::vector<Vec3>> part_shear(threads);
-  std::vector<int> part_begin(threads + 1, n_mobile);
+  std::vector<int> row_count(n_mobile, 0), row_begin(n_mobile + 1, 0);
+  if (static_cast<int>(part_second_.size()) < threads) part_second_.resize(threads), part_shear_.resize(threads);
 
 #pragma omp parallel num_threads(threads) if (n_mobile >= kParallelMin)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int lo = static_cast<int>(static_cast<long long>(n_mobile) * t / nt);
     const int hi = static_cast<int>(static_cast<long long>(n_mobile) * (t + 1) / nt);
-    part_begin[t] = lo;
-    std::vector<int>& out_j = part_second[t];
-    std::vector<Vec3>& out_s = part_shear[t];
+    std::vector<int>& out_j = part_second_[t];
+    std::vector<Vec3>& out_s = part_shear_[t];
+    out_j.clear();
+    out_s.clear();
     const std::size_t expected = old_second.size() / nt + old_second.size() / (8 * nt);  // the last list's share, and room
     out_j.reserve(expected);
     out_s.reserve(expected);
@@ -145,22 +162,19 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
       }
       row_count[i] = static_cast<int>(row.size());
     }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int i = 0; i < n_mobile; ++i) row_begin[i + 1] = row_begin[i] + row_count[i];
+      const std::size_t n_pairs = row_begin[n_mobile];
+      fit(first, n_pairs);
+      fit(second, n_pairs);
+      fit(shear, n_pairs);
+    }  // the single's barrier: the rows' places are known
+    std::copy(out_j.begin(), out_j.end(), second.begin() + row_begin[lo]);
+    std::copy(out_s.begin(), out_s.end(), shear.begin() + row_begin[lo]);
+    for (int i = lo; i < hi; ++i) std::fill(first.begin() + row_begin[i], first.begin() + row_begin[i + 1], i);
   }
-
-  std::vector<int> row_begin(n_mobile + 1, 0);
-  for (int i = 0; i < n_mobile; ++i) row_begin[i + 1] = row_begin[i] + row_count[i];
-  const std::size_t n_pairs = row_begin[n_mobile];
-  first.resize(n_pairs);
-  second.resize(n_pairs);
-  shear.resize(n_pairs);
-  for (int t = 0; t < threads; ++t) {
-    if (part_second[t].empty()) continue;
-    const int offset = row_begin[part_begin[t]];
-    std::copy(part_second[t].begin(), part_second[t].end(), second.begin() + offset);
-    std::copy(part_shear[t].begin(), part_shear[t].end(), shear.begin() + offset);
-  }
-  for (int i = 0; i < n_mobile; ++i)
-    std::fill(first.begin() + row_begin[i], first.begin() + row_begin[i + 1], i);
   force.clear();
   index(p, threads);
 }

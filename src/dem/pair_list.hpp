@@ -73,6 +73,20 @@ class PairList {
   // The contact force on the first particle at the last evaluation that recorded it (the
   // last of every Simulation::step call): what Simulation::contacts() reports.
   std::vector<Vec3> force;
+
+ private:
+  // Memory kept from one build to the next: build moves the list it replaces here (its
+  // histories are carried from there) and writes the new list into the buffers of the list
+  // before, and the search's scratch (positions in cell order, each thread's rows) reuses
+  // the last build's. At the study's scale these are about 150 MB, and memory freshly asked
+  // of the system costs a page fault per page at its first touch: allocated anew at every
+  // build, the copy into the new list alone took a quarter of a rebuild (docs/BENCHMARKS.md
+  // "Rebuilds reuse their memory").
+  std::vector<int> spare_second_, spare_row_start_;
+  std::vector<Vec3> spare_shear_, cell_x_;
+  std::vector<double> cell_r_;
+  std::vector<std::vector<int>> part_second_;
+  std::vector<std::vector<Vec3>> part_shear_;
 };
 
 }  // namespace tpms::dem
