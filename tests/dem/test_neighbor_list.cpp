@@ -1,9 +1,13 @@
 // The Verlet list: every pair within R_i + R_j + skin listed exactly once,
 // frozen–frozen pairs never, rebuilt once a particle has moved more than half the skin, and
-// the tangential history carried across rebuilds.
+// the tangential history carried across rebuilds, also when a rebuild writes into the buffers
+// of earlier lists.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -147,6 +151,68 @@ TEST(NeighborList, TangentialHistoryIsCarriedAcrossRebuilds) {
   EXPECT_GT(quiet.first.norm(), 1e-10) << "the resting contact should carry a loaded spring";
   EXPECT_EQ(quiet.first, busy.first);
   EXPECT_EQ(quiet.second, busy.second);
+}
+
+TEST(NeighborList, ARebuildIntoReusedBuffersListsAndCarriesAsAFreshBuild) {
+  // A rebuild writes the new list into the buffers of the list before last and keeps its
+  // scratch (pair_list.hpp). Over rebuilds whose pair count grows and shrinks (the skin
+  // changes), one of them after a re-sort of the storage, on one and two threads, each list
+  // must equal one built afresh on the same particles, and carry the history of every pair
+  // it kept: each pair's ξ is set to a value of its two ids before each rebuild.
+  std::mt19937_64 rng(5);
+  std::vector<ParticleInit> init;
+  const double side = 600e-6;
+  for (int k = 0; k < 4000; ++k)
+    init.push_back({k, side * Vec3(uniform(rng), uniform(rng), uniform(rng)), 15e-6 + 10e-6 * uniform(rng), k % 5 == 0});
+  const double r_max = 25e-6;
+  for (const int threads : {1, 2}) {
+    Particles p(init, 8000.0);
+    PairList list;
+    CellGrid grid;
+    const double skins[] = {5e-6, 20e-6, 40e-6, 10e-6, 2e-6, 30e-6, 30e-6};
+    std::size_t smallest = SIZE_MAX, largest = 0;
+    for (int build = 0; build < 7; ++build) {
+      std::map<std::pair<std::int64_t, std::int64_t>, Vec3> kept;  // by the ids (first, second)
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::int64_t a = p.id[list.first[k]], b = p.id[list.second[k]];
+        list.shear[k] = Vec3(static_cast<double>(a), static_cast<double>(b), 1.0);
+        kept[{a, b}] = list.shear[k];
+      }
+      std::vector<int> map(p.size());
+      std::iota(map.begin(), map.end(), 0);
+      if (build == 4) {  // a re-sort: the mobile particles in a new order, the histories follow
+        std::vector<int> order(map);
+        std::shuffle(order.begin(), order.begin() + p.mobile_count(), rng);
+        p.permute(order);
+        for (std::size_t k = 0; k < order.size(); ++k) map[order[k]] = static_cast<int>(k);
+      }
+      for (std::size_t i = 0; i < p.mobile_count(); ++i)
+        p.x[i] += 3e-6 * Vec3(uniform(rng) - 0.5, uniform(rng) - 0.5, uniform(rng) - 0.5);
+      grid.build(p.x, p.size(), 2 * r_max + skins[build]);
+      list.build(p, grid, skins[build], build == 0 ? std::vector<int>{} : map, threads);
+      PairList fresh;
+      fresh.build(p, grid, skins[build], {}, threads);
+      ASSERT_EQ(list.first, fresh.first) << "build " << build << ", " << threads << " threads";
+      ASSERT_EQ(list.second, fresh.second);
+      ASSERT_EQ(list.row_start, fresh.row_start);
+      std::size_t carried = 0;
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::int64_t a = p.id[list.first[k]], b = p.id[list.second[k]];
+        const auto it = kept.find({a, b});
+        const auto flipped = kept.find({b, a});  // listed the other way round before the re-sort
+        const Vec3 expected = it != kept.end() ? it->second : flipped != kept.end() ? Vec3(-flipped->second) : Vec3::Zero();
+        ASSERT_EQ(list.shear[k], expected) << "pair " << a << "-" << b << ", build " << build;
+        carried += expected != Vec3::Zero();
+      }
+      if (build > 0) {
+        EXPECT_GT(carried, 0u);
+      }
+      smallest = std::min(smallest, list.size());
+      largest = std::max(largest, list.size());
+    }
+    std::printf("%d threads: %zu to %zu pairs over the rebuilds\n", threads, smallest, largest);
+    EXPECT_GT(largest, 2 * smallest) << "the pair count should grow and shrink";
+  }
 }
 
 }  // namespace
