@@ -95,7 +95,8 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
   second.swap(spare_second_);
   row_start.swap(spare_row_start_);
   shear.swap(spare_shear_);
-  const std::vector<int>&old_second = spare_second_, &old_row_start = spare_row_start_;
+  const std::vector<int>& old_second = spare_second_;
+  const std::vector<int>& old_row_start = spare_row_start_;
   const std::vector<Vec3>& old_shear = spare_shear_;
   std::vector<int> new_to_old;
   if (in_order) {
