@@ -11,7 +11,7 @@
 
 namespace tpms::calibration {
 
-HeapTestResult run_heap_test(const packing::SceneConfig& c, double kc, std::uint64_t seed, const HeapTestOptions& o,
+HeapTestResult run_heap_test(const config::SceneConfig& c, double kc, std::uint64_t seed, const HeapTestOptions& o,
                              int threads, const std::function<void(double, double)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!(o.base_radius_dp >= 4.0 && o.base_radius_dp <= 100.0))

@@ -15,7 +15,7 @@
 #include <functional>
 
 #include "calibration/heap_angle.hpp"
-#include "packing/scene_config.hpp"
+#include "config/scene_config.hpp"
 
 namespace tpms::calibration {
 
@@ -41,7 +41,7 @@ struct HeapTestResult {
 // The heap test with c's material (cohesion set to kc, J/m³), bed sizes, packing fraction,
 // time step and skin, and the bed's seed `seed`. progress(t, max_time) after every check.
 // Throws Error for options out of range (naming the value) or an engine guard.
-HeapTestResult run_heap_test(const packing::SceneConfig& c, double kc, std::uint64_t seed, const HeapTestOptions& o,
+HeapTestResult run_heap_test(const config::SceneConfig& c, double kc, std::uint64_t seed, const HeapTestOptions& o,
                              int threads, const std::function<void(double, double)>& progress = {});
 
 }  // namespace tpms::calibration

@@ -1,6 +1,6 @@
 #pragma once
 // Cell binning of particle centres over their bounding box: the broad phase of the
-// neighbour list (DESIGN "Neighbours") and the key of the spatial storage order.
+// neighbour list (docs/DESIGN.md "Neighbours") and the key of the spatial storage order.
 #include <algorithm>
 #include <array>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The compiled force kernels (DESIGN "The engine"): one class template over the contact law
+// The compiled force kernels (docs/DESIGN.md "The engine"): one class template over the contact law
 // and the presence of walls; a scene picks one instantiation at start (kernel_selection.cpp).
 // Pair forces go to a per-pair array and are summed per particle in a fixed order, so the
 // result is bit-identical for any thread count.

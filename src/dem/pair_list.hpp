@@ -1,5 +1,5 @@
 #pragma once
-// The Verlet list (DESIGN "Neighbours"): every pair closer than R_i + R_j + skin, stored
+// The Verlet list (docs/DESIGN.md "Neighbours"): every pair closer than R_i + R_j + skin, stored
 // once with first < second (so first is mobile: frozen–frozen pairs are never listed here;
 // the cost study lists them apart, frozen_pair_list.hpp), sorted
 // by (first, second); the tangential history of each pair lives here and is carried across
@@ -80,8 +80,8 @@ class PairList {
   // before, and the search's scratch (positions in cell order, each thread's rows) reuses
   // the last build's. At the study's scale these are about 150 MB, and memory freshly asked
   // of the system costs a page fault per page at its first touch: allocated anew at every
-  // build, the copy into the new list alone took a quarter of a rebuild (docs/BENCHMARKS.md
-  // "Rebuilds reuse their memory").
+  // build, the copy into the new list alone took a quarter of a rebuild (docs/archive/
+  // BENCHMARKS_HISTORY.md, "Rebuilds reuse their memory").
   std::vector<int> spare_second_, spare_row_start_;
   std::vector<Vec3> spare_shear_, cell_x_;
   std::vector<double> cell_r_;

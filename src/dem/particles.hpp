@@ -1,5 +1,5 @@
 #pragma once
-// Particles as a struct of arrays (DESIGN "The engine"): mobile particles first, frozen ones
+// Particles as a struct of arrays (docs/DESIGN.md "The engine"): mobile particles first, frozen ones
 // after them, so every loop over moving particles is contiguous. Ids are stable: storage is
 // re-ordered and compacted, ids follow their particle.
 #include <cstdint>

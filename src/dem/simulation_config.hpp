@@ -12,6 +12,8 @@
 namespace tpms::dem {
 
 inline constexpr double kGravity = 9.81;  // g (m/s²), PHYSICS.md §1
+inline constexpr double kDefaultTimeStep = 1e-6;  // Δt (s), PHYSICS.md §1
+inline constexpr double kDefaultSkin = 5e-6;      // neighbour-list skin (m), PHYSICS.md §1
 
 struct KernelSwitches {
   bool cohesion = false;      // the SJKR kernel even when k_c = 0
@@ -21,11 +23,11 @@ struct KernelSwitches {
 
 struct SimulationConfig {
   Material material = paper_material();
-  double time_step = 1e-6;                // Δt (s), PHYSICS.md §1
+  double time_step = kDefaultTimeStep;
   Vec3 gravity = Vec3(0.0, 0.0, -kGravity);  // (m/s²), PHYSICS.md §1, in the part's frame at t = 0
   Vibration vibration;                    // of the part (PHYSICS.md §7); inactive by default
   Rotation rotation;                      // of the part (PHYSICS.md §7); inactive by default
-  double skin = 5e-6;                     // neighbour-list skin (m), PHYSICS.md §1
+  double skin = kDefaultSkin;
   std::optional<RemovalBox> removal_box;  // none: particles are never removed
   // An overlap beyond this fraction of the smaller radius stops the run with an Error. The
   // paper's flows stay below 0.06 (3 % of d_p) and even a 1 m/s impact on a frozen sphere

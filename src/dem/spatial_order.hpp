@@ -13,7 +13,8 @@
 // right after this order no pair joins the two sides, and the force kernel gives each side
 // to one thread (block_pipeline.hpp): what one thread writes, the other then reads only
 // where a side meets the separator, instead of anywhere in the bed (two threads sharing all
-// their data ran 10–15 % slower than two sharing a boundary, docs/BENCHMARKS.md). The layer
+// their data ran 10–15 % slower than two sharing a boundary, docs/archive/BENCHMARKS_HISTORY.md,
+// "Two sides"). The layer
 // is cut across the longest extent of the mobile particles among the two axes most
 // perpendicular to gravity (a falling sphere then stays on its side until the next re-sort), at
 // the layer that leaves both sides nearest in count. Fewer than three layers: one side.

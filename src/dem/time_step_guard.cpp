@@ -1,6 +1,7 @@
 #include "dem/time_step_guard.hpp"
 
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <limits>
 #include <numbers>
@@ -48,6 +49,16 @@ double hertz_contact_time(const Material& m, double radius, double speed) {
 }
 
 namespace {
+// Throws Error with the printf-formatted message.
+[[noreturn]] [[gnu::format(printf, 1, 2)]] void refuse(const char* format, ...) {
+  char text[400];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  throw Error(text);
+}
+
 // How many steps a Hertz impact of two of the smallest spheres at `speed` lasts (infinity
 // without one).
 double impact_steps(const Material& m, double min_radius, double speed, double dt) {
@@ -73,21 +84,16 @@ void check_vibration(double dt, const Material& m, double min_radius, const Vibr
   const double per_cycle = 1.0 / (f_max * dt);
   const double impact = 2.0 * v.peak_speed();
   const double per_impact = impact_steps(m, min_radius, impact, dt);
-  char text[400];
   if (per_cycle < kMinStepsPerCycle) {
-    std::snprintf(text, sizeof text,
-                  "a vibration at %.4g Hz gives %.3g steps of %.3g us per cycle; at least %.0f are needed "
+    refuse("a vibration at %.4g Hz gives %.3g steps of %.3g us per cycle; at least %.0f are needed "
                   "(allowed: up to %.4g Hz at this time step, or a smaller time step)",
                   f_max, per_cycle, dt * 1e6, kMinStepsPerCycle, 1.0 / (kMinStepsPerCycle * dt));
-    throw Error(text);
   }
   if (per_impact < kMinStepsPerImpact) {
-    std::snprintf(text, sizeof text,
-                  "a vibration of peak speed %.3g m/s (amplitude %.3g um at %.4g Hz) makes impacts at %.3g m/s "
+    refuse("a vibration of peak speed %.3g m/s (amplitude %.3g um at %.4g Hz) makes impacts at %.3g m/s "
                   "that last %.3g steps of %.3g us; at least %.0f are needed (allowed: a smaller amplitude or "
                   "frequency, or a smaller time step)",
                   v.peak_speed(), v.amplitude * 1e6, f_max, impact, per_impact, dt * 1e6, kMinStepsPerImpact);
-    throw Error(text);
   }
   warning = near_limits("vibration", per_cycle, "per cycle", impact, per_impact);
 }
@@ -98,21 +104,16 @@ void check_rotation(double dt, const Material& m, double min_radius, const Rotat
   const double per_ramp = r.shortest_ramp() / dt;
   const double impact = 2.0 * r.max_rate() * reach;
   const double per_impact = impact_steps(m, min_radius, impact, dt);
-  char text[400];
   if (per_ramp < kMinStepsPerCycle) {
-    std::snprintf(text, sizeof text,
-                  "a tilt ramp of %.3g s spans %.3g steps of %.3g us; at least %.0f are needed (allowed: "
+    refuse("a tilt ramp of %.3g s spans %.3g steps of %.3g us; at least %.0f are needed (allowed: "
                   "ramps of %.3g s or longer at this time step)",
                   r.shortest_ramp(), per_ramp, dt * 1e6, kMinStepsPerCycle, kMinStepsPerCycle * dt);
-    throw Error(text);
   }
   if (per_impact < kMinStepsPerImpact) {
-    std::snprintf(text, sizeof text,
-                  "a rotation of peak rate %.3g rad/s moves the walls %.3g mm from its centre at %.3g m/s: "
+    refuse("a rotation of peak rate %.3g rad/s moves the walls %.3g mm from its centre at %.3g m/s: "
                   "impacts at %.3g m/s last %.3g steps of %.3g us; at least %.0f are needed (allowed: a "
                   "slower rotation or a smaller time step)",
                   r.max_rate(), reach * 1e3, r.max_rate() * reach, impact, per_impact, dt * 1e6, kMinStepsPerImpact);
-    throw Error(text);
   }
   warning = near_limits("rotation", per_ramp, "in the shortest tilt ramp", impact, per_impact);
 }

@@ -16,8 +16,8 @@ using WallSamplers = std::vector<std::vector<std::unique_ptr<WallSampler>>>;
 
 class WallContactList {
  public:
-  // Lists a pair when φ − R < skin at build time (a particle moves less than skin/2 before
-  // the next rebuild). Throws Error naming the particle if its centre lies deeper in a wall
+  // Lists a pair when φ − R < skin at build time: the walls are static in the part's frame
+  // and no particle moves a full skin before the next rebuild. Throws Error naming the particle if its centre lies deeper in a wall
   // than the wall resolves. step: for that message.
   void build(const Particles& p, WallSamplers& samplers, double skin,
              const std::vector<int>& old_to_new, int threads, long long step);

@@ -1,5 +1,5 @@
 #pragma once
-// A wall as a contact partner (DESIGN "The engine"): a static solid of infinite radius and
+// A wall as a contact partner (docs/DESIGN.md "The engine"): a static solid of infinite radius and
 // mass seen through its signed distance φ (positive outside the solid) and unit normal, so
 // the same contact law serves an SDF grid and an analytic plane.
 #include <memory>

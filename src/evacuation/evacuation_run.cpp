@@ -52,7 +52,7 @@ Totals read_totals(const fs::path& path) {
 
 class Run {
  public:
-  Run(const fs::path& dir, const packing::SceneConfig& config, int threads)
+  Run(const fs::path& dir, const config::SceneConfig& config, int threads)
       : dir_(dir), config_(config), threads_(threads),
         scales_{config.shell.cell_size, dem::kGravity},
         cells_(config.shell.cell_size, config.shell.cells),
@@ -60,7 +60,7 @@ class Run {
 
   RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
     write_text_atomically(dir_ / "config.toml", "# scene: " + fs::absolute(scene_path).string() + "\n" +
-                                         packing::to_toml(config_));
+                                         config::to_toml(config_));
     packing::Scene s = scene;
     s.config = config_;
     c2_ = scene.c2, c3_ = scene.c3;
@@ -123,7 +123,7 @@ class Run {
       std::ifstream in(dir_ / "config.toml");
       std::string first;
       std::getline(in, first);
-      write_text_atomically(dir_ / "config.toml", (first.rfind("#", 0) == 0 ? first + "\n" : "") + packing::to_toml(config_));
+      write_text_atomically(dir_ / "config.toml", (first.rfind("#", 0) == 0 ? first + "\n" : "") + config::to_toml(config_));
     }
     std::fprintf(stderr, "tpms_dem: resuming %s at step %lld\n", dir_.c_str(), static_cast<long long>(at));
     return loop();
@@ -290,7 +290,7 @@ class Run {
   }
 
   fs::path dir_;
-  packing::SceneConfig config_;
+  config::SceneConfig config_;
   int threads_;
   Scales scales_;
   ArrayCells cells_;
@@ -326,9 +326,9 @@ void prepare_run_dir(const fs::path& dir, const std::string& hint) {
   if (ec) throw Error("cannot create run directory '" + dir.string() + "': " + ec.message());
 }
 
-RunResult run_evacuation(const packing::Scene& scene, const packing::SceneConfig& config,
+RunResult run_evacuation(const packing::Scene& scene, const config::SceneConfig& config,
                          const fs::path& scene_path, const fs::path& run_dir, int threads) {
-  packing::validate(config);
+  config::validate(config);
   prepare_run_dir(run_dir, "choose another --out, or continue it with --resume");
   try {
     return Run(run_dir, config, threads).fresh(scene, scene_path);
@@ -344,7 +344,7 @@ RunResult resume_evacuation(const fs::path& run_dir, int threads, std::optional<
   if (!fs::exists(run_dir / "checkpoint.bin"))
     throw Error("cannot resume '" + run_dir.string() + "': no checkpoint.bin in it (not a run directory, or "
                 "stopped before its first checkpoint)");
-  packing::SceneConfig config = packing::read_scene_config(run_dir / "config.toml");
+  config::SceneConfig config = config::read_scene_config(run_dir / "config.toml");
   const bool finished = fs::exists(run_dir / "summary.json");
   if (finished && !steps)
     throw Error("cannot resume '" + run_dir.string() + "': the run is complete (summary.json exists; --steps N beyond " +
@@ -361,7 +361,7 @@ RunResult resume_evacuation(const fs::path& run_dir, int threads, std::optional<
                   " (its last output is off the schedule a longer run keeps)");
     // A vibration that lasts to the run's end would stop at the old end, not the new one.
     if (config.protocol.vibrates() &&
-        packing::resolved_vibration(config).stop >= static_cast<double>(config.run.steps) * config.run.time_step * (1.0 - 1e-12))
+        config::resolved_vibration(config).stop >= static_cast<double>(config.run.steps) * config.run.time_step * (1.0 - 1e-12))
       throw Error("cannot take '" + run_dir.string() + "' further: its vibration lasts to its end, and would stop "
                   "there instead of at the new end");
     const std::vector<RetentionRow> rows = read_retention(run_dir / "retention.csv");

@@ -1,5 +1,5 @@
 #pragma once
-// One evacuation run into a run directory (DESIGN "One data path"):
+// One evacuation run into a run directory (docs/DESIGN.md "One data path"):
 //   config.toml        the resolved scene config (overrides applied)
 //   retention.csv      one row per output (retention.hpp)
 //   retention_cells.csv  the same rows for each cell of the array (cell_retention.hpp)
@@ -28,7 +28,7 @@ struct RunResult {
 // The scene's config may differ from the one stored in it only in [material], [run] and
 // [protocol] (a --config, the command-line overrides). Throws Error if run_dir exists and is not empty, or cannot
 // be written.
-RunResult run_evacuation(const packing::Scene& scene, const packing::SceneConfig& config,
+RunResult run_evacuation(const packing::Scene& scene, const config::SceneConfig& config,
                          const std::filesystem::path& scene_path, const std::filesystem::path& run_dir,
                          int threads);
 // steps: a later end than the run's (its config's [run] steps), to take a run, stopped or

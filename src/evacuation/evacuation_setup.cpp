@@ -7,9 +7,9 @@
 namespace tpms::evacuation {
 
 using packing::Role;
-using packing::WallKind;
+using config::WallKind;
 
-std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const packing::SceneConfig& c, double c2, double c3,
+std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const config::SceneConfig& c, double c2, double c3,
                                                        const std::function<void(const std::string&)>& progress) {
   surface::ShellSdfOptions o;
   o.voxel = c.run.voxel;
@@ -30,23 +30,23 @@ std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const packing::SceneConfi
 }
 
 std::vector<std::shared_ptr<const dem::WallField>> make_walls(
-    const packing::SceneConfig& c, double c2, double c3,
+    const config::SceneConfig& c, double c2, double c3,
     const std::function<void(const std::string&)>& progress) {
   if (c.run.wall != WallKind::Sdf) return {};
   return {std::make_shared<const dem::SdfWall>(shell_sdf_grid(c, c2, c3, progress), 0.5 * c.largest_diameter(),
                                                surface::describe(c.shell))};
 }
 
-dem::SimulationConfig simulation_config(const packing::SceneConfig& c, int threads) {
+dem::SimulationConfig simulation_config(const config::SceneConfig& c, int threads) {
   dem::SimulationConfig config;
   config.material = c.material;
   config.time_step = c.run.time_step;
   config.skin = c.run.skin;
   config.threads = threads;
-  config.switches = {c.run.always_cohesion_kernel, c.run.always_rolling_kernel, c.run.list_frozen_pairs};
+  config.switches = c.run.switches;
   config.gravity = Vec3::Zero() - dem::kGravity * c.protocol.up;  // 0 − 0: no −0 components
-  config.vibration = packing::resolved_vibration(c);
-  config.rotation = packing::resolved_rotation(c);
+  config.vibration = config::resolved_vibration(c);
+  config.rotation = config::resolved_rotation(c);
   const surface::Box cube = surface::clip_box(c.shell);
   config.removal_box = dem::RemovalBox{cube.lo, cube.hi};
   return config;
@@ -54,7 +54,7 @@ dem::SimulationConfig simulation_config(const packing::SceneConfig& c, int threa
 
 EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
                                 const std::function<void(const std::string&)>& progress) {
-  const packing::SceneConfig& c = scene.config;
+  const config::SceneConfig& c = scene.config;
   EvacuationSetup s;
   s.config = simulation_config(c, threads);
   const bool particle_wall = c.run.wall == WallKind::Particles;

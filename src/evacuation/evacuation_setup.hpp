@@ -24,18 +24,18 @@ struct EvacuationSetup {
 
 // The engine's settings for a config: material, time step, skin, switches, the removal box
 // (the cube), and the protocol in the part's frame (PHYSICS.md §7): gravity −g·up, the vibration.
-dem::SimulationConfig simulation_config(const packing::SceneConfig& c, int threads);
+dem::SimulationConfig simulation_config(const config::SceneConfig& c, int threads);
 
 // The SDF wall's grid (PHYSICS.md §5.4): the shell of a config (from its stored levels c2, c3)
 // meshed, or a part's mesh (§5.8), turned into a narrow-band grid; progress(stage) reports the
 // stages.
-std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const packing::SceneConfig& c, double c2, double c3,
+std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const config::SceneConfig& c, double c2, double c3,
                                                        const std::function<void(const std::string&)>& progress = {});
 
 // The walls of a config and its stored levels (a restore needs them again); progress(stage)
 // reports the SDF build.
 std::vector<std::shared_ptr<const dem::WallField>> make_walls(
-    const packing::SceneConfig& c, double c2, double c3,
+    const config::SceneConfig& c, double c2, double c3,
     const std::function<void(const std::string&)>& progress = {});
 
 EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,

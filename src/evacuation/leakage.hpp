@@ -11,7 +11,7 @@
 #include <set>
 
 #include "dem/simulation.hpp"
-#include "packing/scene_config.hpp"
+#include "config/scene_config.hpp"
 #include "surface/regions.hpp"
 
 namespace tpms::evacuation {

@@ -23,10 +23,10 @@ bool RestWatch::observe(const RetentionRow& row) {
   return row.t_norm - moving_until_ >= kRestStretch;
 }
 
-RestWatch rest_watch_for(const packing::SceneConfig& c) {
+RestWatch rest_watch_for(const config::SceneConfig& c) {
   const Scales scales{c.shell.cell_size, dem::kGravity};
-  const dem::Vibration v = packing::resolved_vibration(c);
-  const double shaken_until = std::max(v.active() ? v.end() : 0.0, packing::resolved_rotation(c).moves_until());
+  const dem::Vibration v = config::resolved_vibration(c);
+  const double shaken_until = std::max(v.active() ? v.end() : 0.0, config::resolved_rotation(c).moves_until());
   return RestWatch(still_energy_per_sphere(c.mean_sphere_mass(), c.diameter, scales.gravity),
                    shaken_until / scales.time());
 }

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "evacuation/retention.hpp"
-#include "packing/scene_config.hpp"
+#include "config/scene_config.hpp"
 
 namespace tpms::evacuation {
 
@@ -49,7 +49,7 @@ class RestWatch {
 };
 
 // The watch of a run of config c: c's mean sphere mass and d_p, and c's vibration.
-RestWatch rest_watch_for(const packing::SceneConfig& c);
+RestWatch rest_watch_for(const config::SceneConfig& c);
 
 // The first of a run's rows at which the watch finds it at rest; rows.size() if none.
 std::size_t first_rest_row(const std::vector<RetentionRow>& rows, RestWatch watch);

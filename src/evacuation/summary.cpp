@@ -11,7 +11,7 @@
 
 namespace tpms::evacuation {
 
-void write_summary(const std::filesystem::path& path, const packing::SceneConfig& config, const RetentionRow& last,
+void write_summary(const std::filesystem::path& path, const config::SceneConfig& config, const RetentionRow& last,
                    const RunFacts& facts) {
   nlohmann::ordered_json j;
   j["type"] = config.shell.part ? std::string("part") : std::string(surface::type_name(config.shell.type));
@@ -19,16 +19,16 @@ void write_summary(const std::filesystem::path& path, const packing::SceneConfig
   j["cell_size_m"] = config.shell.cell_size;
   j["d_p_m"] = config.diameter;  // a size distribution's reference diameter, its volume median
   j["shell"] = config.shell.part ? std::string("part") : std::string(surface::shell_kind_name(config.shell.kind));
-  j["kept_side"] = packing::side_name(config.kept_side);
-  j["wall"] = packing::wall_kind_name(config.run.wall);
+  j["kept_side"] = config::side_name(config.kept_side);
+  j["wall"] = config::wall_kind_name(config.run.wall);
   j["wall_description"] = facts.wall_description;
   j["cohesion_kJ_per_m3"] = kilojoules_per_m3(config.material.cohesion_energy_density);
   j["coulomb_cap"] = dem::coulomb_cap_name(config.material.coulomb_cap);
-  const packing::Protocol& p = config.protocol;
+  const config::Protocol& p = config.protocol;
   nlohmann::ordered_json protocol;
   protocol["up"] = {p.up.x(), p.up.y(), p.up.z()};
   if (p.vibrates()) {
-    const dem::Vibration v = packing::resolved_vibration(config);
+    const dem::Vibration v = config::resolved_vibration(config);
     protocol["vibration"] = {{"direction", {v.direction.x(), v.direction.y(), v.direction.z()}},
                              {"frequency_hz", v.frequency},
                              {"sweep_to_hz", v.sweep_to},
@@ -41,9 +41,9 @@ void write_summary(const std::filesystem::path& path, const packing::SceneConfig
     protocol["vibration"] = nullptr;
   }
   if (p.rotates()) {
-    const dem::Rotation r = packing::resolved_rotation(config);
+    const dem::Rotation r = config::resolved_rotation(config);
     nlohmann::ordered_json keys = nlohmann::ordered_json::array();
-    for (const packing::TiltAngle& k : p.tilt) keys.push_back({k.time, k.degrees});
+    for (const config::TiltAngle& k : p.tilt) keys.push_back({k.time, k.degrees});
     protocol["rotation"] = {{"centre_m", {r.centre.x(), r.centre.y(), r.centre.z()}},
                             {"rate_rpm", p.rotation_rate},
                             {"axis", {r.spin_axis.x(), r.spin_axis.y(), r.spin_axis.z()}},

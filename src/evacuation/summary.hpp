@@ -1,5 +1,5 @@
 #pragma once
-// summary.json of a finished run (DESIGN "One data path"): the scene's setting, the protocol as
+// summary.json of a finished run (docs/DESIGN.md "One data path"): the scene's setting, the protocol as
 // resolved, what the run gave and what it cost. Written the same way for a tpms_dem run and for
 // a LIGGGHTS run read back by `tpms_dem import-run`, so downstream tools read either.
 #include <cstdint>
@@ -11,7 +11,7 @@
 #include "dem/simulation.hpp"
 #include "evacuation/diagnostics.hpp"
 #include "evacuation/retention.hpp"
-#include "packing/scene_config.hpp"
+#include "config/scene_config.hpp"
 
 namespace tpms::evacuation {
 
@@ -36,7 +36,7 @@ struct RunFacts {
 };
 
 // Writes path atomically; last is the run's last retention row.
-void write_summary(const std::filesystem::path& path, const packing::SceneConfig& config, const RetentionRow& last,
+void write_summary(const std::filesystem::path& path, const config::SceneConfig& config, const RetentionRow& last,
                    const RunFacts& facts);
 
 }  // namespace tpms::evacuation

@@ -18,7 +18,7 @@ namespace tpms::liggghts {
 namespace {
 // The dumps import-run reads (run_import.hpp): the powder at every output, and at the paper's
 // six times the powder again and every touching pair with its force and overlap.
-void write_dumps(std::ostringstream& s, const packing::SceneConfig& c) {
+void write_dumps(std::ostringstream& s, const config::SceneConfig& c) {
   const evacuation::Scales scales{c.shell.cell_size, dem::kGravity};
   // The next paper-time step after the current one (a dump's "every" variable must be later
   // than the step it is evaluated at; after the last one, past the run's end).
@@ -47,7 +47,7 @@ void write_dumps(std::ostringstream& s, const packing::SceneConfig& c) {
     << "dump contacts all local " << c.run.output_every << " " << kContactDump;
   for (int k = 1; k <= 7; ++k) s << " c_pairs[" << k << "]";
   s << "\ndump_modify contacts every v_paper format \"" << pair_format << "\"\n";
-  if (c.run.wall != packing::WallKind::Sdf) return;
+  if (c.run.wall != config::WallKind::Sdf) return;
   // Mesh-wall contacts: contact point, centre, (mesh, triangle, atom id), force, overlap.
   std::string wall_format;
   for (int k = 0; k < 13; ++k) wall_format += (k ? " " : "") + std::string("%.10g");
@@ -60,9 +60,9 @@ void write_dumps(std::ostringstream& s, const packing::SceneConfig& c) {
 // What else the case directory holds: the resolved config, what import-run needs of the scene
 // (case_info.txt), the post/ directory the dumps go to, a run script for N MPI processes, and a
 // Slurm batch template.
-void write_case(const packing::Scene& scene, const packing::SceneConfig& c, const std::filesystem::path& dir) {
+void write_case(const packing::Scene& scene, const config::SceneConfig& c, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir / "post");
-  packing::SceneConfig written = c;
+  config::SceneConfig written = c;
   if (c.shell.part) {
     // A part travels with its case (to a cluster and back): a copy of its STL, named in the
     // config relative to the case's folder.
@@ -73,9 +73,9 @@ void write_case(const packing::Scene& scene, const packing::SceneConfig& c, cons
     written.shell.part = part;
   }
   write_text_atomically(dir / "config.toml", "# the case's scene config (overrides applied), written by tpms_dem "
-                                             "export --liggghts\n" + packing::to_toml(written));
+                                             "export --liggghts\n" + config::to_toml(written));
   std::string wall = std::to_string(scene.counts.wall) + " frozen wall particles";
-  if (c.run.wall == packing::WallKind::Sdf) {
+  if (c.run.wall == config::WallKind::Sdf) {
     const surface::SdfGrid grid = *evacuation::shell_sdf_grid(c, scene.c2, scene.c3);
     const surface::TriangleMesh mesh = grid.isosurface(-0.5 * c.largest_diameter());
     surface::write_binary_stl(dir / kWallMesh, mesh, "tpms_dem: the SDF wall's contact surface (shell shrunk by R)");
@@ -122,8 +122,8 @@ std::int64_t divisor_up_to(std::int64_t n, std::int64_t most) {
 }
 }  // namespace
 
-void check_exportable(const packing::SceneConfig& c) {
-  if (c.run.wall == packing::WallKind::Sdf && c.protocol.vibrates())
+void check_exportable(const config::SceneConfig& c) {
+  if (c.run.wall == config::WallKind::Sdf && c.protocol.vibrates())
     throw Error("export --liggghts does not write a vibrated SDF wall (--wall sdf with a vibration): it writes the "
                 "vibrated frozen-particle wall (--wall particles)");
   if (c.protocol.rotates())
@@ -131,11 +131,11 @@ void check_exportable(const packing::SceneConfig& c) {
                 "--tilt): LIGGGHTS would need every wall sphere moved by fix move rotate about a moving axis");
 }
 
-void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
+void export_liggghts(const packing::Scene& scene, const config::SceneConfig& c,
                      const std::filesystem::path& dir) {
   check_exportable(c);
   const surface::Box cube = surface::clip_box(c.shell);
-  const dem::Vibration vib = packing::resolved_vibration(c);
+  const dem::Vibration vib = config::resolved_vibration(c);
   liggghts::LammpsData data;
   data.density = c.material.density;
   // A vibrated cube moves up to 2A along ê: LIGGGHTS' box holds its whole stroke, and the
@@ -143,7 +143,7 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
   const double margin = vib.active() ? 2.0 * vib.amplitude + c.largest_diameter() : 0.0;
   data.box_lo = cube.lo - Vec3::Constant(margin);
   data.box_hi = cube.hi + Vec3::Constant(margin);
-  const bool mesh_wall = c.run.wall == packing::WallKind::Sdf;
+  const bool mesh_wall = c.run.wall == config::WallKind::Sdf;
   for (std::size_t i = 0; i < scene.x.size(); ++i) {
     const bool wall = scene.role[i] == packing::Role::Wall;
     if (wall && mesh_wall) continue;
@@ -151,7 +151,7 @@ void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& c,
     if (!scene.v.empty()) p.v = scene.v[i], p.omega = scene.omega[i];
     data.particles.push_back(p);
   }
-  const std::string what = surface::describe(c.shell) + ", kept side " + packing::side_name(c.kept_side);
+  const std::string what = surface::describe(c.shell) + ", kept side " + config::side_name(c.kept_side);
   write_lammps_data(dir / "data.liggghts", data, what, kStudyTypes);
 
   const dem::Material& m = c.material;

@@ -31,8 +31,8 @@ inline constexpr const char* kPartStl = "part.stl";  // a part's scene only: its
 // (the wall spheres moved by fix move variable, the cube by a moving region, the powder that
 // leaves it deleted every few steps). A rotating part is refused.
 // Throws Error for what the export cannot write (a rotating part), before anything is written.
-void check_exportable(const packing::SceneConfig& config);
-void export_liggghts(const packing::Scene& scene, const packing::SceneConfig& config,
+void check_exportable(const config::SceneConfig& config);
+void export_liggghts(const packing::Scene& scene, const config::SceneConfig& config,
                      const std::filesystem::path& dir);
 
 }  // namespace tpms::liggghts

@@ -16,6 +16,7 @@ namespace tpms::liggghts {
 
 // A data file becomes a packing::Scene: the scene's names are used throughout.
 using namespace packing;
+using namespace config;
 namespace {
 
 bool agree(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }

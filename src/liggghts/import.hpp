@@ -22,7 +22,7 @@ struct LiggghtsImportOptions {
   liggghts::LammpsUnits units = liggghts::LammpsUnits::Si;
   std::vector<int> frozen_types{1};   // the study's: type 1 is the wall
   std::vector<int> mobile_types;      // empty: every other type
-  std::optional<packing::SceneConfig> config;  // empty: study_config(box edge, the file's d_p)
+  std::optional<config::SceneConfig> config;  // empty: study_config(box edge, the file's d_p)
 };
 
 struct ImportedScene {
@@ -35,7 +35,7 @@ struct ImportedScene {
 // material (PHYSICS.md §1), a Schwarz-P level-set shell 4 d_p thick, side A kept, and its protocol
 // (PHYSICS.md §5): Δt = 1 µs, an output every t/√(2L/g) = 0.165 and 50 outputs (t/√(2L/g) = 8.25).
 // For L = 1.35 mm, d_p = 45 µm this is data/scenes/default.toml.
-packing::SceneConfig study_config(double cell_size, double diameter);
+config::SceneConfig study_config(double cell_size, double diameter);
 
 // Throws Error naming the file (and the line, for anything one line is wrong about).
 ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsImportOptions& options,

@@ -27,7 +27,7 @@
 #include "liggghts/data_file.hpp"
 #include "liggghts/export.hpp"
 #include "packing/scene.hpp"
-#include "packing/scene_config.hpp"
+#include "config/scene_config.hpp"
 
 namespace tpms::liggghts {
 namespace fs = std::filesystem;
@@ -217,7 +217,7 @@ struct PowderState {
   std::unordered_map<std::int64_t, std::size_t> index;  // id → position in present
 };
 
-PowderState powder_state(const DumpFrame& f, const packing::SceneConfig& c, const dem::Vibration& vibration,
+PowderState powder_state(const DumpFrame& f, const config::SceneConfig& c, const dem::Vibration& vibration,
                          const dem::RemovalBox& cube) {
   PowderState s;
   s.step = f.step;
@@ -283,7 +283,7 @@ void add_mesh_contacts(const DumpFrame& f, const PowderState& powder, std::vecto
 }
 
 void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& result) {
-  const packing::SceneConfig c = packing::read_scene_config(case_dir / "config.toml");
+  const config::SceneConfig c = config::read_scene_config(case_dir / "config.toml");
   const CaseInfo info = read_case_info(case_dir);
   LammpsReadOptions types;
   types.frozen_types = {kStudyTypes.frozen};
@@ -295,14 +295,14 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
                 "started (run it with ./run.sh [NP] in '" + case_dir.string() + "')");
   const LogFacts log = read_log(case_dir);
 
-  const dem::Vibration vibration = packing::resolved_vibration(c);
+  const dem::Vibration vibration = config::resolved_vibration(c);
   const surface::Box box = surface::clip_box(c.shell);
   const dem::RemovalBox cube{box.lo, box.hi};
   const evacuation::Scales scales{c.shell.cell_size, dem::kGravity};
   evacuation::LeakWatch leaks(packing::stored_regions(c, info.c2, info.c3), c.kept_side);
 
   write_text_atomically(run_dir / "config.toml", "# LIGGGHTS run: " + fs::absolute(case_dir).string() + "\n" +
-                                                    packing::to_toml(c));
+                                                    config::to_toml(c));
   dem::Snapshot wall_spheres;
   std::unordered_map<std::int64_t, Vec3> wall;
   for (const dem::ParticleInit& p : data.particles) {
@@ -346,7 +346,7 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
   std::vector<evacuation::PaperTimeRecord> paper;
   const std::map<std::int64_t, fs::path> paper_dumps = dumps(case_dir, kPaperDump);
   const std::map<std::int64_t, fs::path> contact_dumps = dumps(case_dir, kContactDump);
-  const bool mesh_wall = c.run.wall == packing::WallKind::Sdf;
+  const bool mesh_wall = c.run.wall == config::WallKind::Sdf;
   const std::map<std::int64_t, fs::path> wall_dumps = dumps(case_dir, kWallContactDump);
   const std::int64_t last = rows.back().step;
   for (int k = 0; k < static_cast<int>(evacuation::kPaperTimes.size()); ++k) {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "common/vec3.hpp"
-#include "packing/size_distribution.hpp"
+#include "config/size_distribution.hpp"
 #include "surface/box.hpp"
 
 namespace tpms::packing {
@@ -18,7 +18,7 @@ namespace tpms::packing {
 struct BedOptions {
   surface::Box box;
   double diameter = 45e-6;          // d_p (m): every sphere's, or the distribution's reference
-  std::optional<SizeDistribution> sizes;  // none: one diameter
+  std::optional<config::SizeDistribution> sizes;  // none: one diameter
   double packing_fraction = 0.62;   // φ
   double max_overlap = 0.005;       // deepest overlap allowed at the end, fraction of the smaller diameter
   std::uint64_t seed = 1;

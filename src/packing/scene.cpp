@@ -14,19 +14,19 @@ namespace {
 constexpr const char* kFormat = "tpms-evacuation scene 1";
 }
 
-surface::Shell stored_shell(const SceneConfig& config, double c2, double c3) {
+surface::Shell stored_shell(const config::SceneConfig& config, double c2, double c3) {
   if (config.shell.kind != surface::ShellKind::LevelSet) return surface::make_shell(config.shell);
   return surface::Shell::level_set(surface::Tpms(config.shell.type, config.shell.cell_size), c2, c3,
                                    config.shell.thickness);
 }
 
-std::shared_ptr<const surface::Regions> stored_regions(const SceneConfig& config, double c2, double c3) {
+std::shared_ptr<const surface::Regions> stored_regions(const config::SceneConfig& config, double c2, double c3) {
   if (!config.shell.part) return std::make_shared<const surface::Shell>(stored_shell(config, c2, c3));
   return std::make_shared<const surface::PartSolid>(*config.shell.part, config.shell.thickness,
                                                     wall_reach(config.largest_diameter()), config.run.voxel);
 }
 
-Scene make_scene(const SceneConfig& config, const std::string& provenance,
+Scene make_scene(const config::SceneConfig& config, const std::string& provenance,
                  const std::function<void(const std::string&, double)>& progress) {
   validate(config);
   const bool part = config.shell.part != nullptr;
@@ -68,11 +68,11 @@ void write_scene(const std::filesystem::path& path, const Scene& s) {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     Hdf5File f = Hdf5File::create(tmp);
     f.set("format", std::string(kFormat));
-    f.set("config_toml", to_toml(s.config));
+    f.set("config_toml", config::to_toml(s.config));
     f.set("provenance", s.provenance);
     f.set("c2", s.c2);
     f.set("c3", s.c3);
-    f.set("kept_side", side_name(s.config.kept_side));
+    f.set("kept_side", config::side_name(s.config.kept_side));
     f.set("bed_packing_fraction", s.bed.packing_fraction);
     f.set("bed_deepest_overlap_over_d", s.bed.deepest_overlap);
     f.set("bed_mean_coordination", s.bed.mean_coordination);
@@ -96,7 +96,8 @@ void write_scene(const std::filesystem::path& path, const Scene& s) {
   });
 }
 
-Scene read_scene(const std::filesystem::path& path) {
+namespace {
+Hdf5File open_scene(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error("scene file '" + path.string() + "' does not exist");
   Hdf5File f = [&] {
@@ -108,8 +109,22 @@ Scene read_scene(const std::filesystem::path& path) {
   }();
   if (!f.has_attribute("format") || f.get_string("format") != kFormat)
     throw Error("'" + path.string() + "' is not a scene file (no '" + kFormat + "' format tag)");
+  return f;
+}
+
+config::SceneConfig scene_config_of(const Hdf5File& f, const std::filesystem::path& path) {
+  return config::parse_scene_config(f.get_string("config_toml"), path.string() + " (config)", path.parent_path());
+}
+}  // namespace
+
+config::SceneConfig scene_file_config(const std::filesystem::path& path) {
+  return scene_config_of(open_scene(path), path);
+}
+
+Scene read_scene(const std::filesystem::path& path) {
+  Hdf5File f = open_scene(path);
   Scene s;
-  s.config = parse_scene_config(f.get_string("config_toml"), path.string() + " (config)", path.parent_path());
+  s.config = scene_config_of(f, path);
   s.provenance = f.get_string("provenance");
   s.c2 = f.get_double("c2");
   s.c3 = f.get_double("c3");

@@ -1,5 +1,5 @@
 #pragma once
-// A scene (DESIGN "One data path"): the carved bed, the config it was made from, the shell's
+// A scene (docs/DESIGN.md "One data path"): the carved bed, the config it was made from, the shell's
 // resolved levels and provenance. It is the only thing that passes from packing to the
 // engine, and it is a file (HDF5) as well as a struct.
 #include <cstdint>
@@ -11,13 +11,13 @@
 
 #include "packing/carve.hpp"
 #include "packing/random_bed.hpp"
-#include "packing/scene_config.hpp"
+#include "config/scene_config.hpp"
 #include "surface/shell.hpp"
 
 namespace tpms::packing {
 
 struct Scene {
-  SceneConfig config;
+  config::SceneConfig config;
   double c2 = 0.0, c3 = 0.0;  // the level-set band's levels (0 for a distance shell)
   std::vector<std::int64_t> id;
   std::vector<Vec3> x;         // trapped spheres first, then wall spheres (m)
@@ -33,21 +33,23 @@ struct Scene {
 };
 
 // Packs the bed of the config and carves it with its shell. progress(stage, fraction done).
-Scene make_scene(const SceneConfig& config, const std::string& provenance,
+Scene make_scene(const config::SceneConfig& config, const std::string& provenance,
                  const std::function<void(const std::string&, double)>& progress = {});
 
 // The scene's shell from its resolved levels, without calibrating again (a level-set band of
 // a type with the mean-thickness rule takes seconds to calibrate); a distance shell from its
 // spec.
-surface::Shell stored_shell(const SceneConfig& config, double c2, double c3);
+surface::Shell stored_shell(const config::SceneConfig& config, double c2, double c3);
 
 // What carving and the leak watch use: that shell, or a part's solid (PHYSICS.md §5.8) with its
 // wall thickness, distances reaching past the wall reach of the bed's largest diameter.
-std::shared_ptr<const surface::Regions> stored_regions(const SceneConfig& config, double c2, double c3);
+std::shared_ptr<const surface::Regions> stored_regions(const config::SceneConfig& config, double c2, double c3);
 
 // Written under a temporary name, renamed when complete.
 void write_scene(const std::filesystem::path& path, const Scene& scene);
 // Throws Error "'path' is not a scene file" (or names what is missing or inconsistent).
 Scene read_scene(const std::filesystem::path& path);
+// Only the config of the scene file at path (checked as read_scene checks it), not its particles.
+config::SceneConfig scene_file_config(const std::filesystem::path& path);
 
 }  // namespace tpms::packing

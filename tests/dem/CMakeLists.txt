@@ -2,10 +2,10 @@
 include(GoogleTest)
 
 add_library(dem_test_support STATIC dem_test_support.cpp)
-target_link_libraries(dem_test_support PUBLIC tpms_dem tpms_liggghts GTest::gtest)
+target_link_libraries(dem_test_support PUBLIC tpms_dem GTest::gtest)
 target_include_directories(dem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_executable(test_dem test_normal_impact.cpp test_cohesion_equilibrium.cpp test_tangential.cpp test_vs_liggghts.cpp
+add_executable(test_dem test_normal_impact.cpp test_cohesion_equilibrium.cpp test_tangential.cpp
   test_rolling_friction.cpp test_conservation.cpp test_neighbor_list.cpp test_removal.cpp
   test_guards.cpp test_determinism.cpp test_walls.cpp test_kernel_selection.cpp
   test_hard_cases.cpp test_vibration.cpp test_rotation.cpp test_storage_sides.cpp)
@@ -14,8 +14,3 @@ target_link_libraries(test_dem PRIVATE dem_test_support GTest::gtest_main)
 # then stall behind each other, so the tests ask OpenMP to sleep instead.
 gtest_discover_tests(test_dem DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
-
-# The engine's side of tools/bench/vs_liggghts.sh (a benchmark, not a test; it lives beside
-# the DEM tests because it is built from the same library and nothing else uses it).
-add_executable(dem_bench ${PROJECT_SOURCE_DIR}/tools/bench/dem_bench.cpp)
-target_link_libraries(dem_bench PRIVATE tpms_dem tpms_liggghts CLI11::CLI11)

@@ -1,4 +1,4 @@
-// Threads and restarts (DESIGN "determinism"): the same scene gives the same
+// Threads and restarts (docs/DESIGN.md "Determinism"): the same scene gives the same
 // bits with 1, 2 and 3 threads and from run to run, for every compiled kernel, and a run
 // restored from a checkpoint continues bit for bit.
 #include <gtest/gtest.h>

@@ -93,7 +93,7 @@ TEST(CellRetention, AnArrayLosesPowderOnlyThroughItsOuterFaces) {
   // The removal box of a 2 x 1 x 2 array as the evacuation sets it up; no gravity, no walls.
   // Spheres crossing the faces between cells at 1 m/s stay (and change cell); those crossing
   // an outer face go.
-  packing::SceneConfig c;
+  config::SceneConfig c;
   c.shell.cell_size = kL;
   c.shell.cells = {2, 1, 2};
   dem::SimulationConfig config = simulation_config(c, 1);
@@ -127,13 +127,13 @@ TEST(CellRetention, TheSdfWallOfAnArrayIsTheSameInEveryCell) {
   // at points in and near the wall of the first cell, the second cell's grid one cell along x
   // gives the same distance, within the meshing tolerance (Mesh_3 meshes each cell anew;
   // surface::default_mesh_options: facets of a third of the thickness, within 1/40 of that).
-  packing::SceneConfig c;
+  config::SceneConfig c;
   c.shell.type = surface::TpmsType::SchwarzP;
   c.shell.cell_size = 16 * 45e-6;
   c.shell.thickness = 2 * 45e-6;
   c.shell.cells = {2, 1, 1};
   c.diameter = 45e-6;
-  c.run.wall = packing::WallKind::Sdf;
+  c.run.wall = config::WallKind::Sdf;
   const surface::Shell shell = surface::make_shell(c.shell);
   const auto grid = shell_sdf_grid(c, shell.c2(), shell.c3());
   surface::SdfGrid::Accessor at = grid->accessor();

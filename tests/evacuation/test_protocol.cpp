@@ -25,7 +25,7 @@ const char* tilt_name(Tilt how) { return how == Tilt::ByUp ? "up" : "held tilt";
 // The acceleration down the floor of a sphere on a floor of a part tilted by theta about y
 // (gravity −g(sin θ, 0, cos θ) in the part), from 2 ms to 12 ms after it was set down.
 double acceleration_down_the_floor(Floor floor, double theta, Tilt how) {
-  packing::SceneConfig c;
+  config::SceneConfig c;
   if (how == Tilt::ByUp) {
     c.protocol.up = Vec3(std::sin(theta), 0.0, std::cos(theta));
   } else {
@@ -86,7 +86,7 @@ void expect_same_run_as_the_rotated_scene(const dem::SimulationConfig& a, const 
   const double seat = d * std::sqrt(2.0 / 3.0);  // the height of a sphere resting in the pocket
   init.push_back({1, (seat + 0.05 * d) * up + 0.02 * d * e1, kRadius});
   init.push_back({2, (seat + 1.2 * d) * up - 0.03 * d * e2, kRadius});
-  dem::SimulationConfig b = simulation_config(packing::SceneConfig{}, 1);
+  dem::SimulationConfig b = simulation_config(config::SceneConfig{}, 1);
   b.removal_box.reset();
   std::vector<dem::ParticleInit> rotated = init;
   for (dem::ParticleInit& p : rotated) p.x = centre + R * (p.x - centre);
@@ -109,7 +109,7 @@ void expect_same_run_as_the_rotated_scene(const dem::SimulationConfig& a, const 
 
 TEST(Protocol, APartBuiltWithAnotherUpRunsAsTheSameSceneRotatedUnderTheStudysGravity) {
   const Vec3 up = Vec3(1, 1, 1).normalized();
-  packing::SceneConfig tilted;
+  config::SceneConfig tilted;
   tilted.protocol.up = up;
   dem::SimulationConfig a = simulation_config(tilted, 1);
   a.removal_box.reset();
@@ -121,7 +121,7 @@ TEST(Protocol, APartHeldAtATiltRunsAsTheSameSceneRotatedUnderTheStudysGravity) {
   // Held at 35° about [1-10] by the station from t = 0: the part turned by P = Rot(b, 35°)
   // (about the cell centre; the scene is turned about the origin here, which only shifts it
   // under uniform gravity, and keeps its coordinates as small as the part's).
-  packing::SceneConfig tilted;
+  config::SceneConfig tilted;
   tilted.protocol.tilt_axis = Vec3(1, -1, 0).normalized();
   tilted.protocol.tilt = {{0.0, 35.0}};
   dem::SimulationConfig a = simulation_config(tilted, 1);
@@ -131,7 +131,7 @@ TEST(Protocol, APartHeldAtATiltRunsAsTheSameSceneRotatedUnderTheStudysGravity) {
 }
 
 TEST(Protocol, TheDefaultPartHasTheStudysGravityAndNoVibrationOrRotation) {
-  const dem::SimulationConfig config = simulation_config(packing::SceneConfig{}, 1);
+  const dem::SimulationConfig config = simulation_config(config::SceneConfig{}, 1);
   EXPECT_EQ(config.gravity, Vec3(0.0, 0.0, -9.81));
   EXPECT_FALSE(std::signbit(config.gravity.x()) || std::signbit(config.gravity.y()));
   EXPECT_FALSE(config.vibration.active());

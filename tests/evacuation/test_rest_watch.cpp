@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "evacuation/rest_watch.hpp"
-#include "packing/scene_config.hpp"
+#include "config/scene_config.hpp"
 
 namespace tpms::evacuation {
 namespace {
@@ -61,12 +61,12 @@ TEST(RestWatch, TheStillEnergyIsThatOfASphereAtAHundredthOfSqrtGd) {
   const double m = 7980.0 * 3.14159265358979 / 6.0 * 45e-6 * 45e-6 * 45e-6;
   EXPECT_NEAR(still_energy_per_sphere(m, 45e-6, 9.81), 0.5 * m * 1e-4 * 9.81 * 45e-6, 1e-24);
   EXPECT_NEAR(still_energy_per_sphere(m, 45e-6, 9.81), 8.40e-18, 0.01e-18);
-  packing::SceneConfig c;
+  config::SceneConfig c;
   c.diameter = 45e-6;
   EXPECT_NEAR(c.mean_sphere_mass(), m, 1e-12 * m);
   // A powder's mean sphere is the number mean: 30 and 45 µm in equal volume are 3.375 spheres
   // of 30 µm for each of 45 µm, so m̄ = (3.375 m30 + m45) / 4.375.
-  c.sizes = packing::SizeDistribution::table({30e-6, 45e-6}, {0.5, 0.5});
+  c.sizes = config::SizeDistribution::table({30e-6, 45e-6}, {0.5, 0.5});
   EXPECT_NEAR(c.mean_sphere_mass(), 2.0 * m / 4.375, 1e-9 * m);
 }
 
@@ -77,7 +77,7 @@ TEST(RestWatch, WhileThePartVibratesThePowderCountsAsMoving) {
                        {100, 0}, {100, 0}});
   EXPECT_EQ(first_rest_row(r, RestWatch(1.0)), 5u);
   EXPECT_EQ(first_rest_row(r, RestWatch(1.0, 0.3)), 8u);
-  packing::SceneConfig c;
+  config::SceneConfig c;
   c.shell.cell_size = 1.35e-3;  // √(2L/g) = 16.6 ms
   c.protocol.frequency = 100.0;
   c.protocol.amplitude = 1e-6;
@@ -90,7 +90,7 @@ TEST(RestWatch, WhileThePartVibratesThePowderCountsAsMoving) {
 }
 
 TEST(RestWatch, ARotatingPartIsNotAtRestBeforeItsLastTiltNorEverWhileItSpins) {
-  packing::SceneConfig c;
+  config::SceneConfig c;
   c.shell.cell_size = 1.35e-3;
   c.protocol.tilt = {{0.01, 90.0}, {0.03, 90.0}};  // the last key at 0.03 s, t* 1.81
   const auto many = rows(std::vector<std::pair<std::int64_t, double>>(40, {100, 0.0}));

@@ -20,7 +20,7 @@
 #include "evacuation/evacuation_setup.hpp"
 #include "evacuation/leakage.hpp"
 #include "packing/scene.hpp"
-#include "packing/scene_config.hpp"
+#include "config/scene_config.hpp"
 
 namespace tpms::evacuation {
 namespace {
@@ -28,7 +28,7 @@ namespace {
 constexpr double kD = 45e-6;
 
 // A Gyroid cell of L = cells_dp d_p, shell thickness_dp d_p thick.
-packing::SceneConfig config_of(double cells_dp, double thickness_dp, const std::string& wall,
+config::SceneConfig config_of(double cells_dp, double thickness_dp, const std::string& wall,
                                double youngs_modulus, double time_step) {
   std::ostringstream t;
   t << "[cell]\ntype = \"gyroid\"\nsize = \"" << cells_dp * 45 << "um\"\nthickness = \"" << thickness_dp * 45
@@ -38,11 +38,11 @@ packing::SceneConfig config_of(double cells_dp, double thickness_dp, const std::
     << "\npoisson_ratio = 0.3\ndensity = 7980.0\nfriction = 0.5\nrolling_friction = 0.0\n"
        "restitution = 0.64\ncohesion_kJ_per_m3 = 0.0\n"
     << "[run]\ntime_step = " << time_step << "\nsteps = 1000\noutput_every = 100\nwall = \"" << wall << "\"\n";
-  return packing::parse_scene_config(t.str(), "hard case");
+  return config::parse_scene_config(t.str(), "hard case");
 }
 
 // The scene with every trapped sphere thrown in its own random direction at `speed`.
-packing::Scene thrown(const packing::SceneConfig& c, double speed) {
+packing::Scene thrown(const config::SceneConfig& c, double speed) {
   packing::Scene s = packing::make_scene(c, "test");
   s.v.assign(s.x.size(), Vec3::Zero());
   s.omega.assign(s.x.size(), Vec3::Zero());
@@ -98,7 +98,7 @@ TEST(ShellHardCases, TenMetresPerSecondWithThePapersSoftModulusIsStoppedByTheOve
 
 // The run itself reports leakage: a warning, leaked_ids.txt and summary.json.
 TEST(ShellHardCases, OneMetrePerSecondOnAOneDiameterShellIsReportedAsLeakage) {
-  const packing::SceneConfig c = config_of(16, 1, "particles", 2.11e6, 1e-6);
+  const config::SceneConfig c = config_of(16, 1, "particles", 2.11e6, 1e-6);
   const packing::Scene s = thrown(c, 1.0);
   const auto dir = std::filesystem::temp_directory_path() / ("tpms_leak_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
@@ -131,7 +131,7 @@ Vec3 project(dem::WallSampler& sampler, Vec3 x, double target) {
 }
 
 TEST(ShellHardCases, SpheresOnTheSdfZeroLevelAtItsBandEdgeAndAtAClipEdgeRunFinite) {
-  packing::SceneConfig c = config_of(24, 4, "sdf", 2.11e6, 1e-6);
+  config::SceneConfig c = config_of(24, 4, "sdf", 2.11e6, 1e-6);
   const packing::Scene s = packing::make_scene(c, "test");
   const auto walls = make_walls(c, s.c2, s.c3);
   const auto sampler = walls.front()->sampler();

@@ -16,6 +16,7 @@ namespace tpms::liggghts {
 namespace {
 
 using namespace packing;
+using namespace config;
 
 namespace fs = std::filesystem;
 

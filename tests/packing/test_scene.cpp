@@ -14,6 +14,7 @@
 #include "packing/scene.hpp"
 
 namespace tpms::packing {
+using namespace config;
 namespace {
 
 namespace fs = std::filesystem;

@@ -16,9 +16,11 @@
 
 #include "common/error.hpp"
 #include "packing/random_bed.hpp"
-#include "packing/size_distribution.hpp"
+#include "config/size_distribution.hpp"
 
 namespace tpms::packing {
+using config::SizeDistribution;
+using config::volume_quantile;
 namespace {
 
 constexpr double kUm = 1e-6;

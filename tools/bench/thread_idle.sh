@@ -34,7 +34,8 @@ if ! { cmake -S "$work/src" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
   cat "$work/build.log" >&2
   exit 1
 fi
-bench=$work/build/tests/dem/dem_bench
+bench=$work/build/tools/dem_bench
+[ -x "$bench" ] || bench=$work/build/tests/dem/dem_bench  # engines before 2026-12-23 built it there
 export GOMP_SPINCOUNT=${GOMP_SPINCOUNT:-10000}
 
 echo "engine of $(git -C "$root" rev-parse --short "$commit"), bed $bed, $steps steps, $repeats repeats, $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"

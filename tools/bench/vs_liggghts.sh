@@ -39,7 +39,8 @@ if ! { cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release &&
   cat "$out/build.log" >&2
   exit 1
 fi
-bench=$build/tests/dem/dem_bench
+bench=$build/tools/dem_bench
+[ -x "$bench" ] || bench=$build/tests/dem/dem_bench  # engines before 2026-12-23 built it there
 
 bed=$out/bed_45k.data
 if [[ ! -f $bed ]]; then

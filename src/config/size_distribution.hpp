@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace tpms::packing {
+namespace tpms::config {
 
 class SizeDistribution {
  public:
@@ -62,4 +62,4 @@ class SizeDistribution {
 // The diameter below which a fraction q of the spheres' volume lies (D10 of a bed: q = 0.1).
 double volume_quantile(std::vector<double> diameters, double q);
 
-}  // namespace tpms::packing
+}  // namespace tpms::config

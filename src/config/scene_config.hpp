@@ -1,9 +1,11 @@
 #pragma once
-// A scene config (TOML, data/scenes/*.toml): the cell and shell, the bed, the material and
-// the run. Every key a run depends on is required in its table (cells, kept_side,
-// max_overlap, voxel, skin, checkpoint_every and the cost-study switches have defaults); unknown keys are errors, so
-// a typo never silently falls back to a default. Lengths are strings with a unit ("45um",
-// "1.35mm") or bare numbers in millimetres; times are seconds.
+// A scene config (TOML, data/scenes/*.toml): the cell and shell, the bed, the material, the
+// run and the de-powdering protocol. Every key is declared once, in config/keys.cpp: its
+// table, type, unit, default, allowed range, help and command-line option; that table drives
+// reading (config/read.cpp), checking (config/validate.cpp), writing (to_toml) and the
+// options. Every key a run depends on is required in its table (the others have defaults);
+// unknown keys are errors, so a typo never silently falls back to a default. Lengths are
+// strings with a unit ("45um", "1.35mm") or bare numbers in millimetres; times are seconds.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -13,11 +15,12 @@
 #include "common/vec3.hpp"
 #include "dem/material.hpp"
 #include "dem/rotation.hpp"
+#include "dem/simulation_config.hpp"
 #include "dem/vibration.hpp"
-#include "packing/size_distribution.hpp"
+#include "config/size_distribution.hpp"
 #include "surface/shell_spec.hpp"
 
-namespace tpms::packing {
+namespace tpms::config {
 
 enum class WallKind { Particles, Sdf };
 std::string wall_kind_name(WallKind kind);  // "particles" | "sdf"
@@ -26,18 +29,17 @@ std::string side_name(surface::Region side);  // "A" | "B"
 surface::Region parse_side(const std::string& name);
 
 struct RunSettings {
-  double time_step = 1e-6;            // Δt (s)
+  double time_step = dem::kDefaultTimeStep;  // Δt (s)
   std::int64_t steps = 250000;
   std::int64_t output_every = 5000;   // steps between outputs
   WallKind wall = WallKind::Particles;
   double voxel = 15e-6;               // SDF grid voxel (m), --wall sdf
-  double skin = 5e-6;                 // neighbour skin (m)
+  double skin = dem::kDefaultSkin;    // neighbour skin (m)
   double checkpoint_every = 600.0;    // wall-clock seconds between checkpoints
   bool stop_at_rest = true;           // end the run once it is at rest (evacuation/rest_watch.hpp)
   // Work the scene does not need, for the cost study (docs/ACCURACY.md); results unchanged.
-  bool always_cohesion_kernel = false;  // the SJKR kernel even when k_c = 0
-  bool always_rolling_kernel = false;   // the CDT kernel even when μ_r = 0
-  bool list_frozen_pairs = false;       // frozen–frozen pairs listed and evaluated, as LIGGGHTS does
+  // The keys always_cohesion_kernel, always_rolling_kernel, list_frozen_pairs.
+  dem::KernelSwitches switches;
 };
 
 // A tilt key as given: the time (s) and the tilt angle (degrees).
@@ -75,6 +77,7 @@ struct Protocol {
 // A tilt schedule as text, "t:deg,t:deg,..." (seconds and degrees, e.g. "0.02:90,0.06:90").
 // Throws Error naming what (e.g. "--tilt") and the text.
 std::vector<TiltAngle> parse_tilt(const std::string& text, const std::string& what);
+std::string tilt_text(const std::vector<TiltAngle>& tilt);  // "t:deg,t:deg", as parse_tilt reads it
 
 // A direction: "[hkl]" with signed one-digit indices ("[001]", "[1-10]", "[-1-1-1]") or three
 // numbers; the result is unit. Throws Error naming what (e.g. "protocol.up") and the text.
@@ -103,11 +106,26 @@ struct SceneConfig {
   Protocol protocol;
 };
 
+// A setting of one key from the command line: `--set section.key=value`, or the option of a
+// key (`--steps 1000`). value: TOML (a number, true/false, an array, a quoted string) or, for a
+// key that takes a string, the bare text. option: what the user typed, for messages.
+struct Setting {
+  std::string key;  // "run.steps"
+  std::string value;
+  std::string option;  // "--steps", or "--set run.steps"
+};
+using Settings = std::vector<Setting>;
+// "section.key=value" as given to --set; an unknown key is an Error naming the allowed ones.
+Setting parse_set(const std::string& text);
+
 // Throws Error naming the source, the key and what is allowed. A relative [cell] stl path is
 // taken from base_dir (empty: the working directory); read_scene_config's is the file's folder.
+// The settings replace the file's keys (in order) before anything is read.
 SceneConfig parse_scene_config(const std::string& text, const std::string& source,
-                               const std::filesystem::path& base_dir = {});
-SceneConfig read_scene_config(const std::filesystem::path& path);
+                               const std::filesystem::path& base_dir = {}, const Settings& settings = {});
+SceneConfig read_scene_config(const std::filesystem::path& path, const Settings& settings = {});
+// c with the settings applied, read and checked as a file would be (c's part is kept).
+SceneConfig with_settings(const SceneConfig& c, const Settings& settings, const std::string& source);
 // The config with every value resolved, as TOML that parse_scene_config reads back exactly.
 std::string to_toml(const SceneConfig& config);
 // The vibration c's protocol asks for over c's run (inactive when it does not vibrate).
@@ -115,10 +133,17 @@ dem::Vibration resolved_vibration(const SceneConfig& c);
 // The rotation c's protocol asks for, about the centre of c's cell box (inactive without one).
 dem::Rotation resolved_rotation(const SceneConfig& c);
 
+// Whether a and b have the same [cell] and [bed] (one packed bed), whatever their material,
+// run and protocol.
+bool same_bed(const SceneConfig& a, const SceneConfig& b);
+// The config at another cell edge L' = size_dp · d_p: the same shell thickness, and steps and
+// outputs scaled by √(L'/L), so the run ends and outputs at the same t* = t/√(2L/g).
+SceneConfig at_size(SceneConfig c, double size_dp);
+
 // The most spheres a bed may hold (a size distribution's fine tail can ask for more).
 inline constexpr double kMaxBedSpheres = 1e8;
 
 // Throws Error for a value out of range (also used after command-line overrides).
 void validate(const SceneConfig& config);
 
-}  // namespace tpms::packing
+}  // namespace tpms::config

@@ -1,4 +1,4 @@
-#include "packing/size_distribution.hpp"
+#include "config/size_distribution.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "common/splitmix.hpp"
 #include "common/units.hpp"
 
-namespace tpms::packing {
+namespace tpms::config {
 namespace {
 
 constexpr double kZ10 = 1.2815515655446004;  // the standard normal's 90 % quantile
@@ -173,4 +173,4 @@ double volume_quantile(std::vector<double> diameters, double q) {
   return diameters.back();
 }
 
-}  // namespace tpms::packing
+}  // namespace tpms::config

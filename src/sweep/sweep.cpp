@@ -1,0 +1,168 @@
+#include "sweep/sweep.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "common/error.hpp"
+#include "common/number_text.hpp"
+#include "common/output_file.hpp"
+#include "common/units.hpp"
+#include "packing/scene.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tpms::sweep {
+namespace {
+
+// The config of one type at one size (0: the config's own), the shell fitted where asked.
+config::SceneConfig sized(const Request& r, surface::TpmsType t, double n, Plan& p) {
+  config::SceneConfig c = n > 0.0 ? config::at_size(r.base, n) : r.base;
+  c.shell.type = t;
+  if (const double t_max = surface::max_thickness(c.shell.cell_size); r.fit_shell && c.shell.thickness > t_max) {
+    if (t == r.types.front()) {
+      char note[200];
+      std::snprintf(note, sizeof note, "sweep: L = %g d_p takes a shell of at most L/6 = %.4g d_p: its shell is that, not %.4g d_p",
+                    c.shell.cell_size / c.diameter, t_max / c.diameter, c.shell.thickness / c.diameter);
+      p.notes.push_back(note);
+    }
+    c.shell.thickness = t_max;
+  }
+  try {
+    config::validate(c);
+  } catch (const Error& e) {
+    throw Error((n > 0.0 ? "--sizes " + exact(n) + ": " : std::string()) + e.what());
+  }
+  return c;
+}
+
+}  // namespace
+
+std::pair<std::string, config::SceneConfig> run_config(const fs::path& run) {
+  std::ifstream in(run / "config.toml");
+  std::string first;
+  std::getline(in, first);
+  const std::string tag = "# scene: ";
+  return {first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "", config::read_scene_config(run / "config.toml")};
+}
+
+Plan plan(const Request& r) {
+  if (r.types.empty() || r.kcs.empty()) throw Error("sweep needs at least one type and one k_c");
+  Plan p;
+  const std::vector<double> sizes = r.sizes_dp.empty() ? std::vector<double>{0.0} : r.sizes_dp;
+  for (const double n : sizes) {
+    for (const surface::TpmsType t : r.types) {
+      const config::SceneConfig c = sized(r, t, n, p);
+      const std::string name = std::string(surface::type_name(t)) + (n > 0.0 ? "_L" + exact(n) : "");
+      const std::string scene = (r.out / (name + ".h5")).string();
+      if (!fs::exists(scene)) p.to_pack.push_back({scene, c});
+      else if (!config::same_bed(packing::read_scene(scene).config, c))
+        throw Error("sweep: '" + scene + "' exists with another [cell] or [bed] (remove it and its runs, or "
+                    "choose another --out)");
+      for (const double kc : r.kcs) {
+        Job j{scene, (r.out / (name + "_kc" + exact(kc))).string(), std::string(surface::type_name(t)),
+              n > 0.0 ? n : c.shell.cell_size / c.diameter, kc, c};
+        j.config.material.cohesion_energy_density = joules_per_m3(kc);
+        // As the run will read it back from <run>.toml (a vibration given by its peak
+        // acceleration comes back as its amplitude), so that a second sweep compares like with like.
+        j.config = config::parse_scene_config(config::to_toml(j.config), j.run + ".toml");
+        const fs::path run(j.run);
+        j.done = fs::exists(run / "summary.json");
+        j.resume = !j.done && fs::exists(run / "checkpoint.bin");
+        if (j.done || j.resume) {
+          auto [scene_of_run, made] = run_config(run);
+          made.run.checkpoint_every = j.config.run.checkpoint_every;
+          std::error_code ec;
+          if (fs::weakly_canonical(scene_of_run, ec) != fs::weakly_canonical(scene, ec) ||
+              config::to_toml(made) != config::to_toml(j.config))
+            throw Error("sweep: '" + j.run + "' was made from another scene or with other settings than this sweep's "
+                        "(remove it, or choose another --out)");
+        }
+        p.jobs.push_back(std::move(j));
+      }
+    }
+  }
+  return p;
+}
+
+void prepare(const Plan& p) {
+  for (const Job& j : p.jobs) {
+    if (j.done || j.resume) continue;
+    // A run of this sweep that died before its first checkpoint leaves a directory nothing can
+    // continue: it goes. Anything else in the way is left alone (and evacuate refuses it).
+    std::error_code ec;
+    if (fs::exists(fs::path(j.run) / "config.toml", ec) && !fs::exists(fs::path(j.run) / "checkpoint.bin", ec) &&
+        fs::weakly_canonical(run_config(j.run).first, ec) == fs::weakly_canonical(j.scene, ec))
+      fs::remove_all(j.run, ec);
+    write_text_atomically(j.run + ".toml", config::to_toml(j.config));
+  }
+}
+
+int run(const std::vector<Job>& jobs, int at_once, const std::string& self,
+        const std::function<void(const Job&)>& started) {
+  std::size_t next = 0, running = 0;
+  int failures = 0;
+  std::vector<std::pair<pid_t, std::size_t>> children;
+  while (next < jobs.size() || running > 0) {
+    while (running < static_cast<std::size_t>(at_once) && next < jobs.size()) {
+      const Job& j = jobs[next];
+      if (j.done) {
+        ++next;
+        continue;
+      }
+      std::vector<std::string> args = {self, "evacuate", "--threads", "1"};
+      if (j.resume) args.insert(args.end(), {"--resume", j.run});
+      else args.insert(args.end(), {"--scene", j.scene, "--out", j.run, "--config", j.run + ".toml"});
+      // What this process has printed but not yet written would be written again by the child.
+      std::fflush(stdout);
+      std::fflush(stderr);
+      const pid_t pid = fork();
+      if (pid == 0) {
+        std::vector<char*> argv;
+        for (std::string& a : args) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        const std::string log = j.run + ".log";
+        std::freopen(log.c_str(), j.resume ? "a" : "w", stdout);
+        std::freopen(log.c_str(), "a", stderr);
+        execv(self.c_str(), argv.data());
+        _exit(127);
+      }
+      children.push_back({pid, next});
+      if (started) started(j);
+      ++next, ++running;
+    }
+    int status = 0;
+    const pid_t done = wait(&status);
+    if (done < 0) break;
+    --running;
+    for (const auto& [pid, k] : children)
+      if (pid == done && !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+        ++failures;
+        std::fprintf(stderr, "tpms_dem: sweep run %s failed (see %s.log)\n", jobs[k].run.c_str(), jobs[k].run.c_str());
+      }
+  }
+  return failures;
+}
+
+void write_table(const fs::path& csv, const std::vector<Job>& jobs) {
+  write_file_atomically(csv, [&](std::FILE* f) {
+    std::fprintf(f, "type,size_dp,kc_kJ_per_m3,run_dir,final_retention_percent\n");
+    for (const Job& j : jobs) {
+      double final = NAN;
+      std::ifstream summary(fs::path(j.run) / "summary.json");
+      if (summary) {
+        const nlohmann::json s = nlohmann::json::parse(summary, nullptr, false);
+        if (s.is_object() && s.contains("final_retention_percent")) final = s["final_retention_percent"].get<double>();
+      }
+      std::fprintf(f, "%s,%g,%g,%s,%.6f\n", j.type.c_str(), j.size_dp, j.kc, j.run.c_str(), final);
+      std::printf("%-10s L = %4g d_p  k_c = %5g kJ/m^3  final retention %.3f %%\n", j.type.c_str(), j.size_dp, j.kc,
+                  final);
+    }
+  });
+}
+
+}  // namespace tpms::sweep

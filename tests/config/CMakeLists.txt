@@ -1,0 +1,5 @@
+include(GoogleTest)
+add_executable(test_config test_keys.cpp)
+target_link_libraries(test_config PRIVATE tpms_config dem_test_support GTest::gtest_main)
+target_compile_definitions(test_config PRIVATE TPMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_config DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

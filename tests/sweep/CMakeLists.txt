@@ -1,0 +1,5 @@
+include(GoogleTest)
+add_executable(test_sweep test_sweep.cpp)
+target_link_libraries(test_sweep PRIVATE tpms_sweep GTest::gtest_main)
+target_compile_definitions(test_sweep PRIVATE TPMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_sweep DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,42 @@
+#pragma once
+// The subcommands of tpms_dem, one file each: each adds its options to the program's CLI11
+// app and returns what it runs once the command line is parsed.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+#include "config/scene_config.hpp"
+#include "packing/scene.hpp"
+
+namespace tpms::cli {
+
+struct Context {
+  std::string provenance;  // "tpms_dem VERSION, date, command line", stored with what it writes
+  // This very program, for runs started as processes of their own (PATH, a build tree).
+  std::string self = "/proc/self/exe";
+};
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command add_pack(CLI::App& app, const Context& ctx);
+Command add_evacuate(CLI::App& app, const Context& ctx);
+Command add_sweep(CLI::App& app, const Context& ctx);
+Command add_export(CLI::App& app, const Context& ctx);
+Command add_openings(CLI::App& app, const Context& ctx);
+Command add_import(CLI::App& app, const Context& ctx);
+Command add_import_run(CLI::App& app, const Context& ctx);
+Command add_contact_curve(CLI::App& app, const Context& ctx);
+Command add_rest_check(CLI::App& app, const Context& ctx);
+Command add_calibrate(CLI::App& app, const Context& ctx);
+
+// Packs and carves the scene of a config with a progress bar and prints what it made (pack, sweep).
+packing::Scene pack_scene(const config::SceneConfig& config, const std::string& provenance);
+
+// The default scene, as installed or in the source tree (the commands' default --config).
+std::string default_scene();
+
+}  // namespace tpms::cli
