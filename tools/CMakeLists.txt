@@ -22,5 +22,7 @@ set(TPMS_SHARE ${CMAKE_INSTALL_DATADIR}/tpms_evacuation)
 install(TARGETS tpms_dem_cli tpms_mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${TPMS_SHARE}/data)
 install(PROGRAMS figures.py DESTINATION ${TPMS_SHARE}/tools)
+install(DIRECTORY tpms_runs figures_parts DESTINATION ${TPMS_SHARE}/tools
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 install(CODE "file(CREATE_LINK ../${TPMS_SHARE}/tools/figures.py
                    \$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/tpms_figures SYMBOLIC)")

@@ -12,12 +12,15 @@ seed-to-seed spread that a gap should be read against.
     /usr/bin/python3 tools/accuracy_study.py --out out/accuracy [--cases schwarz_p:0,gyroid:35]
         [--axes time_step,modulus,wall,shell,skin,cell_size,switches,seed,coulomb_cap] [--jobs 2]
 
-Runs already complete in --out are reused, so a stopped study continues where it was.
+Runs already complete in --out are reused and stopped ones resumed from their checkpoint (their CPU
+time the sum of the tries), so a stopped study continues where it was; a run made with other
+settings than the study's is refused (the studies' rule, tpms_runs.run_state).
 """
 import argparse
 import concurrent.futures as cf
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -30,6 +33,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree or the installed share/
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import tpms_runs  # noqa: E402
 DEFAULT_SCENE = os.path.join(ROOT, "data", "scenes", "default.toml")
 D_P = 45e-6
 PAPER_E = 2.11e6
@@ -62,7 +68,7 @@ AXES = {
 }
 # Where runs, report and figure go unless told; the report's command line names any other.
 DEFAULT_PATHS = {"out": os.path.join(ROOT, "out", "accuracy"), "doc": os.path.join(ROOT, "docs", "ACCURACY.md"),
-                 "png": os.path.join(ROOT, "docs", "accuracy.png")}
+                 "png": os.path.join(ROOT, "docs", "figures", "accuracy.png")}
 BED_KEYS = ("type", "cells_dp", "shell", "seed", "keep_unreachable_wall")
 
 
@@ -106,27 +112,20 @@ def slug(text):
     return "".join(c if c.isalnum() else "_" for c in text).strip("_")
 
 
-def run(cmd, log):
-    """Runs cmd; returns its CPU seconds (user + system), which other load on the machine
-    changes far less than wall time."""
-    with open(log, "w") as f:
+def run(cmd, log, append=False):
+    """Runs cmd; returns its exit code and CPU seconds (user + system), which other load on the
+    machine changes far less than wall time."""
+    with open(log, "a" if append else "w") as f:
         p = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT, env=dict(os.environ, OMP_WAIT_POLICY="PASSIVE"))
         _, status, usage = os.wait4(p.pid, 0)
-    code = os.waitstatus_to_exitcode(status)
+    return os.waitstatus_to_exitcode(status), usage.ru_utime + usage.ru_stime
+
+
+def must_run(cmd, log):
+    code, cpu = run(cmd, log)
     if code != 0:
         sys.exit(f"accuracy_study: '{' '.join(cmd)}' failed (exit {code}); see {log}")
-    return usage.ru_utime + usage.ru_stime
-
-
-def retention(run_dir):
-    """t/sqrt(2L/g) and retention %; a run that ended at rest has its last value held to the
-    requested end."""
-    t, p = np.loadtxt(os.path.join(run_dir, "retention.csv"), delimiter=",", skiprows=1, usecols=(2, 4), unpack=True)
-    with open(os.path.join(run_dir, "summary.json")) as f:
-        js = json.load(f)
-    if js.get("stopped_at_rest") and js.get("t_norm_requested_end", 0) > t[-1]:
-        t, p = np.append(t, js["t_norm_requested_end"]), np.append(p, p[-1])
-    return t, p
+    return cpu
 
 
 def main():
@@ -179,23 +178,45 @@ def main():
         cfg = path[:-3] + ".toml"
         with open(cfg, "w") as f:
             f.write(toml(beds[path]))
-        run([a.tpms_dem, "pack", "--config", cfg, "--out", path], path[:-3] + ".log")
+        must_run([a.tpms_dem, "pack", "--config", cfg, "--out", path], path[:-3] + ".log")
 
     def evacuate(key):
         s = jobs[key]
         d = os.path.join(a.out, "runs", key)
-        if os.path.exists(os.path.join(d, "summary.json")) and os.path.exists(d + ".cpu"):
-            return key
-        if os.path.exists(d):
-            subprocess.run(["rm", "-rf", d], check=True)
         os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
         cfg = d + ".toml"
         with open(cfg, "w") as f:
             f.write(toml(s))
-        cpu = run([a.tpms_dem, "evacuate", "--scene", bed_path(s), "--config", cfg, "--out", d, "--threads", "1"],
-                  d + ".log")
+        # The studies' rule: finished (summary.json) is reused, stopped (checkpoint.bin) resumed,
+        # anything else started afresh; a run made with other settings is refused.
+        try:
+            state = tpms_runs.run_state(d, bed_path(s), ["--config", cfg])
+            if state == "done" and not os.path.exists(d + ".cpu"):
+                shutil.rmtree(d)  # finished, but its CPU time (what this study measures) is lost
+                state = tpms_runs.run_state(d, bed_path(s), ["--config", cfg])
+        except tpms_runs.RunError as e:
+            sys.exit(f"accuracy_study: {e}")
+        if state == "done":
+            return key
+        partial = d + ".cpu_partial"  # the CPU time of the tries so far of a stopped run
+        if state == "fresh" and os.path.exists(partial):
+            os.unlink(partial)
+        cmd = [a.tpms_dem, "evacuate", "--threads", "1"] + (
+            ["--resume", d] if state == "resume" else ["--scene", bed_path(s), "--out", d, "--config", cfg])
+        code, cpu = run(cmd, d + ".log", append=state == "resume")
+        if os.path.exists(partial):
+            with open(partial) as f:
+                cpu += float(f.read())
+        if code != 0:
+            with open(partial, "w") as f:
+                f.write(f"{cpu:.3f}\n")
+            sys.exit(f"accuracy_study: '{' '.join(cmd)}' " + ("stopped (run the study again to resume)"
+                                                               if code == 130 else f"failed (exit {code})")
+                     + f"; see {d}.log")
         with open(d + ".cpu", "w") as f:
             f.write(f"{cpu:.3f}\n")
+        if os.path.exists(partial):
+            os.unlink(partial)
         return key
 
     t0 = time.time()
@@ -224,9 +245,10 @@ def write_report(a, cases, axes, table):
     rows = {}
     for case, ax, label, ref, key in table:
         d = os.path.join(a.out, "runs", key)
-        t, p = retention(d)
-        with open(os.path.join(d, "summary.json")) as f:
-            js = json.load(f)
+        run_dir = tpms_runs.RunDir(d)
+        c = run_dir.held_retention()
+        t, p = c.t_norm, c.percent
+        js = run_dir.summary
         with open(d + ".cpu") as f:
             cpu = float(f.read())
         rows[(case, ax, label)] = dict(t=t, p=p, ref=ref, wall=js["wall_time_s"], cpu=cpu,

@@ -7,7 +7,8 @@
 # answer). Each TYPE at each bed SEED: pack the three, evacuate them to t* = 8.25 or rest,
 # and print a markdown table of trapped spheres, R(1), R(2), the final retention, and the
 # largest difference between the part's curve and the two sides' together (over the outputs all
-# three reached; a run that ended at rest holds its value).
+# three reached; a run that ended at rest holds its value). A run with summary.json is skipped,
+# one with a checkpoint resumed, one made with other settings refused (tools/study_run.sh).
 # Environment: OUT (default out/part), THREADS (default 2), TYPES (default "schwarz_p
 # gyroid"), SEEDS (default "1 2 3"), BIN / MESH (default build/tools/tpms_dem, tpms_mesh).
 set -euo pipefail
@@ -25,36 +26,14 @@ for type in ${TYPES:-schwarz_p gyroid}; do
   for seed in ${SEEDS:-1 2 3}; do
     for kind in part A B; do
       name=${type}_s${seed}_$kind
-      sed -e "s/^type = .*/type = \"$type\"/" -e "s/^kept_side = .*/kept_side = \"${kind/part/A}\"/" \
-        "$root/data/scenes/default.toml" > "$out/$name.toml"
       if [ ! -f "$out/$name.h5" ]; then
-        stl=(); [ "$kind" = part ] && stl=(--stl "$out/$type.stl")
-        "$bin" pack --config "$out/$name.toml" --seed "$seed" "${stl[@]}" --out "$out/$name.h5" > "$out/$name.pack.log"
+        # The part: the STL is the cell (its [cell] type does not apply); A and B: the built-in cell.
+        cell=(--set cell.type="$type"); [ "$kind" = part ] && cell=(--stl "$out/$type.stl")
+        "$bin" pack --config "$root/data/scenes/default.toml" "${cell[@]}" --set bed.kept_side="${kind/part/A}" \
+          --seed "$seed" --out "$out/$name.h5" > "$out/$name.pack.log"
       fi
-      evacuate_or_resume "$bin" "$out/$name.h5" "$out/$name" 0 "$threads" "$name"
+      evacuate_or_resume "$bin" "$out/$name.h5" "$out/$name" "$threads" "$name" --kc 0
     done
   done
 done
-/usr/bin/python3 - "$out" ${TYPES:-schwarz_p gyroid} -- ${SEEDS:-1 2 3} <<'PY'
-import csv, sys
-out = sys.argv[1]
-k = sys.argv.index("--")
-types, seeds = sys.argv[2:k], sys.argv[k + 1:]
-def curve(run):
-    rows = list(csv.DictReader(open(f"{out}/{run}/retention.csv")))
-    return [(float(r["t_norm"]), int(r["count"])) for r in rows]
-def at(c, t):
-    return min(c, key=lambda p: abs(p[0] - t))[1]
-print("| cell | seed | trapped: part / A + B | R(1) %: part / A + B | R(2) % | final % | largest difference (points) |")
-print("|---|---|---|---|---|---|---|")
-for t in types:
-    for s in seeds:
-        p, a, b = (curve(f"{t}_s{s}_{k}") for k in ("part", "A", "B"))
-        n = min(len(p), len(a), len(b))
-        both = [(a[i][0], a[i][1] + b[i][1]) for i in range(n)]
-        pct = lambda c, i: 100.0 * c[i][1] / c[0][1]
-        worst = max(abs(pct(p, i) - pct(both, i)) for i in range(n))
-        r = lambda c, x: 100.0 * at(c, x) / c[0][1]
-        print(f"| {t} | {s} | {p[0][1]} / {both[0][1]} | {r(p, 1):.2f} / {r(both, 1):.2f} | {r(p, 2):.2f} / {r(both, 2):.2f} "
-              f"| {pct(p, len(p) - 1):.3f} / {100.0 * (a[-1][1] + b[-1][1]) / both[0][1]:.3f} | {worst:.2f} |")
-PY
+/usr/bin/python3 "$root/tools/study.py" part-table "$out" --types ${TYPES:-schwarz_p gyroid} --seeds ${SEEDS:-1 2 3}

@@ -19,18 +19,21 @@
 #      minutes to a quarter of an hour: 0.5 g, and 1 g at 50 and 200 Hz, where the 30 d_p map
 #      (and the lift-off test) show the powder moving with the part. The 50 d_p Schwarz-P at
 #      k_c = 35 under gravity alone is run p50_gravity_kc35 (the Gyroid's is g50_up001_kc35).
-# Each run is skipped when its summary.json exists, so the study resumes where it stopped.
+# A run with summary.json is skipped, one with a checkpoint resumed, one made with other
+# settings refused (tools/study_run.sh), so the study continues where it stopped.
 # Writes $OUT/protocols.csv (one row per run), $OUT/orientation.png (retention curves) and
 # $OUT/vibration_map.png (final retention over acceleration × frequency, one panel per cell).
-# Environment: OUT (default out/protocols), THREADS (default 2), VIB_STOP (s), ROT_STEPS.
+# Environment: OUT (default out/protocols), THREADS (default 2), VIB_STOP (s), ROT_STEPS, BIN
+# (the tpms_dem to run, default build/tools/tpms_dem).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=$root/build/tools/tpms_dem
+bin=${BIN:-$root/build/tools/tpms_dem}
 out=$(realpath -m "${OUT:-$root/out/protocols}")
 threads=${THREADS:-2}
 vib_stop=${VIB_STOP:-0.05}
 rot_steps=${ROT_STEPS:-400000}
 [ -x "$bin" ] || { echo "protocol_study.sh: no $bin (tools/build.sh first)" >&2; exit 1; }
+source "$root/tools/study_run.sh"
 mkdir -p "$out"
 # packed NAME CONFIG: the scene $out/NAME.h5 of data/scenes/CONFIG.toml, packed once.
 packed() {
@@ -43,12 +46,7 @@ scene=$out/default.h5
 # run NAME ARGS...: one evacuation of $scene into $out/NAME, its wall time in NAME.seconds.
 run() {
   local name=$1; shift
-  [ -f "$out/$name/summary.json" ] && return 0
-  rm -rf "${out:?}/$name"
-  echo "$(date +%H:%M:%S) $name: $*"
-  local t0; t0=$(date +%s.%N)
-  "$bin" evacuate --scene "$scene" --out "$out/$name" --threads "$threads" "$@" > "$out/$name.log" 2>&1
-  echo "$(date +%s.%N) - $t0" | bc > "$out/$name.seconds"
+  evacuate_or_resume "$bin" "$scene" "$out/$name" "$threads" "$name" "$@"
 }
 
 for kc in 0 35; do
@@ -83,65 +81,5 @@ for g in 5 2 10 1; do
   done
 done
 
-/usr/bin/python3 - "$out" "$root" <<'PY'
-import csv, json, os, subprocess, sys
-out, root = sys.argv[1], sys.argv[2]
-rows = []
-for name in sorted(os.listdir(out)):
-    s_path = os.path.join(out, name, "summary.json")
-    if not os.path.isfile(s_path):
-        continue
-    s = json.load(open(s_path))
-    p = s["protocol"]
-    v = p["vibration"] or {}
-    r = p.get("rotation") or {}
-    rows.append({"run": name, "type": s["type"], "cell_size_mm": 1e3 * s["cell_size_m"],
-                 "kc_kJ_per_m3": s["cohesion_kJ_per_m3"], "up": " ".join(f"{x:.4f}" for x in p["up"]),
-                 "frequency_hz": v.get("frequency_hz", 0), "peak_acceleration_g": v.get("peak_acceleration_g", 0),
-                 "amplitude_um": 1e6 * v.get("amplitude_m", 0), "vibration_end_s": v.get("end_s", 0),
-                 "rotation_rpm": r.get("rate_rpm", 0),
-                 "tilt_s_deg": " ".join(f"{t:g}:{a:g}" for t, a in r.get("tilt_s_deg", [])),
-                 "particle_steps_per_s": s["particle_steps_per_s"],
-                 "final_retention_percent": s["final_retention_percent"], "t_norm_end": s["t_norm_end"],
-                 "stopped_at_rest": s["stopped_at_rest"],
-                 "wall_s": float(open(os.path.join(out, name + ".seconds")).read())})
-with open(os.path.join(out, "protocols.csv"), "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0]))
-    w.writeheader()
-    w.writerows(rows)
-for r in rows:
-    print(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in r.items()))
-def curves(prefix, figure):
-    runs = [os.path.join(out, r["run"]) for r in rows if r["run"].startswith(prefix)]
-    if runs:
-        subprocess.run(["/usr/bin/python3", os.path.join(root, "tools/figures.py"), "retention", *runs,
-                        "--labels", *[os.path.basename(o) for o in runs], "--out", os.path.join(out, figure)],
-                       check=True)
-curves("up", "orientation.png")
-curves("rot", "rotation.png")
-curves("g50_up", "orientation_gyroid_L50.png")
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-# The vibration maps, one panel per jammed cell: final retention over acceleration x frequency
-# (a blank square: a point not run).
-maps = [("vib_", "Schwarz-P, 30 $d_p$"), ("p50_vib_", "Schwarz-P, 50 $d_p$"), ("g50_vib_", "Gyroid, 50 $d_p$")]
-vib_all = [r for r in rows if any(r["run"].startswith(m) for m, _ in maps)]
-fs = sorted({r["frequency_hz"] for r in vib_all}); gs = sorted({r["peak_acceleration_g"] for r in vib_all})
-fig, axes = plt.subplots(1, len(maps), figsize=(5 * len(maps), 4), squeeze=False)
-for ax, (prefix, title) in zip(axes[0], maps):
-    vib = [r for r in rows if r["run"].startswith(prefix)]
-    grid = [[next((r["final_retention_percent"] for r in vib if r["frequency_hz"] == f and abs(r["peak_acceleration_g"] - g) < 1e-9), float("nan"))
-             for g in gs] for f in fs]
-    im = ax.imshow(grid, origin="lower", cmap="viridis_r", vmin=0, vmax=100, aspect="auto")
-    for i, f in enumerate(fs):
-        for j, g in enumerate(gs):
-            if grid[i][j] == grid[i][j]:
-                ax.text(j, i, f"{grid[i][j]:.1f}", ha="center", va="center", color="w" if grid[i][j] > 50 else "k")
-    ax.set_xticks(range(len(gs)), [f"{g:g}" for g in gs]); ax.set_yticks(range(len(fs)), [f"{f:g}" for f in fs])
-    ax.set_xlabel("peak acceleration (g)")
-    if ax is axes[0][0]: ax.set_ylabel("frequency (Hz)")
-    ax.set_title(f"{title}, $k_c$ = 35 kJ/m$^3$")
-fig.colorbar(im, ax=axes[0].tolist(), label="final retention (%)")
-fig.savefig(os.path.join(out, "vibration_map.png"), dpi=120, bbox_inches="tight")
-PY
+/usr/bin/python3 "$root/tools/study.py" protocol-table "$out"
+/usr/bin/python3 "$root/tools/study.py" protocol-figures "$out"

@@ -8,44 +8,39 @@ t/sqrt(2L/g) = 1, interpolated between outputs), final retention, where the run 
 whether at rest), wall time and particle-steps per second. Runs without summary.json are
 listed as unfinished, with their last output.
 """
-import csv
-import json
 import os
 import sys
 
-import numpy as np
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree or the installed share/
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from tpms_runs import RunDir, RunError  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import figures  # noqa: E402  (its reading of lengths, as the configs read them)
 
-
-def row(run):
-    rows = list(csv.DictReader(open(os.path.join(run, "retention.csv"))))
-    t = np.array([float(r["t_norm"]) for r in rows])
-    p = np.array([float(r["retention_percent"]) for r in rows])
-    r1 = f"{np.interp(1.0, t, p):.2f}" if t[-1] >= 1.0 else "–"
-    sp = os.path.join(run, "summary.json")
-    if not os.path.exists(sp):
-        return f"| {os.path.basename(os.path.normpath(run))} | unfinished: {p[-1]:.2f} % at t* = {t[-1]:.2f} | | | | {r1} | | | | |"
-    s = json.load(open(sp))
+def row(path):
+    run = RunDir(path)
+    t, p = run.retention.t_norm, run.retention.percent
+    r1 = run.retention_at(1.0)
+    r1 = "–" if r1 != r1 else f"{r1:.2f}"
+    if not run.finished:
+        return f"| {run.name} | unfinished: {p[-1]:.2f} % at t* = {t[-1]:.2f} | | | | {r1} | | | | |"
+    s = run.summary
     end = f"{s['t_norm_end']:.2f}" + (" (at rest)" if s["stopped_at_rest"] else "")
-    d_p = s.get("d_p_m") or diameter(run)  # d_p_m: also a size distribution's d_p
+    d_p = s.get("d_p_m") or run.d  # d_p_m: also a size distribution's d_p
+    if not d_p:
+        raise RunError(f"'{run.config_toml}' has no [bed] diameter (and '{run.summary_json}' no d_p_m)")
     return (f"| {s['type']} | {s['cell_size_m'] / d_p:.3g} "
             f"| {s.get('cells', '1x1x1')} | {s['cohesion_kJ_per_m3']:g} | {s['trapped_initial']} | {r1} "
             f"| {s['final_retention_percent']:.3f} | {end} | {s['wall_time_s']:.0f} | {s['particle_steps_per_s']:.2e} |")
 
 
-def diameter(run):
-    import tomllib
-    with open(os.path.join(run, "config.toml"), "rb") as f:
-        d = tomllib.load(f)["bed"]["diameter"]
-    return figures.parse_length_m(d, f"'{run}/config.toml' [bed] diameter")
-
-
 if __name__ == "__main__":
     if len(sys.argv) < 2:
         sys.exit(__doc__)
+    try:
+        rows = [row(run) for run in sys.argv[1:]]
+    except RunError as e:
+        sys.exit(f"run_table.py: error: {e}")
     print("| type | L (d_p) | cells | k_c (kJ/m³) | trapped | R(1) % | final % | ends at t* | wall s | p-steps/s |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    for run in sys.argv[1:]:
-        print(row(run))
+    for r in rows:
+        print(r)

@@ -1,19 +1,34 @@
-# Sourced by the study scripts (lattice_study.sh, powder_study.sh).
-# evacuate_or_resume BIN SCENE RUN KC THREADS LABEL: runs `evacuate` of SCENE into RUN at k_c KC
-# (log RUN.log), resumes it instead where RUN has a checkpoint, does nothing where RUN is
-# finished (summary.json); a run left unfinished ends the script: exit 130 when it was stopped
-# by a signal (run the study again to resume), 1 when it failed.
+# Sourced by the study scripts (lattice_study.sh, part_study.sh, powder_study.sh,
+# protocol_study.sh, sdf_vs_mesh_study.sh).
+# evacuate_or_resume BIN SCENE RUN THREADS LABEL [EVACUATE_OPTIONS...]: one run of the study,
+# by the rule of `tpms_dem sweep` (tools/study.py run-state, tpms_runs.run_state):
+#   - RUN has summary.json: finished, nothing to do;
+#   - RUN has checkpoint.bin: stopped, `evacuate --resume RUN` continues it (log appended to RUN.log);
+#   - else `evacuate --scene SCENE --out RUN EVACUATE_OPTIONS...` starts it afresh (log RUN.log),
+#     after removing RUN where it is a run of SCENE that stopped before its first checkpoint;
+# and a finished or stopped RUN made from another scene or with other settings (other options,
+# or a config.toml that is not the scene's with them; checkpoint_every and --threads aside)
+# ends the script with a one-line message, as does anything else in the way. The options a run
+# was started with are kept in RUN.request.json; the wall-clock seconds of its tries add up in
+# RUN.seconds. A run left unfinished ends the script: exit 130 when it was stopped by a signal
+# (run the study again to resume), 1 when it failed.
+study_py=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/study.py
 evacuate_or_resume() {
-  local bin=$1 scene=$2 run=$3 kc=$4 threads=$5 label=$6 rc=0
-  [ -f "$run/summary.json" ] && return 0
-  echo "$(date +%H:%M:%S) $label k_c = $kc"
-  if [ -f "$run/checkpoint.bin" ]; then
+  local bin=$1 scene=$2 run=$3 threads=$4 label=$5 rc=0 state t0
+  shift 5
+  state=$(/usr/bin/python3 "$study_py" run-state "$run" "$scene" -- "$@") || exit 1
+  [ "$state" = done ] && return 0
+  echo "$(date +%H:%M:%S) $label: ${state/fresh/start} $*"
+  t0=$(date +%s.%N)
+  if [ "$state" = resume ]; then
     "$bin" evacuate --resume "$run" --threads "$threads" >> "$run.log" 2>&1 || rc=$?
   else
-    rm -rf "$run"
-    "$bin" evacuate --scene "$scene" --out "$run" --kc "$kc" --threads "$threads" > "$run.log" 2>&1 || rc=$?
+    rm -f "$run.seconds"
+    "$bin" evacuate --scene "$scene" --out "$run" --threads "$threads" "$@" > "$run.log" 2>&1 || rc=$?
   fi
+  awk -v t0="$t0" -v t1="$(date +%s.%N)" -v f="$run.seconds" \
+    'BEGIN { s = 0; if ((getline line < f) > 0) s = line; close(f); printf "%.3f\n", s + t1 - t0 > f }'
   [ -f "$run/summary.json" ] && return 0
-  [ "$rc" = 130 ] && { echo "$(date +%H:%M:%S) $label k_c = $kc stopped (resume: run this again)"; exit 130; }
-  echo "$(date +%H:%M:%S) $label k_c = $kc failed (exit $rc, see $run.log)"; exit 1
+  [ "$rc" = 130 ] && { echo "$(date +%H:%M:%S) $label stopped (resume: run this again)"; exit 130; }
+  echo "$(date +%H:%M:%S) $label failed (exit $rc, see $run.log)"; exit 1
 }

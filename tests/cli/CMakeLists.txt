@@ -16,6 +16,9 @@ add_test(NAME xdmf_snapshots_open_in_paraview
 add_test(NAME figures_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh ${PROJECT_SOURCE_DIR}/tools/figures.py)
 set_tests_properties(figures_cli PROPERTIES TIMEOUT 120)
+add_test(NAME tpms_runs_reads_run_directories_and_study_tables
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_runs.sh ${PROJECT_SOURCE_DIR}/tools)
+set_tests_properties(tpms_runs_reads_run_directories_and_study_tables PROPERTIES TIMEOUT 120)
 add_test(NAME tpms_dem_contact_curve_matches_spec
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/contact_curve.sh $<TARGET_FILE:tpms_dem_cli>)
 add_test(NAME tpms_dem_import_liggghts

@@ -120,6 +120,7 @@ printf 't_norm,a,b\n0,100,\n1,50,60\n2,20,30\n' > curves.csv
 is_png figs3/rc.png
 "$py" - "$fig" <<'EOF' || fail "figures.py's reading of lengths or of the at-rest summary"
 import importlib.util, sys
+sys.dont_write_bytecode = True  # no __pycache__ beside figures.py
 spec = importlib.util.spec_from_file_location("figures", sys.argv[1])
 figures = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(figures)
@@ -134,8 +135,6 @@ t, r = figures.study_curve(done)
 assert t[0] == 0 and r[0] == 100 and len(t) == 51, (len(t), r[:2])
 EOF
 
-expect_error "--curve 'x=curves.csv:c': 'curves.csv' has no t_norm or no 'c' column" retention runs/p_kc0 --curve x=curves.csv:c --out bad/r.png
-expect_error "expected LABEL=FILE.csv:COLUMN" retention runs/p_kc0 --curve curves.csv --out bad/r.png
 # Bad input. expect_error <text the one-line message must hold> <args...>; writes under bad/.
 mkdir -p bad notarun
 expect_error() {
@@ -150,6 +149,8 @@ expect_error() {
     fail "figures.py $* left: $(find bad -type f)"; rm -rf bad/*
   fi
 }
+expect_error "--curve 'x=curves.csv:c': 'curves.csv' has no t_norm or no 'c' column" retention runs/p_kc0 --curve x=curves.csv:c --out bad/r.png
+expect_error "expected LABEL=FILE.csv:COLUMN" retention runs/p_kc0 --curve curves.csv --out bad/r.png
 cp -r runs/p_kc0 broken_slice && printf '1,2,3\n' >>broken_slice/paper_times/slice_4.csv
 cp -r runs/p_kc0 broken_hist && sed -i '5s/.*/overlap_over_d,0.001,0.0015,many/' broken_hist/paper_times/histogram_2.csv
 cp -r runs/p_kc0 broken_ret && sed -i '3s/.*/0,0,0.1,oops,1/' broken_ret/retention.csv

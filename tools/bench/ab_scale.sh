@@ -8,7 +8,8 @@
 # $BUILD/bench/scale/ (run it once first).
 # Environment: BUILD (default build), STEPS (600), REPEATS (5), THREADS (1), SIZES ("44 100").
 set -euo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
 build=$(realpath -m "${BUILD:-$root/build}")
 steps=${STEPS:-600} repeats=${REPEATS:-5} threads=${THREADS:-1}
 sizes=(${SIZES:-44 100})
@@ -28,19 +29,8 @@ for r in $(seq "$repeats"); do
       rm -rf "$d"
       "$b" evacuate --scene "$build/bench/scale/schwarz_p_L$L.h5" --out "$d" --steps "$steps" --output-every "$steps" \
         --threads "$threads" --stop-at-rest false > "$d.log" 2>&1
-      echo "$k $L $(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['particle_steps_per_s'])" "$d/summary.json")" | tee -a "$work/results"
+      echo "$k $L $(/usr/bin/python3 "$here/bench_tables.py" ab-rate "$d/summary.json")" | tee -a "$work/results"
     done
   done
 done
-/usr/bin/python3 - "$work/results" "$@" <<'PY'
-import collections, statistics, sys
-runs = collections.defaultdict(list)
-for line in open(sys.argv[1]):
-    k, L, rate = line.split()
-    runs[(int(k), int(L))].append(float(rate))
-sizes = sorted({L for _, L in runs})
-for k, binary in enumerate(sys.argv[2:], start=1):
-    med = {L: statistics.median(runs[(k, L)]) for L in sizes}
-    cells = "  ".join(f"{L} d_p {med[L]:.3e} (runs {', '.join(f'{x:.3e}' for x in runs[(k, L)])})" for L in sizes)
-    print(f"{binary}: {cells}  largest_over_smallest={med[sizes[-1]] / med[sizes[0]]:.3f}")
-PY
+/usr/bin/python3 "$here/bench_tables.py" ab-medians "$work/results" "$@"

@@ -14,7 +14,8 @@
 # Environment: BUILD (default build), STEPS (default 600), REPEATS (default 3), CELLS.
 set -euo pipefail
 
-root=$(cd "$(dirname "$0")/../.." && pwd)
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
 build=$(realpath -m "${BUILD:-$root/build}")
 steps=${STEPS:-600}
 repeats=${REPEATS:-3}
@@ -43,14 +44,7 @@ run() {
   rm -rf "$d"
   /usr/bin/time -f "%M" -o "$d.rss" "$bin" evacuate --scene "$out/array_$n.h5" --out "$d" --steps "$steps" \
     --output-every "$steps" --threads "$t" --stop-at-rest false > "$d.log" 2>&1
-  /usr/bin/python3 - "$d" "$n" "$t" <<'PY' | tee -a "$results"
-import json, sys
-d, n, t = sys.argv[1:4]
-s = json.load(open(f"{d}/summary.json"))
-rss_kb = int(open(f"{d}.rss").read().split()[-1])
-spheres = s["trapped_initial"] + int(s["wall_description"].split()[0])
-print(f"tpms {n} {t} {s['particle_steps_per_s']:.4e} {rss_kb * 1024 / spheres:.0f} {s['trapped_initial']} {spheres}")
-PY
+  /usr/bin/python3 "$here/bench_tables.py" arrays-run "$d" "$n" "$t" | tee -a "$results"
 }
 for r in $(seq "$repeats"); do
   echo "repeat $r of $repeats"
@@ -60,22 +54,4 @@ for r in $(seq "$repeats"); do
   done
 done
 
-/usr/bin/python3 - "$results" "$out" "${cells[@]}" <<'PY'
-import statistics, sys, h5py
-rows = [l.split() for l in open(sys.argv[1])]
-out, cells = sys.argv[2], sys.argv[3:]
-def med(n, t, col):
-    return statistics.median(float(r[col]) for r in rows if r[1] == n and r[2] == t)
-print("\n| cells | bed spheres | trapped | wall | pack s | pack peak bytes / bed sphere | threads | mobile p-steps/s (median) | evacuate peak bytes / sphere |")
-print("|---|---|---|---|---|---|---|---|---|")
-for n in cells:
-    with h5py.File(f"{out}/array_{n}.h5") as f:
-        bed = int(f.attrs["bed_count"]); trapped = int(f.attrs["count_trapped"]); wall = int(f.attrs["count_wall"])
-    secs, kb = open(f"{out}/pack_{n}.time").read().split()[-2:]
-    for t in ("1", "2"):
-        print(f"| {int(n) ** 3} | {bed} | {trapped} | {wall} | {float(secs):.1f} | {float(kb) * 1024 / bed:.0f} | {t} | "
-              f"{med(n, t, 3):.3e} | {med(n, t, 4):.0f} |")
-a, b = cells[0], cells[-1]
-print(f"\nper_sphere_rate_{int(b) ** 3}_vs_{int(a) ** 3}={med(b, '1', 3) / med(a, '1', 3):.2f} "
-      f"memory_per_sphere_{int(b) ** 3}_vs_{int(a) ** 3}={med(b, '1', 4) / med(a, '1', 4):.2f}")
-PY
+/usr/bin/python3 "$here/bench_tables.py" arrays-table "$results" "$out" "${cells[@]}"

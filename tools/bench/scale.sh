@@ -24,7 +24,8 @@
 # "44 69 100", in d_p), LIG_PROCS (default "1 2": LIGGGHTS' MPI process counts).
 set -euo pipefail
 
-root=$(cd "$(dirname "$0")/../.." && pwd)
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
 build=$(realpath -m "${BUILD:-$root/build}")
 steps=${STEPS:-600}
 repeats=${REPEATS:-3}
@@ -64,18 +65,7 @@ run_tpms() {
   rm -rf "$d"
   /usr/bin/time -f "%M" -o "$d.rss" "$bin" evacuate --scene "$out/schwarz_p_L$L.h5" --out "$d" --steps "$steps" \
     --output-every "$steps" --threads "$t" --stop-at-rest false > "$d.log" 2>&1
-  /usr/bin/python3 - "$d" "$L" "$t" "$steps" <<'PY' | tee -a "$results"
-import json, sys
-d, L, t, steps = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
-s = json.load(open(f"{d}/summary.json"))
-rss_kb = int(open(f"{d}.rss").read().split()[-1])
-spheres = int(open(f"{d}/run_info.txt").read().split()[1]) + int(s["wall_description"].split()[0])
-# The set-up build before the first step is not a rebuild (LIGGGHTS does not count it either).
-print(f"tpms {L} {t} {s['particle_steps_per_s']:.4e} {1000 * (s['neighbour_rebuilds'] - 1) / steps:.2f} "
-      f"{rss_kb * 1024 / spheres:.0f} trapped={s['trapped_initial']} spheres={spheres} "
-      f"split_s=integration:{s['seconds_in']['integration']:.2f},rebuilds:{s['seconds_in']['neighbour_rebuilds']:.2f},"
-      f"forces:{s['seconds_in']['forces']:.2f}")
-PY
+  /usr/bin/python3 "$here/bench_tables.py" scale-tpms "$d" "$L" "$t" "$steps" | tee -a "$results"
 }
 # run_lig L NP: LIGGGHTS on NP processes; the same line with "lig" (bytes per sphere 0 for NP > 1).
 run_lig() {
@@ -83,20 +73,7 @@ run_lig() {
   local launch=(liggghts)
   [ "$np" -gt 1 ] && launch=(mpirun --allow-run-as-root -np "$np" liggghts)
   (cd "$d" && /usr/bin/time -f "%M" -o rss "${launch[@]}" -in in.evacuate > log.liggghts 2>&1)
-  /usr/bin/python3 - "$d" "$L" "$steps" "$out/schwarz_p_L$L.h5" "$np" <<'PY' | tee -a "$results"
-import re, sys, h5py
-d, L, steps, scene, np_ = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], int(sys.argv[5])
-log = open(f"{d}/log.liggghts").read()
-loop = float(re.search(r"Loop time of ([0-9.eE+-]+) on", log).group(1))
-builds = int(re.search(r"Neighbor list builds = (\d+)", log).group(1))
-with h5py.File(scene) as f:
-    role = f["particles/role"][:]
-trapped, spheres = int((role == 0).sum()), len(role)
-rss_kb = int(open(f"{d}/rss").read().split()[-1])
-print(f"lig {L} {np_} {trapped * steps / loop:.4e} {1000 * builds / steps:.2f} "
-      f"{rss_kb * 1024 / spheres if np_ == 1 else 0:.0f} "
-      f"trapped={trapped} spheres={spheres} loop_s={loop:.2f}")
-PY
+  /usr/bin/python3 "$here/bench_tables.py" scale-lig "$d" "$L" "$steps" "$out/schwarz_p_L$L.h5" "$np" | tee -a "$results"
 }
 
 for r in $(seq "$repeats"); do
@@ -110,29 +87,4 @@ for r in $(seq "$repeats"); do
   done
 done
 
-/usr/bin/python3 - "$results" "$small" "$large" <<'PY'
-import statistics, sys
-rows = [l.split() for l in open(sys.argv[1])]
-small, large = sys.argv[2], sys.argv[3]
-def med(code, L, t, col):
-    v = [float(r[col]) for r in rows if r[0] == code and r[1] == L and r[2] == t]
-    return statistics.median(v) if v else float("nan")
-print("\n| size (d_p) | spheres | trapped | code | threads | mobile p-steps/s (median) | rebuilds / 1000 steps | peak bytes / sphere |")
-print("|---|---|---|---|---|---|---|---|")
-for L in sorted({r[1] for r in rows}, key=int):
-    info = next(r for r in rows if r[1] == L)
-    trapped = info[6].split("=")[1]
-    spheres = info[7].split("=")[1]
-    for code, t in (("tpms", "1"), ("tpms", "2"), ("lig", "1"), ("lig", "2")):
-        if any(r[0] == code and r[1] == L and r[2] == t for r in rows):
-            name = "tpms_dem" if code == "tpms" else "LIGGGHTS 3.8.0" + (" (MPI)" if t != "1" else "")
-            memory = f"{med(code, L, t, 5):.0f}" if code == "tpms" or t == "1" else "–"
-            print(f"| {L} | {spheres} | {trapped} | {name} | {t} | {med(code, L, t, 3):.3e} | "
-                  f"{med(code, L, t, 4):.1f} | {memory} |")
-x = med("tpms", large, "1", 3) / med("tpms", small, "1", 3)
-y = med("tpms", large, "1", 3) / med("lig", large, "1", 3)
-print(f"\ntwo threads over one: {med('tpms', small, '2', 3) / med('tpms', small, '1', 3):.2f} at {small} d_p, "
-      f"{med('tpms', large, '2', 3) / med('tpms', large, '1', 3):.2f} at {large} d_p")
-z = med("tpms", large, "2", 3) / med("lig", large, "2", 3)
-print(f"per_thread_large_vs_small={x:.2f} large_vs_liggghts_1thread={y:.2f} large_vs_liggghts_2={z:.2f}")
-PY
+/usr/bin/python3 "$here/bench_tables.py" scale-table "$results" "$small" "$large"

@@ -1,0 +1,477 @@
+#!/usr/bin/python3
+"""tools/tpms_runs/ and tools/study.py on tiny run directories made here (config.toml,
+retention.csv, summary.json, scene files): RunDir's parsing, interpolation and one-line errors,
+each study's table command and the row it writes, and the studies' skip/resume rule.
+
+  /usr/bin/python3 tests/python/test_tpms_runs.py [TOOLS_DIR]   (default: tools/ of this checkout)
+"""
+import contextlib
+import csv
+import io
+import json
+import math
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+TOOLS = os.path.realpath(sys.argv.pop(1) if len(sys.argv) > 1 else
+                         os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree or the installed share/
+sys.path.insert(0, TOOLS)
+import study  # noqa: E402
+import tpms_runs  # noqa: E402
+from tpms_runs import RunDir, RunError  # noqa: E402
+
+# A scene's config as `tpms_dem pack` stores it (packing::to_toml: lengths in metres).
+SCENE_TOML = """[cell]
+type = "schwarz_p"
+size = "0.00135m"
+thickness = "0.00018m"
+shell = "levelset"
+cells = "1x1x1"
+
+[bed]
+diameter = "4.5e-05m"
+packing_fraction = 0.62
+seed = 1
+max_overlap = 0.0045
+kept_side = "A"
+keep_unreachable_wall = false
+
+[material]
+youngs_modulus = 2110000
+poisson_ratio = 0.3
+density = 7980
+friction = 0.5
+rolling_friction = 0
+restitution = 0.64
+cohesion_kJ_per_m3 = 0
+coulomb_cap = "repulsive"
+
+[run]
+time_step = 1e-06
+steps = 136850
+output_every = 2737
+wall = "particles"
+voxel = "1.5e-05m"
+skin = "5e-06m"
+checkpoint_every = 600
+stop_at_rest = true
+always_cohesion_kernel = false
+always_rolling_kernel = false
+list_frozen_pairs = false
+
+[protocol]
+up = "[0, 0, 1]"
+"""
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def make_run(d, t_norm, counts, summary=None, config=SCENE_TOML, scene="/nowhere/scene.h5", extra_ke=True):
+    """A run directory: retention.csv from t_norm and counts (percent of counts[0]), config.toml
+    (with its '# scene: ' line) and, given a summary, summary.json."""
+    os.makedirs(d, exist_ok=True)
+    lines = ["step,t_s,t_norm,count,retention_percent" + (",kinetic_energy_J" if extra_ke else "")]
+    for k, (t, n) in enumerate(zip(t_norm, counts)):
+        lines.append(f"{k * 100},{k * 1e-4:g},{t:g},{n},{100.0 * n / counts[0]:.6f}" + (",1e-09" if extra_ke else ""))
+    write(os.path.join(d, "retention.csv"), "\n".join(lines) + "\n")
+    if config is not None:
+        write(os.path.join(d, "config.toml"), f"# scene: {scene}\n{config}")
+    if summary is not None:
+        s = {"type": "schwarz_p", "cell_size_m": 0.00135, "cohesion_kJ_per_m3": 0, "trapped_initial": counts[0],
+             "trapped_final": counts[-1], "final_retention_percent": 100.0 * counts[-1] / counts[0],
+             "t_norm_end": t_norm[-1], "t_norm_requested_end": t_norm[-1], "stopped_at_rest": False,
+             "wall_time_s": 12.4, "particle_steps_per_s": 1.5e6, "wall": "particles"}
+        s.update(summary)
+        write(os.path.join(d, "summary.json"), json.dumps(s))
+
+
+def make_scene(path, config=SCENE_TOML, count_wall=321):
+    import h5py
+    with h5py.File(path, "w") as f:
+        f.attrs["format"] = "tpms_scene"
+        f.attrs["config_toml"] = config
+        f.attrs["count_wall"] = count_wall
+
+
+def run_study(*argv):
+    """study.main(argv) -> (status, stdout, stderr)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        status = study.main(list(argv))
+    return status, out.getvalue(), err.getvalue()
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.reader(f))
+
+
+class Scratch(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="tpms_runs_test.")
+        self.addCleanup(shutil.rmtree, self.dir)
+
+    def p(self, *parts):
+        return os.path.join(self.dir, *parts)
+
+    def assertRunError(self, needle, fn, *args, **kw):
+        with self.assertRaises(RunError) as cm:
+            fn(*args, **kw)
+        msg = str(cm.exception)
+        self.assertIn(needle, msg)
+        self.assertNotIn("\n", msg)
+        return msg
+
+
+class RunDirReading(Scratch):
+    def test_parses_config_summary_and_curve(self):
+        make_run(self.p("r"), [0, 0.5, 1.5, 2.0], [1000, 800, 400, 300], summary={"cohesion_kJ_per_m3": 35})
+        r = RunDir(self.p("r"))
+        self.assertTrue(r.finished)
+        self.assertEqual(r.config["cell"]["type"], "schwarz_p")
+        self.assertEqual(r.config["run"]["steps"], 136850)
+        self.assertEqual(r.summary["trapped_initial"], 1000)
+        self.assertEqual((r.type, r.kc, r.wall, r.array), ("schwarz_p", 35.0, "particles", "1x1x1"))
+        self.assertAlmostEqual(r.L, 1.35e-3)
+        self.assertAlmostEqual(r.d, 45e-6)
+        self.assertEqual(r.scene, "/nowhere/scene.h5")
+        self.assertEqual(r.name, "r")
+        self.assertEqual(list(r.retention.t_norm), [0, 0.5, 1.5, 2.0])
+        self.assertEqual(list(r.retention.percent), [100, 80, 40, 30])
+        self.assertEqual(list(r.retention.count), [1000, 800, 400, 300])
+        self.assertEqual(r.retention.by_step()[200], (1.5, 40.0))
+        self.assertIs(r.t_norm, r.retention.t_norm)
+        self.assertEqual(r.final_retention(), 30.0)
+        self.assertEqual(r.label(), "Schwarz-P, $k_c$ = 35 kJ/m$^3$, particles wall")
+
+    def test_interpolation(self):
+        make_run(self.p("r"), [0, 0.5, 1.5], [1000, 800, 400])
+        r = RunDir(self.p("r"))
+        self.assertFalse(r.finished)
+        self.assertIsNone(r.summary)
+        self.assertAlmostEqual(r.retention_at(1.0), 60.0)  # linear between outputs
+        self.assertAlmostEqual(r.retention_at(0.25), 90.0)
+        self.assertEqual(r.retention_at(0.5), 80.0)
+        self.assertEqual(r.retention_at(1.5), 40.0)  # the end itself
+        self.assertTrue(math.isnan(r.retention_at(1.5000001)))  # beyond the end
+        self.assertTrue(math.isnan(r.retention_at(2.0)))
+        self.assertEqual(r.retention_at(2.0, hold=True), 40.0)
+        self.assertTrue(math.isnan(r.retention_at(-0.1)))
+
+    def test_a_run_at_rest_holds_its_value(self):
+        make_run(self.p("r"), [0, 1, 2], [100, 50, 40],
+                 summary={"stopped_at_rest": True, "t_norm_requested_end": 8.25})
+        r = RunDir(self.p("r"))
+        self.assertEqual(r.rest_hold, (2.0, 8.25))
+        held = r.held_retention()
+        self.assertEqual(list(held.t_norm), [0, 1, 2, 8.25])
+        self.assertEqual(list(held.percent), [100, 50, 40, 40])
+        make_run(self.p("s"), [0, 1, 2], [100, 50, 40], summary={})
+        self.assertIsNone(RunDir(self.p("s")).rest_hold)
+        self.assertIs(RunDir(self.p("s")).held_retention().t_norm.size, 3)
+
+    def test_an_older_run_without_kinetic_energy(self):
+        make_run(self.p("r"), [0, 1], [10, 5], extra_ke=False)
+        self.assertEqual(list(RunDir(self.p("r")).retention.percent), [100, 50])
+
+    def test_cells_of_an_array(self):
+        cells = [{"cell": [i, 0, k], "trapped_initial": 100, "trapped_final": 10 * (i + 1) + 40 * k,
+                  "final_retention_percent": 0.1 * (10 * (i + 1) + 40 * k) * 10} for k in (0, 1) for i in (0, 1)]
+        make_run(self.p("a"), [0, 1], [400, 200], summary={"cells": "2x1x2", "cell_retention": cells})
+        write(self.p("a", "retention_cells.csv"),
+              "step,t_norm,cell_0_0_0,cell_1_0_0,cell_0_0_1,cell_1_0_1\n0,0,100,100,100,100\n100,1,10,20,50,60\n")
+        c = RunDir(self.p("a")).cells
+        self.assertEqual(c.index, [(0, 0, 0), (1, 0, 0), (0, 0, 1), (1, 0, 1)])
+        self.assertEqual(list(c.t_norm), [0, 1])
+        self.assertEqual(list(c.percent[1]), [10, 20, 50, 60])
+        self.assertEqual(c.layers(), [(0, 200, 30), (1, 200, 110)])
+        make_run(self.p("b"), [0, 1], [400, 200], summary={"cell_retention": cells})  # no CSV
+        c = RunDir(self.p("b")).cells
+        self.assertIsNone(c.t_norm)
+        self.assertEqual(c.index[3], (1, 0, 1))
+        make_run(self.p("c"), [0, 1], [4, 2])
+        self.assertIsNone(RunDir(self.p("c")).cells)
+
+    def test_paper_curve_and_labels(self):
+        c = tpms_runs.paper_curve("schwarz_p", 0)
+        self.assertEqual((c.t_norm[0], c.percent[0]), (0.0, 100.0))
+        self.assertGreater(len(c), 10)
+        self.assertIsNone(tpms_runs.paper_curve("schwarz_p", 1234))
+        make_run(self.p("p"), [0, 1], [4, 2], summary={})
+        make_run(self.p("g"), [0, 1], [4, 2], summary={"type": "gyroid"})
+        labels, common = tpms_runs.split_labels([RunDir(self.p("p")), RunDir(self.p("g"))])
+        self.assertEqual(labels, ["Schwarz-P", "Gyroid"])
+        self.assertEqual(common, "$k_c$ = 0 kJ/m$^3$, particles wall")
+        self.assertEqual([r.name for r in tpms_runs.find_runs(self.dir, "*", finished=True)], ["g", "p"])
+
+    def test_lengths(self):
+        self.assertAlmostEqual(tpms_runs.parse_length_m(1.35, "x"), 1.35e-3)
+        self.assertAlmostEqual(tpms_runs.parse_length_m("45um", "x"), 45e-6)
+        self.assertAlmostEqual(tpms_runs.parse_length_m("0.00135m", "x"), 1.35e-3)
+        self.assertRunError("x: 'wide' is not a length", tpms_runs.parse_length_m, "wide", "x")
+
+
+class RunDirErrors(Scratch):
+    def test_missing_and_damaged_files_name_the_path(self):
+        self.assertRunError(f"run directory '{self.p('none')}' does not exist", RunDir, self.p("none"))
+        write(self.p("file"), "x")
+        self.assertRunError("is not a run directory (not a directory)", RunDir, self.p("file"))
+        os.makedirs(self.p("empty"))
+        self.assertRunError(f"'{self.p('empty')}' is not a run directory (no retention.csv)", RunDir, self.p("empty"))
+        make_run(self.p("r"), [0, 1], [10, 5], summary={})
+        with open(self.p("r", "retention.csv")) as f:
+            good = f.read()
+        write(self.p("r", "summary.json"), '{"type": ')
+        self.assertRunError(f"'{self.p('r', 'summary.json')}' is not valid JSON", RunDir, self.p("r"))
+        write(self.p("r", "summary.json"), "[1, 2]")
+        self.assertRunError("summary.json' is not a JSON object", RunDir, self.p("r"))
+        os.unlink(self.p("r", "summary.json"))
+        write(self.p("r", "config.toml"), "[cell\n")
+        self.assertRunError(f"'{self.p('r', 'config.toml')}' is not valid TOML", RunDir, self.p("r"))
+        write(self.p("r", "config.toml"), SCENE_TOML)
+        write(self.p("r", "retention.csv"), good.replace("\n100,", "\n100,oops,", 1))
+        self.assertRunError(f"'{self.p('r', 'retention.csv')}': line 3 has 7 fields, expected 6", RunDir, self.p("r"))
+        write(self.p("r", "retention.csv"), good.replace(",5,", ",five,"))
+        self.assertRunError("retention.csv': line 3: 'five' is not a number", RunDir, self.p("r"))
+        write(self.p("r", "retention.csv"), good.splitlines()[0] + "\n")
+        self.assertRunError("retention.csv' has no rows", RunDir, self.p("r"))
+        write(self.p("r", "retention.csv"), good.replace("\n0,0,0,", "\n0,0,2,"))
+        self.assertRunError("retention.csv': t_norm decreases", RunDir, self.p("r"))
+        write(self.p("r", "retention.csv"), good)
+        write(self.p("r", "retention_cells.csv"), "step,t_norm,cell_0_0_0\n0,0,what\n")
+        r = RunDir(self.p("r"))
+        self.assertRunError("retention_cells.csv': line 2: 'what' is not a number", lambda: r.cells)
+        self.assertRunError("lacks final_retention_percent", r.final_retention)
+
+
+class StudyTables(Scratch):
+    def test_lattice_table(self):
+        out = self.p("lattices")
+        cells = [{"cell": [0, 0, k], "trapped_initial": 100, "trapped_final": f, "final_retention_percent": float(f)}
+                 for k, f in ((0, 5), (1, 60))]
+        make_run(os.path.join(out, "schwarz_p_1x1x2_kc20"), [0, 0.5, 1.5, 8.25], [200, 180, 100, 65],
+                 summary={"cells": "1x1x2", "cohesion_kJ_per_m3": 20, "cell_retention": cells, "wall_time_s": 99.6,
+                          "particle_steps_per_s": 1234567.0})
+        make_run(os.path.join(out, "unfinished_kc0"), [0, 1], [10, 5])
+        status, stdout, err = run_study("lattice-table", out)
+        self.assertEqual((status, err), (0, ""))
+        want = ["schwarz_p_1x1x2_kc20", "schwarz_p", "1x1x2", "20", "200", "70.00", "32.500", "8.250", "False",
+                "5.00/60.00", "5.00/60.00", "100", "1.235e+06"]
+        self.assertEqual(stdout, ",".join(want) + "\n")
+        rows = read_csv(os.path.join(out, "lattices.csv"))
+        self.assertEqual(rows[0], ["run", "type", "cells", "kc_kJ_per_m3", "trapped_initial", "R1_percent", "final_percent",
+                                   "t_norm_end", "stopped_at_rest", "cell_min_max_percent", "layers_bottom_up_percent",
+                                   "wall_s", "p_steps_per_s"])
+        self.assertEqual(rows[1:], [want])
+        status, _, err = run_study("lattice-table", self.p("nothing"))
+        self.assertEqual(status, 1)
+        self.assertIn("no finished run", err)
+
+    def test_part_table(self):
+        out = self.p("part")
+        t = [0, 1, 2, 3]
+        make_run(os.path.join(out, "gyroid_s1_part"), t, [300, 150, 60, 30])
+        make_run(os.path.join(out, "gyroid_s1_A"), t, [200, 100, 40, 20])
+        make_run(os.path.join(out, "gyroid_s1_B"), t, [100, 40, 20, 9])
+        status, stdout, err = run_study("part-table", out, "--types", "gyroid", "--seeds", "1")
+        self.assertEqual((status, err), (0, ""))
+        lines = stdout.splitlines()
+        self.assertEqual(lines[0], "| cell | seed | trapped: part / A + B | R(1) %: part / A + B | R(2) % | final % "
+                                   "| largest difference (points) |")
+        self.assertEqual(lines[2], "| gyroid | 1 | 300 / 300 | 50.00 / 46.67 | 20.00 / 20.00 | 10.000 / 9.667 | 3.33 |")
+
+    def test_powder_table(self):
+        out = self.p("powder")
+        make_run(os.path.join(out, "gyroid_mono30_kc0"), [0, 0.5, 1.5], [400, 300, 100],
+                 summary={"type": "gyroid", "stopped_at_rest": True, "t_norm_requested_end": 8.25, "wall_time_s": 61.7})
+        make_scene(os.path.join(out, "gyroid_mono30.h5"), count_wall=4321)
+        status, stdout, err = run_study("powder-table", out)
+        self.assertEqual((status, err), (0, ""))
+        self.assertEqual(stdout.splitlines()[2], "| gyroid | mono30 | 0 | 400 | 4321 | 50.00 | 25.00 | 25.000 | 1.50 | 62 |")
+        rows = read_csv(os.path.join(out, "powder.csv"))
+        self.assertEqual(rows[0], study.POWDER_HEADER)
+        self.assertEqual(rows[1], ["gyroid", "mono30", "0", "400", "4321", "50.0", "25.0", "25.0", "1.5", "61.7"])
+        os.unlink(os.path.join(out, "gyroid_mono30.h5"))
+        status, _, err = run_study("powder-table", out)
+        self.assertEqual(status, 1)
+        self.assertIn("gyroid_mono30.h5' does not exist", err)
+
+    def protocol_runs(self, out):
+        make_run(os.path.join(out, "up111_kc35"), [0, 1], [100, 90],
+                 summary={"cohesion_kJ_per_m3": 35, "t_norm_end": 8.25,
+                          "protocol": {"up": [0.57735, 0.57735, 0.57735], "vibration": None}})
+        write(os.path.join(out, "up111_kc35.seconds"), "123.4567\n")
+        make_run(os.path.join(out, "vib_f200_g2"), [0, 1], [100, 40],
+                 summary={"cohesion_kJ_per_m3": 35, "stopped_at_rest": True,
+                          "protocol": {"up": [0, 0, 1], "vibration": {"frequency_hz": 200, "peak_acceleration_g": 2,
+                                                                     "amplitude_m": 1.242e-5, "end_s": 0.05},
+                                       "rotation": {"rate_rpm": 150, "tilt_s_deg": [[0.1, 90]]}}})
+        write(os.path.join(out, "vib_f200_g2.seconds"), "7.5\n")
+
+    def test_protocol_table(self):
+        out = self.p("protocols")
+        self.protocol_runs(out)
+        status, stdout, err = run_study("protocol-table", out)
+        self.assertEqual((status, err), (0, ""))
+        lines = stdout.splitlines()
+        self.assertEqual(lines[1], "run=vib_f200_g2 type=schwarz_p cell_size_mm=1.35 kc_kJ_per_m3=35 up=0.0000 0.0000 1.0000 "
+                                   "frequency_hz=200 peak_acceleration_g=2 amplitude_um=12.42 vibration_end_s=0.05 "
+                                   "rotation_rpm=150 tilt_s_deg=0.1:90 particle_steps_per_s=1.5e+06 "
+                                   "final_retention_percent=40 t_norm_end=1 stopped_at_rest=True wall_s=7.5")
+        rows = read_csv(os.path.join(out, "protocols.csv"))
+        self.assertEqual(rows[0][:3], ["run", "type", "cell_size_mm"])
+        self.assertEqual(rows[1], ["up111_kc35", "schwarz_p", "1.35", "35", "0.5774 0.5774 0.5774", "0", "0", "0.0", "0",
+                                   "0", "", "1500000.0", "90.0", "8.25", "False", "123.4567"])
+
+    def test_protocol_figures(self):
+        out = self.p("protocols")
+        self.protocol_runs(out)
+        status, _, err = run_study("protocol-figures", out)
+        self.assertEqual(status, 0, err)
+        for png in ("orientation.png", "vibration_map.png"):
+            with open(os.path.join(out, png), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        os.unlink(os.path.join(out, "vib_f200_g2.seconds"))
+        status, _, err = run_study("protocol-table", out)
+        self.assertEqual(status, 1)
+        self.assertIn("vib_f200_g2.seconds", err)
+
+    def test_sdf_vs_mesh_table(self):
+        out = self.p("sdf_vs_mesh")
+        case = os.path.join(out, "gyroid_kc20")
+        make_run(os.path.join(case, "sdf"), [0, 1, 2, 3], [100, 60, 30, 20], summary={"wall_time_s": 300.4})
+        make_run(os.path.join(case, "mesh"), [0, 1, 2, 3], [100, 55, 29, 20], config=None)
+        write(os.path.join(case, "liggghts_mesh", "wall_seconds"), "1234.56\n")
+        status, stdout, err = run_study("sdf-vs-mesh-table", out)
+        self.assertEqual((status, err), (0, ""))
+        self.assertEqual(stdout.splitlines()[2], "| gyroid | 20 | 20.000 | 20.000 | 5.00 | 5.00, to 2.000 | 300 | 1235 |")
+        rows = read_csv(os.path.join(out, "sdf_vs_mesh.csv"))
+        self.assertEqual(rows[0], ["scene", "kc", "t_norm", "sdf_percent", "mesh_percent", "diff_pp"])
+        self.assertEqual(rows[2], ["gyroid", "20", "1", "60", "55", "5"])
+        self.assertEqual(len(rows), 5)
+
+    def test_vs_liggghts_table(self):
+        work = self.p("vs")
+        make_run(os.path.join(work, "particles"), [0, 1, 2], [200, 100, 50], summary={})
+        make_run(os.path.join(work, "sdf"), [0, 1, 2], [200, 110, 52], summary={"wall_time_s": 20.0})
+        write(os.path.join(work, "liggghts", "retention_liggghts.txt"), "# step count\n100 96\n200 49\n")
+        write(os.path.join(work, "liggghts", "wall_seconds"), "33.3\n")
+        status, stdout, err = run_study("vs-liggghts-table", work, "3")
+        self.assertEqual((status, err), (0, ""))
+        lines = stdout.splitlines()
+        self.assertEqual(lines[2].split(), ["1.000", "50.00", "48.00", "2.00", "55.00"])
+        self.assertEqual(lines[-1], "max_abs_diff_pp=2.000")
+        self.assertIn("LIGGGHTS 33.3 s", lines[-2])
+        status, stdout, _ = run_study("vs-liggghts-table", work, "1.5")
+        self.assertEqual(status, 1)
+
+
+class SkipResumeRule(Scratch):
+    def setUp(self):
+        super().setUp()
+        self.scene = self.p("scene.h5")
+        make_scene(self.scene)
+
+    def made(self, name, files=("summary.json",), config=SCENE_TOML, scene=None):
+        d = self.p(name)
+        os.makedirs(d)
+        write(os.path.join(d, "config.toml"), f"# scene: {scene or self.scene}\n{config}")
+        for f in files:
+            write(os.path.join(d, f), "{}")
+        return d
+
+    def state(self, run, *options):
+        return tpms_runs.run_state(run, self.scene, list(options))
+
+    def test_fresh_done_resume(self):
+        run = self.p("new")
+        self.assertEqual(self.state(run, "--kc", "35", "--up", "[111]", "--threads", "2"), "fresh")
+        with open(run + ".request.json") as f:
+            req = json.load(f)
+        self.assertEqual(req["options"], [["--kc", "35"], ["--up", "[111]"]])  # --threads changes no result
+        self.assertEqual(req["scene"], self.scene)
+        kc35 = SCENE_TOML.replace("cohesion_kJ_per_m3 = 0", "cohesion_kJ_per_m3 = 35").replace(
+            'up = "[0, 0, 1]"', 'up = "[0.57735026918962573, 0.57735026918962573, 0.57735026918962573]"')
+        d = self.made("new", config=kc35)
+        self.assertEqual(self.state(d, "--kc", "35", "--up", "[111]", "--threads", "1"), "done")
+        self.assertEqual(self.state(d, "--up", "[111]", "--kc", "35.0"), "done")
+        os.unlink(os.path.join(d, "summary.json"))
+        write(os.path.join(d, "checkpoint.bin"), "")
+        self.assertEqual(self.state(d, "--kc", "35", "--up", "[111]"), "resume")
+        # The rule refuses what this study would not make.
+        self.assertRunError("material.cohesion_kJ_per_m3 is 35, this study asks for 20", self.state, d, "--kc", "20",
+                            "--up", "[111]")
+        self.assertRunError("was started with --kc 35 --up [111], this study asks for --kc 35 --up [011]",
+                            self.state, d, "--kc", "35", "--up", "[011]")
+
+    def test_settings_compared_with_the_scene(self):
+        d = self.made("r", config=SCENE_TOML.replace("checkpoint_every = 600", "checkpoint_every = 60"))
+        self.assertEqual(self.state(d), "done")  # checkpoint_every aside
+        d = self.made("seed", config=SCENE_TOML.replace("seed = 1", "seed = 2"))
+        self.assertRunError("bed.seed is 2, the scene's (and this study's) is 1", self.state, d)
+        d = self.made("other", scene="/elsewhere/scene.h5")
+        self.assertRunError("was made from the scene '/elsewhere/scene.h5'", self.state, d)
+        d = self.made("steps", config=SCENE_TOML.replace("steps = 136850", "steps = 1000"))
+        self.assertRunError("run.steps is 1000, the scene's", self.state, d)
+        self.assertEqual(self.state(d, "--steps", "1000"), "done")
+        self.assertRunError("run.steps is 1000, this study asks for 2000", self.state, d, "--steps", "2000")
+        d = self.made("sdf", config=SCENE_TOML.replace('wall = "particles"', 'wall = "sdf"').replace(
+            'skin = "5e-06m"', 'skin = "1e-05m"').replace("stop_at_rest = true", "stop_at_rest = false"))
+        self.assertEqual(self.state(d, "--wall", "sdf", "--stop-at-rest", "false", "--set", "run.skin=10um"), "done")
+        self.assertRunError("run.skin is '1e-05m', this study asks for '5um'", self.state, d, "--wall", "sdf",
+                            "--stop-at-rest", "false", "--set", "run.skin=5um")
+        self.assertRunError("run.stop_at_rest is False, this study asks for True", self.state, d, "--wall", "sdf",
+                            "--stop-at-rest", "true", "--set", "run.skin=10um")
+        # The whole config from a file: the file's bytes are the request.
+        cfg = self.p("run.toml")
+        write(cfg, SCENE_TOML)
+        self.assertEqual(self.state(self.p("c"), "--config", cfg), "fresh")
+        d = self.made("c")
+        self.assertEqual(self.state(d, "--config", cfg), "done")
+        write(cfg, SCENE_TOML.replace("friction = 0.5", "friction = 0.4"))
+        self.assertRunError(f"was started with another '{cfg}'", self.state, d, "--config", cfg)
+
+    def test_what_is_in_the_way(self):
+        dead = self.made("dead", files=())  # a run of this scene that never reached a checkpoint
+        write(os.path.join(dead, "retention.csv"), "x")
+        self.assertEqual(self.state(dead), "fresh")
+        self.assertFalse(os.path.exists(dead))
+        os.makedirs(self.p("empty"))
+        self.assertEqual(self.state(self.p("empty")), "fresh")
+        os.makedirs(self.p("stuff"))
+        write(self.p("stuff", "notes.txt"), "mine")
+        self.assertRunError("is in the way", self.state, self.p("stuff"))
+        self.assertTrue(os.path.exists(self.p("stuff", "notes.txt")))
+        other = self.made("other", files=(), scene="/elsewhere/s.h5")
+        self.assertRunError("never reached a checkpoint", self.state, other)
+        self.assertTrue(os.path.isdir(other))
+        d = self.made("noconfig")
+        os.unlink(os.path.join(d, "config.toml"))
+        self.assertRunError("no config.toml", self.state, d)
+
+    def test_the_command(self):
+        status, stdout, err = run_study("run-state", self.p("x"), self.scene, "--", "--kc", "0")
+        self.assertEqual((status, stdout, err), (0, "fresh\n", ""))
+        d = self.made("y", config=SCENE_TOML.replace("seed = 1", "seed = 3"))
+        status, stdout, err = run_study("run-state", d, self.scene, "--", "--kc", "0")
+        self.assertEqual((status, stdout), (1, ""))
+        self.assertEqual(err.count("\n"), 1)
+        self.assertTrue(err.startswith("study.py: error: '"), err)
+        status, _, err = run_study("run-state", self.p("z"), self.p("nothere.h5"), "--")
+        self.assertEqual(status, 0)  # fresh: the scene is evacuate's to read
+        d = self.made("w", scene=self.p("nothere.h5"))
+        status, _, err = run_study("run-state", d, self.p("nothere.h5"), "--")
+        self.assertEqual(status, 1)
+        self.assertIn("nothere.h5' does not exist", err)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=1)

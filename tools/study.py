@@ -1,0 +1,395 @@
+#!/usr/bin/python3
+"""The study scripts' Python: the tables and figures they write from their run directories,
+and the skip/resume rule they share (tpms_runs.run_state, the rule of `tpms_dem sweep`).
+
+  study.py run-state RUN SCENE [-- EVACUATE_OPTIONS...]   prints done, resume or fresh
+  study.py lattice-table OUT        lattice_study.sh: OUT/lattices.csv, its rows on stdout
+  study.py part-table OUT --types T... --seeds S...   part_study.sh: a markdown table
+  study.py powder-table OUT         powder_study.sh: a markdown table, OUT/powder.csv
+  study.py protocol-table OUT       protocol_study.sh: OUT/protocols.csv, its rows on stdout
+  study.py protocol-figures OUT     protocol_study.sh: orientation, rotation, vibration maps
+  study.py sdf-vs-mesh-table OUT    sdf_vs_mesh_study.sh: a markdown table, OUT/sdf_vs_mesh.csv
+  study.py vs-liggghts-table WORK [MAX_PP]   vs_liggghts_evacuation.sh: the curves side by
+                                    side; exit status 1 when particles and LIGGGHTS differ by
+                                    MAX_PP points or more (default 3)
+
+A bad or missing input gives a one-line error naming the path and exit status 1.
+"""
+
+import argparse
+import csv
+import os
+import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree or the installed share/
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from tpms_runs import RunDir, RunError, find_runs, read_number_file, run_state, scene_attribute  # noqa: E402
+
+PROG = "study.py"
+TOOLS = os.path.dirname(os.path.realpath(__file__))
+
+
+def write_csv(path, header, rows):
+    """Rows (lists) under a header, written atomically (a temporary file renamed into place)."""
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+    os.replace(tmp, path)
+
+
+def need(runs, what, out):
+    if not runs:
+        raise RunError(f"no finished run ({what}) in '{out}'")
+    return runs
+
+
+# ----------------------------------------------------------------------------- run-state
+
+
+def cmd_run_state(a):
+    options = a.options[1:] if a.options[:1] == ["--"] else a.options
+    print(run_state(a.run, a.scene, options))
+
+
+# ----------------------------------------------------------------------------- lattice_study.sh
+
+
+def lattice_rows(out):
+    """One row per finished run OUT/*_kc*: final retention, R(1), wall time, the final
+    retention of the least and most retaining cell and of each layer of cells (bottom up)."""
+    rows = []
+    for run in need(find_runs(out, "*_kc*", finished=True), "*_kc*/summary.json", out):
+        s = run.summary
+        r1 = run.retention_at(1.0)
+        cells = run.cells
+        if cells is None or cells.final is None:
+            raise RunError(f"'{run.summary_json}' has no cell_retention")
+        finals = [c["final_retention_percent"] for c in cells.final]
+        rows.append({"run": run.name, "type": s["type"], "cells": s["cells"],
+                     "kc_kJ_per_m3": s["cohesion_kJ_per_m3"], "trapped_initial": s["trapped_initial"],
+                     "R1_percent": f"{r1:.2f}", "final_percent": f"{s['final_retention_percent']:.3f}",
+                     "t_norm_end": f"{s['t_norm_end']:.3f}", "stopped_at_rest": s["stopped_at_rest"],
+                     "cell_min_max_percent": f"{min(finals):.2f}/{max(finals):.2f}",
+                     "layers_bottom_up_percent": "/".join(f"{100 * b / a:.2f}" for _, a, b in cells.layers()),
+                     "wall_s": f"{s['wall_time_s']:.0f}", "p_steps_per_s": f"{s['particle_steps_per_s']:.3e}"})
+    return rows
+
+
+def cmd_lattice_table(a):
+    rows = lattice_rows(a.out)
+    write_csv(os.path.join(a.out, "lattices.csv"), list(rows[0].keys()), [list(r.values()) for r in rows])
+    for r in rows:
+        print(",".join(str(v) for v in r.values()))
+
+
+# ----------------------------------------------------------------------------- part_study.sh
+
+
+def part_lines(out, types, seeds):
+    """The markdown table of part_study.sh: each TYPE_sSEED_part against _A and _B together."""
+    def curve(name):
+        c = RunDir(os.path.join(out, name)).retention
+        return [(float(t), int(n)) for t, n in zip(c.t_norm, c.count)]
+
+    def at(c, t):  # the output nearest to t
+        return min(c, key=lambda p: abs(p[0] - t))[1]
+
+    lines = ["| cell | seed | trapped: part / A + B | R(1) %: part / A + B | R(2) % | final % | largest difference (points) |",
+             "|---|---|---|---|---|---|---|"]
+    for t in types:
+        for s in seeds:
+            p, a, b = (curve(f"{t}_s{s}_{k}") for k in ("part", "A", "B"))
+            n = min(len(p), len(a), len(b))
+            both = [(a[i][0], a[i][1] + b[i][1]) for i in range(n)]
+
+            def pct(c, i):
+                return 100.0 * c[i][1] / c[0][1]
+
+            def r(c, x):
+                return 100.0 * at(c, x) / c[0][1]
+
+            worst = max(abs(pct(p, i) - pct(both, i)) for i in range(n))
+            lines.append(f"| {t} | {s} | {p[0][1]} / {both[0][1]} | {r(p, 1):.2f} / {r(both, 1):.2f} "
+                         f"| {r(p, 2):.2f} / {r(both, 2):.2f} "
+                         f"| {pct(p, len(p) - 1):.3f} / {100.0 * (a[-1][1] + b[-1][1]) / both[0][1]:.3f} | {worst:.2f} |")
+    return lines
+
+
+def cmd_part_table(a):
+    print("\n".join(part_lines(a.out, a.types, a.seeds)))
+
+
+# ----------------------------------------------------------------------------- powder_study.sh
+
+POWDER_HEADER = ["cell", "bed", "kc", "trapped", "wall", "R1_percent", "R2_percent", "final_percent", "end_t_norm",
+                 "wall_time_s"]
+
+
+def powder_rows(out):
+    """One row per finished run OUT/CELL_BED_kcK (a run at rest holds its value)."""
+    rows = []
+    for run in need(find_runs(out, "*_kc*", finished=True), "*_kc*/summary.json", out):
+        s = run.summary
+        t, p = run.retention.t_norm, run.retention.percent
+        scene, kc = run.name.rsplit("_kc", 1)
+        cell, bed = scene.rsplit("_", 1)
+        wall = int(scene_attribute(os.path.join(out, f"{scene}.h5"), "count_wall"))
+        rows.append([cell, bed, kc, s["trapped_initial"], wall, run.retention_at(1.0, hold=True),
+                     run.retention_at(2.0, hold=True), float(p[-1]), float(t[-1]), s["wall_time_s"]])
+    return rows
+
+
+def cmd_powder_table(a):
+    rows = powder_rows(a.out)
+    print("| cell | bed | k_c | trapped | wall | R(1) % | R(2) % | final % | ended at t* | wall time s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for row in rows:
+        print(f"| {row[0]} | {row[1]} | {row[2]} | {row[3]} | {row[4]} | {row[5]:.2f} | {row[6]:.2f} | {row[7]:.3f} "
+              f"| {row[8]:.2f} | {row[9]:.0f} |")
+    write_csv(os.path.join(a.out, "powder.csv"), POWDER_HEADER, rows)
+
+
+# ----------------------------------------------------------------------------- protocol_study.sh
+
+
+def protocol_rows(out):
+    """One row per finished run in OUT (in name order): its cell, k_c, protocol, speed, final
+    retention and wall time (OUT/RUN.seconds)."""
+    rows = []
+    for run in need(sorted(find_runs(out, "*", finished=True), key=lambda r: r.name), "*/summary.json", out):
+        s = run.summary
+        p = s["protocol"]
+        v = p["vibration"] or {}
+        r = p.get("rotation") or {}
+        rows.append({"run": run.name, "type": s["type"], "cell_size_mm": 1e3 * s["cell_size_m"],
+                     "kc_kJ_per_m3": s["cohesion_kJ_per_m3"], "up": " ".join(f"{x:.4f}" for x in p["up"]),
+                     "frequency_hz": v.get("frequency_hz", 0), "peak_acceleration_g": v.get("peak_acceleration_g", 0),
+                     "amplitude_um": 1e6 * v.get("amplitude_m", 0), "vibration_end_s": v.get("end_s", 0),
+                     "rotation_rpm": r.get("rate_rpm", 0),
+                     "tilt_s_deg": " ".join(f"{t:g}:{a:g}" for t, a in r.get("tilt_s_deg", [])),
+                     "particle_steps_per_s": s["particle_steps_per_s"],
+                     "final_retention_percent": s["final_retention_percent"], "t_norm_end": s["t_norm_end"],
+                     "stopped_at_rest": s["stopped_at_rest"],
+                     "wall_s": read_number_file(os.path.join(out, run.name + ".seconds"))})
+    return rows
+
+
+def cmd_protocol_table(a):
+    rows = protocol_rows(a.out)
+    write_csv(os.path.join(a.out, "protocols.csv"), list(rows[0]), [list(r.values()) for r in rows])
+    for r in rows:
+        print(" ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in r.items()))
+
+
+def cmd_protocol_figures(a):
+    import figures
+    out = a.out
+    rows = protocol_rows(out)
+
+    def curves(prefix, figure):
+        runs = [os.path.join(out, r["run"]) for r in rows if r["run"].startswith(prefix)]
+        if runs and figures.main(["retention", *runs, "--labels", *[os.path.basename(o) for o in runs],
+                                  "--out", os.path.join(out, figure)]) != 0:
+            raise RunError(f"figures.py could not draw '{os.path.join(out, figure)}'")
+
+    curves("up", "orientation.png")
+    curves("rot", "rotation.png")
+    curves("g50_up", "orientation_gyroid_L50.png")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    # The vibration maps, one panel per jammed cell: final retention over acceleration x frequency
+    # (a blank square: a point not run).
+    maps = [("vib_", "Schwarz-P, 30 $d_p$"), ("p50_vib_", "Schwarz-P, 50 $d_p$"), ("g50_vib_", "Gyroid, 50 $d_p$")]
+    vib_all = [r for r in rows if any(r["run"].startswith(m) for m, _ in maps)]
+    fs = sorted({r["frequency_hz"] for r in vib_all})
+    gs = sorted({r["peak_acceleration_g"] for r in vib_all})
+    fig, axes = plt.subplots(1, len(maps), figsize=(5 * len(maps), 4), squeeze=False)
+    for ax, (prefix, title) in zip(axes[0], maps):
+        vib = [r for r in rows if r["run"].startswith(prefix)]
+        grid = [[next((r["final_retention_percent"] for r in vib
+                       if r["frequency_hz"] == f and abs(r["peak_acceleration_g"] - g) < 1e-9), float("nan"))
+                 for g in gs] for f in fs]
+        im = ax.imshow(grid, origin="lower", cmap="viridis_r", vmin=0, vmax=100, aspect="auto")
+        for i, f in enumerate(fs):
+            for j, g in enumerate(gs):
+                if grid[i][j] == grid[i][j]:
+                    ax.text(j, i, f"{grid[i][j]:.1f}", ha="center", va="center", color="w" if grid[i][j] > 50 else "k")
+        ax.set_xticks(range(len(gs)), [f"{g:g}" for g in gs])
+        ax.set_yticks(range(len(fs)), [f"{f:g}" for f in fs])
+        ax.set_xlabel("peak acceleration (g)")
+        if ax is axes[0][0]:
+            ax.set_ylabel("frequency (Hz)")
+        ax.set_title(f"{title}, $k_c$ = 35 kJ/m$^3$")
+    fig.colorbar(im, ax=axes[0].tolist(), label="final retention (%)")
+    fig.savefig(os.path.join(out, "vibration_map.png"), dpi=120, bbox_inches="tight")
+
+
+# ----------------------------------------------------------------------------- sdf_vs_mesh_study.sh
+
+
+def sdf_vs_mesh(out):
+    """(markdown lines, CSV rows) of the cases OUT/SCENE_kcK: sdf/ (tpms_dem) against mesh/
+    (LIGGGHTS on the mesh wall, read back), at the outputs both have."""
+    import glob
+    lines = ["| scene | k_c | final, SDF % | final, mesh % | max diff (pp) | max diff while draining (pp), to t* "
+             "| tpms_dem s | LIGGGHTS s |",
+             "|---|---|---|---|---|---|---|---|"]
+    rows = []
+    cases = sorted(glob.glob(os.path.join(glob.escape(out), "*_kc*", "")))
+    if not cases:
+        raise RunError(f"no case (*_kc*/) in '{out}'")
+    for case in cases:
+        sdf_run = RunDir(os.path.join(case, "sdf"))
+        sdf, mesh = sdf_run.retention.by_step(), RunDir(os.path.join(case, "mesh")).retention.by_step()
+        steps = sorted(set(sdf) & set(mesh))
+        if not steps:
+            raise RunError(f"'{case}': sdf/ and mesh/ share no output step")
+        name = os.path.basename(case.rstrip("/"))
+        scene, kc = name.rsplit("_kc", 1)
+        final_s, final_m = sdf[steps[-1]][1], mesh[steps[-1]][1]
+        # Draining freely: before the slower curve comes within 1 pp of its final value.
+        free = [s for s in steps if max(sdf[s][1] - final_s, mesh[s][1] - final_m) > 1.0]
+        worst = max(abs(sdf[s][1] - mesh[s][1]) for s in steps)
+        worst_free = max((abs(sdf[s][1] - mesh[s][1]) for s in free), default=0.0)
+        t_free = sdf[free[-1]][0] if free else 0.0
+        for s in steps:
+            rows.append([scene, kc, sdf[s][0], sdf[s][1], mesh[s][1], sdf[s][1] - mesh[s][1]])
+        if not sdf_run.finished:
+            raise RunError(f"'{sdf_run.path}' has no summary.json (run not finished)")
+        t_ours = sdf_run.summary["wall_time_s"]
+        t_lig = read_number_file(os.path.join(case, "liggghts_mesh", "wall_seconds"))
+        lines.append(f"| {scene} | {kc} | {final_s:.3f} | {final_m:.3f} | {worst:.2f} | {worst_free:.2f}, to {t_free:.3f} "
+                     f"| {t_ours:.0f} | {t_lig:.0f} |")
+    return lines, [r[:2] + [f"{x:.6g}" for x in r[2:]] for r in rows]
+
+
+def cmd_sdf_vs_mesh_table(a):
+    lines, rows = sdf_vs_mesh(a.out)
+    print("\n".join(lines))
+    write_csv(os.path.join(a.out, "sdf_vs_mesh.csv"), ["scene", "kc", "t_norm", "sdf_percent", "mesh_percent", "diff_pp"],
+              rows)
+
+
+# ----------------------------------------------------------------------------- vs_liggghts_evacuation.sh
+
+
+def liggghts_counts(path, n0):
+    """retention_liggghts.txt ('step count' lines, # comments) as {step: percent of n0}."""
+    out = {0: 100.0}
+    try:
+        with open(path, "r", encoding="utf-8") as f:
+            lines = f.read().splitlines()
+    except OSError as e:
+        raise RunError(f"cannot read '{path}': {e.strerror}") from None
+    for n, line in enumerate(lines, start=1):
+        if line.startswith("#") or not line.strip():
+            continue
+        try:
+            step, count = line.split()
+            out[int(step)] = 100.0 * int(count) / n0
+        except ValueError:
+            raise RunError(f"'{path}': line {n} is not 'step count'") from None
+    return out
+
+
+def vs_liggghts(work, max_pp):
+    """(lines, exit status) of vs_liggghts_evacuation.sh: WORK/particles, sdf (if run), and
+    LIGGGHTS' liggghts (and liggghts_mesh) side by side at every output."""
+    have_sdf = os.path.isdir(f"{work}/sdf")
+    have_mesh = os.path.isdir(f"{work}/liggghts_mesh")
+    particles = RunDir(f"{work}/particles")
+    sdf_run = RunDir(f"{work}/sdf") if have_sdf else None
+    ours = particles.retention.by_step()
+    sdf = sdf_run.retention.by_step() if have_sdf else {}
+    for r in (particles, sdf_run):
+        if r is not None and not r.finished:
+            raise RunError(f"'{r.path}' has no summary.json (run not finished)")
+    n0 = int(particles.summary["trapped_initial"])
+    lig = liggghts_counts(f"{work}/liggghts/retention_liggghts.txt", n0)
+    mesh = liggghts_counts(f"{work}/liggghts_mesh/retention_liggghts.txt", n0) if have_mesh else {}
+    nan = float("nan")
+    lines = [f"{'t/sqrt(2L/g)':>12} {'tpms_dem particles %':>21} {'LIGGGHTS %':>11} {'diff (pp)':>10} {'tpms_dem sdf %':>15}"
+             + (f" {'LIGGGHTS mesh %':>16} {'diff (pp)':>10}" if have_mesh else "")]
+    worst = worst_mesh = 0.0
+    for step in sorted(ours):
+        t, p = ours[step]
+        li = lig.get(step)
+        s = sdf.get(step, (t, nan))[1]
+        d = p - li if li is not None else nan
+        worst = max(worst, abs(d)) if li is not None else worst
+        line = f"{t:12.3f} {p:21.2f} {li if li is not None else nan:11.2f} {d:10.2f} {s:15.2f}"
+        if have_mesh:
+            m = mesh.get(step)
+            dm = s - m if m is not None else nan
+            worst_mesh = max(worst_mesh, abs(dm)) if m is not None else worst_mesh
+            line += f" {m if m is not None else nan:16.2f} {dm:10.2f}"
+        lines.append(line)
+    times = {"particles": particles.summary}
+    if have_sdf:
+        times["sdf"] = sdf_run.summary
+    lig_wall = read_number_file(f"{work}/liggghts/wall_seconds")
+    lig_wall_mesh = read_number_file(f"{work}/liggghts_mesh/wall_seconds") if have_mesh else None
+    lines.append("wall time: " + ", ".join(f"tpms_dem {k} {v['wall_time_s']:.1f} s ({v['particle_steps_per_s']:.3g} "
+                                           "particle-steps/s)" for k, v in times.items())
+                 + f", LIGGGHTS {lig_wall:.1f} s" + (f", LIGGGHTS mesh {lig_wall_mesh:.1f} s" if have_mesh else ""))
+    lines.append(f"max_abs_diff_pp={worst:.3f}" + (f" sdf_vs_mesh_max_abs_diff_pp={worst_mesh:.3f}" if have_mesh else ""))
+    return lines, 0 if worst < max_pp else 1
+
+
+def cmd_vs_liggghts_table(a):
+    lines, status = vs_liggghts(a.work, a.max_pp)
+    print("\n".join(lines))
+    return status
+
+
+# ----------------------------------------------------------------------------- main
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="command", required=True)
+
+    s = sub.add_parser("run-state", help="done, resume or fresh: the studies' skip/resume rule (tpms_runs.run_state)")
+    s.add_argument("run", metavar="RUN")
+    s.add_argument("scene", metavar="SCENE")
+    s.add_argument("options", nargs=argparse.REMAINDER, metavar="-- EVACUATE_OPTIONS")
+    s.set_defaults(func=cmd_run_state)
+
+    def out_command(name, help, func):
+        s = sub.add_parser(name, help=help)
+        s.add_argument("out", metavar="OUT")
+        s.set_defaults(func=func)
+        return s
+
+    out_command("lattice-table", "lattice_study.sh: OUT/lattices.csv", cmd_lattice_table)
+    s = out_command("part-table", "part_study.sh: the part against the built-in cell's two sides", cmd_part_table)
+    s.add_argument("--types", nargs="+", required=True)
+    s.add_argument("--seeds", nargs="+", required=True)
+    out_command("powder-table", "powder_study.sh: OUT/powder.csv and a markdown table", cmd_powder_table)
+    out_command("protocol-table", "protocol_study.sh: OUT/protocols.csv", cmd_protocol_table)
+    out_command("protocol-figures", "protocol_study.sh: orientation, rotation and vibration-map figures",
+                cmd_protocol_figures)
+    out_command("sdf-vs-mesh-table", "sdf_vs_mesh_study.sh: OUT/sdf_vs_mesh.csv and a markdown table",
+                cmd_sdf_vs_mesh_table)
+    s = sub.add_parser("vs-liggghts-table", help="vs_liggghts_evacuation.sh: the curves side by side")
+    s.add_argument("work", metavar="WORK")
+    s.add_argument("max_pp", metavar="MAX_PP", type=float, nargs="?", default=3.0)
+    s.set_defaults(func=cmd_vs_liggghts_table)
+
+    a = p.parse_args(argv)
+    try:
+        return a.func(a) or 0
+    except RunError as e:
+        print(f"{PROG}: error: {e}", file=sys.stderr)
+        return 1
+    except OSError as e:
+        where = f" '{e.filename}'" if e.filename else ""
+        print(f"{PROG}: error:{where} {e.strerror or e}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
