@@ -28,6 +28,7 @@ sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 from tpms_runs import (PAPER_TIMES, T_LABEL, TYPE_NAMES, Histograms, PaperTime, RunDir,  # noqa: E402,F401
                        RunError, Slice, load_runs, parse_header_comment, parse_length_m, read_csv_table,
                        read_curve, run_names, split_labels, study_curve)
+from tpms_runs import run_command  # noqa: E402
 from figures_parts.cells import fig_cells  # noqa: E402
 from figures_parts.common import PROG, FigError, save, warn  # noqa: E402
 from figures_parts.final import fig_chart, fig_final  # noqa: E402
@@ -176,16 +177,7 @@ def main(argv=None):
     s.set_defaults(func=cmd_all)
 
     a = p.parse_args(argv)
-    try:
-        a.func(a)
-    except FigError as e:
-        print(f"{PROG}: error: {e}", file=sys.stderr)
-        return 1
-    except OSError as e:
-        where = f" '{e.filename}'" if e.filename else ""
-        print(f"{PROG}: error:{where} {e.strerror or e}", file=sys.stderr)
-        return 1
-    return 0
+    return run_command(PROG, lambda: a.func(a) and 0, FigError)
 
 
 if __name__ == "__main__":

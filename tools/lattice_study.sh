@@ -14,12 +14,9 @@
 # build/tools/tpms_dem).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=${BIN:-$root/build/tools/tpms_dem}
-out=$(realpath -m "${OUT:-$root/out/lattices}")
-threads=${THREADS:-2}
-[ -x "$bin" ] || { echo "lattice_study.sh: no $bin (tools/build.sh first)" >&2; exit 1; }
 source "$root/tools/study_run.sh"
-mkdir -p "$out"
+study_paths lattices
+threads=${THREADS:-2}
 for n in ${CELLS:-1 2 3}; do
   for type in ${TYPES:-schwarz_p gyroid}; do
     name=${type}_${n}x${n}x${n}

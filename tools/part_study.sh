@@ -13,13 +13,11 @@
 # gyroid"), SEEDS (default "1 2 3"), BIN / MESH (default build/tools/tpms_dem, tpms_mesh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=${BIN:-$root/build/tools/tpms_dem}
-mesh=${MESH:-$root/build/tools/tpms_mesh}
-out=$(realpath -m "${OUT:-$root/out/part}")
-threads=${THREADS:-2}
-for b in "$bin" "$mesh"; do [ -x "$b" ] || { echo "part_study.sh: no $b (tools/build.sh first)" >&2; exit 1; }; done
 source "$root/tools/study_run.sh"
-mkdir -p "$out"
+study_paths part
+mesh=${MESH:-$root/build/tools/tpms_mesh}
+threads=${THREADS:-2}
+[ -x "$mesh" ] || { echo "part_study.sh: no $mesh (tools/build.sh first)" >&2; exit 1; }
 for type in ${TYPES:-schwarz_p gyroid}; do
   [ -f "$out/$type.stl" ] || "$mesh" build --type "$type" --cell-size 1.35mm --thickness 180um --out "$out/$type.stl" \
     > "$out/$type.mesh.log"

@@ -14,12 +14,9 @@
 # gyroid"), KCS (default "0"), BIN (the tpms_dem to run, default build/tools/tpms_dem).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=${BIN:-$root/build/tools/tpms_dem}
-out=$(realpath -m "${OUT:-$root/out/powder}")
-threads=${THREADS:-1}
-[ -x "$bin" ] || { echo "powder_study.sh: no $bin (tools/build.sh first)" >&2; exit 1; }
 source "$root/tools/study_run.sh"
-mkdir -p "$out"
+study_paths powder
+threads=${THREADS:-1}
 for type in ${TYPES:-schwarz_p gyroid}; do
   for bed in mono45 mono30 powder; do
     name=${type}_$bed

@@ -27,14 +27,11 @@
 # (the tpms_dem to run, default build/tools/tpms_dem).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=${BIN:-$root/build/tools/tpms_dem}
-out=$(realpath -m "${OUT:-$root/out/protocols}")
+source "$root/tools/study_run.sh"
+study_paths protocols
 threads=${THREADS:-2}
 vib_stop=${VIB_STOP:-0.05}
 rot_steps=${ROT_STEPS:-400000}
-[ -x "$bin" ] || { echo "protocol_study.sh: no $bin (tools/build.sh first)" >&2; exit 1; }
-source "$root/tools/study_run.sh"
-mkdir -p "$out"
 # packed NAME CONFIG: the scene $out/NAME.h5 of data/scenes/CONFIG.toml, packed once.
 packed() {
   [ -f "$out/$1.h5" ] || { "$bin" pack --config "$root/data/scenes/$2.toml" --out "$out/$1.tmp.h5" > "$out/pack_$1.log" &&

@@ -19,13 +19,10 @@
 # default build/tools/tpms_dem).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=${BIN:-$root/build/tools/tpms_dem}
-out=$(realpath -m "${OUT:-$root/out/sdf_vs_mesh}")
-np=${NP:-1}
-[ -x "$bin" ] || { echo "sdf_vs_mesh_study.sh: no $bin (tools/build.sh first)" >&2; exit 1; }
-command -v liggghts >/dev/null || { echo "sdf_vs_mesh_study.sh: liggghts not found (apt-get install liggghts)" >&2; exit 1; }
 source "$root/tools/study_run.sh"
-mkdir -p "$out"
+study_paths sdf_vs_mesh
+np=${NP:-1}
+command -v liggghts >/dev/null || { echo "sdf_vs_mesh_study.sh: liggghts not found (apt-get install liggghts)" >&2; exit 1; }
 for type in ${SCENES:-schwarz_p gyroid}; do
   scene=$out/$type.h5
   if [ ! -f "$scene" ]; then

@@ -23,7 +23,7 @@ import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree or the installed share/
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from tpms_runs import RunDir, RunError, find_runs, read_number_file, run_state, scene_attribute  # noqa: E402
+from tpms_runs import RunDir, RunError, find_runs, read_number_file, run_command, run_state, scene_attribute  # noqa: E402
 
 PROG = "study.py"
 TOOLS = os.path.dirname(os.path.realpath(__file__))
@@ -380,15 +380,7 @@ def main(argv=None):
     s.set_defaults(func=cmd_vs_liggghts_table)
 
     a = p.parse_args(argv)
-    try:
-        return a.func(a) or 0
-    except RunError as e:
-        print(f"{PROG}: error: {e}", file=sys.stderr)
-        return 1
-    except OSError as e:
-        where = f" '{e.filename}'" if e.filename else ""
-        print(f"{PROG}: error:{where} {e.strerror or e}", file=sys.stderr)
-        return 1
+    return run_command(PROG, lambda: a.func(a), RunError)
 
 
 if __name__ == "__main__":

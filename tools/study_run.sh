@@ -1,5 +1,7 @@
 # Sourced by the study scripts (lattice_study.sh, part_study.sh, powder_study.sh,
-# protocol_study.sh, sdf_vs_mesh_study.sh).
+# protocol_study.sh, sdf_vs_mesh_study.sh), with $root the checkout.
+# study_paths NAME: sets bin (BIN, default build/tools/tpms_dem, which must be there) and out
+# (OUT, default out/NAME, made) for the study.
 # evacuate_or_resume BIN SCENE RUN THREADS LABEL [EVACUATE_OPTIONS...]: one run of the study,
 # by the rule of `tpms_dem sweep` (tools/study.py run-state, tpms_runs.run_state):
 #   - RUN has summary.json: finished, nothing to do;
@@ -31,4 +33,11 @@ evacuate_or_resume() {
   [ -f "$run/summary.json" ] && return 0
   [ "$rc" = 130 ] && { echo "$(date +%H:%M:%S) $label stopped (resume: run this again)"; exit 130; }
   echo "$(date +%H:%M:%S) $label failed (exit $rc, see $run.log)"; exit 1
+}
+
+study_paths() {
+  bin=${BIN:-$root/build/tools/tpms_dem}
+  out=$(realpath -m "${OUT:-$root/out/$1}")
+  [ -x "$bin" ] || { echo "$(basename "$0"): no $bin (tools/build.sh first)" >&2; exit 1; }
+  mkdir -p "$out"
 }

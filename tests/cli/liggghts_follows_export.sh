@@ -4,11 +4,7 @@
 # for 1000 steps, ends where `tpms_dem evacuate` ends (every sphere within 1e-6 d_p), and
 # LIGGGHTS run on the case of the other cap does not (so the keyword is what makes them agree).
 set -u
-bin=$(realpath "$1"); good=$(realpath "$2")
-source "$(dirname "$(realpath "$0")")/expect_error.sh"
-command -v liggghts >/dev/null || { echo "FAIL: liggghts not found (apt-get install liggghts)"; exit 1; }
-source "$(dirname "$(realpath "$0")")/scratch.sh"
-"$bin" pack --config "$good" --out scene.h5 >/dev/null || { echo "FAIL: cannot pack the good config"; exit 1; }
+source "$(dirname "$(realpath "$0")")/liggghts_scene.sh"
 steps=1000
 for cap in repulsive net; do
   "$bin" export --liggghts --scene scene.h5 --out "lig_$cap" --kc 35 --coulomb-cap "$cap" --steps $steps \

@@ -10,11 +10,7 @@
 # impacts amplify), and LIGGGHTS without the vibration must be 1e-2 d_p away (measured: 0.046
 # and 0.051), so the wall's motion is what makes them agree.
 set -u
-bin=$(realpath "$1"); good=$(realpath "$2")
-source "$(dirname "$(realpath "$0")")/expect_error.sh"
-command -v liggghts >/dev/null || { echo "FAIL: liggghts not found (apt-get install liggghts)"; exit 1; }
-source "$(dirname "$(realpath "$0")")/scratch.sh"
-"$bin" pack --config "$good" --out scene.h5 >/dev/null || { echo "FAIL: cannot pack the good config"; exit 1; }
+source "$(dirname "$(realpath "$0")")/liggghts_scene.sh"
 steps=1000
 for g in still 0.5 2; do
   shake=(); [ "$g" != still ] && shake=(--vibration-frequency 2000 --vibration-peak-acceleration "$g" --vibration-direction '[011]')

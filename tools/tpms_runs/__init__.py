@@ -27,6 +27,7 @@ __pycache__ in the source tree or the installed share/).
 """
 
 from .cells import Cells, read_cells_csv, summary_cells
+from .cli import run_command
 from .curves import HERE, PAPER_CURVES, Curve, paper_curve, read_curve, study_curve
 from .files import (RunError, parse_header_comment, parse_length_m, read_csv_table, read_json,
                     read_number_file, read_toml, scene_attribute, scene_of_config)
@@ -44,5 +45,5 @@ __all__ = [
     "read_cells_csv", "summary_cells", "scene_of_config", "RunDir", "load_runs", "find_runs", "split_labels",
     "run_names", "OPTION_KEYS", "PROTOCOL_OPTIONS", "UNCOMPARED_OPTIONS", "UNCOMPARED_KEYS", "REMEDY",
     "option_pairs", "touched_keys", "DIRECT_OPTIONS", "LENGTH", "intended_values", "request_of", "request_path",
-    "check_made_as_asked", "run_state",
+    "check_made_as_asked", "run_state", "run_command",
 ]
