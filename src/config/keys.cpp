@@ -182,6 +182,9 @@ std::vector<Key> make_keys() {
       {.table = "run", .name = "list_frozen_pairs", .kind = Kind::Bool,
        .help = "list and evaluate frozen-frozen pairs, as LIGGGHTS does (cost study; results unchanged)",
        BOOL(run.switches.frozen_pairs)},
+      {.table = "run", .name = "reorder_every", .kind = Kind::Integer,
+       .help = "neighbour rebuilds between spatial re-sorts of the storage (0: never; results change in their last bits)",
+       .has_range = true, .range = between(0.0, 1e6, false, false), INTEGER(run.reorder_every)},
 
       // [protocol] (PHYSICS.md §7): the vibration keys as given, written resolved for the run.
       {.table = "protocol", .name = "up", .kind = Kind::Direction, .option = "up",

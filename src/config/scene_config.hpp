@@ -40,6 +40,7 @@ struct RunSettings {
   // Work the scene does not need, for the cost study (docs/ACCURACY.md); results unchanged.
   // The keys always_cohesion_kernel, always_rolling_kernel, list_frozen_pairs.
   dem::KernelSwitches switches;
+  std::int64_t reorder_every = dem::kDefaultReorderEvery;  // rebuilds between spatial re-sorts
 };
 
 // A tilt key as given: the time (s) and the tilt angle (degrees).

@@ -14,6 +14,7 @@ namespace tpms::dem {
 inline constexpr double kGravity = 9.81;  // g (m/s²), PHYSICS.md §1
 inline constexpr double kDefaultTimeStep = 1e-6;  // Δt (s), PHYSICS.md §1
 inline constexpr double kDefaultSkin = 5e-6;      // neighbour-list skin (m), PHYSICS.md §1
+inline constexpr int kDefaultReorderEvery = 50;   // neighbour rebuilds between spatial re-sorts
 
 struct KernelSwitches {
   bool cohesion = false;      // the SJKR kernel even when k_c = 0
@@ -34,7 +35,7 @@ struct SimulationConfig {
   // peaks at 0.27 (scaled-down E), so 0.5 only catches a contact that has blown up.
   double max_overlap_fraction = 0.5;
   int threads = 0;         // 0: OpenMP's default
-  int reorder_every = 50;  // neighbour rebuilds between spatial re-sorts of the storage; 0: never
+  int reorder_every = kDefaultReorderEvery;  // neighbour rebuilds between spatial re-sorts of the storage; 0: never
   // Work the scene does not need, done anyway, as a general code does (the cost study of
   // docs/ACCURACY.md); none of it changes a result.
   KernelSwitches switches;

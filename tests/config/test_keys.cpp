@@ -23,10 +23,14 @@ TEST(KeyTable, EveryKeyIsDeclaredOnceWithItsTableAndHelp) {
   for (const Key& k : keys()) {
     EXPECT_TRUE(paths.insert(k.path()).second) << k.path() << " declared twice";
     EXPECT_NE(std::string(k.help), "") << k.path() << " has no help";
-    if (*k.option) EXPECT_TRUE(options.insert(k.option).second) << "--" << k.option << " names two keys";
+    if (*k.option) {
+      EXPECT_TRUE(options.insert(k.option).second) << "--" << k.option << " names two keys";
+    }
     EXPECT_NE(std::find_if(tables().begin(), tables().end(), [&](const char* t) { return std::string(t) == k.table; }),
               tables().end());
-    if (*k.replaces) EXPECT_NE(find_key(std::string(k.table) + "." + k.replaces), nullptr) << k.path();
+    if (*k.replaces) {
+      EXPECT_NE(find_key(std::string(k.table) + "." + k.replaces), nullptr) << k.path();
+    }
   }
   EXPECT_EQ(find_key("run.steps")->option, std::string("steps"));
   EXPECT_EQ(find_key("run.nosuch"), nullptr);
@@ -41,8 +45,8 @@ TEST(KeyTable, EveryBundledSceneWritesTheConfigItReads) {
   }
 }
 
-// The default scene as every earlier version of the program wrote it (a run directory's
-// config.toml, the scene file's config): the key table writes it byte for byte the same.
+// The default scene as earlier versions of the program wrote it (a run directory's
+// config.toml, the scene file's config), and run.reorder_every, the key added since.
 TEST(KeyTable, TheDefaultSceneIsWrittenAsBefore) {
   const std::string expected =
       "[cell]\ntype = \"schwarz_p\"\nsize = \"0.00135m\"\nthickness = \"0.00018m\"\nshell = \"levelset\"\n"
@@ -52,7 +56,7 @@ TEST(KeyTable, TheDefaultSceneIsWrittenAsBefore) {
       "cohesion_kJ_per_m3 = 0\ncoulomb_cap = \"repulsive\"\n\n[run]\ntime_step = 1e-06\nsteps = 136850\n"
       "output_every = 2737\nwall = \"particles\"\nvoxel = \"1.5e-05m\"\nskin = \"5e-06m\"\ncheckpoint_every = 600\n"
       "stop_at_rest = true\nalways_cohesion_kernel = false\nalways_rolling_kernel = false\n"
-      "list_frozen_pairs = false\n\n[protocol]\nup = \"[0, 0, 1]\"\n";
+      "list_frozen_pairs = false\nreorder_every = 50\n\n[protocol]\nup = \"[0, 0, 1]\"\n";
   EXPECT_EQ(to_toml(read_scene_config(kScenes / "default.toml")), expected);
 }
 
