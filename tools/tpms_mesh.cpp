@@ -11,8 +11,8 @@
 #include "common/error.hpp"
 #include "common/output_file.hpp"
 #include "common/units.hpp"
-#include "surface/shell_sdf.hpp"
 #include "surface/shell_mesher.hpp"
+#include "surface/shell_sdf.hpp"
 #include "surface/shell_spec.hpp"
 #include "surface/shell_thickness.hpp"
 #include "surface/stl.hpp"
@@ -40,14 +40,10 @@ struct Options {
 };
 
 void add_shell_options(CLI::App& cmd, Options& o) {
-  cmd.add_option("--type", o.type, "schwarz_p (alias p), gyroid, diamond, iwp, frd, i2y")
-      ->capture_default_str();
-  cmd.add_option("--cell-size", o.cell_size, "cell edge L (mm unless suffixed: m, mm, um)")
-      ->capture_default_str();
-  cmd.add_option("--thickness", o.thickness, "shell thickness t, 0 < t <= L/6")
-      ->capture_default_str();
-  cmd.add_option("--shell", o.shell, "levelset (the paper's band) or distance (uniform)")
-      ->capture_default_str();
+  cmd.add_option("--type", o.type, "schwarz_p (alias p), gyroid, diamond, iwp, frd, i2y")->capture_default_str();
+  cmd.add_option("--cell-size", o.cell_size, "cell edge L (mm unless suffixed: m, mm, um)")->capture_default_str();
+  cmd.add_option("--thickness", o.thickness, "shell thickness t, 0 < t <= L/6")->capture_default_str();
+  cmd.add_option("--shell", o.shell, "levelset (the paper's band) or distance (uniform)")->capture_default_str();
   cmd.add_option("--calibration", o.calibration,
                  "levelset only: paper (schwarz_p, gyroid; default there) or mean-thickness "
                  "(default for the others)");
@@ -101,8 +97,7 @@ int run_build(const Options& o) {
   const auto start = std::chrono::steady_clock::now();
   const ShellSpec spec = to_spec(o);
   const MeshOptions mesh_options = to_mesh_options(o, spec);
-  const fs::path stl_path = o.out.empty() ? fs::path(std::string(type_name(spec.type)) + ".stl")
-                                          : fs::path(o.out);
+  const fs::path stl_path = o.out.empty() ? fs::path(std::string(type_name(spec.type)) + ".stl") : fs::path(o.out);
   std::optional<fs::path> vdb_path;
   double voxel = 0, band = 0;
   if (o.vdb) {
@@ -121,10 +116,11 @@ int run_build(const Options& o) {
     std::fprintf(stderr, "tpms_mesh: %s (%.1f s)\n", stage, seconds_since(start));
   });
   write_binary_stl(stl_path, mesh, "tpms_mesh " + describe(spec));
-  std::printf("wrote %s: %zu triangles, %zu vertices, %d part(s), volume %.6g mm^3, "
-              "area %.6g mm^2\n",
-              stl_path.c_str(), mesh.triangles.size(), mesh.vertices.size(),
-              mesh.connected_parts(), mesh.volume() * 1e9, mesh.area() * 1e6);
+  std::printf(
+      "wrote %s: %zu triangles, %zu vertices, %d part(s), volume %.6g mm^3, "
+      "area %.6g mm^2\n",
+      stl_path.c_str(), mesh.triangles.size(), mesh.vertices.size(), mesh.connected_parts(), mesh.volume() * 1e9,
+      mesh.area() * 1e6);
   if (vdb_path) {
     std::fprintf(stderr, "tpms_mesh: building SDF grid (%.1f s)\n", seconds_since(start));
     ShellSdfOptions sdf;
@@ -133,10 +129,11 @@ int run_build(const Options& o) {
     RefinementStats refined;
     const SdfGrid grid = shell_sdf(mesh, shell, clip_box(spec), sdf, &refined);
     grid.write(*vdb_path, describe(spec));
-    std::printf("wrote %s: voxel %.4g um, band +-%.4g um, %zu active voxels, %.1f MiB "
-                "(mesh refined %d level(s), %zu edges split)\n",
-                vdb_path->c_str(), voxel * 1e6, band * 1e6, grid.active_voxels(),
-                grid.memory_bytes() / 1048576.0, refined.levels, refined.split_edges);
+    std::printf(
+        "wrote %s: voxel %.4g um, band +-%.4g um, %zu active voxels, %.1f MiB "
+        "(mesh refined %d level(s), %zu edges split)\n",
+        vdb_path->c_str(), voxel * 1e6, band * 1e6, grid.active_voxels(), grid.memory_bytes() / 1048576.0,
+        refined.levels, refined.split_edges);
   }
   std::printf("time %.2f s\n", seconds_since(start));
   return 0;
@@ -155,23 +152,24 @@ int run_info(const Options& o) {
   const double spacing = spec.cell_size / 64.0;
   const std::vector<SurfaceSample> samples = sample_surface(shell.tpms(), 0.0, box, spacing);
   const ThicknessStats t = thickness_stats(local_thickness(shell, samples), samples);
-  std::printf("thickness min = %.4g um\nthickness mean = %.4g um\nthickness max = %.4g um\n",
-              t.min * 1e6, t.mean * 1e6, t.max * 1e6);
+  std::printf("thickness min = %.4g um\nthickness mean = %.4g um\nthickness max = %.4g um\n", t.min * 1e6, t.mean * 1e6,
+              t.max * 1e6);
   std::printf("thickness samples = %zu (requested %.4g um)\n", t.samples, spec.thickness * 1e6);
   const double area = total_area(samples);
   std::printf("surface area (f = 0 in the box) = %.5g mm^2\n", area * 1e6);
   const VolumeFractions v = volume_fractions(shell, box, 128, 1);
-  std::printf("volume fraction wall = %.4f\nvolume fraction side A (f < 0) = %.4f\n"
-              "volume fraction side B (f > 0) = %.4f\n",
-              v.wall, v.side_a, v.side_b);
+  std::printf(
+      "volume fraction wall = %.4f\nvolume fraction side A (f < 0) = %.4f\n"
+      "volume fraction side B (f > 0) = %.4f\n",
+      v.wall, v.side_a, v.side_b);
   // The wall's boundary is about twice the surface, plus ~8 % for its cuts by the box faces.
   const double boundary = 2.16 * area;
   std::printf("mesh at resolution %.4g um: about %.0f triangles\n", mesh_options.facet_size * 1e6,
               expected_triangles(boundary, mesh_options));
   // Active voxels: the band on both sides of the boundary, plus the two stencil voxels.
   const double voxels = boundary * 2.0 * (band + 2.0 * voxel) / (voxel * voxel * voxel);
-  std::printf("SDF grid at voxel %.4g um, band +-%.4g um: about %.3g active voxels (%.0f MiB)\n",
-              voxel * 1e6, band * 1e6, voxels, voxels * 8.5 / 1048576.0);
+  std::printf("SDF grid at voxel %.4g um, band +-%.4g um: about %.3g active voxels (%.0f MiB)\n", voxel * 1e6,
+              band * 1e6, voxels, voxels * 8.5 / 1048576.0);
   return 0;
 }
 
@@ -185,8 +183,7 @@ int main(int argc, char** argv) {
   CLI::App* build = app.add_subcommand("build", "mesh the shell and write an STL (and --vdb)");
   add_shell_options(*build, o);
   build->add_option("--out", o.out, "STL path (default: <type>.stl)");
-  build->add_option("--vdb", o.vdb, "also write an SDF grid (default path: the STL's, .vdb)")
-      ->expected(0, 1);
+  build->add_option("--vdb", o.vdb, "also write an SDF grid (default path: the STL's, .vdb)")->expected(0, 1);
   CLI::App* info = app.add_subcommand("info", "levels, thickness, area, volume fractions, sizes");
   add_shell_options(*info, o);
   return run_command_line(app, argc, argv, "tpms_mesh", [&] { return build->parsed() ? run_build(o) : run_info(o); });

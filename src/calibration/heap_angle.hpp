@@ -20,8 +20,8 @@ inline constexpr int kMinSectors = 6;
 inline constexpr double kFitFrom = 0.25, kFitTo = 0.85;
 
 struct HeapAngle {
-  double degrees = 0.0;  // arctan of the fitted slope
-  double apex = 0.0;     // the innermost ring's height above the base (m)
+  double degrees = 0.0;     // arctan of the fitted slope
+  double apex = 0.0;        // the innermost ring's height above the base (m)
   std::size_t spheres = 0;  // spheres on the base (centre above −R, within the base radius)
   int rings = 0;            // rings in the fit
 };

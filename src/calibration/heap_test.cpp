@@ -17,7 +17,8 @@ HeapTestResult run_heap_test(const config::SceneConfig& c, double kc, std::uint6
   if (!(o.base_radius_dp >= 4.0 && o.base_radius_dp <= 100.0))
     throw Error("heap test: base radius " + exact(o.base_radius_dp) + " d_p is not allowed (allowed: 4 to 100 d_p)");
   if (!(o.column_height >= 0.5 && o.column_height <= 4.0))
-    throw Error("heap test: column height " + exact(o.column_height) + " base radii is not allowed (allowed: 0.5 to 4)");
+    throw Error("heap test: column height " + exact(o.column_height) +
+                " base radii is not allowed (allowed: 0.5 to 4)");
   if (!(kc >= 0.0 && std::isfinite(kc)))
     throw Error("heap test: k_c = " + exact(kc / 1e3) + " kJ/m^3 is not allowed (allowed: >= 0)");
   const double d = c.diameter, d_max = c.largest_diameter();

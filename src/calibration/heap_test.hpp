@@ -30,12 +30,12 @@ struct HeapTestOptions {
 inline constexpr double kStandingFraction = 0.5;
 
 struct HeapTestResult {
-  HeapAngle angle;   // degrees = 90 where the column stands
-  bool stands = false;  // more than kStandingFraction of the column stayed on the base
+  HeapAngle angle;                   // degrees = 90 where the column stands
+  bool stands = false;               // more than kStandingFraction of the column stayed on the base
   std::size_t column = 0, base = 0;  // released spheres, frozen base spheres
   double time = 0.0;                 // simulated (s)
   bool at_rest = false;
-  double seconds = 0.0;              // wall time
+  double seconds = 0.0;  // wall time
 };
 
 // The heap test with c's material (cohesion set to kc, J/m³), bed sizes, packing fraction,

@@ -10,7 +10,8 @@
 namespace tpms::calibration {
 
 double AngleAtKc::mean() const {
-  return degrees.empty() ? 0.0 : std::accumulate(degrees.begin(), degrees.end(), 0.0) / static_cast<double>(degrees.size());
+  return degrees.empty() ? 0.0
+                         : std::accumulate(degrees.begin(), degrees.end(), 0.0) / static_cast<double>(degrees.size());
 }
 
 double AngleAtKc::sd() const {
@@ -35,7 +36,8 @@ std::optional<double> first_reach(const std::vector<AngleAtKc>& c, const std::ve
 }  // namespace
 
 KcMatch match_kc(const std::vector<AngleAtKc>& curve, double measured) {
-  if (curve.size() < 2) throw Error("k_c match: at least two k_c values are needed (got " + std::to_string(curve.size()) + ")");
+  if (curve.size() < 2)
+    throw Error("k_c match: at least two k_c values are needed (got " + std::to_string(curve.size()) + ")");
   std::vector<double> mean, high, low;
   for (const AngleAtKc& a : curve) {
     mean.push_back(a.mean());
@@ -45,9 +47,9 @@ KcMatch match_kc(const std::vector<AngleAtKc>& curve, double measured) {
   const std::optional<double> kc = first_reach(curve, mean, measured);
   if (!kc) {
     const auto [lo, hi] = std::minmax_element(mean.begin(), mean.end());
-    throw Error("measured angle " + exact(measured) + " deg is outside the heap test's range, " + exact(std::round(*lo * 100) / 100) +
-                " to " + exact(std::round(*hi * 100) / 100) + " deg over k_c " + exact(curve.front().kc / 1e3) + " to " +
-                exact(curve.back().kc / 1e3) + " kJ/m^3: widen --kc");
+    throw Error("measured angle " + exact(measured) + " deg is outside the heap test's range, " +
+                exact(std::round(*lo * 100) / 100) + " to " + exact(std::round(*hi * 100) / 100) + " deg over k_c " +
+                exact(curve.front().kc / 1e3) + " to " + exact(curve.back().kc / 1e3) + " kJ/m^3: widen --kc");
   }
   return {*kc, first_reach(curve, high, measured), first_reach(curve, low, measured)};
 }

@@ -10,14 +10,14 @@
 namespace tpms::calibration {
 
 struct AngleAtKc {
-  double kc = 0.0;               // J/m³
-  std::vector<double> degrees;   // one per seed
+  double kc = 0.0;              // J/m³
+  std::vector<double> degrees;  // one per seed
   double mean() const;
-  double sd() const;             // sample standard deviation; 0 for one seed
+  double sd() const;  // sample standard deviation; 0 for one seed
 };
 
 struct KcMatch {
-  double kc = 0.0;                       // J/m³, on the curve of the means
+  double kc = 0.0;                        // J/m³, on the curve of the means
   std::optional<double> kc_low, kc_high;  // where mean + sd and mean − sd reach the angle; none where
                                           // that curve does not reach it within the k_c range
 };

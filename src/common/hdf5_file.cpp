@@ -24,21 +24,20 @@ struct Handle {
 }
 
 template <class T>
-void write_array(hid_t file, const std::filesystem::path& path, const std::string& name,
-                 hid_t type, const T* data, hsize_t rows, int columns) {
+void write_array(hid_t file, const std::filesystem::path& path, const std::string& name, hid_t type, const T* data,
+                 hsize_t rows, int columns) {
   const hsize_t dims[2] = {rows, static_cast<hsize_t>(columns)};
   Handle space{H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), H5Sclose};
   Handle lcpl{H5Pcreate(H5P_LINK_CREATE), H5Pclose};
   H5Pset_create_intermediate_group(lcpl.id, 1);
-  Handle set{H5Dcreate2(file, name.c_str(), type, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose};
+  Handle set{H5Dcreate2(file, name.c_str(), type, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
   if (set.id < 0 || (rows > 0 && H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
     fail(path, "cannot write dataset " + name);
 }
 
 template <class T>
-std::vector<T> read_array(hid_t file, const std::filesystem::path& path, const std::string& name,
-                          hid_t type, int columns) {
+std::vector<T> read_array(hid_t file, const std::filesystem::path& path, const std::string& name, hid_t type,
+                          int columns) {
   if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) fail(path, "no dataset " + name);
   Handle set{H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose};
   Handle space{H5Dget_space(set.id), H5Sclose};
@@ -58,8 +57,8 @@ Handle open_attribute(hid_t file, const std::filesystem::path& path, const std::
   return Handle{H5Aopen(file, name.c_str(), H5P_DEFAULT), H5Aclose};
 }
 
-void write_attribute(hid_t file, const std::filesystem::path& path, const std::string& name,
-                     hid_t type, const void* value) {
+void write_attribute(hid_t file, const std::filesystem::path& path, const std::string& name, hid_t type,
+                     const void* value) {
   if (H5Aexists(file, name.c_str()) > 0) H5Adelete(file, name.c_str());
   Handle space{H5Screate(H5S_SCALAR), H5Sclose};
   Handle attr{H5Acreate2(file, name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
@@ -85,9 +84,7 @@ Hdf5File Hdf5File::open(const std::filesystem::path& path) {
   return Hdf5File(id, path);
 }
 
-Hdf5File::Hdf5File(Hdf5File&& other) noexcept : id_(other.id_), path_(std::move(other.path_)) {
-  other.id_ = -1;
-}
+Hdf5File::Hdf5File(Hdf5File&& other) noexcept : id_(other.id_), path_(std::move(other.path_)) { other.id_ = -1; }
 
 Hdf5File::~Hdf5File() {
   if (id_ >= 0) H5Fclose(id_);
@@ -120,12 +117,8 @@ void Hdf5File::set(const std::string& name, const std::string& value) {
   write_attribute(id_, path_, name, type.id, value.c_str());
 }
 
-bool Hdf5File::has_dataset(const std::string& name) const {
-  return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0;
-}
-bool Hdf5File::has_attribute(const std::string& name) const {
-  return H5Aexists(id_, name.c_str()) > 0;
-}
+bool Hdf5File::has_dataset(const std::string& name) const { return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0; }
+bool Hdf5File::has_attribute(const std::string& name) const { return H5Aexists(id_, name.c_str()) > 0; }
 
 std::vector<double> Hdf5File::read_doubles(const std::string& name) const {
   return read_array<double>(id_, path_, name, H5T_NATIVE_DOUBLE, 1);

@@ -22,14 +22,15 @@ std::vector<double> number_list(const std::string& list, const std::string& what
   for (const std::string& k : split_list(list)) {
     char* end = nullptr;
     const double v = std::strtod(k.c_str(), &end);
-    const bool ok = end != k.c_str() && *end == '\0' && std::isfinite(v) && (item.min_open ? v > item.min : v >= item.min) &&
-                    (!item.integer || v == std::floor(v));
+    const bool ok = end != k.c_str() && *end == '\0' && std::isfinite(v) &&
+                    (item.min_open ? v > item.min : v >= item.min) && (!item.integer || v == std::floor(v));
     if (!ok) throw Error(what + ": '" + k + "' is not " + item.noun);
     if (item.distinct && std::find(values.begin(), values.end(), v) != values.end())
       throw Error(what + ": '" + k + "' is given twice");
     values.push_back(v);
   }
-  if (values.empty() && item.non_empty) throw Error(what + ": '" + list + "' is empty (allowed: one or more, each " + item.noun + ")");
+  if (values.empty() && item.non_empty)
+    throw Error(what + ": '" + list + "' is empty (allowed: one or more, each " + item.noun + ")");
   return values;
 }
 

@@ -7,12 +7,12 @@
 namespace tpms {
 
 struct ListItem {
-  std::string noun;          // what one item is, for errors: "a cohesion energy density >= 0 (kJ/m^3)"
-  double min = 0.0;          // the least value allowed
-  bool min_open = false;     // min itself not allowed
-  bool integer = false;      // whole numbers only
-  bool distinct = false;     // no value twice
-  bool non_empty = true;     // an empty list is an error
+  std::string noun;       // what one item is, for errors: "a cohesion energy density >= 0 (kJ/m^3)"
+  double min = 0.0;       // the least value allowed
+  bool min_open = false;  // min itself not allowed
+  bool integer = false;   // whole numbers only
+  bool distinct = false;  // no value twice
+  bool non_empty = true;  // an empty list is an error
 };
 
 // The items of list (empty items skipped). what: how errors start, "--kc list" or "--frozen-types".

@@ -20,8 +20,7 @@ void check_writable(const fs::path& target) {
   if (dir.empty()) dir = ".";
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    throw Error("cannot write '" + target.string() + "': directory '" + dir.string() +
-                "' does not exist");
+    throw Error("cannot write '" + target.string() + "': directory '" + dir.string() + "' does not exist");
   }
   if (fs::is_directory(target, ec)) {
     throw Error("cannot write '" + target.string() + "': it is a directory");

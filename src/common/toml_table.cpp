@@ -84,8 +84,7 @@ std::optional<double> TomlTable::length(const std::string& k, bool required) {
   fail(k, what(k) + " must be a length such as \"45um\" or \"1.35mm\"");
 }
 
-std::optional<std::string> TomlTable::text_or_numbers(const std::string& k, bool required,
-                                                      const std::string& allowed) {
+std::optional<std::string> TomlTable::text_or_numbers(const std::string& k, bool required, const std::string& allowed) {
   const toml::node* n = find(k, required);
   if (!n) return std::nullopt;
   if (n->is_string()) return *n->value<std::string>();

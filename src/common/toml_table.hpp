@@ -2,12 +2,12 @@
 // One table of a TOML document, read key by key: typed getters that name the key (or the
 // command-line option that set it) in their one-line errors, and the check that nothing was
 // left unread (an unknown key is an error, so a typo never falls back to a default).
+#include <toml++/toml.h>
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
-#include <toml++/toml.h>
 #include <utility>
 #include <vector>
 

@@ -6,4 +6,4 @@
 namespace tpms {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
-}
+}  // namespace tpms

@@ -41,22 +41,24 @@ std::string Key::value_text(const SceneConfig& c) const {
 }
 
 // The accessors of a plain key, from the expression that names its field in a SceneConfig.
-#define NUMBER(field)                                                       \
+#define NUMBER(field)                                                   \
   .get_number = [](const SceneConfig& c) -> double { return c.field; }, \
   .set_number = [](SceneConfig& c, double v) { c.field = v; }
-#define INTEGER(field)                                                            \
+#define INTEGER(field)                                                         \
   .get_integer = [](const SceneConfig& c) -> std::int64_t { return c.field; }, \
   .set_integer = [](SceneConfig& c, std::int64_t v) { c.field = v; }
-#define BOOL(field)                                                     \
+#define BOOL(field)                                                 \
   .get_bool = [](const SceneConfig& c) -> bool { return c.field; }, \
   .set_bool = [](SceneConfig& c, bool v) { c.field = v; }
 // A name from a list: the field's type has name() and parse() functions.
-#define NAMED(field, name, parse)                                                            \
-  .get_text = [](const SceneConfig& c) { return std::string(name(c.field)); },              \
+#define NAMED(field, name, parse)                                              \
+  .get_text = [](const SceneConfig& c) { return std::string(name(c.field)); }, \
   .set_text = [](SceneConfig& c, const std::string& text, const std::string&) { c.field = parse(text); }
-#define DIRECTION(field)                                                       \
-  .get_text = [](const SceneConfig& c) { return direction_text(c.field); }, \
-  .set_text = [](SceneConfig& c, const std::string& text, const std::string& what) { c.field = parse_direction(text, what); }
+#define DIRECTION(field)                                                             \
+  .get_text = [](const SceneConfig& c) { return direction_text(c.field); },          \
+  .set_text = [](SceneConfig& c, const std::string& text, const std::string& what) { \
+    c.field = parse_direction(text, what);                                           \
+  }
 
 namespace {
 
@@ -72,6 +74,8 @@ std::string cells_text(const std::array<int, 3>& n) {
 
 const char* const kSizeGroup = "one of: diameter; d10, d50, d90 (with d_min, d_max); sizes with fractions";
 
+// One entry a key, as it reads best: the table is kept out of clang-format.
+// clang-format off
 std::vector<Key> make_keys() {
   const Range finite{};
   return {
@@ -244,6 +248,7 @@ std::vector<Key> make_keys() {
        .write = write_tilt},
   };
 }
+// clang-format on
 
 }  // namespace
 

@@ -42,8 +42,8 @@ struct Key {
   const char* table;
   const char* name;
   Kind kind;
-  const char* unit = "";  // in messages and help ("s", "Hz", "g", "rpm", "kJ/m^3"; lengths: m)
-  bool required = false;  // else absent means the default (SceneConfig{}'s value)
+  const char* unit = "";    // in messages and help ("s", "Hz", "g", "rpm", "kJ/m^3"; lengths: m)
+  bool required = false;    // else absent means the default (SceneConfig{}'s value)
   const char* option = "";  // command-line option, without "--" ("" for none but --set)
   const char* help = "";
   // The allowed values of a number; checked where the key is read and, when `always` (the

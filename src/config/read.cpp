@@ -63,11 +63,11 @@ void read_key(TomlTable& t, const Key& k, SceneConfig& c) {
       if (const auto v = t.boolean(name, k.required)) k.set_bool(c, *v);
       return;
     case Kind::Text:
-      if (const auto v = t.text(name, k.required))
-        t.convert(name, [&] { return k.set_text(c, *v, t.what(name)), 0; });
+      if (const auto v = t.text(name, k.required)) t.convert(name, [&] { return k.set_text(c, *v, t.what(name)), 0; });
       return;
     case Kind::Direction:
-      if (const auto v = t.text_or_numbers(name, k.required, "a direction such as \"[111]\" or [1, 1, 1]")) set_text(*v);
+      if (const auto v = t.text_or_numbers(name, k.required, "a direction such as \"[111]\" or [1, 1, 1]"))
+        set_text(*v);
       return;
     case Kind::Tilt: {
       const toml::node* n = t.find(name, k.required);
@@ -79,8 +79,7 @@ void read_key(TomlTable& t, const Key& k, SceneConfig& c) {
       return set_text(text);
     }
     case Kind::Lengths:
-    case Kind::Numbers:
-      return;  // only in groups
+    case Kind::Numbers: return;  // only in groups
   }
 }
 
@@ -101,10 +100,8 @@ void read_cell(TomlTable& cell, SceneConfig& c, const std::filesystem::path& bas
                   " does not apply to a part (cell.stl; allowed with it: size, thickness, stl_fingerprint)");
     const std::filesystem::path stl = *cell.text("stl", true);
     const std::string fingerprint = cell.text("stl_fingerprint", false).value_or("");
-    if (known_part && known_part->source == stl && known_part->fingerprint == fingerprint)
-      c.shell.part = known_part;
-    else
-      c.shell.part = cell.convert("stl", [&] { return load_config_part(stl, fingerprint, base_dir); });
+    if (known_part && known_part->source == stl && known_part->fingerprint == fingerprint) c.shell.part = known_part;
+    else c.shell.part = cell.convert("stl", [&] { return load_config_part(stl, fingerprint, base_dir); });
     if (cell.has("size")) read_key(cell, key("cell.size"), c);
     else c.shell.cell_size = c.shell.part->box.size().maxCoeff();
   } else {
@@ -117,8 +114,9 @@ void read_bed_sizes(TomlTable& bed, SceneConfig& c, const std::string& source) {
   const bool log_normal = bed.has("d10") || bed.has("d50") || bed.has("d90");
   const bool table = bed.has("sizes") || bed.has("fractions");
   if (bed.has("diameter") + log_normal + table != 1)
-    bed.fail("[bed] must give the size one way (allowed: diameter; or d10, d50 and d90 with optional d_min and "
-             "d_max; or sizes with fractions)");
+    bed.fail(
+        "[bed] must give the size one way (allowed: diameter; or d10, d50 and d90 with optional d_min and "
+        "d_max; or sizes with fractions)");
   if (!log_normal && (bed.has("d_min") || bed.has("d_max")))
     bed.fail("bed.d_min and bed.d_max truncate a log-normal: they go with bed.d10, bed.d50 and bed.d90 only");
   try {
@@ -151,14 +149,16 @@ void check_protocol(const TomlTable& pro, const SceneConfig& c) {
     if (any) pro.fail("the vibration keys need protocol.vibration_frequency (Hz)");
   } else if (pro.has("vibration_amplitude") == pro.has("vibration_peak_acceleration")) {
     if (pro.from_option("vibration_frequency"))
-      throw Error("--vibration-frequency needs --vibration-amplitude or --vibration-peak-acceleration (or "
-                  "protocol.vibration_amplitude or protocol.vibration_peak_acceleration in the config): exactly "
-                  "one must be given");
+      throw Error(
+          "--vibration-frequency needs --vibration-amplitude or --vibration-peak-acceleration (or "
+          "protocol.vibration_amplitude or protocol.vibration_peak_acceleration in the config): exactly "
+          "one must be given");
     pro.fail("give exactly one of protocol.vibration_amplitude and protocol.vibration_peak_acceleration");
   }
   if ((pro.from_option("rotation_axis") || pro.from_option("tilt_axis")) && !c.protocol.rotates())
-    throw Error("--rotation-axis and --tilt-axis need --rotation-rate or --tilt (or protocol.rotation_rate or "
-                "protocol.tilt in the config)");
+    throw Error(
+        "--rotation-axis and --tilt-axis need --rotation-rate or --tilt (or protocol.rotation_rate or "
+        "protocol.tilt in the config)");
 }
 
 // A setting's value as the TOML node its key takes: the value read as TOML where that gives
@@ -171,12 +171,15 @@ void set_node(toml::table& table, const Key& k, const std::string& value) {
     const toml::node& n = *parsed.get("v");
     const toml::array* a = n.as_array();
     switch (k.kind) {
-      case Kind::Number: case Kind::Integer: case Kind::Bool: fits = true; break;
+      case Kind::Number:
+      case Kind::Integer:
+      case Kind::Bool: fits = true; break;
       case Kind::Text: fits = n.is_string(); break;
       case Kind::Length: fits = n.is_string() || n.is_number(); break;
       case Kind::Direction: fits = n.is_string() || (a && a->size() == 3); break;
       case Kind::Tilt: fits = n.is_string() || (a && !a->empty() && a->front().is_array()); break;
-      case Kind::Lengths: case Kind::Numbers: fits = a != nullptr; break;
+      case Kind::Lengths:
+      case Kind::Numbers: fits = a != nullptr; break;
     }
   } catch (const toml::parse_error&) {
   }

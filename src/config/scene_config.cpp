@@ -29,7 +29,8 @@ surface::Region parse_side(const std::string& name) {
 
 Vec3 parse_direction(const std::string& text, const std::string& what) {
   const auto bad = [&]() -> Error {
-    return Error(what + " = \"" + text + "\" is not a direction (allowed: \"[hkl]\" with one-digit indices such as "
+    return Error(what + " = \"" + text +
+                 "\" is not a direction (allowed: \"[hkl]\" with one-digit indices such as "
                  "\"[001]\", \"[1-10]\" or \"[-1-1-1]\", or three numbers such as [0, 1, 1]; not all zero)");
   };
   if (text.size() < 2 || text.front() != '[' || text.back() != ']') throw bad();
@@ -96,7 +97,8 @@ dem::Rotation resolved_rotation(const SceneConfig& c) {
 
 std::vector<TiltAngle> parse_tilt(const std::string& text, const std::string& what) {
   const auto bad = [&]() -> Error {
-    return Error(what + " = \"" + text + "\" is not a tilt schedule (allowed: keys \"time:degrees\" separated by "
+    return Error(what + " = \"" + text +
+                 "\" is not a tilt schedule (allowed: keys \"time:degrees\" separated by "
                  "commas, in seconds and degrees, such as \"0.02:90,0.06:90,0.08:0\")");
   };
   if (text.empty() || text.back() == ',') throw bad();

@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "common/vec3.hpp"
+#include "config/size_distribution.hpp"
 #include "dem/material.hpp"
 #include "dem/rotation.hpp"
 #include "dem/simulation_config.hpp"
 #include "dem/vibration.hpp"
-#include "config/size_distribution.hpp"
 #include "surface/shell_spec.hpp"
 
 namespace tpms::config {
@@ -31,12 +31,12 @@ surface::Region parse_side(const std::string& name);
 struct RunSettings {
   double time_step = dem::kDefaultTimeStep;  // Δt (s)
   std::int64_t steps = 250000;
-  std::int64_t output_every = 5000;   // steps between outputs
+  std::int64_t output_every = 5000;  // steps between outputs
   WallKind wall = WallKind::Particles;
-  double voxel = 15e-6;               // SDF grid voxel (m), --wall sdf
-  double skin = dem::kDefaultSkin;    // neighbour skin (m)
-  double checkpoint_every = 600.0;    // wall-clock seconds between checkpoints
-  bool stop_at_rest = true;           // end the run once it is at rest (evacuation/rest_watch.hpp)
+  double voxel = 15e-6;             // SDF grid voxel (m), --wall sdf
+  double skin = dem::kDefaultSkin;  // neighbour skin (m)
+  double checkpoint_every = 600.0;  // wall-clock seconds between checkpoints
+  bool stop_at_rest = true;         // end the run once it is at rest (evacuation/rest_watch.hpp)
   // Work the scene does not need, for the cost study (docs/ACCURACY.md); results unchanged.
   // The keys always_cohesion_kernel, always_rolling_kernel, list_frozen_pairs.
   dem::KernelSwitches switches;
@@ -53,19 +53,19 @@ struct TiltAngle {
 // orientation, a vibration and a rotation of the part, in the part's frame (x, y, z of the
 // cell). The vibration keys as given; vibration() resolves them for a run of `run_end` seconds.
 struct Protocol {
-  Vec3 up = Vec3::UnitZ();  // unit: the part's direction that points up; gravity is −g·up
-  double frequency = 0.0;   // f₀ (Hz); 0: no vibration
-  double amplitude = 0.0;   // A (m), or 0 when peak_acceleration is given instead
+  Vec3 up = Vec3::UnitZ();         // unit: the part's direction that points up; gravity is −g·up
+  double frequency = 0.0;          // f₀ (Hz); 0: no vibration
+  double amplitude = 0.0;          // A (m), or 0 when peak_acceleration is given instead
   double peak_acceleration = 0.0;  // A (2π f₀)² in units of g, or 0 when amplitude is given
-  double sweep_to = 0.0;    // f₁ (Hz); 0: f₀, no sweep
-  double start = 0.0;       // s
-  double stop = 0.0;        // s; 0: the run's end
-  std::optional<Vec3> direction;  // unit; none: along up
+  double sweep_to = 0.0;           // f₁ (Hz); 0: f₀, no sweep
+  double start = 0.0;              // s
+  double stop = 0.0;               // s; 0: the run's end
+  std::optional<Vec3> direction;   // unit; none: along up
 
-  double rotation_rate = 0.0;           // ω_s (rpm, revolutions per minute); 0: no spin
-  std::optional<Vec3> rotation_axis;    // unit, fixed in the part; none: along up
-  Vec3 tilt_axis = Vec3::UnitX();       // unit, fixed in the station (the part's frame at t = 0)
-  std::vector<TiltAngle> tilt;          // keys (dem::Rotation); empty: no tilt
+  double rotation_rate = 0.0;         // ω_s (rpm, revolutions per minute); 0: no spin
+  std::optional<Vec3> rotation_axis;  // unit, fixed in the part; none: along up
+  Vec3 tilt_axis = Vec3::UnitX();     // unit, fixed in the station (the part's frame at t = 0)
+  std::vector<TiltAngle> tilt;        // keys (dem::Rotation); empty: no tilt
 
   bool vibrates() const { return frequency != 0.0; }
   bool rotates() const { return rotation_rate != 0.0 || !tilt.empty(); }

@@ -38,8 +38,10 @@ SizeDistribution SizeDistribution::log_normal(double d10, double d50, double d90
   if (!positive(d10)) throw Error("bed.d10 = " + um_text(d10) + " is not allowed (allowed: a positive length)");
   if (!positive(d50)) throw Error("bed.d50 = " + um_text(d50) + " is not allowed (allowed: a positive length)");
   if (!positive(d90)) throw Error("bed.d90 = " + um_text(d90) + " is not allowed (allowed: a positive length)");
-  if (!(d10 < d50)) throw Error("bed.d10 = " + um_text(d10) + " is not allowed (allowed: below bed.d50 = " + um_text(d50) + ")");
-  if (!(d50 < d90)) throw Error("bed.d90 = " + um_text(d90) + " is not allowed (allowed: above bed.d50 = " + um_text(d50) + ")");
+  if (!(d10 < d50))
+    throw Error("bed.d10 = " + um_text(d10) + " is not allowed (allowed: below bed.d50 = " + um_text(d50) + ")");
+  if (!(d50 < d90))
+    throw Error("bed.d90 = " + um_text(d90) + " is not allowed (allowed: above bed.d50 = " + um_text(d50) + ")");
   if (d_min && !positive(*d_min))
     throw Error("bed.d_min = " + um_text(*d_min) + " is not allowed (allowed: a positive length below bed.d50)");
   if (d_max && !positive(*d_max))
@@ -64,12 +66,14 @@ SizeDistribution SizeDistribution::table(std::vector<double> sizes, std::vector<
                 std::to_string(sizes.size()) + " sizes (allowed: one volume fraction per size)");
   for (std::size_t k = 0; k < sizes.size(); ++k) {
     if (!(sizes[k] > 0.0 && std::isfinite(sizes[k])))
-      throw Error("bed.sizes[" + std::to_string(k) + "] = " + um_text(sizes[k]) + " is not allowed (allowed: a positive length)");
+      throw Error("bed.sizes[" + std::to_string(k) + "] = " + um_text(sizes[k]) +
+                  " is not allowed (allowed: a positive length)");
     if (k > 0 && !(sizes[k] > sizes[k - 1]))
-      throw Error("bed.sizes[" + std::to_string(k) + "] = " + um_text(sizes[k]) + " is not allowed (allowed: above the size before it, " +
-                  um_text(sizes[k - 1]) + ")");
+      throw Error("bed.sizes[" + std::to_string(k) + "] = " + um_text(sizes[k]) +
+                  " is not allowed (allowed: above the size before it, " + um_text(sizes[k - 1]) + ")");
     if (!(fractions[k] >= 0.0 && fractions[k] <= 1.0))
-      throw Error("bed.fractions[" + std::to_string(k) + "] = " + exact(fractions[k]) + " is not allowed (allowed: 0 to 1)");
+      throw Error("bed.fractions[" + std::to_string(k) + "] = " + exact(fractions[k]) +
+                  " is not allowed (allowed: 0 to 1)");
   }
   const double total = std::accumulate(fractions.begin(), fractions.end(), 0.0);
   if (std::abs(total - 1.0) > 1e-6)
@@ -143,8 +147,8 @@ double SizeDistribution::reference_diameter() const {
       if ((sum += fractions_[k]) >= 0.5) return sizes_[k];
     return d_max_;
   }
-  const double x = solve_increasing([&](double x) { return volume_cdf(std::exp(x)); }, 0.5, std::log(d_min_),
-                                    std::log(d_max_));
+  const double x =
+      solve_increasing([&](double x) { return volume_cdf(std::exp(x)); }, 0.5, std::log(d_min_), std::log(d_max_));
   return std::exp(x);
 }
 
@@ -153,8 +157,8 @@ double SizeDistribution::number_quantile(double u) const {
     const auto k = std::upper_bound(number_cdf_.begin(), number_cdf_.end(), u) - number_cdf_.begin();
     return sizes_[std::min<std::size_t>(k, sizes_.size() - 1)];
   }
-  const double x = solve_increasing([&](double x) { return number_cdf(std::exp(x)); }, u, std::log(d_min_),
-                                    std::log(d_max_));
+  const double x =
+      solve_increasing([&](double x) { return number_cdf(std::exp(x)); }, u, std::log(d_min_), std::log(d_max_));
   return std::clamp(std::exp(x), d_min_, d_max_);
 }
 

@@ -14,7 +14,7 @@ namespace {
 void validate_ranges(const SceneConfig& c) {
   for (const Key& k : keys()) {
     if (!k.has_range || !k.always) continue;
-    const double v = k.get_number ? k.get_number(c) / k.scale
+    const double v = k.get_number    ? k.get_number(c) / k.scale
                      : k.get_integer ? static_cast<double>(k.get_integer(c))
                                      : 0.0;
     if (!k.range.contains(v))
@@ -45,8 +45,7 @@ void validate_rotation(const SceneConfig& c) {
   const double run_end = static_cast<double>(c.run.steps) * c.run.time_step;
   for (std::size_t k = 0; k < p.tilt.size(); ++k) {
     const TiltAngle& key = p.tilt[k];
-    if (!std::isfinite(key.time) || key.time < 0.0 || (k > 0 && !(key.time > p.tilt[k - 1].time)) ||
-        key.time > run_end)
+    if (!std::isfinite(key.time) || key.time < 0.0 || (k > 0 && !(key.time > p.tilt[k - 1].time)) || key.time > run_end)
       throw Error("protocol.tilt key " + std::to_string(k + 1) + " at " + exact(key.time) +
                   " s is not allowed (allowed: 0 s to the run's end, " + exact(run_end) +
                   " s, each later than the one before)");
@@ -66,14 +65,15 @@ void validate_rotation(const SceneConfig& c) {
 void validate(const SceneConfig& c) {
   surface::validate(c.shell);
   if (c.shell.part && c.kept_side != surface::Region::SideA)
-    throw Error("bed.kept_side = \"B\" does not apply to a part: its powder is the space outside the solid (allowed: A)");
+    throw Error(
+        "bed.kept_side = \"B\" does not apply to a part: its powder is the space outside the solid (allowed: A)");
   dem::validate(c.material);
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
   if (!positive(c.diameter) || c.diameter > c.shell.cell_size / 4.0)
     throw Error("bed.diameter = " + exact(c.diameter) + " m is not allowed (allowed: 0 < d_p <= L/4)");
   if (c.sizes && c.sizes->d_max() > c.shell.cell_size / 4.0)
-    throw Error("bed: the largest diameter " + um_text(c.sizes->d_max()) + " is not allowed (allowed: up to L/4 = " +
-                um_text(c.shell.cell_size / 4.0) + ")");
+    throw Error("bed: the largest diameter " + um_text(c.sizes->d_max()) +
+                " is not allowed (allowed: up to L/4 = " + um_text(c.shell.cell_size / 4.0) + ")");
   {
     // A rough count (the box, φ of it solid) keeps a far-reaching distribution or a large part
     // from asking for more spheres than any machine holds.
@@ -95,8 +95,7 @@ void validate(const SceneConfig& c) {
   if (c.run.skin > c.diameter)
     throw Error("run.skin = " + exact(c.run.skin) + " m is not allowed (allowed: 0 < skin <= d_p)");
   const Protocol& p = c.protocol;
-  if (!p.up.allFinite() || std::abs(p.up.norm() - 1.0) > 1e-12)
-    throw Error("protocol.up must be a unit direction");
+  if (!p.up.allFinite() || std::abs(p.up.norm() - 1.0) > 1e-12) throw Error("protocol.up must be a unit direction");
   validate_vibration(c);
   validate_rotation(c);
 }

@@ -1,7 +1,7 @@
 // to_toml: the resolved config, key by key in the key table's order (config/keys.cpp).
+#include <toml++/toml.h>
 #include <cmath>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "common/number_text.hpp"
 #include "config/keys.hpp"

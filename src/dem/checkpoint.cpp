@@ -92,9 +92,7 @@ class Reader {
     if (!in_) fail();
   }
   const std::filesystem::path& path() const { return path_; }
-  [[noreturn]] void fail() {
-    throw Error("'" + path_.string() + "' is not a complete DEM checkpoint of this version");
-  }
+  [[noreturn]] void fail() { throw Error("'" + path_.string() + "' is not a complete DEM checkpoint of this version"); }
 
  private:
   std::filesystem::path path_;
@@ -108,8 +106,8 @@ template <class Io, class Self>
 void Simulation::checkpoint_fields(Io& io, Self& sim) {
   auto& cfg = sim.state_.config;
   auto& m = cfg.material;
-  for (auto* v : {&m.youngs_modulus, &m.poisson_ratio, &m.density, &m.friction, &m.rolling_friction,
-                  &m.restitution, &m.cohesion_energy_density})
+  for (auto* v : {&m.youngs_modulus, &m.poisson_ratio, &m.density, &m.friction, &m.rolling_friction, &m.restitution,
+                  &m.cohesion_energy_density})
     io.value(*v);
   bool net_cap = m.coulomb_cap == CoulombCap::Net;
   io.flag(net_cap);
@@ -184,8 +182,8 @@ void Simulation::save_checkpoint(const std::filesystem::path& path) const {
   });
 }
 
-Simulation Simulation::restore(const std::filesystem::path& path,
-                               std::vector<std::shared_ptr<const WallField>> walls, int threads) {
+Simulation Simulation::restore(const std::filesystem::path& path, std::vector<std::shared_ptr<const WallField>> walls,
+                               int threads) {
   Reader r(path);
   for (char c : kMagic)
     if (r.value<char>() != c) r.fail();
@@ -198,9 +196,9 @@ Simulation Simulation::restore(const std::filesystem::path& path,
   const WallContactList& c = sim.state_.wall_contacts;
   const std::size_t n = p.x.size();
   const std::size_t n_walls = sim.state_.walls.size();
-  if (p.n_mobile > n || p.side_split >= std::max<std::size_t>(p.n_mobile, 1) || p.v.size() != n || p.id.size() != n || sim.state_.removed.size() != p.n_mobile ||
-      sim.state_.x_at_build.size() != p.n_mobile || l.second.size() != l.first.size() ||
-      l.shear.size() != l.first.size() || l.force.size() != l.first.size() ||
+  if (p.n_mobile > n || p.side_split >= std::max<std::size_t>(p.n_mobile, 1) || p.v.size() != n || p.id.size() != n ||
+      sim.state_.removed.size() != p.n_mobile || sim.state_.x_at_build.size() != p.n_mobile ||
+      l.second.size() != l.first.size() || l.shear.size() != l.first.size() || l.force.size() != l.first.size() ||
       c.wall.size() != c.particle.size())
     r.fail();
   for (std::size_t k = 0; k < l.first.size(); ++k)

@@ -15,7 +15,7 @@ namespace tpms::dem {
 
 template <class T>
 struct ContactForce {
-  V3<T> force;     // on i; j receives −force
+  V3<T> force;  // on i; j receives −force
   V3<T> torque_i;
   V3<T> torque_j;  // zero for a wall
 };
@@ -37,9 +37,8 @@ struct ContactLaw {
   // force, then the tangential force capped by μ times what the cohesion slot lets the cap
   // see, added to force and returned (for its torque).
   template <class T, class Area>
-  static V3<T> normal_and_friction(const ContactConstants& c, const HertzNormal<T>& hn, Area&& area,
-                                   const V3<T>& n, const V3<T>& vtr, double dt, bool update, V3<T>& shear,
-                                   V3<T>& force) {
+  static V3<T> normal_and_friction(const ContactConstants& c, const HertzNormal<T>& hn, Area&& area, const V3<T>& n,
+                                   const V3<T>& vtr, double dt, bool update, V3<T>& shear, V3<T>& force) {
     force = hn.force * n;
     T cap_force = hn.force;
     if constexpr (Cohesion::active) {
@@ -55,10 +54,9 @@ struct ContactLaw {
   // delta = x_i − x_j, r = |delta| < R_i + R_j; reff = R*, sqrt_meff = √m* (m* = m_i if j is
   // frozen).
   template <class T>
-  static ContactForce<T> sphere(const ContactConstants& c, double dt, bool update,
-                                const V3<T>& delta, T r, T ri, T rj, T reff, T sqrt_meff,
-                                const V3<T>& vi, const V3<T>& vj, const V3<T>& wi,
-                                const V3<T>& wj, V3<T>& shear) {
+  static ContactForce<T> sphere(const ContactConstants& c, double dt, bool update, const V3<T>& delta, T r, T ri, T rj,
+                                T reff, T sqrt_meff, const V3<T>& vi, const V3<T>& vj, const V3<T>& wi, const V3<T>& wj,
+                                V3<T>& shear) {
     const T rinv = 1.0 / r;
     const V3<T> n = delta * rinv;
     const V3<T> vr = vi - vj;
@@ -72,8 +70,8 @@ struct ContactLaw {
     const V3<T> vtr = vt - cross(wr, delta);
     const HertzNormal<T> hn = hertz_normal(c, overlap, reff, sqrt_meff, vn);
     ContactForce<T> out;
-    const V3<T> ft = normal_and_friction(c, hn, [&](auto slot) { return decltype(slot)::pair_area(r, ri, rj); }, n, vtr, dt,
-                                         update, shear, out.force);
+    const V3<T> ft = normal_and_friction(
+        c, hn, [&](auto slot) { return decltype(slot)::pair_area(r, ri, rj); }, n, vtr, dt, update, shear, out.force);
     const V3<T> tor = cross(n, ft);
     out.torque_i = -cri * tor;
     out.torque_j = -crj * tor;
@@ -88,9 +86,8 @@ struct ContactLaw {
   // A static wall of the particle's material, infinite radius and mass (PHYSICS.md §2): n the unit
   // wall normal at the particle, pointing from the wall to the centre; distance φ < R_i.
   template <class T>
-  static ContactForce<T> wall(const ContactConstants& c, double dt, bool update, const V3<T>& n,
-                              T distance, T ri, T sqrt_mi, const V3<T>& vi, const V3<T>& wi,
-                              V3<T>& shear) {
+  static ContactForce<T> wall(const ContactConstants& c, double dt, bool update, const V3<T>& n, T distance, T ri,
+                              T sqrt_mi, const V3<T>& vi, const V3<T>& wi, V3<T>& shear) {
     const T r = distance;
     const T rinv = 1.0 / r;
     const V3<T> delta = n * r;
@@ -102,8 +99,8 @@ struct ContactLaw {
     const V3<T> vtr = vt - cross(wr, delta);
     const HertzNormal<T> hn = hertz_normal(c, overlap, ri, sqrt_mi, vn);
     ContactForce<T> out;
-    const V3<T> ft = normal_and_friction(c, hn, [&](auto slot) { return decltype(slot)::wall_area(r, ri); }, n, vtr, dt, update,
-                                         shear, out.force);
+    const V3<T> ft = normal_and_friction(
+        c, hn, [&](auto slot) { return decltype(slot)::wall_area(r, ri); }, n, vtr, dt, update, shear, out.force);
     out.torque_i = -cr * cross(n, ft);
     const T zero = broadcast<T>(0.0);
     out.torque_j = V3<T>{zero, zero, zero};

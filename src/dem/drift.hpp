@@ -41,7 +41,9 @@ struct DriftWatch {
 };
 
 // Threads' watches combined in an OpenMP reduction.
+// clang-format off
 #pragma omp declare reduction(merge_drift : DriftWatch : omp_out.merge(omp_in)) initializer(omp_priv = DriftWatch{})
+// clang-format on
 
 // Mobile particle i drifts by Δt v, or, in a rotating part, by Δt times its lab velocity in
 // the frame of the step's start, carried into the frame of its end (EngineState::frame).

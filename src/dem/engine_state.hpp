@@ -40,7 +40,7 @@ struct EngineState {
   // part's acceleration when it vibrates (vibration.hpp).
   Vec3 body_acceleration = Vec3::Zero();
   FrameStep frame;  // the change of frame of the drift under way, when the part rotates
-  int threads = 1;          // the thread count in use (config.threads, or OpenMP's default)
+  int threads = 1;  // the thread count in use (config.threads, or OpenMP's default)
   Particles particles;
   PairList pairs;
   FrozenPairList frozen_pairs;  // empty unless KernelSwitches::frozen_pairs
@@ -48,8 +48,8 @@ struct EngineState {
   WallContactList wall_contacts;
   WallSamplers samplers;  // [thread][wall]
   // What the drift (drift.hpp) reads and writes besides the particles.
-  std::vector<Vec3> x_at_build;            // mobile positions at the last neighbour rebuild
-  std::vector<std::uint8_t> removed;       // per mobile particle: left the box, not compacted yet
+  std::vector<Vec3> x_at_build;       // mobile positions at the last neighbour rebuild
+  std::vector<std::uint8_t> removed;  // per mobile particle: left the box, not compacted yet
 };
 
 // Where the last force evaluation found an overlap beyond max_overlap_fraction of the

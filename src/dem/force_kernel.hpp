@@ -50,8 +50,8 @@ class ContactForces final : public ForceKernel {
  public:
   std::string name() const override {
     return std::string("hertz/history") + (Law::cohesion::active ? "/sjkr" : "") +
-           (Law::cohesion::cap_sees_cohesion ? "/net-cap" : "") +
-           (Law::rolling::active ? "/cdt" : "") + (kWalls ? " + wall fields" : " (particles only)");
+           (Law::cohesion::cap_sees_cohesion ? "/net-cap" : "") + (Law::rolling::active ? "/cdt" : "") +
+           (kWalls ? " + wall fields" : " (particles only)");
   }
 
   ForceOutcome compute(EngineState& s, bool update, bool record, Kick kick) override {
@@ -61,8 +61,10 @@ class ContactForces final : public ForceKernel {
     DriftWatch watch;
 
     pipeline_.reset(L.block_count(), L.second_side_block, L.feeder_start.data(), L.feeders.data());
+// clang-format off
 #pragma omp parallel num_threads(s.threads) if (n_mobile >= kParallelMin) \
     reduction(min : bad_pair, bad_wall) reduction(merge_drift : watch)
+    // clang-format on
     {
       // Each pair once, from its first particle, block by block (block_pipeline.hpp): a
       // block's pairs and wall contacts, and, once its feeders (the earlier blocks with pairs
@@ -248,8 +250,8 @@ class ContactForces final : public ForceKernel {
           sqrt_of(1.0 / (gather(P.inv_mass.data(), ii) + gather(P.inv_mass.data(), jj)));
       V3<Lanes> shear = gather(L.shear.data(), q);
       const ContactForce<Lanes> cf =
-          Law::sphere(c, dt, update, delta, r, ri, rj, reff, sqrt_meff, gather(P.v.data(), ii),
-                      gather(P.v.data(), jj), gather(P.omega.data(), ii), gather(P.omega.data(), jj), shear);
+          Law::sphere(c, dt, update, delta, r, ri, rj, reff, sqrt_meff, gather(P.v.data(), ii), gather(P.v.data(), jj),
+                      gather(P.omega.data(), ii), gather(P.omega.data(), jj), shear);
       const LaneMask breach = (ri + rj) - r > frac * select(rj < ri, rj, ri);
       for (int l = 0; l < valid; ++l) {
         const int k = q[l], i = ii[l], j = jj[l];
@@ -272,8 +274,9 @@ class ContactForces final : public ForceKernel {
 
   // Frozen pairs [lo, hi) (frozen_pair_list.hpp): the law on each, as for a touching pair,
   // the force kept only where the pair touches, and never applied.
-  __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void frozen_pair_forces(
-      EngineState& s, std::size_t lo, std::size_t hi) {
+  __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void frozen_pair_forces(EngineState& s,
+                                                                                                       std::size_t lo,
+                                                                                                       std::size_t hi) {
     const Particles& P = s.particles;
     FrozenPairList& F = s.frozen_pairs;
     const V3<Lanes> zero{};
@@ -300,8 +303,9 @@ class ContactForces final : public ForceKernel {
   // The wall contacts of particles [lo, hi), kLanes at a time, like pair_forces: each
   // contact's force and torque on its particle, zero (and its history cleared) when it does
   // not touch.
-  __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void wall_forces(
-      EngineState& s, int lo, int hi, bool update, long long& bad_wall) {
+  __attribute__((target_clones("avx512f", "avx2", "default"), flatten)) static void wall_forces(EngineState& s, int lo,
+                                                                                                int hi, bool update,
+                                                                                                long long& bad_wall) {
     const Particles& P = s.particles;
     WallContactList& W = s.wall_contacts;
     auto& samplers = s.samplers[omp_get_thread_num()];
@@ -326,9 +330,8 @@ class ContactForces final : public ForceKernel {
       const Lanes ri = gather(P.radius.data(), ii);
       V3<Lanes> shear = gather(W.shear.data(), q);
       const ContactForce<Lanes> cf =
-          Law::wall(s.law, s.config.time_step, update, n, lanes_of(distance), ri,
-                    sqrt_of(gather(P.mass.data(), ii)), gather(P.v.data(), ii),
-                    gather(P.omega.data(), ii), shear);
+          Law::wall(s.law, s.config.time_step, update, n, lanes_of(distance), ri, sqrt_of(gather(P.mass.data(), ii)),
+                    gather(P.v.data(), ii), gather(P.omega.data(), ii), shear);
       shear = select(touching, shear, zero);
       const V3<Lanes> force = select(touching, cf.force, zero);
       const V3<Lanes> torque = select(touching, cf.torque_i, zero);

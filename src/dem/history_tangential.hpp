@@ -9,8 +9,8 @@ namespace tpms::dem {
 // contact point; n: unit normal. cap_force: the normal force the cap sees (|F| ≤ μ|cap_force|).
 // update is false for the set-up force evaluation before the first step, as in LIGGGHTS.
 template <class T>
-V3<T> history_tangential(V3<T>& shear, const V3<T>& vtr, const V3<T>& n, T kt, T gamma_t,
-                         T cap_force, double mu, double dt, bool update) {
+V3<T> history_tangential(V3<T>& shear, const V3<T>& vtr, const V3<T>& n, T kt, T gamma_t, T cap_force, double mu,
+                         double dt, bool update) {
   if (update) {
     shear += vtr * dt;
     const T along_normal = dot(shear, n);  // project back onto the current tangent plane

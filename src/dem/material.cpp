@@ -23,17 +23,14 @@ Material paper_material(double cohesion_energy_density) {
 
 void validate(const Material& m) {
   auto bad = [](const std::string& what, double value, const std::string& rule) {
-    throw Error("material " + what + " = " + std::to_string(value) + " is invalid: it must be " +
-                rule);
+    throw Error("material " + what + " = " + std::to_string(value) + " is invalid: it must be " + rule);
   };
   if (!(m.youngs_modulus > 0.0)) bad("Young's modulus (Pa)", m.youngs_modulus, "> 0");
-  if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5))
-    bad("Poisson ratio", m.poisson_ratio, "in (-1, 0.5)");
+  if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5)) bad("Poisson ratio", m.poisson_ratio, "in (-1, 0.5)");
   if (!(m.density > 0.0)) bad("density (kg/m^3)", m.density, "> 0");
   if (!(m.friction >= 0.0)) bad("friction", m.friction, ">= 0");
   if (!(m.rolling_friction >= 0.0)) bad("rolling friction", m.rolling_friction, ">= 0");
-  if (!(m.restitution > 0.0 && m.restitution <= 1.0))
-    bad("restitution", m.restitution, "in (0, 1]");
+  if (!(m.restitution > 0.0 && m.restitution <= 1.0)) bad("restitution", m.restitution, "in (0, 1]");
   if (!(m.cohesion_energy_density >= 0.0) || !std::isfinite(m.cohesion_energy_density))
     bad("cohesion energy density (J/m^3)", m.cohesion_energy_density, ">= 0");
 }

@@ -81,8 +81,8 @@ bool keeps_order(const std::vector<int>& old_to_new) {
 }
 }  // namespace
 
-void PairList::build(const Particles& p, const CellGrid& grid, double skin,
-                     const std::vector<int>& old_to_new, int threads) {
+void PairList::build(const Particles& p, const CellGrid& grid, double skin, const std::vector<int>& old_to_new,
+                     int threads) {
   const int n_mobile = static_cast<int>(p.mobile_count());
   // The previous list's histories: read row by row in step with the new rows when the order
   // is kept (the common case), else bucketed by their new first particle.
@@ -111,7 +111,9 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
   std::vector<double>& cell_r = cell_r_;
   fit(cell_x, items.size());
   fit(cell_r, items.size());
+// clang-format off
 #pragma omp parallel for num_threads(threads) if (n_mobile >= kParallelMin) schedule(static)
+  // clang-format on
   for (std::size_t k = 0; k < items.size(); ++k) {
     cell_x[k] = p.x[items[k]];
     cell_r[k] = p.radius[items[k]];
@@ -120,7 +122,9 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
   std::vector<int> row_count(n_mobile, 0), row_begin(n_mobile + 1, 0);
   if (static_cast<int>(part_second_.size()) < threads) part_second_.resize(threads), part_shear_.resize(threads);
 
+// clang-format off
 #pragma omp parallel num_threads(threads) if (n_mobile >= kParallelMin)
+  // clang-format on
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int lo = static_cast<int>(static_cast<long long>(n_mobile) * t / nt);
@@ -129,7 +133,8 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
     std::vector<Vec3>& out_s = part_shear_[t];
     out_j.clear();
     out_s.clear();
-    const std::size_t expected = old_second.size() / nt + old_second.size() / (8 * nt);  // the last list's share, and room
+    const std::size_t expected =
+        old_second.size() / nt + old_second.size() / (8 * nt);  // the last list's share, and room
     out_j.reserve(expected);
     out_s.reserve(expected);
     std::vector<int> row;
@@ -163,8 +168,12 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin,
       }
       row_count[i] = static_cast<int>(row.size());
     }
+// clang-format off
 #pragma omp barrier
+// clang-format on
+// clang-format off
 #pragma omp single
+    // clang-format on
     {
       for (int i = 0; i < n_mobile; ++i) row_begin[i + 1] = row_begin[i] + row_count[i];
       const std::size_t n_pairs = row_begin[n_mobile];
@@ -184,8 +193,10 @@ void PairList::index(const Particles& p, int threads) {
   const int n_mobile = static_cast<int>(p.mobile_count());
   const std::size_t n_pairs = first.size();
   has_history.resize(n_pairs);
+// clang-format off
 #pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_max_threads()) \
     if (n_mobile >= kParallelMin) schedule(static)
+  // clang-format on
   for (std::size_t k = 0; k < n_pairs; ++k) has_history[k] = !shear[k].isZero(0.0);
   row_start = row_starts(n_mobile, n_pairs, [&](std::size_t k) { return first[k]; });
   // The blocks: each side (Particles::side_split) cut into the same number of equal blocks,
@@ -208,18 +219,19 @@ void PairList::index(const Particles& p, int threads) {
   std::vector<int> block_of(n_mobile);
   for (int b = 0; b < n_blocks; ++b)
     std::fill(block_of.begin() + block_start[b], block_of.begin() + block_start[b + 1], b);
-  auto crosses = [&](std::size_t k) {
-    return second[k] < n_mobile && block_of[second[k]] != block_of[first[k]];
-  };
+  auto crosses = [&](std::size_t k) { return second[k] < n_mobile && block_of[second[k]] != block_of[first[k]]; };
   Buckets crossing = bucket_by(n_mobile, n_pairs, [&](std::size_t k) { return crosses(k) ? second[k] : -1; });
   crossing_start = std::move(crossing.start);
   share_slot.assign(n_pairs, -1);
-  for (std::size_t slot = 0; slot < crossing.items.size(); ++slot) share_slot[crossing.items[slot]] = static_cast<int>(slot);
+  for (std::size_t slot = 0; slot < crossing.items.size(); ++slot)
+    share_slot[crossing.items[slot]] = static_cast<int>(slot);
   // Each block's distinct partners past its end, and the earlier blocks with pairs into it:
   // blocks in parallel, then in block order.
   std::vector<std::vector<int>> beyond(n_blocks), into(n_blocks);
+// clang-format off
 #pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_max_threads()) \
     if (n_mobile >= kParallelMin) schedule(static)
+  // clang-format on
   for (int b = 0; b < n_blocks; ++b) {
     const int lo = block_start[b], hi = block_start[b + 1];
     std::vector<int>& partners = beyond[b];

@@ -24,8 +24,8 @@ Particles::Particles(const std::vector<ParticleInit>& init, double density) {
   for (const ParticleInit& p : init) {
     if (!seen.insert(p.id).second) throw Error("particle id " + std::to_string(p.id) + " is repeated");
     if (!(p.radius > 0.0) || !std::isfinite(p.radius))
-      throw Error("particle id " + std::to_string(p.id) + " has radius " +
-                  std::to_string(p.radius) + " m; it must be > 0");
+      throw Error("particle id " + std::to_string(p.id) + " has radius " + std::to_string(p.radius) +
+                  " m; it must be > 0");
     if (!p.x.allFinite() || !p.v.allFinite() || !p.omega.allFinite())
       throw Error("particle id " + std::to_string(p.id) + " has a non-finite position or velocity");
   }

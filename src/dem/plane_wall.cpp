@@ -25,16 +25,14 @@ PlaneWall::PlaneWall(const Vec3& point, const Vec3& normal) : point_(point) {
   normal_ = normal / length;
 }
 
-std::unique_ptr<WallSampler> PlaneWall::sampler() const {
-  return std::make_unique<PlaneSampler>(point_, normal_);
-}
+std::unique_ptr<WallSampler> PlaneWall::sampler() const { return std::make_unique<PlaneSampler>(point_, normal_); }
 
 double PlaneWall::reach() const { return std::numeric_limits<double>::infinity(); }
 
 std::string PlaneWall::description() const {
   char text[200];
-  std::snprintf(text, sizeof text, "plane through (%.17g, %.17g, %.17g) m, normal (%.17g, %.17g, %.17g)",
-                point_.x(), point_.y(), point_.z(), normal_.x(), normal_.y(), normal_.z());
+  std::snprintf(text, sizeof text, "plane through (%.17g, %.17g, %.17g) m, normal (%.17g, %.17g, %.17g)", point_.x(),
+                point_.y(), point_.z(), normal_.x(), normal_.y(), normal_.z());
   return text;
 }
 

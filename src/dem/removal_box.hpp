@@ -7,9 +7,7 @@ namespace tpms::dem {
 
 struct RemovalBox {
   Vec3 lo, hi;
-  bool contains(const Vec3& x) const {
-    return (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all();
-  }
+  bool contains(const Vec3& x) const { return (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all(); }
 };
 
 }  // namespace tpms::dem

@@ -33,9 +33,9 @@ struct Rotation {
   std::vector<TiltKey> tilt;       // times strictly increasing; empty: no tilt
 
   bool active() const { return spin_rate != 0.0 || !tilt.empty(); }
-  double angle(double t) const;  // θ(t) (rad)
-  double angle_rate(double t) const;  // θ̇(t) (rad/s)
-  Mat3 orientation(double t) const;  // P(t)
+  double angle(double t) const;           // θ(t) (rad)
+  double angle_rate(double t) const;      // θ̇(t) (rad/s)
+  Mat3 orientation(double t) const;       // P(t)
   Vec3 angular_velocity(double t) const;  // Ω(t), in the part's frame (rad/s)
   // A bound on |Ω| over the whole programme: |ω_s| plus the fastest ramp's peak θ̇, 1.5 Δθ/Δt.
   double max_rate() const;

@@ -38,8 +38,8 @@ double runaway_speed(const EngineState& s) {
   const double reach = rotation.active() ? rotation_reach(s) : 0.0, rate = rotation.max_rate();
   const double g = s.config.gravity.norm() + (vibration.active() ? vibration.peak_acceleration() : 0.0) +
                    (rotation.active() ? (rate * rate + rotation.max_angular_acceleration()) * reach : 0.0);
-  const double wall_kick = (vibration.active() ? 2.0 * vibration.peak_speed() : 0.0) +
-                           (rotation.active() ? 2.0 * rate * reach : 0.0);
+  const double wall_kick =
+      (vibration.active() ? 2.0 * vibration.peak_speed() : 0.0) + (rotation.active() ? 2.0 * rate * reach : 0.0);
   if (g > 0.0 && !box) return std::numeric_limits<double>::infinity();
   double v2 = 0.0, r_max = 0.0, m_min = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n_mobile; ++i) {

@@ -38,8 +38,8 @@ double SdfWall::reach() const { return grid_->half_width() + offset_; }
 
 std::string SdfWall::description() const {
   char numbers[120];
-  std::snprintf(numbers, sizeof numbers, "voxel %.17g m, band %.17g m, offset %.17g m",
-                grid_->voxel_size(), grid_->half_width(), offset_);
+  std::snprintf(numbers, sizeof numbers, "voxel %.17g m, band %.17g m, offset %.17g m", grid_->voxel_size(),
+                grid_->half_width(), offset_);
   return "SDF grid '" + name_ + "', " + numbers;
 }
 

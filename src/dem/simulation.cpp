@@ -31,8 +31,7 @@ Simulation::Simulation(const std::vector<ParticleInit>& particles, const Simulat
   state_.config = config;
   validate(state_.config.material);
   if (!(state_.config.skin > 0.0)) throw Error("the neighbour skin must be > 0 m");
-  if (!(state_.config.max_overlap_fraction > 0.0))
-    throw Error("the overlap guard fraction must be > 0");
+  if (!(state_.config.max_overlap_fraction > 0.0)) throw Error("the overlap guard fraction must be > 0");
   if (!state_.config.gravity.allFinite()) throw Error("gravity must be finite");
   if (particles.empty()) throw Error("a simulation needs at least one particle");
   for (const auto& w : walls)
@@ -71,9 +70,9 @@ void Simulation::start(bool fresh) {
   }
   for (const auto& w : s.walls)
     if (!(w->reach() > r_max + s.config.skin))
-      throw Error("wall '" + w->description() + "' resolves distances only up to " +
-                  std::to_string(w->reach() * 1e6) + " um, less than the largest radius plus skin (" +
-                  std::to_string((r_max + s.config.skin) * 1e6) + " um): build its grid with a wider band");
+      throw Error("wall '" + w->description() + "' resolves distances only up to " + std::to_string(w->reach() * 1e6) +
+                  " um, less than the largest radius plus skin (" + std::to_string((r_max + s.config.skin) * 1e6) +
+                  " um): build its grid with a wider band");
 
   s.samplers.clear();
   s.samplers.resize(s.threads);
@@ -183,8 +182,7 @@ DriftWatch Simulation::compute_forces(bool update_history, bool record, Kick kic
     const int k = static_cast<int>(breach.wall_contact);
     const int i = state_.wall_contacts.particle[k];
     ratio = state_.wall_contacts.overlap[k] / p.radius[i];
-    who = "particle " + id_text(p.id[i]) + " overlaps wall " +
-          std::to_string(state_.wall_contacts.wall[k]);
+    who = "particle " + id_text(p.id[i]) + " overlaps wall " + std::to_string(state_.wall_contacts.wall[k]);
   }
   std::snprintf(text, sizeof text,
                 " by %.3g of the smaller radius, beyond the limit %.3g (max_overlap_fraction): the "
@@ -211,7 +209,8 @@ void Simulation::step(std::int64_t n) {
       turn_frame(step_);
       DriftWatch opened;
 #pragma omp parallel for num_threads(s.threads) if (n_mobile >= kParallelMin) schedule(dynamic, kMaxPairBlock) \
-    reduction(merge_drift : opened)
+    reduction(merge_drift                                                                                      \
+              : opened)
       for (int i = 0; i < n_mobile; ++i) {
         p.v[i] += dtf * p.inv_mass[i] * p.force[i];
         p.omega[i] += dtf * p.inv_inertia[i] * p.torque[i];
@@ -256,8 +255,7 @@ void Simulation::runaway(double max_v2) const {
   throw Error("step " + std::to_string(step_ + 1) + text);
 }
 
-void Simulation::run(std::int64_t n, std::int64_t every,
-                     const std::function<void(const Simulation&)>& observe) {
+void Simulation::run(std::int64_t n, std::int64_t every, const std::function<void(const Simulation&)>& observe) {
   if (every <= 0) throw Error("the observation interval must be at least one step");
   for (std::int64_t done = 0; done < n;) {
     const std::int64_t chunk = std::min(every, n - done);
@@ -327,8 +325,7 @@ std::vector<Contact> Simulation::contacts() const {
   for (std::size_t k = 0; k < W.size(); ++k) {
     const int i = W.particle[k];
     if (is_removed(i) || !(W.overlap[k] > 0.0)) continue;
-    out.push_back({p.id[i], -1 - W.wall[k], false, W.overlap[k], W.normal[k], W.force[k],
-                   W.force[k].dot(W.normal[k])});
+    out.push_back({p.id[i], -1 - W.wall[k], false, W.overlap[k], W.normal[k], W.force[k], W.force[k].dot(W.normal[k])});
   }
   return out;
 }

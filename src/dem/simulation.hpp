@@ -20,10 +20,10 @@
 #include "dem/cell_grid.hpp"
 #include "dem/drift.hpp"
 #include "dem/engine_state.hpp"
-#include "dem/simulation_config.hpp"
 #include "dem/material.hpp"
 #include "dem/particles.hpp"
 #include "dem/removal_box.hpp"
+#include "dem/simulation_config.hpp"
 #include "dem/wall_field.hpp"
 
 namespace tpms::dem {
@@ -33,13 +33,13 @@ enum class Kick;
 
 // One touching contact at the current state (PHYSICS.md §6 histograms).
 struct Contact {
-  std::int64_t id_i;       // the mobile particle
-  std::int64_t id_j;       // the partner particle, or −1 − w for wall w
-  bool partner_frozen;     // a frozen particle (false for walls)
-  double overlap;          // δ (m)
-  Vec3 normal;             // unit, from the partner to i
-  Vec3 force;              // total contact force on i (N): Hertz, damping, cohesion, friction
-  double normal_force;     // force·normal (N), repulsive positive
+  std::int64_t id_i;    // the mobile particle
+  std::int64_t id_j;    // the partner particle, or −1 − w for wall w
+  bool partner_frozen;  // a frozen particle (false for walls)
+  double overlap;       // δ (m)
+  Vec3 normal;          // unit, from the partner to i
+  Vec3 force;           // total contact force on i (N): Hertz, damping, cohesion, friction
+  double normal_force;  // force·normal (N), repulsive positive
 };
 
 // The particles still present, in storage order.
@@ -109,8 +109,8 @@ class Simulation {
   // temporary name and renamed. Walls are not stored: restore() takes them again and checks
   // their descriptions. threads may differ from the saved run's.
   void save_checkpoint(const std::filesystem::path& path) const;
-  static Simulation restore(const std::filesystem::path& path,
-                            std::vector<std::shared_ptr<const WallField>> walls, int threads = 0);
+  static Simulation restore(const std::filesystem::path& path, std::vector<std::shared_ptr<const WallField>> walls,
+                            int threads = 0);
 
  private:
   Simulation() = default;

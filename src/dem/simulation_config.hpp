@@ -11,7 +11,7 @@
 
 namespace tpms::dem {
 
-inline constexpr double kGravity = 9.81;  // g (m/s²), PHYSICS.md §1
+inline constexpr double kGravity = 9.81;          // g (m/s²), PHYSICS.md §1
 inline constexpr double kDefaultTimeStep = 1e-6;  // Δt (s), PHYSICS.md §1
 inline constexpr double kDefaultSkin = 5e-6;      // neighbour-list skin (m), PHYSICS.md §1
 inline constexpr int kDefaultReorderEvery = 50;   // neighbour rebuilds between spatial re-sorts
@@ -26,15 +26,15 @@ struct SimulationConfig {
   Material material = paper_material();
   double time_step = kDefaultTimeStep;
   Vec3 gravity = Vec3(0.0, 0.0, -kGravity);  // (m/s²), PHYSICS.md §1, in the part's frame at t = 0
-  Vibration vibration;                    // of the part (PHYSICS.md §7); inactive by default
-  Rotation rotation;                      // of the part (PHYSICS.md §7); inactive by default
+  Vibration vibration;                       // of the part (PHYSICS.md §7); inactive by default
+  Rotation rotation;                         // of the part (PHYSICS.md §7); inactive by default
   double skin = kDefaultSkin;
   std::optional<RemovalBox> removal_box;  // none: particles are never removed
   // An overlap beyond this fraction of the smaller radius stops the run with an Error. The
   // paper's flows stay below 0.06 (3 % of d_p) and even a 1 m/s impact on a frozen sphere
   // peaks at 0.27 (scaled-down E), so 0.5 only catches a contact that has blown up.
   double max_overlap_fraction = 0.5;
-  int threads = 0;         // 0: OpenMP's default
+  int threads = 0;                           // 0: OpenMP's default
   int reorder_every = kDefaultReorderEvery;  // neighbour rebuilds between spatial re-sorts of the storage; 0: never
   // Work the scene does not need, done anyway, as a general code does (the cost study of
   // docs/ACCURACY.md); none of it changes a result.

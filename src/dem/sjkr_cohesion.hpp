@@ -22,8 +22,7 @@ struct Sjkr {
   // r: centre distance; the general two-sphere lens area, π(2R*δ − δ²/4) for equal spheres.
   template <class T>
   static T pair_area(T r, T ri, T rj) {
-    return -std::numbers::pi / 4 * ((r - ri - rj) * (r + ri - rj) * (r - ri + rj) * (r + ri + rj)) /
-           (r * r);
+    return -std::numbers::pi / 4 * ((r - ri - rj) * (r + ri - rj) * (r - ri + rj) * (r + ri + rj)) / (r * r);
   }
   // r: distance from the centre to the wall; the sphere–plane cap π(R² − φ²).
   template <class T>

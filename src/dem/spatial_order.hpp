@@ -28,7 +28,7 @@
 namespace tpms::dem {
 
 struct SpatialOrder {
-  std::vector<int> order;     // order[k]: the index of the particle to store at k (Particles::permute)
+  std::vector<int> order;      // order[k]: the index of the particle to store at k (Particles::permute)
   std::size_t side_split = 0;  // the second side's first place (Particles::side_split); 0: one side
 };
 

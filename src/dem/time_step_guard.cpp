@@ -13,8 +13,7 @@ namespace tpms::dem {
 
 double rayleigh_time(const Material& m, double radius) {
   const double shear_modulus = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
-  return std::numbers::pi * radius * std::sqrt(m.density / shear_modulus) /
-         (0.1631 * m.poisson_ratio + 0.8766);
+  return std::numbers::pi * radius * std::sqrt(m.density / shear_modulus) / (0.1631 * m.poisson_ratio + 0.8766);
 }
 
 double check_time_step(double dt, const Material& m, double min_radius, std::string& warning) {
@@ -30,8 +29,8 @@ double check_time_step(double dt, const Material& m, double min_radius, std::str
                 dt * 1e6, fraction, t_r * 1e6, min_radius * 1e6);
   if (fraction > kRayleighErrorFraction) {
     char limit[160];
-    std::snprintf(limit, sizeof limit, "; the limit is %.2f: use a time step below %.3g us",
-                  kRayleighErrorFraction, kRayleighErrorFraction * t_r * 1e6);
+    std::snprintf(limit, sizeof limit, "; the limit is %.2f: use a time step below %.3g us", kRayleighErrorFraction,
+                  kRayleighErrorFraction * t_r * 1e6);
     throw Error(std::string(text) + limit);
   }
   if (fraction > kRayleighWarnFraction) {
@@ -85,15 +84,17 @@ void check_vibration(double dt, const Material& m, double min_radius, const Vibr
   const double impact = 2.0 * v.peak_speed();
   const double per_impact = impact_steps(m, min_radius, impact, dt);
   if (per_cycle < kMinStepsPerCycle) {
-    refuse("a vibration at %.4g Hz gives %.3g steps of %.3g us per cycle; at least %.0f are needed "
-                  "(allowed: up to %.4g Hz at this time step, or a smaller time step)",
-                  f_max, per_cycle, dt * 1e6, kMinStepsPerCycle, 1.0 / (kMinStepsPerCycle * dt));
+    refuse(
+        "a vibration at %.4g Hz gives %.3g steps of %.3g us per cycle; at least %.0f are needed "
+        "(allowed: up to %.4g Hz at this time step, or a smaller time step)",
+        f_max, per_cycle, dt * 1e6, kMinStepsPerCycle, 1.0 / (kMinStepsPerCycle * dt));
   }
   if (per_impact < kMinStepsPerImpact) {
-    refuse("a vibration of peak speed %.3g m/s (amplitude %.3g um at %.4g Hz) makes impacts at %.3g m/s "
-                  "that last %.3g steps of %.3g us; at least %.0f are needed (allowed: a smaller amplitude or "
-                  "frequency, or a smaller time step)",
-                  v.peak_speed(), v.amplitude * 1e6, f_max, impact, per_impact, dt * 1e6, kMinStepsPerImpact);
+    refuse(
+        "a vibration of peak speed %.3g m/s (amplitude %.3g um at %.4g Hz) makes impacts at %.3g m/s "
+        "that last %.3g steps of %.3g us; at least %.0f are needed (allowed: a smaller amplitude or "
+        "frequency, or a smaller time step)",
+        v.peak_speed(), v.amplitude * 1e6, f_max, impact, per_impact, dt * 1e6, kMinStepsPerImpact);
   }
   warning = near_limits("vibration", per_cycle, "per cycle", impact, per_impact);
 }
@@ -105,15 +106,17 @@ void check_rotation(double dt, const Material& m, double min_radius, const Rotat
   const double impact = 2.0 * r.max_rate() * reach;
   const double per_impact = impact_steps(m, min_radius, impact, dt);
   if (per_ramp < kMinStepsPerCycle) {
-    refuse("a tilt ramp of %.3g s spans %.3g steps of %.3g us; at least %.0f are needed (allowed: "
-                  "ramps of %.3g s or longer at this time step)",
-                  r.shortest_ramp(), per_ramp, dt * 1e6, kMinStepsPerCycle, kMinStepsPerCycle * dt);
+    refuse(
+        "a tilt ramp of %.3g s spans %.3g steps of %.3g us; at least %.0f are needed (allowed: "
+        "ramps of %.3g s or longer at this time step)",
+        r.shortest_ramp(), per_ramp, dt * 1e6, kMinStepsPerCycle, kMinStepsPerCycle * dt);
   }
   if (per_impact < kMinStepsPerImpact) {
-    refuse("a rotation of peak rate %.3g rad/s moves the walls %.3g mm from its centre at %.3g m/s: "
-                  "impacts at %.3g m/s last %.3g steps of %.3g us; at least %.0f are needed (allowed: a "
-                  "slower rotation or a smaller time step)",
-                  r.max_rate(), reach * 1e3, r.max_rate() * reach, impact, per_impact, dt * 1e6, kMinStepsPerImpact);
+    refuse(
+        "a rotation of peak rate %.3g rad/s moves the walls %.3g mm from its centre at %.3g m/s: "
+        "impacts at %.3g m/s last %.3g steps of %.3g us; at least %.0f are needed (allowed: a "
+        "slower rotation or a smaller time step)",
+        r.max_rate(), reach * 1e3, r.max_rate() * reach, impact, per_impact, dt * 1e6, kMinStepsPerImpact);
   }
   warning = near_limits("rotation", per_ramp, "in the shortest tilt ramp", impact, per_impact);
 }

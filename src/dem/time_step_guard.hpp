@@ -37,8 +37,8 @@ void check_vibration(double dt, const Material& material, double min_radius, con
 // Hertz contact of two of the smallest spheres meeting at twice the fastest wall speed,
 // 2 |Ω|max ρ (ρ: the farthest point of the scene from the centre), at least kMinStepsPerImpact
 // (warned below kWarnStepsPerImpact).
-void check_rotation(double dt, const Material& material, double min_radius, const Rotation& rotation,
-                    double reach, std::string& warning);
+void check_rotation(double dt, const Material& material, double min_radius, const Rotation& rotation, double reach,
+                    std::string& warning);
 // Hertz (1882): the undamped contact time 2.868 (m*² / (R* E*² v))^{1/5} of two equal spheres
 // of radius R meeting at speed v (m* = m/2, R* = R/2).
 double hertz_contact_time(const Material& material, double radius, double speed);

@@ -43,9 +43,7 @@ Vec3 Vibration::acceleration(double t) const {
   return amplitude * (kTwoPi * k * std::sin(phase) + rate * rate * std::cos(phase)) * direction;
 }
 
-double Vibration::max_frequency() const {
-  return std::max(frequency, frequency + sweep_rate() * (end() - start));
-}
+double Vibration::max_frequency() const { return std::max(frequency, frequency + sweep_rate() * (end() - start)); }
 
 double Vibration::peak_acceleration() const {
   const double rate = kTwoPi * max_frequency();
@@ -66,8 +64,8 @@ void validate(const Vibration& v) {
   if (!(v.start >= 0.0) || !std::isfinite(v.start))
     throw Error("vibration start " + exact(v.start) + " s is not allowed (allowed: >= 0)");
   if (!(v.stop > v.start) || !std::isfinite(v.stop))
-    throw Error("vibration stop " + exact(v.stop) + " s is not allowed (allowed: after the start, " +
-                exact(v.start) + " s)");
+    throw Error("vibration stop " + exact(v.stop) + " s is not allowed (allowed: after the start, " + exact(v.start) +
+                " s)");
   // A down-sweep must keep its frequency positive to the end of its last cycle.
   if (v.frequency + v.sweep_rate() * (v.end() - v.start) <= 0.0)
     throw Error("the vibration sweep from " + exact(v.frequency) + " Hz to " + exact(v.sweep_to) +

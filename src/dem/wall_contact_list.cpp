@@ -11,8 +11,8 @@
 
 namespace tpms::dem {
 
-void WallContactList::build(const Particles& p, WallSamplers& samplers, double skin,
-                            const std::vector<int>& old_to_new, int threads, long long step) {
+void WallContactList::build(const Particles& p, WallSamplers& samplers, double skin, const std::vector<int>& old_to_new,
+                            int threads, long long step) {
   const int n_mobile = static_cast<int>(p.mobile_count());
   const int n_walls = samplers.empty() ? 0 : static_cast<int>(samplers[0].size());
 
@@ -34,11 +34,15 @@ void WallContactList::build(const Particles& p, WallSamplers& samplers, double s
   std::vector<std::uint8_t> near(static_cast<std::size_t>(n_mobile) * n_walls, 0);
   std::vector<int> row_count(n_mobile, 0);
   int deep_particle = n_mobile;
+// clang-format off
 #pragma omp parallel num_threads(threads) if (n_mobile >= kParallelMin) \
     reduction(min : deep_particle)
+  // clang-format on
   {
     auto& mine = samplers[omp_get_thread_num()];
+// clang-format off
 #pragma omp for schedule(static)
+    // clang-format on
     for (int i = 0; i < n_mobile; ++i) {
       for (int w = 0; w < n_walls; ++w) {
         const WallSample s = mine[w]->sample(p.x[i]);
@@ -51,8 +55,7 @@ void WallContactList::build(const Particles& p, WallSamplers& samplers, double s
     }
   }
   if (deep_particle < n_mobile)
-    throw Error("step " + std::to_string(step) + ": particle id " +
-                std::to_string(p.id[deep_particle]) +
+    throw Error("step " + std::to_string(step) + ": particle id " + std::to_string(p.id[deep_particle]) +
                 " has its centre inside a wall, deeper than the wall's band resolves");
 
   std::vector<int> row_begin(n_mobile + 1, 0);

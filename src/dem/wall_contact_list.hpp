@@ -19,8 +19,8 @@ class WallContactList {
   // Lists a pair when φ − R < skin at build time: the walls are static in the part's frame
   // and no particle moves a full skin before the next rebuild. Throws Error naming the particle if its centre lies deeper in a wall
   // than the wall resolves. step: for that message.
-  void build(const Particles& p, WallSamplers& samplers, double skin,
-             const std::vector<int>& old_to_new, int threads, long long step);
+  void build(const Particles& p, WallSamplers& samplers, double skin, const std::vector<int>& old_to_new, int threads,
+             long long step);
 
   std::size_t size() const { return particle.size(); }
   // Recomputes row_start from particle and sizes torque (after build or a restore).

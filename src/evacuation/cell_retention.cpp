@@ -88,7 +88,8 @@ std::vector<CellCountRow> read_cell_retention(const std::filesystem::path& path,
       fields >> p;
       // %.6f of a count over a count below 10^8 identifies the count; a cell that started
       // empty ("nan") gives none back.
-      if (initial[c] > 0) r.count[c] = std::llround(std::strtod(p.c_str(), nullptr) * static_cast<double>(initial[c]) / 100.0);
+      if (initial[c] > 0)
+        r.count[c] = std::llround(std::strtod(p.c_str(), nullptr) * static_cast<double>(initial[c]) / 100.0);
     }
     std::string rest;
     if (!fields || (fields >> rest)) throw Error("'" + path.string() + "':" + std::to_string(number) + ": damaged row");

@@ -32,8 +32,7 @@ void write_histogram(std::FILE* f, const char* name, const Histogram& h) {
   };
   std::fprintf(f, "%s,-inf,%.6g,%lld\n", name, edge(0), static_cast<long long>(h.counts.front()));
   for (std::size_t k = 0; k < bins; ++k)
-    std::fprintf(f, "%s,%.6g,%.6g,%lld\n", name, edge(k), edge(k + 1),
-                 static_cast<long long>(h.counts[k + 1]));
+    std::fprintf(f, "%s,%.6g,%.6g,%lld\n", name, edge(k), edge(k + 1), static_cast<long long>(h.counts[k + 1]));
   std::fprintf(f, "%s,%.6g,inf,%lld\n", name, edge(bins), static_cast<long long>(h.counts.back()));
 }
 
@@ -47,14 +46,14 @@ PaperTimeRecord observe_paper_time(const ObservedState& state, int index, const 
   for (std::size_t i = 0; i < s.id.size(); ++i)
     if (!s.frozen[i]) r.peak_speed = std::max(r.peak_speed, s.v[i].norm() / v_scale);
   write_file_atomically(slice_path(dir, index), [&](std::FILE* f) {
-    std::fprintf(f, "# step=%lld t_norm=%.6f peak_speed_norm=%.9g\n", static_cast<long long>(r.step),
-                 r.t_norm, r.peak_speed);
+    std::fprintf(f, "# step=%lld t_norm=%.6f peak_speed_norm=%.9g\n", static_cast<long long>(r.step), r.t_norm,
+                 r.peak_speed);
     std::fprintf(f, "id,x_mm,z_mm,vx_norm,vz_norm\n");
     for (std::size_t i = 0; i < s.id.size(); ++i) {
       if (s.frozen[i] || std::abs(s.x[i].y()) >= s.radius[i]) continue;  // spheres cut by y = 0
       ++r.slice_count;
-      std::fprintf(f, "%lld,%.6f,%.6f,%.6g,%.6g\n", static_cast<long long>(s.id[i]), s.x[i].x() * 1e3,
-                   s.x[i].z() * 1e3, s.v[i].x() / v_scale, s.v[i].z() / v_scale);
+      std::fprintf(f, "%lld,%.6f,%.6f,%.6g,%.6g\n", static_cast<long long>(s.id[i]), s.x[i].x() * 1e3, s.x[i].z() * 1e3,
+                   s.v[i].x() / v_scale, s.v[i].z() / v_scale);
     }
   });
 
@@ -68,8 +67,7 @@ PaperTimeRecord observe_paper_time(const ObservedState& state, int index, const 
     force.add(c.force.norm() / weight);
   }
   write_file_atomically(dir / ("histogram_" + std::to_string(index) + ".csv"), [&](std::FILE* f) {
-    std::fprintf(f, "# step=%lld t_norm=%.6f contacts=%zu\n", static_cast<long long>(r.step), r.t_norm,
-                 r.contacts);
+    std::fprintf(f, "# step=%lld t_norm=%.6f contacts=%zu\n", static_cast<long long>(r.step), r.t_norm, r.contacts);
     std::fprintf(f, "quantity,bin_lo,bin_hi,count\n");
     write_histogram(f, "overlap_over_d", overlap);
     write_histogram(f, "force_over_weight", force);
@@ -83,8 +81,7 @@ PaperTimeRecord read_paper_time(const std::filesystem::path& dir, int index) {
   long long step = 0;
   PaperTimeRecord r{index, 0.0, 0, 0.0, 0, 0};
   if (!std::getline(in, header) ||
-      std::sscanf(header.c_str(), "# step=%lld t_norm=%lf peak_speed_norm=%lf", &step, &r.t_norm,
-                  &r.peak_speed) != 3)
+      std::sscanf(header.c_str(), "# step=%lld t_norm=%lf peak_speed_norm=%lf", &step, &r.t_norm, &r.peak_speed) != 3)
     throw Error("cannot resume: '" + slice_path(dir, index).string() + "' is missing or damaged");
   r.step = step;
   std::string line;

@@ -18,10 +18,10 @@ struct Histogram {
 };
 
 struct PaperTimeRecord {
-  int index;            // 1..6
-  double t_norm;        // t/√(2L/g) of the step it was taken at
+  int index;      // 1..6
+  double t_norm;  // t/√(2L/g) of the step it was taken at
   std::int64_t step;
-  double peak_speed;    // max |v|/√(2gL) over mobile particles present
+  double peak_speed;  // max |v|/√(2gL) over mobile particles present
   std::size_t slice_count;
   std::size_t contacts;
 };

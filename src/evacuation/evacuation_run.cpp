@@ -53,21 +53,18 @@ Totals read_totals(const fs::path& path) {
 class Run {
  public:
   Run(const fs::path& dir, const config::SceneConfig& config, int threads)
-      : dir_(dir), config_(config), threads_(threads),
-        scales_{config.shell.cell_size, dem::kGravity},
-        cells_(config.shell.cell_size, config.shell.cells),
-        rest_(rest_watch_for(config)) {}
+      : dir_(dir), config_(config), threads_(threads), scales_{config.shell.cell_size, dem::kGravity},
+        cells_(config.shell.cell_size, config.shell.cells), rest_(rest_watch_for(config)) {}
 
   RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
-    write_text_atomically(dir_ / "config.toml", "# scene: " + fs::absolute(scene_path).string() + "\n" +
-                                         config::to_toml(config_));
+    write_text_atomically(dir_ / "config.toml",
+                          "# scene: " + fs::absolute(scene_path).string() + "\n" + config::to_toml(config_));
     packing::Scene s = scene;
     s.config = config_;
     c2_ = scene.c2, c3_ = scene.c3;
     leaks_.emplace(packing::stored_regions(config_, c2_, c3_), config_.kept_side);
-    EvacuationSetup setup = make_evacuation(s, threads_, [](const std::string& stage) {
-      std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str());
-    });
+    EvacuationSetup setup = make_evacuation(
+        s, threads_, [](const std::string& stage) { std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str()); });
     sdf_start_contacts_ = setup.sdf_start_contacts;
     wall_description_ = setup.wall_description;
     sim_.emplace(setup.particles, setup.config, setup.walls);
@@ -88,9 +85,8 @@ class Run {
   // extend: config_ has a later end than the run's config.toml (resume_evacuation checked it).
   RunResult resume(bool extend = false) {
     read_info();
-    auto walls = make_walls(config_, c2_, c3_, [](const std::string& stage) {
-      std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str());
-    });
+    auto walls = make_walls(config_, c2_, c3_,
+                            [](const std::string& stage) { std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str()); });
     sim_.emplace(dem::Simulation::restore(dir_ / "checkpoint.bin", walls, threads_));
     totals_ = read_totals(dir_ / "checkpoint.state");
     leaks_.emplace(packing::stored_regions(config_, c2_, c3_), config_.kept_side);
@@ -123,16 +119,15 @@ class Run {
       std::ifstream in(dir_ / "config.toml");
       std::string first;
       std::getline(in, first);
-      write_text_atomically(dir_ / "config.toml", (first.rfind("#", 0) == 0 ? first + "\n" : "") + config::to_toml(config_));
+      write_text_atomically(dir_ / "config.toml",
+                            (first.rfind("#", 0) == 0 ? first + "\n" : "") + config::to_toml(config_));
     }
     std::fprintf(stderr, "tpms_dem: resuming %s at step %lld\n", dir_.c_str(), static_cast<long long>(at));
     return loop();
   }
 
  private:
-  std::int64_t paper_step(int k) const {
-    return std::llround(kPaperTimes[k] * scales_.time() / config_.run.time_step);
-  }
+  std::int64_t paper_step(int k) const { return std::llround(kPaperTimes[k] * scales_.time() / config_.run.time_step); }
 
   void read_info() {
     std::ifstream in(dir_ / "run_info.txt");
@@ -191,8 +186,8 @@ class Run {
     sim_->save_checkpoint(dir_ / "checkpoint.bin");
     const Totals t = totals_now();
     char buf[200];
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %d %.17g %.17g %.17g\n", t.wall_seconds, t.particle_steps,
-                  t.segments, t.times.integration, t.times.rebuilds, t.times.forces);
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %d %.17g %.17g %.17g\n", t.wall_seconds, t.particle_steps, t.segments,
+                  t.times.integration, t.times.rebuilds, t.times.forces);
     write_text_atomically(dir_ / "checkpoint.state", buf);
     last_checkpoint_ = std::chrono::steady_clock::now();
   }
@@ -224,9 +219,8 @@ class Run {
         if (paper_step(k) == next) {
           const dem::Snapshot particles = sim_->snapshot();
           const std::vector<dem::Contact> contacts = sim_->contacts();
-          paper_.push_back(observe_paper_time({particles, contacts, sim_->step_count(), sim_->time()}, k + 1,
-                                              scales_, config_.diameter, config_.material.density,
-                                              dir_ / "paper_times"));
+          paper_.push_back(observe_paper_time({particles, contacts, sim_->step_count(), sim_->time()}, k + 1, scales_,
+                                              config_.diameter, config_.material.density, dir_ / "paper_times"));
         }
       if (next % every == 0 || next == total) output();
       const double rate = segment_particle_steps_ / std::max(1e-9, segment_seconds());
@@ -244,8 +238,9 @@ class Run {
         bar.finish();
         std::signal(SIGINT, old_int);
         std::signal(SIGTERM, old_term);
-        std::fprintf(stderr, "tpms_dem: stopped by signal %d at step %lld; checkpoint saved, continue with "
-                             "'tpms_dem evacuate --resume %s'\n",
+        std::fprintf(stderr,
+                     "tpms_dem: stopped by signal %d at step %lld; checkpoint saved, continue with "
+                     "'tpms_dem evacuate --resume %s'\n",
                      static_cast<int>(g_stop_signal), static_cast<long long>(sim_->step_count()), dir_.c_str());
         return result;
       }
@@ -258,9 +253,8 @@ class Run {
                    "tpms_dem: at rest at step %lld (t*=%.3f): no sphere left for t* %.2f and the kinetic "
                    "energy stayed below %g of its peak; the run ends there, retention %.3f%% held to the "
                    "requested t*=%.3f (run.stop_at_rest)\n",
-                   static_cast<long long>(sim_->step_count()), rows_.back().t_norm, kRestStretch,
-                   kRestEnergyFraction, rows_.back().percent,
-                   static_cast<double>(total) * config_.run.time_step / scales_.time());
+                   static_cast<long long>(sim_->step_count()), rows_.back().t_norm, kRestStretch, kRestEnergyFraction,
+                   rows_.back().percent, static_cast<double>(total) * config_.run.time_step / scales_.time());
     checkpoint();
     write_summary();
     result.complete = true;
@@ -318,7 +312,8 @@ void prepare_run_dir(const fs::path& dir, const std::string& hint) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) throw Error("run directory '" + dir.string() + "' is a file");
-    if (!fs::is_empty(dir, ec)) throw Error("run directory '" + dir.string() + "' exists and is not empty (" + hint + ")");
+    if (!fs::is_empty(dir, ec))
+      throw Error("run directory '" + dir.string() + "' exists and is not empty (" + hint + ")");
     check_writable(dir / "config.toml");
     return;
   }
@@ -326,8 +321,8 @@ void prepare_run_dir(const fs::path& dir, const std::string& hint) {
   if (ec) throw Error("cannot create run directory '" + dir.string() + "': " + ec.message());
 }
 
-RunResult run_evacuation(const packing::Scene& scene, const config::SceneConfig& config,
-                         const fs::path& scene_path, const fs::path& run_dir, int threads) {
+RunResult run_evacuation(const packing::Scene& scene, const config::SceneConfig& config, const fs::path& scene_path,
+                         const fs::path& run_dir, int threads) {
   config::validate(config);
   prepare_run_dir(run_dir, "choose another --out, or continue it with --resume");
   try {
@@ -342,13 +337,15 @@ RunResult run_evacuation(const packing::Scene& scene, const config::SceneConfig&
 
 RunResult resume_evacuation(const fs::path& run_dir, int threads, std::optional<std::int64_t> steps) {
   if (!fs::exists(run_dir / "checkpoint.bin"))
-    throw Error("cannot resume '" + run_dir.string() + "': no checkpoint.bin in it (not a run directory, or "
+    throw Error("cannot resume '" + run_dir.string() +
+                "': no checkpoint.bin in it (not a run directory, or "
                 "stopped before its first checkpoint)");
   config::SceneConfig config = config::read_scene_config(run_dir / "config.toml");
   const bool finished = fs::exists(run_dir / "summary.json");
   if (finished && !steps)
-    throw Error("cannot resume '" + run_dir.string() + "': the run is complete (summary.json exists; --steps N beyond " +
-                std::to_string(config.run.steps) + " takes it further)");
+    throw Error("cannot resume '" + run_dir.string() +
+                "': the run is complete (summary.json exists; --steps N beyond " + std::to_string(config.run.steps) +
+                " takes it further)");
   if (steps) {
     if (*steps <= config.run.steps)
       throw Error("--steps " + std::to_string(*steps) + " is not beyond the run's end, step " +
@@ -360,13 +357,15 @@ RunResult resume_evacuation(const fs::path& run_dir, int threads, std::optional<
                   ", is not a multiple of its output_every " + std::to_string(config.run.output_every) +
                   " (its last output is off the schedule a longer run keeps)");
     // A vibration that lasts to the run's end would stop at the old end, not the new one.
-    if (config.protocol.vibrates() &&
-        config::resolved_vibration(config).stop >= static_cast<double>(config.run.steps) * config.run.time_step * (1.0 - 1e-12))
-      throw Error("cannot take '" + run_dir.string() + "' further: its vibration lasts to its end, and would stop "
+    if (config.protocol.vibrates() && config::resolved_vibration(config).stop >=
+                                          static_cast<double>(config.run.steps) * config.run.time_step * (1.0 - 1e-12))
+      throw Error("cannot take '" + run_dir.string() +
+                  "' further: its vibration lasts to its end, and would stop "
                   "there instead of at the new end");
     const std::vector<RetentionRow> rows = read_retention(run_dir / "retention.csv");
     if (finished && (rows.empty() || rows.back().step < config.run.steps))
-      throw Error("cannot take '" + run_dir.string() + "' further: it ended at rest (run.stop_at_rest), so nothing "
+      throw Error("cannot take '" + run_dir.string() +
+                  "' further: it ended at rest (run.stop_at_rest), so nothing "
                   "more would happen");
     config.run.steps = *steps;  // config.toml is rewritten once the run is restored (Run::resume)
   }

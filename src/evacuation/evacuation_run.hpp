@@ -20,7 +20,7 @@
 namespace tpms::evacuation {
 
 struct RunResult {
-  bool complete = false;     // false: stopped by a signal, checkpoint saved
+  bool complete = false;  // false: stopped by a signal, checkpoint saved
   double final_retention = 0.0;
   std::filesystem::path run_dir;
 };
@@ -29,8 +29,7 @@ struct RunResult {
 // [protocol] (a --config, the command-line overrides). Throws Error if run_dir exists and is not empty, or cannot
 // be written.
 RunResult run_evacuation(const packing::Scene& scene, const config::SceneConfig& config,
-                         const std::filesystem::path& scene_path, const std::filesystem::path& run_dir,
-                         int threads);
+                         const std::filesystem::path& scene_path, const std::filesystem::path& run_dir, int threads);
 // steps: a later end than the run's (its config's [run] steps), to take a run, stopped or
 // finished, further; the result is the run that had been asked for with that end from the start
 // (retention.csv the same, bit for bit). A run that ended at rest, or whose end is off its

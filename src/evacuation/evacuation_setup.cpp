@@ -6,8 +6,8 @@
 
 namespace tpms::evacuation {
 
-using packing::Role;
 using config::WallKind;
+using packing::Role;
 
 std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const config::SceneConfig& c, double c2, double c3,
                                                        const std::function<void(const std::string&)>& progress) {
@@ -21,17 +21,15 @@ std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const config::SceneConfig
   const surface::Shell shell = packing::stored_shell(c, c2, c3);
   const surface::Box clip = surface::clip_box(c.shell);
   if (progress) progress("meshing the shell");
-  const surface::TriangleMesh mesh =
-      surface::mesh_shell(shell, clip, surface::default_mesh_options(c.shell.thickness));
+  const surface::TriangleMesh mesh = surface::mesh_shell(shell, clip, surface::default_mesh_options(c.shell.thickness));
   if (progress) progress("building the SDF grid");
   // Shrunk by R, the wall touches a sphere once its centre reaches the mesh (φ_grid < 0):
   // the default band (±30 µm) resolves everything from there to R + skin beyond it.
   return std::make_shared<const surface::SdfGrid>(surface::shell_sdf(mesh, shell, clip, o));
 }
 
-std::vector<std::shared_ptr<const dem::WallField>> make_walls(
-    const config::SceneConfig& c, double c2, double c3,
-    const std::function<void(const std::string&)>& progress) {
+std::vector<std::shared_ptr<const dem::WallField>> make_walls(const config::SceneConfig& c, double c2, double c3,
+                                                              const std::function<void(const std::string&)>& progress) {
   if (c.run.wall != WallKind::Sdf) return {};
   return {std::make_shared<const dem::SdfWall>(shell_sdf_grid(c, c2, c3, progress), 0.5 * c.largest_diameter(),
                                                surface::describe(c.shell))};
@@ -72,8 +70,7 @@ EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
   } else {
     s.wall_description = s.walls.front()->description();
     auto sampler = s.walls.front()->sampler();
-    for (const dem::ParticleInit& p : s.particles)
-      s.sdf_start_contacts += sampler->sample(p.x).distance < p.radius;
+    for (const dem::ParticleInit& p : s.particles) s.sdf_start_contacts += sampler->sample(p.x).distance < p.radius;
   }
   return s;
 }

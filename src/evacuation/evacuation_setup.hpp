@@ -18,8 +18,8 @@ struct EvacuationSetup {
   std::vector<dem::ParticleInit> particles;
   dem::SimulationConfig config;
   std::vector<std::shared_ptr<const dem::WallField>> walls;
-  std::string wall_description;         // one line for the summary
-  std::size_t sdf_start_contacts = 0;   // trapped spheres touching the SDF wall at t = 0
+  std::string wall_description;        // one line for the summary
+  std::size_t sdf_start_contacts = 0;  // trapped spheres touching the SDF wall at t = 0
 };
 
 // The engine's settings for a config: material, time step, skin, switches, the removal box
@@ -35,8 +35,7 @@ std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const config::SceneConfig
 // The walls of a config and its stored levels (a restore needs them again); progress(stage)
 // reports the SDF build.
 std::vector<std::shared_ptr<const dem::WallField>> make_walls(
-    const config::SceneConfig& c, double c2, double c3,
-    const std::function<void(const std::string&)>& progress = {});
+    const config::SceneConfig& c, double c2, double c3, const std::function<void(const std::string&)>& progress = {});
 
 EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
                                 const std::function<void(const std::string&)>& progress = {});

@@ -10,8 +10,8 @@
 #include <memory>
 #include <set>
 
-#include "dem/simulation.hpp"
 #include "config/scene_config.hpp"
+#include "dem/simulation.hpp"
 #include "surface/regions.hpp"
 
 namespace tpms::evacuation {

@@ -20,11 +20,9 @@ std::string format_duration(double s) {
 
 }  // namespace
 
-ProgressBar::ProgressBar(std::string label, double start_fraction, std::FILE* out,
-                         std::chrono::milliseconds log_every)
+ProgressBar::ProgressBar(std::string label, double start_fraction, std::FILE* out, std::chrono::milliseconds log_every)
     : label_(std::move(label)), start_fraction_(std::clamp(start_fraction, 0.0, 1.0)), out_(out),
-      terminal_(::isatty(::fileno(out)) != 0),
-      interval_(terminal_ ? std::chrono::milliseconds(250) : log_every),
+      terminal_(::isatty(::fileno(out)) != 0), interval_(terminal_ ? std::chrono::milliseconds(250) : log_every),
       start_(std::chrono::steady_clock::now()), last_(terminal_ ? start_ - interval_ : start_) {}
 
 ProgressBar::~ProgressBar() { finish(); }
@@ -36,8 +34,7 @@ void ProgressBar::update(double fraction, const std::string& text) {
   fraction = std::clamp(fraction, 0.0, 1.0);
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double done_here = fraction - start_fraction_;
-  const std::string eta =
-      done_here > 0.0 ? format_duration(elapsed * (1.0 - fraction) / done_here) : std::string("?");
+  const std::string eta = done_here > 0.0 ? format_duration(elapsed * (1.0 - fraction) / done_here) : std::string("?");
   if (!terminal_) {
     std::fprintf(out_, "%s %5.1f%% %s ETA %s\n", label_.c_str(), 100.0 * fraction, text.c_str(), eta.c_str());
     std::fflush(out_);
@@ -47,8 +44,8 @@ void ProgressBar::update(double fraction, const std::string& text) {
   const int filled = static_cast<int>(fraction * kWidth);
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
-  std::fprintf(out_, "\r%s [%s] %5.1f%% %s ETA %s\033[K", label_.c_str(), bar.c_str(), 100.0 * fraction,
-               text.c_str(), eta.c_str());
+  std::fprintf(out_, "\r%s [%s] %5.1f%% %s ETA %s\033[K", label_.c_str(), bar.c_str(), 100.0 * fraction, text.c_str(),
+               eta.c_str());
   std::fflush(out_);
   drawn_ = true;
 }

@@ -11,8 +11,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "evacuation/retention.hpp"
 #include "config/scene_config.hpp"
+#include "evacuation/retention.hpp"
 
 namespace tpms::evacuation {
 

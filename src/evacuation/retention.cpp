@@ -33,8 +33,8 @@ std::vector<RetentionRow> read_retention(const std::filesystem::path& path) {
     ++number;
     RetentionRow r{};
     long long step = 0, count = 0;
-    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lld,%lf,%lf", &step, &r.time, &r.t_norm, &count,
-                    &r.percent, &r.kinetic_energy) != 6)
+    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lld,%lf,%lf", &step, &r.time, &r.t_norm, &count, &r.percent,
+                    &r.kinetic_energy) != 6)
       throw Error("'" + path.string() + "':" + std::to_string(number) + ": damaged row");
     r.step = step;
     r.count = count;

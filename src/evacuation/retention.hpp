@@ -10,8 +10,8 @@ namespace tpms::evacuation {
 
 struct RetentionRow {
   std::int64_t step;
-  double time;        // s
-  double t_norm;      // t/√(2L/g)
+  double time;         // s
+  double t_norm;       // t/√(2L/g)
   std::int64_t count;  // trapped spheres present
   double percent;
   double kinetic_energy;  // J

@@ -15,8 +15,8 @@ std::string snapshot_name(std::int64_t step) {
   return buf;
 }
 
-void write_particles(const std::filesystem::path& path, const dem::Snapshot& s, bool frozen,
-                     std::int64_t step, double time) {
+void write_particles(const std::filesystem::path& path, const dem::Snapshot& s, bool frozen, std::int64_t step,
+                     double time) {
   std::vector<std::int64_t> id;
   std::vector<Vec3> x, v, omega;
   std::vector<double> radius;
@@ -45,18 +45,18 @@ void write_particles(const std::filesystem::path& path, const dem::Snapshot& s, 
 std::string xdmf_grid(const std::string& file, std::size_t n, const std::string& name, const std::string& time) {
   const std::string N = std::to_string(n);
   const auto item = [&](const std::string& set, int columns) {
-    return "<DataItem Dimensions=\"" + N + (columns > 1 ? " " + std::to_string(columns) : "") +
-           "\" NumberType=\"" + (set == "id" ? "Int\" Precision=\"8" : "Float\" Precision=\"8") +
-           "\" Format=\"HDF\">" + file + ":/" + set + "</DataItem>";
+    return "<DataItem Dimensions=\"" + N + (columns > 1 ? " " + std::to_string(columns) : "") + "\" NumberType=\"" +
+           (set == "id" ? "Int\" Precision=\"8" : "Float\" Precision=\"8") + "\" Format=\"HDF\">" + file + ":/" + set +
+           "</DataItem>";
   };
   std::string g = "      <Grid Name=\"" + name + "\" GridType=\"Uniform\">\n";
   if (!time.empty()) g += "        <Time Value=\"" + time + "\"/>\n";
   g += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + N + "\" NodesPerElement=\"1\"/>\n";
   g += "        <Geometry GeometryType=\"XYZ\">" + item("x", 3) + "</Geometry>\n";
-  for (const auto& [set, columns, type] : {std::tuple{"id", 1, "Scalar"}, {"radius", 1, "Scalar"},
-                                           {"v", 3, "Vector"}, {"omega", 3, "Vector"}})
-    g += "        <Attribute Name=\"" + std::string(set) + "\" AttributeType=\"" + type +
-         "\" Center=\"Node\">" + item(set, columns) + "</Attribute>\n";
+  for (const auto& [set, columns, type] :
+       {std::tuple{"id", 1, "Scalar"}, {"radius", 1, "Scalar"}, {"v", 3, "Vector"}, {"omega", 3, "Vector"}})
+    g += "        <Attribute Name=\"" + std::string(set) + "\" AttributeType=\"" + type + "\" Center=\"Node\">" +
+         item(set, columns) + "</Attribute>\n";
   return g + "      </Grid>\n";
 }
 
@@ -80,12 +80,12 @@ void write_wall(const std::filesystem::path& run_dir, const dem::Snapshot& s) {
   if (n == 0) return;
   write_particles(run_dir / "wall.h5", s, true, 0, 0.0);
   write_text_atomically(run_dir / "wall.xdmf",
-             std::string(kXdmfHead) + xdmf_grid("wall.h5", n, "wall", "") + kXdmfTail);
+                        std::string(kXdmfHead) + xdmf_grid("wall.h5", n, "wall", "") + kXdmfTail);
 }
 
 void write_snapshot_index(const std::filesystem::path& run_dir, const std::vector<SnapshotEntry>& entries) {
-  std::string text = std::string(kXdmfHead) +
-                     "    <Grid Name=\"trapped\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  std::string text =
+      std::string(kXdmfHead) + "    <Grid Name=\"trapped\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const SnapshotEntry& e : entries) {
     char t[40];
     std::snprintf(t, sizeof t, "%.9g", e.time);

@@ -13,8 +13,8 @@ namespace tpms::evacuation {
 
 struct SnapshotEntry {
   std::int64_t step;
-  double time;         // s
-  std::size_t count;   // particles in the file
+  double time;        // s
+  std::size_t count;  // particles in the file
 };
 
 // Writes snapshots/step_<step>.h5 (atomically) with the mobile particles of s, the state at

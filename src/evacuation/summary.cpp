@@ -70,11 +70,11 @@ void write_summary(const std::filesystem::path& path, const config::SceneConfig&
   for (std::size_t c = 0; c < facts.cells_initial.size(); ++c) {
     const std::int64_t start = facts.cells_initial[c], end = facts.cells_final[c];
     const std::array<int, 3> i = cells.index(static_cast<int>(c));
-    per_cell.push_back({{"cell", {i[0], i[1], i[2]}},
-                        {"trapped_initial", start},
-                        {"trapped_final", end},
-                        {"final_retention_percent",
-                         start > 0 ? 100.0 * static_cast<double>(end) / static_cast<double>(start) : 0.0}});
+    per_cell.push_back(
+        {{"cell", {i[0], i[1], i[2]}},
+         {"trapped_initial", start},
+         {"trapped_final", end},
+         {"final_retention_percent", start > 0 ? 100.0 * static_cast<double>(end) / static_cast<double>(start) : 0.0}});
   }
   j["cell_retention"] = per_cell;
   j["sdf_start_contacts"] = facts.sdf_start_contacts;

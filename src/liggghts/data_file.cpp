@@ -25,26 +25,24 @@ LammpsUnits parse_lammps_units(const std::string& name) {
   throw Error("units '" + name + "' are not supported (allowed: si, micro)");
 }
 
-void write_lammps_data(const std::filesystem::path& path, const LammpsData& data,
-                       const std::string& description, const LammpsWriteTypes& types) {
+void write_lammps_data(const std::filesystem::path& path, const LammpsData& data, const std::string& description,
+                       const LammpsWriteTypes& types) {
   if (types.mobile < 1 || types.frozen < 1 || types.mobile == types.frozen)
     throw Error("data file atom types: mobile " + std::to_string(types.mobile) + " and frozen " +
                 std::to_string(types.frozen) + " must be two different types >= 1");
   write_file_atomically(path, [&](std::FILE* f) {
     std::fprintf(f, "LIGGGHTS data file: %s\n\n%zu atoms\n%d atom types\n\n", description.c_str(),
                  data.particles.size(), std::max(types.mobile, types.frozen));
-    std::fprintf(f, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms\n\n",
-                 data.box_lo.x(), data.box_hi.x(), data.box_lo.y(), data.box_hi.y(),
-                 data.box_lo.z(), data.box_hi.z());
+    std::fprintf(f, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms\n\n", data.box_lo.x(),
+                 data.box_hi.x(), data.box_lo.y(), data.box_hi.y(), data.box_lo.z(), data.box_hi.z());
     for (const ParticleInit& p : data.particles)
       std::fprintf(f, "%lld %d %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(p.id),
-                   p.frozen ? types.frozen : types.mobile, 2.0 * p.radius, data.density, p.x.x(), p.x.y(),
-                   p.x.z());
+                   p.frozen ? types.frozen : types.mobile, 2.0 * p.radius, data.density, p.x.x(), p.x.y(), p.x.z());
     std::fprintf(f, "\nVelocities\n\n");
     for (const ParticleInit& p : data.particles) {
       const Vec3 v = p.frozen ? Vec3::Zero() : p.v, w = p.frozen ? Vec3::Zero() : p.omega;
-      std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(p.id),
-                   v.x(), v.y(), v.z(), w.x(), w.y(), w.z());
+      std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(p.id), v.x(), v.y(), v.z(),
+                   w.x(), w.y(), w.z());
     }
   });
 }
@@ -93,11 +91,29 @@ std::string type_list(const std::vector<int>& types) {
 
 // The section names LAMMPS/LIGGGHTS know besides Atoms and Velocities.
 bool other_lammps_section(const std::string& name) {
-  static const std::set<std::string> names = {
-      "Masses", "Ellipsoids", "Lines", "Triangles", "Bodies", "Bonds", "Angles", "Dihedrals", "Impropers",
-      "Pair Coeffs", "PairIJ Coeffs", "Bond Coeffs", "Angle Coeffs", "Dihedral Coeffs", "Improper Coeffs",
-      "BondBond Coeffs", "BondAngle Coeffs", "MiddleBondTorsion Coeffs", "EndBondTorsion Coeffs",
-      "AngleTorsion Coeffs", "AngleAngleTorsion Coeffs", "BondBond13 Coeffs", "AngleAngle Coeffs"};
+  static const std::set<std::string> names = {"Masses",
+                                              "Ellipsoids",
+                                              "Lines",
+                                              "Triangles",
+                                              "Bodies",
+                                              "Bonds",
+                                              "Angles",
+                                              "Dihedrals",
+                                              "Impropers",
+                                              "Pair Coeffs",
+                                              "PairIJ Coeffs",
+                                              "Bond Coeffs",
+                                              "Angle Coeffs",
+                                              "Dihedral Coeffs",
+                                              "Improper Coeffs",
+                                              "BondBond Coeffs",
+                                              "BondAngle Coeffs",
+                                              "MiddleBondTorsion Coeffs",
+                                              "EndBondTorsion Coeffs",
+                                              "AngleTorsion Coeffs",
+                                              "AngleAngleTorsion Coeffs",
+                                              "BondBond13 Coeffs",
+                                              "AngleAngle Coeffs"};
   return names.count(name) > 0;
 }
 
@@ -188,7 +204,8 @@ class Reader {
     if (n_atoms_ < 0) fail("the header has no 'N atoms' line");
     if (n_types_ < 0) fail("the header has no 'N atom types' line");
     for (int a = 0; a < 3; ++a)
-      if (!box_set_[a]) fail(std::string("the header has no 'lo hi ") + char('x' + a) + "lo " + char('x' + a) + "hi' line");
+      if (!box_set_[a])
+        fail(std::string("the header has no 'lo hi ") + char('x' + a) + "lo " + char('x' + a) + "hi' line");
     data_.atom_types = n_types_;
     data_.box_lo = Vec3(box_lo_[0], box_lo_[1], box_lo_[2]) / length_divisor_;
     data_.box_hi = Vec3(box_hi_[0], box_hi_[1], box_hi_[2]) / length_divisor_;
@@ -235,7 +252,8 @@ class Reader {
 
   double column(const std::vector<std::string>& w, std::size_t k, const char* name) const {
     double v;
-    if (!parse_number(w[k], v)) fail("column " + std::to_string(k + 1) + " (" + name + ") '" + w[k] + "' is not a number");
+    if (!parse_number(w[k], v))
+      fail("column " + std::to_string(k + 1) + " (" + name + ") '" + w[k] + "' is not a number");
     return v;
   }
 
@@ -264,16 +282,19 @@ class Reader {
     density_ = density;
     for (int a = 0; a < 3; ++a)
       if (x[a] < box_lo_[a] || x[a] > box_hi_[a])
-        fail("atom " + w[0] + " at (" + w[4] + ", " + w[5] + ", " + w[6] + ") lies outside the box (" +
-             char('x' + a) + " in [" + number_text(box_lo_[a]) + ", " + number_text(box_hi_[a]) + "])");
-    const auto has = [](const std::vector<int>& list, long long t) { return std::count(list.begin(), list.end(), t) > 0; };
+        fail("atom " + w[0] + " at (" + w[4] + ", " + w[5] + ", " + w[6] + ") lies outside the box (" + char('x' + a) +
+             " in [" + number_text(box_lo_[a]) + ", " + number_text(box_hi_[a]) + "])");
+    const auto has = [](const std::vector<int>& list, long long t) {
+      return std::count(list.begin(), list.end(), t) > 0;
+    };
     const bool frozen = has(o_.frozen_types, type);
     const bool mobile = o_.mobile_types.empty() ? !frozen : has(o_.mobile_types, type);
     if (!frozen && !mobile)
       fail("atom type " + w[1] + " is neither frozen (types " + type_list(o_.frozen_types) + ") nor mobile (types " +
            (o_.mobile_types.empty() ? std::string("all others") : type_list(o_.mobile_types)) + ")");
     const auto [it, fresh] = index_.emplace(id, data_.particles.size());
-    if (!fresh) fail("atom id " + w[0] + " appears twice (first on line " + std::to_string(data_.line[it->second]) + ")");
+    if (!fresh)
+      fail("atom id " + w[0] + " appears twice (first on line " + std::to_string(data_.line[it->second]) + ")");
     ParticleInit p{id, Vec3(x[0], x[1], x[2]) / length_divisor_, 0.5 * (diameter / length_divisor_), frozen};
     data_.particles.push_back(p);
     data_.type.push_back(static_cast<int>(type));

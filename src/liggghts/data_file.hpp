@@ -19,19 +19,19 @@ namespace tpms::liggghts {
 // LIGGGHTS `units si`, or `units micro`: lengths in µm, masses in pg, times in µs, so density
 // in pg/µm³ (= 1000 kg/m³), velocity in µm/µs (= 1 m/s), angular velocity in rad/µs.
 enum class LammpsUnits { Si, Micro };
-std::string lammps_units_name(LammpsUnits units);          // "si" | "micro"
-LammpsUnits parse_lammps_units(const std::string& name);   // throws Error on anything else
+std::string lammps_units_name(LammpsUnits units);         // "si" | "micro"
+LammpsUnits parse_lammps_units(const std::string& name);  // throws Error on anything else
 
 struct LammpsData {
-  std::string title;                    // the first line, which LIGGGHTS skips
-  std::vector<dem::ParticleInit> particles;  // SI; in the file's order
-  double density = 0.0;                 // one density for all particles (kg/m³)
+  std::string title;                                  // the first line, which LIGGGHTS skips
+  std::vector<dem::ParticleInit> particles;           // SI; in the file's order
+  double density = 0.0;                               // one density for all particles (kg/m³)
   Vec3 box_lo = Vec3::Zero(), box_hi = Vec3::Zero();  // (m)
   // Filled by the reader:
-  int atom_types = 0;                   // the header's "N atom types"
-  std::vector<int> type;                // each particle's atom type
-  std::vector<int> line;                // the line each particle was read from (1-based)
-  bool has_velocities = false;          // the file had a Velocities section
+  int atom_types = 0;           // the header's "N atom types"
+  std::vector<int> type;        // each particle's atom type
+  std::vector<int> line;        // the line each particle was read from (1-based)
+  bool has_velocities = false;  // the file had a Velocities section
 };
 
 struct LammpsWriteTypes {
@@ -45,8 +45,8 @@ struct LammpsReadOptions {
   std::vector<int> mobile_types{1};  // empty: every type of the file that is not frozen
 };
 
-void write_lammps_data(const std::filesystem::path& path, const LammpsData& data,
-                       const std::string& description, const LammpsWriteTypes& types = {});
+void write_lammps_data(const std::filesystem::path& path, const LammpsData& data, const std::string& description,
+                       const LammpsWriteTypes& types = {});
 
 // Reads the header ("N atoms", "N atom types", "lo hi xlo xhi", "ylo yhi", "zlo zhi"), then
 // the Atoms section (`id type diameter density x y z`, optionally followed by three image

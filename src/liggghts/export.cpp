@@ -11,8 +11,8 @@
 #include "dem/simulation_config.hpp"
 #include "evacuation/evacuation_setup.hpp"
 #include "evacuation/scales.hpp"
-#include "surface/stl.hpp"
 #include "liggghts/data_file.hpp"
+#include "surface/stl.hpp"
 
 namespace tpms::liggghts {
 namespace {
@@ -72,8 +72,10 @@ void write_case(const packing::Scene& scene, const config::SceneConfig& c, const
     part->source = kPartStl;
     written.shell.part = part;
   }
-  write_text_atomically(dir / "config.toml", "# the case's scene config (overrides applied), written by tpms_dem "
-                                             "export --liggghts\n" + config::to_toml(written));
+  write_text_atomically(dir / "config.toml",
+                        "# the case's scene config (overrides applied), written by tpms_dem "
+                        "export --liggghts\n" +
+                            config::to_toml(written));
   std::string wall = std::to_string(scene.counts.wall) + " frozen wall particles";
   if (c.run.wall == config::WallKind::Sdf) {
     const surface::SdfGrid grid = *evacuation::shell_sdf_grid(c, scene.c2, scene.c3);
@@ -83,17 +85,18 @@ void write_case(const packing::Scene& scene, const config::SceneConfig& c, const
            " triangles, the SDF grid (voxel " + exact(1e6 * grid.voxel_size()) + " um) at distance -R";
   }
   write_text_atomically(dir / kCaseInfo, "levels " + exact(scene.c2) + " " + exact(scene.c3) + "\nwall " + wall + "\n");
-  write_text_atomically(dir / "run.sh",
-                        "#!/bin/sh\n"
-                        "# Runs this case in LIGGGHTS 3.8.0 on NP MPI processes (default 1):  ./run.sh [NP]\n"
-                        "# then reads it back with:  tpms_dem import-run --liggghts . --out RUN_DIR\n"
-                        "# MPIRUN (default mpirun) launches the processes, e.g. MPIRUN=\"mpirun --oversubscribe\".\n"
-                        "set -e\ncd \"$(dirname \"$0\")\"\nnp=${1:-1}\n"
-                        "case $np in ''|*[!0-9]*|0) echo \"run.sh: NP '$np' is not allowed (allowed: an integer >= 1)\" >&2; "
-                        "exit 2 ;; esac\n"
-                        "mkdir -p post\n"
-                        "if [ \"$np\" -eq 1 ]; then exec liggghts -in in.evacuate -log log.liggghts\n"
-                        "else exec ${MPIRUN:-mpirun} -np \"$np\" liggghts -in in.evacuate -log log.liggghts; fi\n");
+  write_text_atomically(
+      dir / "run.sh",
+      "#!/bin/sh\n"
+      "# Runs this case in LIGGGHTS 3.8.0 on NP MPI processes (default 1):  ./run.sh [NP]\n"
+      "# then reads it back with:  tpms_dem import-run --liggghts . --out RUN_DIR\n"
+      "# MPIRUN (default mpirun) launches the processes, e.g. MPIRUN=\"mpirun --oversubscribe\".\n"
+      "set -e\ncd \"$(dirname \"$0\")\"\nnp=${1:-1}\n"
+      "case $np in ''|*[!0-9]*|0) echo \"run.sh: NP '$np' is not allowed (allowed: an integer >= 1)\" >&2; "
+      "exit 2 ;; esac\n"
+      "mkdir -p post\n"
+      "if [ \"$np\" -eq 1 ]; then exec liggghts -in in.evacuate -log log.liggghts\n"
+      "else exec ${MPIRUN:-mpirun} -np \"$np\" liggghts -in in.evacuate -log log.liggghts; fi\n");
   write_text_atomically(dir / "slurm.sh",
                         "#!/bin/bash\n"
                         "# A Slurm batch template for this case: set the tasks and time for your cluster, then\n"
@@ -104,9 +107,10 @@ void write_case(const packing::Scene& scene, const config::SceneConfig& c, const
                         "set -e\ncd \"${SLURM_SUBMIT_DIR:-.}\"\nmkdir -p post\n"
                         "srun liggghts -in in.evacuate -log log.liggghts\n");
   for (const char* script : {"run.sh", "slurm.sh"})
-    std::filesystem::permissions(dir / script, std::filesystem::perms::owner_exec | std::filesystem::perms::group_exec |
-                                                   std::filesystem::perms::others_exec,
-                                 std::filesystem::perm_options::add);
+    std::filesystem::permissions(
+        dir / script,
+        std::filesystem::perms::owner_exec | std::filesystem::perms::group_exec | std::filesystem::perms::others_exec,
+        std::filesystem::perm_options::add);
 }
 
 // LIGGGHTS' fix mesh/surface curvature (degrees) for the SDF wall's mesh: above the largest
@@ -124,15 +128,16 @@ std::int64_t divisor_up_to(std::int64_t n, std::int64_t most) {
 
 void check_exportable(const config::SceneConfig& c) {
   if (c.run.wall == config::WallKind::Sdf && c.protocol.vibrates())
-    throw Error("export --liggghts does not write a vibrated SDF wall (--wall sdf with a vibration): it writes the "
-                "vibrated frozen-particle wall (--wall particles)");
+    throw Error(
+        "export --liggghts does not write a vibrated SDF wall (--wall sdf with a vibration): it writes the "
+        "vibrated frozen-particle wall (--wall particles)");
   if (c.protocol.rotates())
-    throw Error("export --liggghts does not write a rotating part ([protocol] rotation_rate / tilt, --rotation-rate, "
-                "--tilt): LIGGGHTS would need every wall sphere moved by fix move rotate about a moving axis");
+    throw Error(
+        "export --liggghts does not write a rotating part ([protocol] rotation_rate / tilt, --rotation-rate, "
+        "--tilt): LIGGGHTS would need every wall sphere moved by fix move rotate about a moving axis");
 }
 
-void export_liggghts(const packing::Scene& scene, const config::SceneConfig& c,
-                     const std::filesystem::path& dir) {
+void export_liggghts(const packing::Scene& scene, const config::SceneConfig& c, const std::filesystem::path& dir) {
   check_exportable(c);
   const surface::Box cube = surface::clip_box(c.shell);
   const dem::Vibration vib = config::resolved_vibration(c);
@@ -195,8 +200,8 @@ void export_liggghts(const packing::Scene& scene, const config::SceneConfig& c,
     // of the wall's material (atom type 1) with the same contact law (PHYSICS.md §2.7).
     s << "# The SDF wall as a mesh: the surface a sphere's surface touches, the shell shrunk by R (tpms_dem's\n"
       << "# grid at distance -R); a sphere touches it when its centre is within R of it, as on the SDF wall.\n"
-      << "# curvature " << kMeshCurvatureDegrees << ": the edges between facets that meet at less than " << kMeshCurvatureDegrees
-      << " degrees\n"
+      << "# curvature " << kMeshCurvatureDegrees << ": the edges between facets that meet at less than "
+      << kMeshCurvatureDegrees << " degrees\n"
       << "# are not contacts of their own (the default, 0.26 degrees, makes a sphere on this finely faceted\n"
       << "# smooth surface touch several facets at once: several springs, dampers and cohesion areas for\n"
       << "# one contact); curvature_tolerant: its slivers (angles under that) are not an error.\n"
@@ -234,8 +239,8 @@ void export_liggghts(const packing::Scene& scene, const config::SceneConfig& c,
       s << "variable on" << tag << " equal (" << at << ">=" << exact(vib.start) << ")*(" << at
         << "<=" << exact(vib.end()) << ")\n"
         << "variable tau" << tag << " equal (" << at << "-" << exact(vib.start) << ")*v_on" << tag << "\n"
-        << "variable ph" << tag << " equal 2*PI*(" << exact(vib.frequency) << "*v_tau" << tag << "+"
-        << exact(0.5 * k) << "*v_tau" << tag << "*v_tau" << tag << ")\n";
+        << "variable ph" << tag << " equal 2*PI*(" << exact(vib.frequency) << "*v_tau" << tag << "+" << exact(0.5 * k)
+        << "*v_tau" << tag << "*v_tau" << tag << ")\n";
     };
     s << "# The part vibrates (docs/PHYSICS.md section 7): the wall spheres follow its stroke, and the\n"
       << "# powder that leaves the moving cube is deleted every few steps and not counted before.\n"
@@ -252,8 +257,8 @@ void export_liggghts(const packing::Scene& scene, const config::SceneConfig& c,
     component("wy", "du", vib.direction.y());
     component("wz", "du", vib.direction.z());
     const auto block = [&] {
-      return exact(cube.lo.x()) + " " + exact(cube.hi.x()) + " " + exact(cube.lo.y()) + " " + exact(cube.hi.y()) +
-             " " + exact(cube.lo.z()) + " " + exact(cube.hi.z());
+      return exact(cube.lo.x()) + " " + exact(cube.hi.x()) + " " + exact(cube.lo.y()) + " " + exact(cube.hi.y()) + " " +
+             exact(cube.lo.z()) + " " + exact(cube.hi.z());
     };
     const std::int64_t segment = divisor_up_to(c.run.output_every, 200);
     s << "fix shake wall move variable v_ux v_uy v_uz v_wx v_wy v_wz\n"
@@ -269,8 +274,8 @@ void export_liggghts(const packing::Scene& scene, const config::SceneConfig& c,
       << "run 0\n"
       << "variable k loop " << c.run.steps / segment << "\n"
       << "label segment\n"
-      << "if \"${gone} > 0\" then \"delete_atoms region outside compress no\" \"run " << segment
-      << "\" else \"run " << segment << " pre no post no\"\n"
+      << "if \"${gone} > 0\" then \"delete_atoms region outside compress no\" \"run " << segment << "\" else \"run "
+      << segment << " pre no post no\"\n"
       << "next k\njump SELF segment\n";
     if (c.run.steps % segment) s << "run " << c.run.steps % segment << "\n";
   }

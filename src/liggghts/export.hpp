@@ -32,7 +32,6 @@ inline constexpr const char* kPartStl = "part.stl";  // a part's scene only: its
 // leaves it deleted every few steps). A rotating part is refused.
 // Throws Error for what the export cannot write (a rotating part), before anything is written.
 void check_exportable(const config::SceneConfig& config);
-void export_liggghts(const packing::Scene& scene, const config::SceneConfig& config,
-                     const std::filesystem::path& dir);
+void export_liggghts(const packing::Scene& scene, const config::SceneConfig& config, const std::filesystem::path& dir);
 
 }  // namespace tpms::liggghts

@@ -39,22 +39,22 @@ std::string units_hint(double file_value, double expected, liggghts::LammpsUnits
   const double ratio = file_value / expected;
   for (double factor : {1e-3, 1e3, 1e-6, 1e6})
     if (std::abs(ratio / factor - 1.0) < 0.05)
-      return units == liggghts::LammpsUnits::Si ? " (is the file in LIGGGHTS units micro? then import it with --units micro)"
-                                           : " (is the file in SI units? then import it with --units si)";
+      return units == liggghts::LammpsUnits::Si
+                 ? " (is the file in LIGGGHTS units micro? then import it with --units micro)"
+                 : " (is the file in SI units? then import it with --units si)";
   return "";
 }
 
 // Overlaps and coordination of the imported spheres (all of them), by a cell list: the
 // deepest overlap as a fraction of d_p and the mean number of neighbours closer than
 // 1.01 (R_i + R_j), the same measures pack reports for its bed.
-void measure_contacts(const std::vector<Vec3>& x, const std::vector<double>& radius, const Vec3& lo,
-                      const Vec3& size, double diameter, BedStats& stats) {
+void measure_contacts(const std::vector<Vec3>& x, const std::vector<double>& radius, const Vec3& lo, const Vec3& size,
+                      double diameter, BedStats& stats) {
   const std::size_t n = x.size();
   if (n == 0) return;
   const double reach = 1.01 * 2.0 * *std::max_element(radius.begin(), radius.end());
   long long dims[3];
-  for (int a = 0; a < 3; ++a)
-    dims[a] = std::clamp<long long>(static_cast<long long>(size[a] / reach), 1, 256);
+  for (int a = 0; a < 3; ++a) dims[a] = std::clamp<long long>(static_cast<long long>(size[a] / reach), 1, 256);
   const auto cell_of = [&](const Vec3& p, int a) {
     return std::clamp<long long>(static_cast<long long>((p[a] - lo[a]) / size[a] * dims[a]), 0, dims[a] - 1);
   };
@@ -120,7 +120,7 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
 
   // The trapped spheres' diameters: one (PHYSICS.md §1) or several, a size distribution
   // (§5.1); the wall spheres keep theirs.
-  std::vector<double> sizes;  // the distinct mobile diameters, increasing
+  std::vector<double> sizes;    // the distinct mobile diameters, increasing
   std::vector<double> volumes;  // the mobile spheres' solid volume at each
   std::size_t first = d.particles.size();
   for (std::size_t i = 0; i < d.particles.size(); ++i) {
@@ -129,7 +129,8 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
     sizes.push_back(2.0 * d.particles[i].radius);
   }
   if (first == d.particles.size())
-    throw Error(where + ": no atom is of a mobile type, so nothing would be trapped (check the frozen and mobile types)");
+    throw Error(where +
+                ": no atom is of a mobile type, so nothing would be trapped (check the frozen and mobile types)");
   std::sort(sizes.begin(), sizes.end());
   sizes.erase(std::unique(sizes.begin(), sizes.end(), agree), sizes.end());
   const auto size_index = [&](double diameter) {
@@ -154,10 +155,10 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
     c = *o.config;
     const std::array<int, 3>& n = c.shell.cells;
     const Vec3 cells = surface::clip_box(c.shell).size();
-    const std::string config_box =
-        c.shell.part ? "the config's part's box is "
-                     : "the config's cells (" + std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" +
-                           std::to_string(n[2]) + " of " + mm(c.shell.cell_size) + ") are ";
+    const std::string config_box = c.shell.part
+                                       ? "the config's part's box is "
+                                       : "the config's cells (" + std::to_string(n[0]) + "x" + std::to_string(n[1]) +
+                                             "x" + std::to_string(n[2]) + " of " + mm(c.shell.cell_size) + ") are ";
     for (int a = 0; a < 3; ++a)
       if (!agree(size[a], cells[a]))
         throw Error(where + ": the box is " + box_text + ", but " + config_box + mm(cells.x()) + " x " + mm(cells.y()) +
@@ -165,13 +166,17 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
                     units_hint(size[a], cells[a], o.units));
     if (one_size && !c.sizes && !agree(c.diameter, diameter))
       throw Error(at_line(d.line[first]) + "the mobile spheres' diameter " + um_text(diameter) +
-                  " differs from the config's bed diameter " + um_text(c.diameter) + units_hint(diameter, c.diameter, o.units));
+                  " differs from the config's bed diameter " + um_text(c.diameter) +
+                  units_hint(diameter, c.diameter, o.units));
     if (!one_size && !c.sizes) {
       std::size_t other = first;
       while (d.particles[other].frozen || agree(d.particles[other].radius, d.particles[first].radius)) ++other;
       throw Error(at_line(d.line[other]) + "diameter " + um_text(2.0 * d.particles[other].radius) + " differs from " +
-                  um_text(2.0 * d.particles[first].radius) + " on line " + std::to_string(d.line[first]) + ": the mobile "
-                  "spheres have " + std::to_string(sizes.size()) + " diameters, but the config's bed has one (give a "
+                  um_text(2.0 * d.particles[first].radius) + " on line " + std::to_string(d.line[first]) +
+                  ": the mobile "
+                  "spheres have " +
+                  std::to_string(sizes.size()) +
+                  " diameters, but the config's bed has one (give a "
                   "config whose [bed] has the size distribution, or none)");
     }
     if (c.sizes) {
@@ -194,7 +199,8 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
   if (!agree(d.density, c.material.density))
     throw Error(at_line(d.line.front()) + "density " + number(d.density) + " kg/m^3 differs from the material's " +
                 number(c.material.density) + " kg/m^3" +
-                (o.config ? std::string(" (the config's [material] density)") : std::string(" (the study's, docs/PHYSICS.md §1)")) +
+                (o.config ? std::string(" (the config's [material] density)")
+                          : std::string(" (the study's, docs/PHYSICS.md §1)")) +
                 units_hint(d.density, c.material.density, o.units));
   try {
     validate(c);

@@ -20,14 +20,14 @@ namespace tpms::liggghts {
 
 struct LiggghtsImportOptions {
   liggghts::LammpsUnits units = liggghts::LammpsUnits::Si;
-  std::vector<int> frozen_types{1};   // the study's: type 1 is the wall
-  std::vector<int> mobile_types;      // empty: every other type
+  std::vector<int> frozen_types{1};           // the study's: type 1 is the wall
+  std::vector<int> mobile_types;              // empty: every other type
   std::optional<config::SceneConfig> config;  // empty: study_config(box edge, the file's d_p)
 };
 
 struct ImportedScene {
   packing::Scene scene;
-  liggghts::LammpsData data;                // the file as read (SI)
+  liggghts::LammpsData data;             // the file as read (SI)
   std::size_t frozen_with_velocity = 0;  // frozen atoms the file gave a velocity; at rest here
 };
 

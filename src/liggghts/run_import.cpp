@@ -14,6 +14,7 @@
 
 #include "common/error.hpp"
 #include "common/output_file.hpp"
+#include "config/scene_config.hpp"
 #include "dem/removal_box.hpp"
 #include "dem/simulation_config.hpp"
 #include "evacuation/cell_retention.hpp"
@@ -27,14 +28,13 @@
 #include "liggghts/data_file.hpp"
 #include "liggghts/export.hpp"
 #include "packing/scene.hpp"
-#include "config/scene_config.hpp"
 
 namespace tpms::liggghts {
 namespace fs = std::filesystem;
 namespace {
 
-const std::vector<std::string> kAtomColumns = {"id", "x", "y", "z", "vx", "vy", "vz", "omegax", "omegay", "omegaz",
-                                               "radius"};
+const std::vector<std::string> kAtomColumns = {"id", "x",      "y",      "z",      "vx",    "vy",
+                                               "vz", "omegax", "omegay", "omegaz", "radius"};
 std::vector<std::string> numbered(const std::string& compute, int n) {
   std::vector<std::string> names;
   for (int k = 1; k <= n; ++k) names.push_back("c_" + compute + "[" + std::to_string(k) + "]");
@@ -213,7 +213,7 @@ struct PowderState {
   dem::Snapshot present;
   std::int64_t step = 0;
   double time = 0.0;
-  double kinetic_energy = 0.0;  // J, of the present spheres, in the part's frame
+  double kinetic_energy = 0.0;                          // J, of the present spheres, in the part's frame
   std::unordered_map<std::int64_t, std::size_t> index;  // id → position in present
 };
 
@@ -291,8 +291,10 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
   const LammpsData data = read_lammps_data(case_dir / "data.liggghts", types);
   const std::map<std::int64_t, fs::path> outputs = dumps(case_dir, kPowderDump);
   if (outputs.empty() || outputs.begin()->first != 0)
-    throw Error("'" + (case_dir / "post").string() + "' has no powder.0.txt: the LIGGGHTS run of this case has not "
-                "started (run it with ./run.sh [NP] in '" + case_dir.string() + "')");
+    throw Error("'" + (case_dir / "post").string() +
+                "' has no powder.0.txt: the LIGGGHTS run of this case has not "
+                "started (run it with ./run.sh [NP] in '" +
+                case_dir.string() + "')");
   const LogFacts log = read_log(case_dir);
 
   const dem::Vibration vibration = config::resolved_vibration(c);
@@ -301,8 +303,8 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
   const evacuation::Scales scales{c.shell.cell_size, dem::kGravity};
   evacuation::LeakWatch leaks(packing::stored_regions(c, info.c2, info.c3), c.kept_side);
 
-  write_text_atomically(run_dir / "config.toml", "# LIGGGHTS run: " + fs::absolute(case_dir).string() + "\n" +
-                                                    config::to_toml(c));
+  write_text_atomically(run_dir / "config.toml",
+                        "# LIGGGHTS run: " + fs::absolute(case_dir).string() + "\n" + config::to_toml(c));
   dem::Snapshot wall_spheres;
   std::unordered_map<std::int64_t, Vec3> wall;
   for (const dem::ParticleInit& p : data.particles) {
@@ -402,7 +404,8 @@ RunImport import_liggghts_run(const fs::path& case_dir, const fs::path& run_dir)
   if (!fs::is_directory(case_dir))
     throw Error("'" + case_dir.string() + "' is not a directory (a case written by tpms_dem export --liggghts)");
   if (!fs::exists(case_dir / "config.toml") || !fs::exists(case_dir / "in.evacuate"))
-    throw Error("'" + case_dir.string() + "' is not a case written by tpms_dem export --liggghts (no config.toml "
+    throw Error("'" + case_dir.string() +
+                "' is not a case written by tpms_dem export --liggghts (no config.toml "
                 "or in.evacuate in it)");
   evacuation::prepare_run_dir(run_dir, "choose another --out");
   RunImport result;

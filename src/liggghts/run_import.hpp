@@ -28,11 +28,11 @@
 namespace tpms::liggghts {
 
 struct RunImport {
-  std::size_t outputs = 0;      // rows of retention.csv
-  std::int64_t last_step = 0;   // the last step dumped
-  bool complete = false;        // it reached the config's last step: summary.json written
+  std::size_t outputs = 0;       // rows of retention.csv
+  std::int64_t last_step = 0;    // the last step dumped
+  bool complete = false;         // it reached the config's last step: summary.json written
   double final_retention = 0.0;  // % at the last step
-  int processes = 0;            // MPI processes the log names
+  int processes = 0;             // MPI processes the log names
 };
 
 // Throws Error naming the file (and line) that is missing or that it does not understand, or a

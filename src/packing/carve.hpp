@@ -21,7 +21,7 @@ struct CarveCounts {
 };
 
 struct CarvedBed {
-  std::vector<Vec3> centres;     // trapped spheres first, then wall spheres
+  std::vector<Vec3> centres;  // trapped spheres first, then wall spheres
   std::vector<Role> roles;
   std::vector<std::int64_t> ids;  // 1 + the sphere's index in the uncarved bed (LIGGGHTS ids start at 1)
   CarveCounts counts;

@@ -25,13 +25,16 @@ class Grid {
     std::array<double, 3> along{};
     for (int a = 0; a < 3; ++a) total *= along[a] = std::max(1.0, std::ceil(box.size()[a] / voxel - 1e-9));
     if (!(total < std::numeric_limits<std::int32_t>::max()))
-      throw Error("the openings grid would have " + exact(total) + " voxels (allowed: fewer than 2^31): take a larger voxel");
+      throw Error("the openings grid would have " + exact(total) +
+                  " voxels (allowed: fewer than 2^31): take a larger voxel");
     for (int a = 0; a < 3; ++a) n_[a] = static_cast<int>(along[a]);
     count_ = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
   }
   const std::array<int, 3>& n() const { return n_; }
   std::size_t count() const { return count_; }
-  std::size_t index(int i, int j, int k) const { return i + static_cast<std::size_t>(n_[0]) * (j + static_cast<std::size_t>(n_[1]) * k); }
+  std::size_t index(int i, int j, int k) const {
+    return i + static_cast<std::size_t>(n_[0]) * (j + static_cast<std::size_t>(n_[1]) * k);
+  }
   std::size_t index_of(const Vec3& x) const {
     std::array<int, 3> c;
     for (int a = 0; a < 3; ++a)
@@ -161,7 +164,8 @@ std::int32_t pocket_core(const Grid& g, const std::vector<std::uint16_t>& level,
 }  // namespace
 
 std::vector<double> exit_widths(const surface::Box& box, const WallSpheres& wall, const std::vector<Vec3>& trapped,
-                                double voxel, OpeningsGrid* grid, const std::function<void(const std::string&)>& progress) {
+                                double voxel, OpeningsGrid* grid,
+                                const std::function<void(const std::string&)>& progress) {
   if (!(voxel > 0.0)) throw Error("the openings voxel " + exact(voxel) + " m is not allowed (allowed: > 0)");
   const Grid g(box, voxel);
   if (grid) *grid = OpeningsGrid{g.n(), voxel};

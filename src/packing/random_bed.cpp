@@ -77,15 +77,17 @@ class SoftSpheres {
 
   // Neighbours closer than (1 + tolerance)(d_i + d_j)/2, per sphere on average.
   double coordination(double tolerance) const {
-    return ordered_sum(x_.size(), [&](std::size_t i) {
-             double c = 0.0;
-             for (int n = start_[i]; n < start_[i + 1]; ++n) {
-               const int j = neighbours_[n];
-               const double reach = (1.0 + tolerance) * (0.5 * (d_[i] + d_[j]));
-               c += separation(i, j).squaredNorm() < reach * reach;
-             }
-             return c;
-           }) / static_cast<double>(x_.size());
+    return ordered_sum(x_.size(),
+                       [&](std::size_t i) {
+                         double c = 0.0;
+                         for (int n = start_[i]; n < start_[i + 1]; ++n) {
+                           const int j = neighbours_[n];
+                           const double reach = (1.0 + tolerance) * (0.5 * (d_[i] + d_[j]));
+                           c += separation(i, j).squaredNorm() < reach * reach;
+                         }
+                         return c;
+                       }) /
+           static_cast<double>(x_.size());
   }
 
   void move(const std::vector<Vec3>& v, double dt) {
@@ -258,8 +260,8 @@ Bed pack_random_bed(const BedOptions& o, const std::function<void(int, double)>&
     if (progress && it % 200 == 0) progress(it, deepest);
   }
   if (deepest > target) {
-    throw Error("bed: relaxation did not converge in " + std::to_string(o.max_iterations) +
-                " steps (deepest overlap " + std::to_string(deepest) + " of the smaller diameter)");
+    throw Error("bed: relaxation did not converge in " + std::to_string(o.max_iterations) + " steps (deepest overlap " +
+                std::to_string(deepest) + " of the smaller diameter)");
   }
   spheres.wrap();
   Bed bed;

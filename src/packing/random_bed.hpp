@@ -17,10 +17,10 @@ namespace tpms::packing {
 
 struct BedOptions {
   surface::Box box;
-  double diameter = 45e-6;          // d_p (m): every sphere's, or the distribution's reference
+  double diameter = 45e-6;                        // d_p (m): every sphere's, or the distribution's reference
   std::optional<config::SizeDistribution> sizes;  // none: one diameter
-  double packing_fraction = 0.62;   // φ
-  double max_overlap = 0.005;       // deepest overlap allowed at the end, fraction of the smaller diameter
+  double packing_fraction = 0.62;                 // φ
+  double max_overlap = 0.005;  // deepest overlap allowed at the end, fraction of the smaller diameter
   std::uint64_t seed = 1;
   int max_iterations = 200000;
 };
@@ -28,23 +28,22 @@ struct BedOptions {
 struct BedStats {
   std::size_t count = 0;
   double packing_fraction = 0.0;
-  double deepest_overlap = 0.0;     // fraction of the smaller diameter of the pair
-  double mean_coordination = 0.0;   // neighbours closer than 1.01 (R_i + R_j), per sphere
-  int iterations = 0;               // FIRE steps
+  double deepest_overlap = 0.0;    // fraction of the smaller diameter of the pair
+  double mean_coordination = 0.0;  // neighbours closer than 1.01 (R_i + R_j), per sphere
+  int iterations = 0;              // FIRE steps
   double seconds = 0.0;
 };
 
 struct Bed {
-  std::vector<Vec3> centres;        // inside [box.lo, box.hi)
-  std::vector<double> diameters;    // of each sphere (m)
-  double diameter = 0.0;            // d_p
+  std::vector<Vec3> centres;      // inside [box.lo, box.hi)
+  std::vector<double> diameters;  // of each sphere (m)
+  double diameter = 0.0;          // d_p
   double largest_diameter = 0.0;
   BedStats stats;
 };
 
 // progress(iteration, deepest overlap as a fraction of d_p), called every few hundred steps.
 // Throws Error if the options are invalid or the relaxation does not converge.
-Bed pack_random_bed(const BedOptions& options,
-                    const std::function<void(int, double)>& progress = {});
+Bed pack_random_bed(const BedOptions& options, const std::function<void(int, double)>& progress = {});
 
 }  // namespace tpms::packing

@@ -143,8 +143,7 @@ Scene read_scene(const std::filesystem::path& path) {
   s.radius = f.read_doubles("particles/radius");
   const std::vector<std::uint8_t> role = f.read_uint8("particles/role");
   const std::size_t n = s.id.size();
-  if (s.x.size() != n || s.radius.size() != n || role.size() != n ||
-      n != s.counts.trapped + s.counts.wall)
+  if (s.x.size() != n || s.radius.size() != n || role.size() != n || n != s.counts.trapped + s.counts.wall)
     throw Error("'" + path.string() + "' is not a consistent scene file (particle arrays and counts differ)");
   if (f.has_dataset("particles/v")) {
     s.v = f.read_vec3("particles/v");

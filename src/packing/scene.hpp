@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "config/scene_config.hpp"
 #include "packing/carve.hpp"
 #include "packing/random_bed.hpp"
-#include "config/scene_config.hpp"
 #include "surface/shell.hpp"
 
 namespace tpms::packing {
@@ -29,7 +29,7 @@ struct Scene {
   std::vector<Vec3> v, omega;
   BedStats bed;
   CarveCounts counts;
-  std::string provenance;      // tool, version, date, command line
+  std::string provenance;  // tool, version, date, command line
 };
 
 // Packs the bed of the config and carves it with its shell. progress(stage, fraction done).

@@ -13,9 +13,7 @@ struct Box {
 
   Vec3 size() const { return hi - lo; }
   double volume() const { return size().prod(); }
-  bool contains(const Vec3& x) const {
-    return (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all();
-  }
+  bool contains(const Vec3& x) const { return (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all(); }
   // Signed distance to the box surface, negative inside (exact inside; exact outside too).
   double signed_distance(const Vec3& x) const {
     const Vec3 c = 0.5 * (lo + hi);

@@ -10,9 +10,7 @@
 
 namespace tpms::surface {
 
-std::string_view calibration_name(Calibration c) {
-  return c == Calibration::Paper ? "paper" : "mean-thickness";
-}
+std::string_view calibration_name(Calibration c) { return c == Calibration::Paper ? "paper" : "mean-thickness"; }
 
 Calibration parse_calibration(const std::string& name) {
   if (name == "paper") return Calibration::Paper;
@@ -21,8 +19,8 @@ Calibration parse_calibration(const std::string& name) {
 }
 
 std::optional<LevelSetLevels> paper_levels(TpmsType type, double cell_size, double thickness) {
-  const double s = std::sin(std::numbers::pi * thickness / cell_size);  // sin(nπd_p/(2a))
-  if (type == TpmsType::SchwarzP) return LevelSetLevels{s, -s};                 // (A3), (A4)
+  const double s = std::sin(std::numbers::pi * thickness / cell_size);                           // sin(nπd_p/(2a))
+  if (type == TpmsType::SchwarzP) return LevelSetLevels{s, -s};                                  // (A3), (A4)
   if (type == TpmsType::Gyroid) return LevelSetLevels{-std::sqrt(2.0) * s, std::sqrt(2.0) * s};  // (B4), (B5)
   return std::nullopt;
 }
@@ -30,8 +28,7 @@ std::optional<LevelSetLevels> paper_levels(TpmsType type, double cell_size, doub
 namespace {
 
 // Area-weighted mean distance from f = 0 along ±n to the level `level` (same sign as side).
-double mean_offset(const Tpms& tpms, const std::vector<SurfaceSample>& samples, double level,
-                   double step) {
+double mean_offset(const Tpms& tpms, const std::vector<SurfaceSample>& samples, double level, double step) {
   const double side = level > 0.0 ? 1.0 : -1.0;
   const auto field = [&](const Vec3& x) { return side * (tpms.value(x) - level); };
   const double limit = 0.5 * tpms.cell_size();
@@ -49,8 +46,8 @@ double mean_offset(const Tpms& tpms, const std::vector<SurfaceSample>& samples, 
 }
 
 // The level (sign `side`) whose mean offset is `target`, by bisection on a bracket.
-double solve_level(const Tpms& tpms, const std::vector<SurfaceSample>& samples, double side,
-                   double target, double step) {
+double solve_level(const Tpms& tpms, const std::vector<SurfaceSample>& samples, double side, double target,
+                   double step) {
   double mean_gradient = 0.0, area = 0.0;
   for (const SurfaceSample& s : samples) {
     Vec3 g;
@@ -64,20 +61,21 @@ double solve_level(const Tpms& tpms, const std::vector<SurfaceSample>& samples, 
   for (int it = 0; mean_offset(tpms, samples, side * hi, step) < target; ++it) {
     lo = hi;
     hi *= 1.5;
-    if (it > 20) throw Error("thickness " + std::to_string(target * 2e6) +
-                             " um cannot be reached by a level-set band of this cell");
+    if (it > 20)
+      throw Error("thickness " + std::to_string(target * 2e6) +
+                  " um cannot be reached by a level-set band of this cell");
   }
   while (hi - lo > 1e-6 * hi) {
     const double mid = 0.5 * (lo + hi);
-    if (mean_offset(tpms, samples, side * mid, step) < target) lo = mid; else hi = mid;
+    if (mean_offset(tpms, samples, side * mid, step) < target) lo = mid;
+    else hi = mid;
   }
   return side * 0.5 * (lo + hi);
 }
 
 }  // namespace
 
-LevelSetLevels mean_thickness_levels(const Tpms& tpms, double thickness, const Box& box,
-                                     double spacing) {
+LevelSetLevels mean_thickness_levels(const Tpms& tpms, double thickness, const Box& box, double spacing) {
   const std::vector<SurfaceSample> samples = sample_surface(tpms, 0.0, box, spacing);
   if (samples.empty()) throw Error("no surface f = 0 inside the box to calibrate on");
   const double step = thickness / 16.0;

@@ -29,7 +29,6 @@ std::optional<LevelSetLevels> paper_levels(TpmsType type, double cell_size, doub
 
 // The mean-thickness rule, measured on a sampling of f = 0 of spacing `spacing` in `box`.
 // C2 is the positive level, C3 the negative one.
-LevelSetLevels mean_thickness_levels(const Tpms& tpms, double thickness, const Box& box,
-                                     double spacing);
+LevelSetLevels mean_thickness_levels(const Tpms& tpms, double thickness, const Box& box, double spacing);
 
 }  // namespace tpms::surface

@@ -25,8 +25,8 @@ Vec3 project_onto_level_set(const Tpms& tpms, double level, Vec3& p, double tole
 
 }  // namespace
 
-LevelSetDistance distance_to_level_set(const Tpms& tpms, double level, const Vec3& x,
-                                       double cutoff, const Vec3* start) {
+LevelSetDistance distance_to_level_set(const Tpms& tpms, double level, const Vec3& x, double cutoff,
+                                       const Vec3* start) {
   Vec3 g;
   const double offset = tpms.value_and_gradient(x, g) - level;
   const double sign = offset < 0.0 ? -1.0 : 1.0;

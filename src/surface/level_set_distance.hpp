@@ -17,7 +17,7 @@ struct LevelSetDistance {
 // lower bound is returned with exact = false.
 // `start`, if given, is where the foot-point search begins (the foot found for a nearby
 // earlier query): the same foot, reached in fewer steps.
-LevelSetDistance distance_to_level_set(const Tpms& tpms, double level, const Vec3& x,
-                                       double cutoff, const Vec3* start = nullptr);
+LevelSetDistance distance_to_level_set(const Tpms& tpms, double level, const Vec3& x, double cutoff,
+                                       const Vec3* start = nullptr);
 
 }  // namespace tpms::surface

@@ -4,8 +4,8 @@
 
 namespace tpms::surface {
 
-std::vector<LineCrossing> line_crossings(const std::function<double(const Vec3&)>& field,
-                                         const Box& box, double spacing, double tolerance) {
+std::vector<LineCrossing> line_crossings(const std::function<double(const Vec3&)>& field, const Box& box,
+                                         double spacing, double tolerance) {
   std::vector<LineCrossing> out;
   const Vec3 size = box.size();
   for (int axis = 0; axis < 3; ++axis) {
@@ -29,7 +29,8 @@ std::vector<LineCrossing> line_crossings(const std::function<double(const Vec3&)
             const bool a_negative = f0 < 0.0;
             while ((b - a).norm() > tolerance) {
               const Vec3 m = 0.5 * (a + b);
-              if ((field(m) < 0.0) == a_negative) a = m; else b = m;
+              if ((field(m) < 0.0) == a_negative) a = m;
+              else b = m;
             }
             out.push_back({0.5 * (a + b), axis});
           }

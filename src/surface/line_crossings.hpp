@@ -18,7 +18,7 @@ struct LineCrossing {
 // box's transverse faces (each line stands for one spacing² of cross-section); each line is
 // walked in steps of the same spacing and every bracketed sign change is bisected down to
 // `tolerance`. Deterministic order.
-std::vector<LineCrossing> line_crossings(const std::function<double(const Vec3&)>& field,
-                                         const Box& box, double spacing, double tolerance);
+std::vector<LineCrossing> line_crossings(const std::function<double(const Vec3&)>& field, const Box& box,
+                                         double spacing, double tolerance);
 
 }  // namespace tpms::surface

@@ -40,13 +40,15 @@ void check_part_mesh(const TriangleMesh& mesh, const std::string& name) {
     for (int e = 0; e < 3; ++e)
       if (++directed[{t[e], t[(e + 1) % 3]}] > 1)
         throw Error(name + ": the edge between vertices " + std::to_string(t[e]) + " and " +
-                    std::to_string(t[(e + 1) % 3]) + " is used twice in one direction (non-manifold or "
+                    std::to_string(t[(e + 1) % 3]) +
+                    " is used twice in one direction (non-manifold or "
                     "inconsistently oriented; allowed: a closed, consistently oriented surface)");
   }
   std::size_t open = 0;
   for (const auto& [edge, count] : directed) open += !directed.count({edge.second, edge.first});
   if (open > 0)
-    throw Error(name + " is open: " + std::to_string(open) + " edges have a triangle on one side only (allowed: a "
+    throw Error(name + " is open: " + std::to_string(open) +
+                " edges have a triangle on one side only (allowed: a "
                 "closed surface)");
   const double volume = mesh.volume();
   if (!(volume > 0.0))
@@ -59,7 +61,8 @@ void check_part_mesh(const TriangleMesh& mesh, const std::string& name) {
     case SolidCheck::SelfIntersects:
       throw Error(name + " self-intersects (allowed: a surface that does not cross itself)");
     case SolidCheck::DoesNotBoundAVolume:
-      throw Error(name + " has a piece that faces inwards or nests wrongly: it does not bound a volume (allowed: "
+      throw Error(name +
+                  " has a piece that faces inwards or nests wrongly: it does not bound a volume (allowed: "
                   "outward-oriented pieces)");
   }
 }
@@ -80,7 +83,8 @@ std::shared_ptr<const Part> load_part(const std::filesystem::path& stl, const st
                 expected_fingerprint + ")");
   if (bytes.size() >= 84) {
     std::uint32_t count = 0;
-    for (int k = 0; k < 4; ++k) count |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[80 + k])) << (8 * k);
+    for (int k = 0; k < 4; ++k)
+      count |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[80 + k])) << (8 * k);
     if (bytes.compare(0, 5, "solid") == 0 && bytes.size() != 84 + 50 * static_cast<std::size_t>(count))
       throw Error(name + " is an ASCII STL (allowed: binary STL; convert it, e.g. with admesh -b)");
   }

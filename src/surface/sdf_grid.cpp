@@ -41,8 +41,7 @@ struct SdfGrid::Accessor::Impl {
 SdfGrid SdfGrid::from_mesh(const TriangleMesh& mesh, double voxel_size, double half_width) {
   if (!(voxel_size > 0.0) || !(half_width >= voxel_size)) {
     throw Error("SDF grid needs voxel > 0 and a band at least one voxel wide, got voxel " +
-                std::to_string(voxel_size * 1e6) + " um, band " +
-                std::to_string(half_width * 1e6) + " um");
+                std::to_string(voxel_size * 1e6) + " um, band " + std::to_string(half_width * 1e6) + " um");
   }
   initialize_openvdb();
   // OpenVDB's mesh adapter takes points in index space (mm / voxel in mm).
@@ -63,11 +62,10 @@ SdfGrid SdfGrid::from_mesh(const TriangleMesh& mesh, double voxel_size, double h
   // No renormalisation: it smooths bumps from self-intersecting input (ours is checked free
   // of them) by an eikonal update that leaves interior values up to ~1.5 µm off the exact
   // distance, enough to tilt the wall normal by several degrees.
-  const openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec3I> adapter(
-      points, triangles);
+  const openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec3I> adapter(points, triangles);
   auto impl = std::make_shared<Impl>();
-  impl->grid = openvdb::tools::meshToVolume<openvdb::FloatGrid>(
-      adapter, *xform, band_voxels, band_voxels, openvdb::tools::DISABLE_RENORMALIZATION);
+  impl->grid = openvdb::tools::meshToVolume<openvdb::FloatGrid>(adapter, *xform, band_voxels, band_voxels,
+                                                                openvdb::tools::DISABLE_RENORMALIZATION);
   // Exact magnitudes: OpenVDB's band expansion gives far voxels the distance to a nearby
   // triangle, not always the nearest; its signs (inside/outside) are kept.
   const MeshDistance distance(mesh);
@@ -158,8 +156,7 @@ SdfSample SdfGrid::Accessor::sample(const Vec3& x) {
   const Vec3 u = x / impl_->voxel;  // index space: the same in metres and millimetres
   const Vec3 base = u.array().floor();
   const Vec3 w = u - base;
-  const openvdb::Coord c0(static_cast<int>(base.x()), static_cast<int>(base.y()),
-                          static_cast<int>(base.z()));
+  const openvdb::Coord c0(static_cast<int>(base.x()), static_cast<int>(base.y()), static_cast<int>(base.z()));
   // The 4×4×4 block around the cell: its inner 2×2×2 corners give the distance, and their
   // central differences the gradient (second-order, continuous across voxels, unlike the
   // gradient of the trilinear interpolant).
@@ -177,11 +174,11 @@ SdfSample SdfGrid::Accessor::sample(const Vec3& x) {
   for (int i = 1; i < 3; ++i)
     for (int j = 1; j < 3; ++j)
       for (int k = 1; k < 3; ++k) {
-        const double weight = (i == 2 ? w.x() : 1.0 - w.x()) * (j == 2 ? w.y() : 1.0 - w.y()) *
-                              (k == 2 ? w.z() : 1.0 - w.z());
+        const double weight =
+            (i == 2 ? w.x() : 1.0 - w.x()) * (j == 2 ? w.y() : 1.0 - w.y()) * (k == 2 ? w.z() : 1.0 - w.z());
         value += weight * v[i][j][k];
-        grad += weight * Vec3(v[i + 1][j][k] - v[i - 1][j][k], v[i][j + 1][k] - v[i][j - 1][k],
-                              v[i][j][k + 1] - v[i][j][k - 1]);
+        grad += weight *
+                Vec3(v[i + 1][j][k] - v[i - 1][j][k], v[i][j + 1][k] - v[i][j - 1][k], v[i][j][k + 1] - v[i][j][k - 1]);
       }
   value /= kMillimetresPerMetre;
   if (!active || grad.squaredNorm() == 0.0) {

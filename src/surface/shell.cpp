@@ -8,9 +8,7 @@
 
 namespace tpms::surface {
 
-std::string_view shell_kind_name(ShellKind kind) {
-  return kind == ShellKind::LevelSet ? "levelset" : "distance";
-}
+std::string_view shell_kind_name(ShellKind kind) { return kind == ShellKind::LevelSet ? "levelset" : "distance"; }
 
 ShellKind parse_shell_kind(const std::string& name) {
   if (name == "levelset") return ShellKind::LevelSet;
@@ -20,8 +18,8 @@ ShellKind parse_shell_kind(const std::string& name) {
 
 Shell Shell::level_set(const Tpms& tpms, double c2, double c3, double nominal_thickness) {
   if (!(c2 * c3 < 0.0) || !std::isfinite(c2) || !std::isfinite(c3)) {
-    throw Error("level-set band needs C2 and C3 of opposite signs, got C2 = " +
-                std::to_string(c2) + ", C3 = " + std::to_string(c3));
+    throw Error("level-set band needs C2 and C3 of opposite signs, got C2 = " + std::to_string(c2) +
+                ", C3 = " + std::to_string(c3));
   }
   return Shell(tpms, ShellKind::LevelSet, c2, c3, nominal_thickness);
 }
@@ -33,13 +31,9 @@ Shell Shell::distance(const Tpms& tpms, double thickness) {
   return Shell(tpms, ShellKind::Distance, 0.0, 0.0, thickness);
 }
 
-double Shell::wall_field(const Vec3& x, Hint* hint) const {
-  return field(x, nullptr, hint);
-}
+double Shell::wall_field(const Vec3& x, Hint* hint) const { return field(x, nullptr, hint); }
 
-double Shell::wall_field(const Vec3& x, Vec3& gradient, Hint* hint) const {
-  return field(x, &gradient, hint);
-}
+double Shell::wall_field(const Vec3& x, Vec3& gradient, Hint* hint) const { return field(x, &gradient, hint); }
 
 double Shell::field(const Vec3& x, Vec3* gradient, Hint* hint) const {
   if (kind_ == ShellKind::LevelSet) {

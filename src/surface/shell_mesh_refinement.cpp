@@ -58,14 +58,14 @@ std::uint64_t edge_key(int a, int b) {
 
 struct Edge {
   int a, b;
-  int flat_faces = 0;            // adjacent triangles lying in a clip face
-  int plane = kNoPlane;          // that face's plane (a crease edge has one such neighbour)
+  int flat_faces = 0;    // adjacent triangles lying in a clip face
+  int plane = kNoPlane;  // that face's plane (a crease edge has one such neighbour)
 };
 
 }  // namespace
 
-TriangleMesh refine_towards_shell(const TriangleMesh& mesh, const Shell& shell, const Box& clip,
-                                  double max_turn, int max_levels, RefinementStats* stats) {
+TriangleMesh refine_towards_shell(const TriangleMesh& mesh, const Shell& shell, const Box& clip, double max_turn,
+                                  int max_levels, RefinementStats* stats) {
   const double tolerance = 1e-9 * shell.tpms().cell_size();
   const double min_cos = std::cos(max_turn);
   TriangleMesh out = mesh;
@@ -130,7 +130,10 @@ TriangleMesh refine_towards_shell(const TriangleMesh& mesh, const Shell& shell, 
       std::array<int, 3> m{midpoint[triangle_edges[t][0]], midpoint[triangle_edges[t][1]],
                            midpoint[triangle_edges[t][2]]};  // m[k] on edge v[k]–v[k+1]
       const int splits = (m[0] >= 0) + (m[1] >= 0) + (m[2] >= 0);
-      if (splits == 0) { next.push_back(v); continue; }
+      if (splits == 0) {
+        next.push_back(v);
+        continue;
+      }
       if (splits == 3) {
         next.push_back({v[0], m[0], m[2]});
         next.push_back({m[0], v[1], m[1]});

@@ -10,8 +10,8 @@
 namespace tpms::surface {
 
 struct RefinementStats {
-  int levels = 0;                 // passes that split at least one edge
-  std::size_t split_edges = 0;    // over all passes
+  int levels = 0;               // passes that split at least one edge
+  std::size_t split_edges = 0;  // over all passes
 };
 
 // Every edge on the curved wall whose two end normals turn by more than `max_turn`
@@ -20,8 +20,7 @@ struct RefinementStats {
 // Triangles with 1, 2 or 3 split edges become 2, 3 or 4, so the mesh stays conforming,
 // closed and oriented. Edges inside the flat clip faces are never split. Repeated until no
 // edge turns more, or `max_levels` passes.
-TriangleMesh refine_towards_shell(const TriangleMesh& mesh, const Shell& shell, const Box& clip,
-                                  double max_turn, int max_levels,
-                                  RefinementStats* stats = nullptr);
+TriangleMesh refine_towards_shell(const TriangleMesh& mesh, const Shell& shell, const Box& clip, double max_turn,
+                                  int max_levels, RefinementStats* stats = nullptr);
 
 }  // namespace tpms::surface

@@ -40,12 +40,11 @@ using LabeledDomain = CGAL::Labeled_mesh_domain_3<K>;
 class SeededDomain : public LabeledDomain {
  public:
   using Field = std::function<double(const Point&)>;
-  SeededDomain(const Field& field, const CGAL::Bbox_3& bbox, double error_bound,
-               std::vector<Point> seeds)
-      : LabeledDomain([field](const Point& p) { return field(p) < 0.0 ? 1 : 0; }, bbox,
-                      error_bound / (0.5 * std::sqrt(CGAL::squared_distance(
-                                                   Point(bbox.xmin(), bbox.ymin(), bbox.zmin()),
-                                                   Point(bbox.xmax(), bbox.ymax(), bbox.zmax()))))),
+  SeededDomain(const Field& field, const CGAL::Bbox_3& bbox, double error_bound, std::vector<Point> seeds)
+      : LabeledDomain(
+            [field](const Point& p) { return field(p) < 0.0 ? 1 : 0; }, bbox,
+            error_bound / (0.5 * std::sqrt(CGAL::squared_distance(Point(bbox.xmin(), bbox.ymin(), bbox.zmin()),
+                                                                  Point(bbox.xmax(), bbox.ymax(), bbox.zmax()))))),
         field_(field), error_bound_(error_bound), seeds_(std::move(seeds)) {}
 
   Index surface_index() const { return index_from_surface_patch_index(Surface_patch_index(0, 1)); }
@@ -91,11 +90,13 @@ class SeededDomain : public LabeledDomain {
       if (!(t > ta && t < tb)) t = 0.5 * (ta + tb);
       const double g = field_(a + t * ab);
       if ((g < 0.0) == (gb < 0.0)) {
-        tb = t; gb = g;
+        tb = t;
+        gb = g;
         if (last_side == 1) ga *= 0.5;  // Illinois: halve the stale end's weight
         last_side = 1;
       } else {
-        ta = t; ga = g;
+        ta = t;
+        ga = g;
         if (last_side == -1) gb *= 0.5;
         last_side = -1;
       }
@@ -112,11 +113,10 @@ class SeededDomain : public LabeledDomain {
 // the point's exact coordinates): a pure function's memo, so results are unchanged.
 class FieldMemo {
  public:
-  explicit FieldMemo(std::function<double(const Vec3&)> field)
-      : field_(std::move(field)), entries_(kSize) {}
+  explicit FieldMemo(std::function<double(const Vec3&)> field) : field_(std::move(field)), entries_(kSize) {}
   double operator()(const Vec3& x) {
-    const std::size_t h = std::hash<double>()(x.x()) ^ (std::hash<double>()(x.y()) * 31) ^
-                          (std::hash<double>()(x.z()) * 131);
+    const std::size_t h =
+        std::hash<double>()(x.x()) ^ (std::hash<double>()(x.y()) * 31) ^ (std::hash<double>()(x.z()) * 131);
     Entry& e = entries_[h & (kSize - 1)];
     if (!e.used || e.x != x) e = {x, field_(x), true};
     return e.value;
@@ -169,16 +169,16 @@ double expected_triangles(double boundary_area, const MeshOptions& options) {
 
 TriangleMesh mesh_shell(const Shell& shell, const Box& clip, const MeshOptions& options,
                         const std::function<void(const char*)>& progress) {
-  const auto say = [&](const char* stage) { if (progress) progress(stage); };
+  const auto say = [&](const char* stage) {
+    if (progress) progress(stage);
+  };
   const double h = options.facet_size;
   const double distance = options.facet_distance > 0 ? options.facet_distance : h / 40.0;
   // Mesh the wall in a box a few facets larger than the clip box, so that the rounded edges
   // Mesh_3 makes where the wall meets that box are cut away by the exact clip below.
   const double margin = 4.0 * h;
   const Box big{clip.lo - Vec3::Constant(margin), clip.hi + Vec3::Constant(margin)};
-  const auto field = [&](const Vec3& x) {
-    return std::max(shell.wall_field(x), big.signed_distance(x));
-  };
+  const auto field = [&](const Vec3& x) { return std::max(shell.wall_field(x), big.signed_distance(x)); };
   // Seed lines are offset by irrational fractions of their spacing: seeds placed
   // symmetrically make Mesh_3 place vertices on the surface's mirror planes, and where such
   // a plane is also a clip plane the cut leaves slivers that round to zero area in an STL.
@@ -190,24 +190,20 @@ TriangleMesh mesh_shell(const Shell& shell, const Box& clip, const MeshOptions& 
   }
   if (seeds.empty()) throw Error("the shell does not meet the box: nothing to mesh");
 
-  const CGAL::Bbox_3 bbox(big.lo.x(), big.lo.y(), big.lo.z(), big.hi.x(), big.hi.y(),
-                          big.hi.z());
+  const CGAL::Bbox_3 bbox(big.lo.x(), big.lo.y(), big.lo.z(), big.hi.x(), big.hi.y(), big.hi.z());
   // Mesh_3 asks for about half of its points again soon after (a segment's ends for its
   // intersection test, then for its intersection): a small memo answers those; the rest come
   // one after another, mostly close together, and one hint serves them.
   Shell::Hint hint;
-  FieldMemo memo([&](const Vec3& x) {
-    return std::max(shell.wall_field(x, &hint), big.signed_distance(x));
-  });
-  const SeededDomain domain(
-      [&](const Point& p) { return memo(Vec3(p.x(), p.y(), p.z())); },
-      bbox, 1e-2 * distance, std::move(seeds));
+  FieldMemo memo([&](const Vec3& x) { return std::max(shell.wall_field(x, &hint), big.signed_distance(x)); });
+  const SeededDomain domain([&](const Point& p) { return memo(Vec3(p.x(), p.y(), p.z())); }, bbox, 1e-2 * distance,
+                            std::move(seeds));
   namespace params = CGAL::parameters;
   const Criteria criteria(params::facet_angle = options.facet_angle, params::facet_size = h,
                           params::facet_distance = distance);
   say("meshing");
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(),
-                                            params::no_exude(), params::manifold());
+  const C3t3 c3t3 =
+      CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude(), params::manifold());
 
   SurfaceMesh sm;
   CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, sm);

@@ -50,8 +50,7 @@ void validate(const ShellSpec& spec) {
   if (spec.kind == ShellKind::Distance && spec.calibration) {
     throw Error("a calibration applies to the level-set shell only, not to --shell distance");
   }
-  if (spec.calibration == Calibration::Paper &&
-      !paper_levels(spec.type, spec.cell_size, spec.thickness)) {
+  if (spec.calibration == Calibration::Paper && !paper_levels(spec.type, spec.cell_size, spec.thickness)) {
     throw Error("the paper gives closed-form levels for schwarz_p and gyroid only, not " +
                 std::string(type_name(spec.type)) + " (use --calibration mean-thickness)");
   }
@@ -59,8 +58,7 @@ void validate(const ShellSpec& spec) {
 
 Calibration resolved_calibration(const ShellSpec& spec) {
   if (spec.calibration) return *spec.calibration;
-  return paper_levels(spec.type, spec.cell_size, spec.thickness) ? Calibration::Paper
-                                                                 : Calibration::MeanThickness;
+  return paper_levels(spec.type, spec.cell_size, spec.thickness) ? Calibration::Paper : Calibration::MeanThickness;
 }
 
 Shell make_shell(const ShellSpec& spec) {
@@ -73,15 +71,13 @@ Shell make_shell(const ShellSpec& spec) {
     levels = *paper_levels(spec.type, spec.cell_size, spec.thickness);
   } else {
     // One period holds every orientation of the surface; 64 lines per cell edge.
-    levels = mean_thickness_levels(tpms, spec.thickness, cell_array_box(spec.cell_size, {1, 1, 1}),
-                                   spec.cell_size / 64.0);
+    levels =
+        mean_thickness_levels(tpms, spec.thickness, cell_array_box(spec.cell_size, {1, 1, 1}), spec.cell_size / 64.0);
   }
   return Shell::level_set(tpms, levels.c2, levels.c3, spec.thickness);
 }
 
-Box clip_box(const ShellSpec& spec) {
-  return spec.part ? spec.part->box : cell_array_box(spec.cell_size, spec.cells);
-}
+Box clip_box(const ShellSpec& spec) { return spec.part ? spec.part->box : cell_array_box(spec.cell_size, spec.cells); }
 
 std::array<int, 3> parse_cells(const std::string& text) {
   static const std::regex pattern(R"((\d+)x(\d+)x(\d+))");
@@ -109,9 +105,8 @@ std::string describe(const ShellSpec& spec) {
            " triangles, box " + mm(size.x()) + " x " + mm(size.y()) + " x " + mm(size.z()) + "), L " +
            mm(spec.cell_size) + ", wall thickness " + mm(spec.thickness);
   }
-  std::string s = std::string(type_label(spec.type)) + ", cell " + mm(spec.cell_size) +
-                  ", thickness " + mm(spec.thickness) + ", " +
-                  std::string(shell_kind_name(spec.kind)) + " shell";
+  std::string s = std::string(type_label(spec.type)) + ", cell " + mm(spec.cell_size) + ", thickness " +
+                  mm(spec.thickness) + ", " + std::string(shell_kind_name(spec.kind)) + " shell";
   if (spec.kind == ShellKind::LevelSet) {
     s += " (" + std::string(calibration_name(resolved_calibration(spec))) + " levels)";
   }

@@ -15,8 +15,8 @@ namespace tpms::surface {
 
 struct ShellSpec {
   TpmsType type = TpmsType::IWP;
-  double cell_size = 4.5e-3;   // L = 100 d_p (paper)
-  double thickness = 180e-6;   // 4 d_p (paper)
+  double cell_size = 4.5e-3;  // L = 100 d_p (paper)
+  double thickness = 180e-6;  // 4 d_p (paper)
   ShellKind kind = ShellKind::LevelSet;
   std::optional<Calibration> calibration;  // level-set only; default: paper where it exists
   std::array<int, 3> cells{1, 1, 1};

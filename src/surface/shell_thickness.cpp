@@ -5,8 +5,8 @@
 
 namespace tpms::surface {
 
-double first_exit_along(const std::function<double(const Vec3&)>& field, const Vec3& p,
-                        const Vec3& d, double step, double limit) {
+double first_exit_along(const std::function<double(const Vec3&)>& field, const Vec3& p, const Vec3& d, double step,
+                        double limit) {
   double inside = 0.0;
   double s = step;
   while (s < limit && field(p + s * d) < 0.0) {
@@ -18,13 +18,13 @@ double first_exit_along(const std::function<double(const Vec3&)>& field, const V
   const double tolerance = 1e-6 * step;
   while (outside - inside > tolerance) {
     const double m = 0.5 * (inside + outside);
-    if (field(p + m * d) < 0.0) inside = m; else outside = m;
+    if (field(p + m * d) < 0.0) inside = m;
+    else outside = m;
   }
   return 0.5 * (inside + outside);
 }
 
-std::vector<double> local_thickness(const Shell& shell,
-                                    const std::vector<SurfaceSample>& samples) {
+std::vector<double> local_thickness(const Shell& shell, const std::vector<SurfaceSample>& samples) {
   const double step = shell.nominal_thickness() / 16.0;
   const double limit = 0.5 * shell.tpms().cell_size();
   const auto g = [&](const Vec3& x) { return shell.wall_field(x); };
@@ -32,14 +32,13 @@ std::vector<double> local_thickness(const Shell& shell,
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const SurfaceSample& s = samples[i];
-    thickness[i] = first_exit_along(g, s.point, s.normal, step, limit) +
-                   first_exit_along(g, s.point, -s.normal, step, limit);
+    thickness[i] =
+        first_exit_along(g, s.point, s.normal, step, limit) + first_exit_along(g, s.point, -s.normal, step, limit);
   }
   return thickness;
 }
 
-ThicknessStats thickness_stats(const std::vector<double>& thickness,
-                               const std::vector<SurfaceSample>& samples) {
+ThicknessStats thickness_stats(const std::vector<double>& thickness, const std::vector<SurfaceSample>& samples) {
   ThicknessStats stats;
   stats.samples = thickness.size();
   if (thickness.empty()) return stats;

@@ -17,13 +17,12 @@ struct ThicknessStats {
 
 // Distance from p along unit direction d to the first point where `field` (negative at p)
 // becomes ≥ 0: marched in steps of `step`, then bisected; `limit` if none is found before.
-double first_exit_along(const std::function<double(const Vec3&)>& field, const Vec3& p,
-                        const Vec3& d, double step, double limit);
+double first_exit_along(const std::function<double(const Vec3&)>& field, const Vec3& p, const Vec3& d, double step,
+                        double limit);
 
 // Per-sample thickness (m), in the order of `samples`.
 std::vector<double> local_thickness(const Shell& shell, const std::vector<SurfaceSample>& samples);
 
-ThicknessStats thickness_stats(const std::vector<double>& thickness,
-                               const std::vector<SurfaceSample>& samples);
+ThicknessStats thickness_stats(const std::vector<double>& thickness, const std::vector<SurfaceSample>& samples);
 
 }  // namespace tpms::surface

@@ -16,8 +16,7 @@ namespace {
 constexpr double kMillimetresPerMetre = 1e3;
 }
 
-void write_binary_stl(const std::filesystem::path& path, const TriangleMesh& mesh,
-                      const std::string& header) {
+void write_binary_stl(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& header) {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) throw Error("cannot open '" + tmp.string() + "' for writing");
@@ -61,8 +60,9 @@ TriangleMesh read_binary_stl(const std::filesystem::path& path) {
     std::uint16_t attributes = 0;
     in.read(reinterpret_cast<char*>(record.data()), sizeof record);
     in.read(reinterpret_cast<char*>(&attributes), 2);
-    if (!in) throw Error("'" + path.string() + "' ends after " + std::to_string(i) + " of " +
-                         std::to_string(count) + " triangles");
+    if (!in)
+      throw Error("'" + path.string() + "' ends after " + std::to_string(i) + " of " + std::to_string(count) +
+                  " triangles");
     for (int k = 3; k < 12; ++k)
       if (!std::isfinite(record[k]))
         throw Error("'" + path.string() + "': triangle " + std::to_string(i) +

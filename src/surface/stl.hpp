@@ -7,8 +7,7 @@
 
 namespace tpms::surface {
 
-void write_binary_stl(const std::filesystem::path& path, const TriangleMesh& mesh,
-                      const std::string& header);
+void write_binary_stl(const std::filesystem::path& path, const TriangleMesh& mesh, const std::string& header);
 
 // Reads a binary STL back (metres), merging bit-identical vertices.
 TriangleMesh read_binary_stl(const std::filesystem::path& path);

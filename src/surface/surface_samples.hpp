@@ -16,8 +16,7 @@ struct SurfaceSample {
   double area;  // m²
 };
 
-std::vector<SurfaceSample> sample_surface(const Tpms& tpms, double level, const Box& box,
-                                          double spacing);
+std::vector<SurfaceSample> sample_surface(const Tpms& tpms, double level, const Box& box, double spacing);
 
 double total_area(const std::vector<SurfaceSample>& samples);
 

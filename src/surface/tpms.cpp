@@ -19,15 +19,12 @@ double mapped_field(TpmsType type, const Vec3& m, Vec3& g) {
   const double X = m.x(), Y = m.y(), Z = m.z();
   const double sX = sin(X), cX = cos(X), sY = sin(Y), cY = cos(Y), sZ = sin(Z), cZ = cos(Z);
   switch (type) {
-    case TpmsType::SchwarzP:
-      g = Vec3(-sX, -sY, -sZ);
-      return cX + cY + cZ;
+    case TpmsType::SchwarzP: g = Vec3(-sX, -sY, -sZ); return cX + cY + cZ;
     case TpmsType::Gyroid:
       g = Vec3(cX * cY - sZ * sX, -sX * sY + cY * cZ, cZ * cX - sY * sZ);
       return sX * cY + sZ * cX + sY * cZ;
     case TpmsType::Diamond:
-      g = Vec3(-sX * cY * cZ - cX * sY * sZ, -cX * sY * cZ - sX * cY * sZ,
-               -cX * cY * sZ - sX * sY * cZ);
+      g = Vec3(-sX * cY * cZ - cX * sY * sZ, -cX * sY * cZ - sX * cY * sZ, -cX * cY * sZ - sX * sY * cZ);
       return cX * cY * cZ - sX * sY * sZ;
     default: break;
   }
@@ -40,19 +37,14 @@ double mapped_field(TpmsType type, const Vec3& m, Vec3& g) {
                2 * (-sZ * cX - cY * sZ) + 2 * s2Z);
       return 2 * (cX * cY + cZ * cX + cY * cZ) - (c2X + c2Y + c2Z);
     case TpmsType::FRD:
-      g = Vec3(-4 * sX * cY * cZ + 2 * s2X * c2Y + 2 * c2Z * s2X,
-               -4 * cX * sY * cZ + 2 * c2X * s2Y + 2 * s2Y * c2Z,
+      g = Vec3(-4 * sX * cY * cZ + 2 * s2X * c2Y + 2 * c2Z * s2X, -4 * cX * sY * cZ + 2 * c2X * s2Y + 2 * s2Y * c2Z,
                -4 * cX * cY * sZ + 2 * s2Z * c2X + 2 * c2Y * s2Z);
       return 4 * cX * cY * cZ - (c2X * c2Y + c2Z * c2X + c2Y * c2Z);
     case TpmsType::I2Y:
-      g = Vec3(-2 * (2 * c2X * cY * sZ - s2Z * sX * sY + s2Y * cZ * cX) - 2 * s2X * c2Y -
-                   2 * c2Z * s2X,
-               -2 * (-s2X * sY * sZ + s2Z * cX * cY + 2 * c2Y * cZ * sX) - 2 * c2X * s2Y -
-                   2 * s2Y * c2Z,
-               -2 * (s2X * cY * cZ + 2 * c2Z * cX * sY - s2Y * sZ * sX) - 2 * s2Z * c2X -
-                   2 * c2Y * s2Z);
-      return -2 * (s2X * cY * sZ + s2Z * cX * sY + s2Y * cZ * sX) +
-             (c2X * c2Y + c2Z * c2X + c2Y * c2Z);
+      g = Vec3(-2 * (2 * c2X * cY * sZ - s2Z * sX * sY + s2Y * cZ * cX) - 2 * s2X * c2Y - 2 * c2Z * s2X,
+               -2 * (-s2X * sY * sZ + s2Z * cX * cY + 2 * c2Y * cZ * sX) - 2 * c2X * s2Y - 2 * s2Y * c2Z,
+               -2 * (s2X * cY * cZ + 2 * c2Z * cX * sY - s2Y * sZ * sX) - 2 * s2Z * c2X - 2 * c2Y * s2Z);
+      return -2 * (s2X * cY * sZ + s2Z * cX * sY + s2Y * cZ * sX) + (c2X * c2Y + c2Z * c2X + c2Y * c2Z);
     default: break;
   }
   throw Error("internal: unhandled TPMS type");

@@ -33,8 +33,7 @@ TpmsType parse_type(const std::string& name) {
   for (TpmsType type : kAllTypes) {
     if (name == type_name(type)) return type;
   }
-  throw Error("unknown TPMS type '" + name +
-              "' (valid: schwarz_p (alias p), gyroid, diamond, iwp, frd, i2y)");
+  throw Error("unknown TPMS type '" + name + "' (valid: schwarz_p (alias p), gyroid, diamond, iwp, frd, i2y)");
 }
 
 }  // namespace tpms::surface

@@ -8,9 +8,8 @@ namespace tpms::surface {
 
 enum class TpmsType { SchwarzP, Gyroid, Diamond, IWP, FRD, I2Y };
 
-inline constexpr std::array<TpmsType, 6> kAllTypes = {TpmsType::SchwarzP, TpmsType::Gyroid,
-                                                      TpmsType::Diamond,  TpmsType::IWP,
-                                                      TpmsType::FRD,      TpmsType::I2Y};
+inline constexpr std::array<TpmsType, 6> kAllTypes = {TpmsType::SchwarzP, TpmsType::Gyroid, TpmsType::Diamond,
+                                                      TpmsType::IWP,      TpmsType::FRD,    TpmsType::I2Y};
 
 // Canonical command-line name: schwarz_p, gyroid, diamond, iwp, frd, i2y.
 std::string_view type_name(TpmsType type);

@@ -27,7 +27,10 @@ VolumeFractions volume_fractions(const Shell& shell, const Box& box, int n, std:
   VolumeFractions out;
   out.points = static_cast<std::uint64_t>(n) * n * n;
   std::uint64_t w = 0, a = 0;
-  for (int i = 0; i < n; ++i) { w += wall[i]; a += side_a[i]; }
+  for (int i = 0; i < n; ++i) {
+    w += wall[i];
+    a += side_a[i];
+  }
   out.wall = static_cast<double>(w) / out.points;
   out.side_a = static_cast<double>(a) / out.points;
   out.side_b = 1.0 - out.wall - out.side_a;

@@ -13,7 +13,6 @@ struct VolumeFractions {
   std::uint64_t points = 0;
 };
 
-VolumeFractions volume_fractions(const Shell& shell, const Box& box, int points_per_axis,
-                                 std::uint64_t seed);
+VolumeFractions volume_fractions(const Shell& shell, const Box& box, int points_per_axis, std::uint64_t seed);
 
 }  // namespace tpms::surface

@@ -26,7 +26,8 @@ config::SceneConfig sized(const Request& r, surface::TpmsType t, double n, Plan&
   if (const double t_max = surface::max_thickness(c.shell.cell_size); r.fit_shell && c.shell.thickness > t_max) {
     if (t == r.types.front()) {
       char note[200];
-      std::snprintf(note, sizeof note, "sweep: L = %g d_p takes a shell of at most L/6 = %.4g d_p: its shell is that, not %.4g d_p",
+      std::snprintf(note, sizeof note,
+                    "sweep: L = %g d_p takes a shell of at most L/6 = %.4g d_p: its shell is that, not %.4g d_p",
                     c.shell.cell_size / c.diameter, t_max / c.diameter, c.shell.thickness / c.diameter);
       p.notes.push_back(note);
     }
@@ -61,11 +62,16 @@ Plan plan(const Request& r) {
       const std::string scene = (r.out / (name + ".h5")).string();
       if (!fs::exists(scene)) p.to_pack.push_back({scene, c});
       else if (!config::same_bed(packing::read_scene(scene).config, c))
-        throw Error("sweep: '" + scene + "' exists with another [cell] or [bed] (remove it and its runs, or "
+        throw Error("sweep: '" + scene +
+                    "' exists with another [cell] or [bed] (remove it and its runs, or "
                     "choose another --out)");
       for (const double kc : r.kcs) {
-        Job j{scene, (r.out / (name + "_kc" + exact(kc))).string(), std::string(surface::type_name(t)),
-              n > 0.0 ? n : c.shell.cell_size / c.diameter, kc, c};
+        Job j{scene,
+              (r.out / (name + "_kc" + exact(kc))).string(),
+              std::string(surface::type_name(t)),
+              n > 0.0 ? n : c.shell.cell_size / c.diameter,
+              kc,
+              c};
         j.config.material.cohesion_energy_density = joules_per_m3(kc);
         // As the run will read it back from <run>.toml (a vibration given by its peak
         // acceleration comes back as its amplitude), so that a second sweep compares like with like.
@@ -79,7 +85,8 @@ Plan plan(const Request& r) {
           std::error_code ec;
           if (fs::weakly_canonical(scene_of_run, ec) != fs::weakly_canonical(scene, ec) ||
               config::to_toml(made) != config::to_toml(j.config))
-            throw Error("sweep: '" + j.run + "' was made from another scene or with other settings than this sweep's "
+            throw Error("sweep: '" + j.run +
+                        "' was made from another scene or with other settings than this sweep's "
                         "(remove it, or choose another --out)");
         }
         p.jobs.push_back(std::move(j));

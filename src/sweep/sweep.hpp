@@ -17,11 +17,11 @@
 namespace tpms::sweep {
 
 struct Request {
-  config::SceneConfig base;            // the config, with its settings applied
+  config::SceneConfig base;              // the config, with its settings applied
   std::vector<surface::TpmsType> types;  // each once
-  std::vector<double> sizes_dp;        // cell edges in d_p; empty: the config's
-  std::vector<double> kcs;             // kJ/m³, each once
-  bool fit_shell = false;              // a shell thicker than a size allows (L/6) becomes L/6
+  std::vector<double> sizes_dp;          // cell edges in d_p; empty: the config's
+  std::vector<double> kcs;               // kJ/m³, each once
+  bool fit_shell = false;                // a shell thicker than a size allows (L/6) becomes L/6
   std::filesystem::path out;
 };
 
@@ -35,8 +35,8 @@ struct Job {
 
 struct Plan {
   std::vector<std::pair<std::string, config::SceneConfig>> to_pack;  // scene files to make
-  std::vector<Job> jobs;  // sizes × types × k_c, in that order
-  std::vector<std::string> notes;  // one line each, for the user (a fitted shell)
+  std::vector<Job> jobs;                                             // sizes × types × k_c, in that order
+  std::vector<std::string> notes;                                    // one line each, for the user (a fitted shell)
 };
 
 // The plan for a request against what out already holds; throws Error on a conflict.

@@ -83,10 +83,11 @@ TEST(KeyTable, AProtocolAndADistributionReadBackExactly) {
 
 TEST(Settings, ASettingActsAsTheKeyInTheFile) {
   const SceneConfig base = read_scene_config(kScenes / "default.toml");
-  const SceneConfig c = with_settings(base, {parse_set("run.steps=1000"), parse_set("material.cohesion_kJ_per_m3=35"),
-                                             parse_set("run.wall=sdf"), parse_set("run.voxel=10um"),
-                                             parse_set("run.stop_at_rest=false")},
-                                      "scene.h5");
+  const SceneConfig c =
+      with_settings(base,
+                    {parse_set("run.steps=1000"), parse_set("material.cohesion_kJ_per_m3=35"),
+                     parse_set("run.wall=sdf"), parse_set("run.voxel=10um"), parse_set("run.stop_at_rest=false")},
+                    "scene.h5");
   EXPECT_EQ(c.run.steps, 1000);
   EXPECT_EQ(c.material.cohesion_energy_density, 35e3);
   EXPECT_EQ(c.run.wall, WallKind::Sdf);
@@ -105,12 +106,15 @@ TEST(Settings, ErrorsNameTheKeyOrTheOptionThatSetIt) {
   EXPECT_NE(error_of([] { parse_set("steps"); }).find("is not a setting"), std::string::npos);
   EXPECT_EQ(error_of([&] { with_settings(base, {parse_set("run.steps=0")}, "s"); }),
             "--set run.steps=0 is not allowed (allowed: >= 1)");
-  EXPECT_EQ(error_of([&] { with_settings(base, {{"run.steps", "0", "--steps"}}, "s"); }),
+  EXPECT_EQ(error_of([&] {
+              with_settings(base, {{"run.steps", "0", "--steps"}}, "s");
+            }),
             "--steps 0 is not allowed (run.steps = 0; allowed: >= 1)");
   EXPECT_EQ(error_of([&] { with_settings(base, {parse_set("run.steps=many")}, "s"); }),
             "--set run.steps must be an integer");
-  EXPECT_NE(error_of([&] { with_settings(base, {{"protocol.up", "[1x1]", "--up"}}, "s"); })
-                .find("--up = \"[1x1]\" is not a direction"),
+  EXPECT_NE(error_of([&] {
+              with_settings(base, {{"protocol.up", "[1x1]", "--up"}}, "s");
+            }).find("--up = \"[1x1]\" is not a direction"),
             std::string::npos);
   EXPECT_EQ(error_of([&] {
               with_settings(base,

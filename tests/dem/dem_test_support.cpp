@@ -7,10 +7,10 @@
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <tuple>
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "common/error.hpp"
 #include "surface/sdf_grid.hpp"
@@ -78,20 +78,16 @@ CohesiveEquilibrium cohesive_equilibrium(const Material& m, double radius) {
 FloorScene on_floor(Floor floor, const ParticleInit& sphere) {
   FloorScene s;
   s.init.push_back(sphere);
-  if (floor == Floor::SdfPlane)
-    s.walls.push_back(sdf_plane(0.0, 3e-3, 20e-6, 60e-6));
-  else
-    s.init.push_back({1000, Vec3(0, 0, -kBigRadius), kBigRadius, true});
+  if (floor == Floor::SdfPlane) s.walls.push_back(sdf_plane(0.0, 3e-3, 20e-6, 60e-6));
+  else s.init.push_back({1000, Vec3(0, 0, -kBigRadius), kBigRadius, true});
   return s;
 }
 
 const char* floor_name(Floor f) { return f == Floor::SdfPlane ? "SDF plane" : "frozen sphere"; }
 
-std::shared_ptr<const SdfWall> sdf_plane(double z_top, double half_size, double voxel, double band,
-                                         double offset) {
+std::shared_ptr<const SdfWall> sdf_plane(double z_top, double half_size, double voxel, double band, double offset) {
   // Grids are slow to build and never change: one per parameter set per test binary.
-  static std::map<std::tuple<double, double, double, double>, std::shared_ptr<const surface::SdfGrid>>
-      cache;
+  static std::map<std::tuple<double, double, double, double>, std::shared_ptr<const surface::SdfGrid>> cache;
   static std::mutex mutex;
   std::lock_guard lock(mutex);
   auto& grid = cache[{z_top, half_size, voxel, band}];
@@ -99,8 +95,7 @@ std::shared_ptr<const SdfWall> sdf_plane(double z_top, double half_size, double 
   surface::TriangleMesh box;
   // A slab: its top face is the plane, its other faces lie far from where the tests work.
   const double a = half_size, z0 = z_top - std::max(4.0 * band, 200e-6);
-  for (int k = 0; k < 8; ++k)
-    box.vertices.emplace_back(k & 1 ? a : -a, k & 2 ? a : -a, k & 4 ? z_top : z0);
+  for (int k = 0; k < 8; ++k) box.vertices.emplace_back(k & 1 ? a : -a, k & 2 ? a : -a, k & 4 ? z_top : z0);
   // Counter-clockwise seen from outside.
   box.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                    {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
@@ -119,22 +114,18 @@ std::string error_of(const std::function<void()>& f) {
 
 std::filesystem::path scratch_dir(const std::string& name) {
   static std::mt19937_64 rng(std::random_device{}());
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("tpms_dem_" + name + "_" + std::to_string(rng() % 1000000000ull));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("tpms_dem_" + name + "_" + std::to_string(rng() % 1000000000ull));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
 }
 
 std::string run_liggghts(const std::filesystem::path& dir, const std::string& input,
-                         const std::vector<std::pair<std::string, std::string>>& vars,
-                         int processes) {
-  {
-    std::ofstream(dir / "in.test") << input;
-  }
+                         const std::vector<std::pair<std::string, std::string>>& vars, int processes) {
+  { std::ofstream(dir / "in.test") << input; }
   std::string command = "cd '" + dir.string() + "' && ";
-  if (processes > 1)
-    command += "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(processes) + " ";
+  if (processes > 1) command += "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(processes) + " ";
   command += "liggghts -echo none -log log.liggghts -in in.test";
   for (const auto& [name, value] : vars) command += " -var " + name + " '" + value + "'";
   command += " > screen.txt 2>&1";

@@ -44,8 +44,8 @@ CohesiveEquilibrium cohesive_equilibrium(const Material& m, double radius);
 // An SDF wall whose surface is the plane z = z_top over |x|, |y| < half_size: the grid of a
 // closed slab mesh (solid below z_top). Trilinear interpolation of a planar distance is exact,
 // so any voxel gives the plane away from the slab's edges.
-std::shared_ptr<const SdfWall> sdf_plane(double z_top, double half_size, double voxel,
-                                         double band, double offset = 0.0);
+std::shared_ptr<const SdfWall> sdf_plane(double z_top, double half_size, double voxel, double band,
+                                         double offset = 0.0);
 
 // A horizontal floor under a sphere: an SDF plane at z = 0, or a frozen sphere of radius
 // 10 m whose top is at z = 0 (flat to 1e-4 over the millimetres the sphere travels).
@@ -67,7 +67,6 @@ std::filesystem::path scratch_dir(const std::string& name);
 // Runs LIGGGHTS on `input` in `dir` (argument -var pairs appended); returns its log text.
 // Fails the calling test (ADD_FAILURE) with the reason if LIGGGHTS cannot be run or errs.
 std::string run_liggghts(const std::filesystem::path& dir, const std::string& input,
-                         const std::vector<std::pair<std::string, std::string>>& vars = {},
-                         int processes = 1);
+                         const std::vector<std::pair<std::string, std::string>>& vars = {}, int processes = 1);
 
 }  // namespace tpms::dem::test

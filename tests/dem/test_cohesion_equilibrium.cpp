@@ -23,8 +23,8 @@ TEST(CohesiveEquilibrium, OverlapAndForceMatchTheHertzSjkrBalance) {
   const double fg = sphere_mass(r) * 9.81;
   const struct {
     double kc, paper_ratio;  // PHYSICS.md §2's rounded F/F_g (0: not quoted there)
-  } cases[] = {{10e3, 3.5}, {20e3, 28.1}, {25e3, 0}, {30e3, 94.4}, {35e3, 0}, {37e3, 0},
-               {38e3, 0},   {39e3, 0},    {40e3, 222.9}, {45e3, 316.6}};
+  } cases[] = {{10e3, 3.5}, {20e3, 28.1}, {25e3, 0}, {30e3, 94.4},  {35e3, 0},
+               {37e3, 0},   {38e3, 0},    {39e3, 0}, {40e3, 222.9}, {45e3, 316.6}};
   std::printf("k_c (kJ/m3)  overlap/d engine  analytic  error     F/F_g engine  analytic  error\n");
   for (const auto& c : cases) {
     SimulationConfig config;
@@ -50,9 +50,9 @@ TEST(CohesiveEquilibrium, OverlapAndForceMatchTheHertzSjkrBalance) {
     const double cohesive_total = normal_force(sim);
 
     const CohesiveEquilibrium theory = cohesive_equilibrium(config.material, r);
-    std::printf("%8.0f     %.7f  %.7f  %+.1e   %9.4f  %9.4f  %+.1e\n", c.kc / 1e3,
-                overlap / (2 * r), theory.overlap / (2 * r), overlap / theory.overlap - 1, hertz / fg,
-                theory.force / fg, hertz / theory.force - 1);
+    std::printf("%8.0f     %.7f  %.7f  %+.1e   %9.4f  %9.4f  %+.1e\n", c.kc / 1e3, overlap / (2 * r),
+                theory.overlap / (2 * r), overlap / theory.overlap - 1, hertz / fg, theory.force / fg,
+                hertz / theory.force - 1);
     EXPECT_LT(speed, 1e-9) << "k_c = " << c.kc << ": the pair has not come to rest";
     EXPECT_NEAR(cohesive_total, 0.0, 1e-6 * hertz) << "k_c = " << c.kc << ": Hertz and SJKR do not balance";
     EXPECT_NEAR(overlap, theory.overlap, 0.005 * theory.overlap) << "k_c = " << c.kc;

@@ -57,8 +57,8 @@ TEST(Conservation, MomentumAndAngularMomentumAreConservedToRoundOff) {
     max_contacts = std::max(max_contacts, sim.contacts().size());
   }
   totals(p1, l1, sp, sl);
-  std::printf("after 2000 steps (up to %zu contacts): |dP| / sum|p| = %.2e, |dL| / sum|x||p| = %.2e\n",
-              max_contacts, (p1 - p0).norm() / sp, (l1 - l0).norm() / sl);
+  std::printf("after 2000 steps (up to %zu contacts): |dP| / sum|p| = %.2e, |dL| / sum|x||p| = %.2e\n", max_contacts,
+              (p1 - p0).norm() / sp, (l1 - l0).norm() / sl);
   EXPECT_GT(max_contacts, 100u) << "the test needs contacts to mean anything";
   EXPECT_LT((p1 - p0).norm(), 1e-13 * sp);
   EXPECT_LT((l1 - l0).norm(), 1e-12 * sl);
@@ -142,8 +142,10 @@ Drift elastic_gas_drift(double dt) {
   }
   const double end = window_mean();
   const double drift = end / start - 1;
-  std::printf("dt = %.2g us: %lld collisions in %lld steps: energy drift %.2e (1000-step means), "
-              "largest instantaneous excursion %.2e\n", dt * 1e6, collisions, steps, drift, worst);
+  std::printf(
+      "dt = %.2g us: %lld collisions in %lld steps: energy drift %.2e (1000-step means), "
+      "largest instantaneous excursion %.2e\n",
+      dt * 1e6, collisions, steps, drift, worst);
   return {collisions, drift, worst};
 }
 

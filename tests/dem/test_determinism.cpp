@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <cstring>
-#include <numbers>
 #include <fstream>
+#include <numbers>
 #include <random>
 
 #include "common/error.hpp"
@@ -152,8 +152,8 @@ void expect_lanes_equal_scalar() {
       sm[l] = std::sqrt(sphere_mass(ri[l]) / 2);
       vi[l] = vec(0.1), vj[l] = vec(0.1), wi[l] = vec(1e3), wj[l] = vec(1e3);
       shear[l] = vec(l % 2 ? 1e-6 : 1e-9);  // sliding and sticking
-      for (auto [lanes, one] : {std::pair{&D, &delta[l]}, {&VI, &vi[l]}, {&VJ, &vj[l]}, {&WI, &wi[l]},
-                                {&WJ, &wj[l]}, {&SH, &shear[l]}}) {
+      for (auto [lanes, one] :
+           {std::pair{&D, &delta[l]}, {&VI, &vi[l]}, {&VJ, &vj[l]}, {&WI, &wi[l]}, {&WJ, &wj[l]}, {&SH, &shear[l]}}) {
         lanes->x[l] = one->x, lanes->y[l] = one->y, lanes->z[l] = one->z;
       }
       R[l] = r[l], RI[l] = ri[l], RJ[l] = rj[l], RE[l] = reff[l], SM[l] = sm[l];
@@ -164,14 +164,13 @@ void expect_lanes_equal_scalar() {
     const ContactForce<Lanes> all = Law::sphere(c, 1e-6, true, D, R, RI, RJ, RE, SM, VI, VJ, WI, WJ, SH);
     const ContactForce<Lanes> all_wall = Law::wall(c, 1e-6, true, D * (1.0 / R), RI - 1e-7, RI, SM, VI, WI, SW);
     for (int l = 0; l < kLanes; ++l) {
-      const ContactForce<double> one =
-          Law::sphere(c, 1e-6, true, delta[l], r[l], ri[l], rj[l], reff[l], sm[l], vi[l], vj[l], wi[l], wj[l], shear[l]);
-      const ContactForce<double> one_wall = Law::wall(c, 1e-6, true, delta[l] * (1.0 / r[l]), ri[l] - 1e-7,
-                                                      ri[l], sm[l], vi[l], wi[l], shear_wall[l]);
+      const ContactForce<double> one = Law::sphere(c, 1e-6, true, delta[l], r[l], ri[l], rj[l], reff[l], sm[l], vi[l],
+                                                   vj[l], wi[l], wj[l], shear[l]);
+      const ContactForce<double> one_wall =
+          Law::wall(c, 1e-6, true, delta[l] * (1.0 / r[l]), ri[l] - 1e-7, ri[l], sm[l], vi[l], wi[l], shear_wall[l]);
       const std::pair<const V3<Lanes>*, const V3<double>*> pairs[] = {
-          {&all.force, &one.force},         {&all.torque_i, &one.torque_i},
-          {&all.torque_j, &one.torque_j},   {&SH, &shear[l]},
-          {&all_wall.force, &one_wall.force}, {&all_wall.torque_i, &one_wall.torque_i},
+          {&all.force, &one.force}, {&all.torque_i, &one.torque_i},     {&all.torque_j, &one.torque_j},
+          {&SH, &shear[l]},         {&all_wall.force, &one_wall.force}, {&all_wall.torque_i, &one_wall.torque_i},
           {&SW, &shear_wall[l]}};
       for (auto [lanes, one_value] : pairs)
         EXPECT_TRUE(bits(lanes->x[l], one_value->x) && bits(lanes->y[l], one_value->y) &&
@@ -201,7 +200,8 @@ void expect_restart_identical(const Vibration& vibration, const std::string& nam
   config.threads = 2;
   config.vibration = vibration;
   config.rotation = rotation;
-  if (rotation.active()) config.removal_box = RemovalBox{Vec3(0.5 * kRadius, -0.5e-3, -0.5e-3), Vec3(1.5e-3, 1.5e-3, 1.5e-3)};
+  if (rotation.active())
+    config.removal_box = RemovalBox{Vec3(0.5 * kRadius, -0.5e-3, -0.5e-3), Vec3(1.5e-3, 1.5e-3, 1.5e-3)};
   const auto path = scratch_dir(name) / "run.ckpt";
 
   Simulation straight(scene.init, config, scene.walls);
@@ -217,8 +217,7 @@ void expect_restart_identical(const Vibration& vibration, const std::string& nam
   EXPECT_GT(straight.removed_count(), 0);
   EXPECT_EQ(second.removed_count(), straight.removed_count());
   EXPECT_EQ(second.neighbor_rebuilds(), straight.neighbor_rebuilds());
-  expect_identical({straight.snapshot(), straight.contacts()}, {second.snapshot(), second.contacts()},
-                   "restart");
+  expect_identical({straight.snapshot(), straight.contacts()}, {second.snapshot(), second.contacts()}, "restart");
 }
 
 TEST(Checkpoint, ARestoredRunContinuesBitForBit) { expect_restart_identical(Vibration{}, "checkpoint"); }

@@ -73,16 +73,14 @@ TEST(Guards, ANonFiniteStateStopsTheRunNamingTheParticleAndTheStep) {
 
 TEST(Guards, AWallBandNarrowerThanRadiusPlusSkinIsRefused) {
   SimulationConfig config;
-  const std::string message =
-      error_of([&] { Simulation s(kPair, config, {sdf_plane(0.0, 200e-6, 5e-6, 20e-6)}); });
+  const std::string message = error_of([&] { Simulation s(kPair, config, {sdf_plane(0.0, 200e-6, 5e-6, 20e-6)}); });
   EXPECT_NE(message.find("wider band"), std::string::npos) << message;
 }
 
 TEST(Guards, AParticleDeepInsideAWallIsRefusedByName) {
   SimulationConfig config;
   std::vector<ParticleInit> init = {{5, Vec3(0, 0, -150e-6), kRadius}};
-  const std::string message =
-      error_of([&] { Simulation s(init, config, {sdf_plane(0.0, 400e-6, 5e-6, 60e-6)}); });
+  const std::string message = error_of([&] { Simulation s(init, config, {sdf_plane(0.0, 400e-6, 5e-6, 60e-6)}); });
   EXPECT_NE(message.find("particle id 5 has its centre inside a wall"), std::string::npos) << message;
 }
 
@@ -95,8 +93,7 @@ TEST(Guards, InvalidMaterialsAreRefusedWithTheParameterNamed) {
   EXPECT_NE(error_of([&] { Simulation s(kPair, config); }).find("Poisson"), std::string::npos);
   std::vector<ParticleInit> twice = kPair;
   twice[1].id = 1;
-  EXPECT_NE(error_of([&] { Simulation s(twice, SimulationConfig{}); }).find("id 1 is repeated"),
-            std::string::npos);
+  EXPECT_NE(error_of([&] { Simulation s(twice, SimulationConfig{}); }).find("id 1 is repeated"), std::string::npos);
 }
 
 }  // namespace

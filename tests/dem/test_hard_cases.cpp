@@ -43,7 +43,8 @@ TEST(HardCases, AStronglyCohesiveBedRestsForAMillionStepsWithoutEnergyGrowth) {
   for (int k = 0; k < 6; ++k)
     for (int i = 0; i < 5; ++i)
       for (int j = 0; j < 5; ++j)
-        init.push_back({id++, Vec3(kRadius + (i + 0.02 * k) * kD, kRadius + j * kD, kRadius + k * 1.001 * kD), kRadius});
+        init.push_back(
+            {id++, Vec3(kRadius + (i + 0.02 * k) * kD, kRadius + j * kD, kRadius + k * 1.001 * kD), kRadius});
   const double lx = 5.1 * kD, ly = 5.0 * kD;
   Simulation sim(init, config, open_box(lx, ly));
   sim.step(100000);
@@ -55,16 +56,17 @@ TEST(HardCases, AStronglyCohesiveBedRestsForAMillionStepsWithoutEnergyGrowth) {
     peak = std::max(peak, sim.kinetic_energy());
     deepest = std::max(deepest, deepest_overlap(sim));
   }
-  std::printf("after settling KE = %.3g m g d_p; over the next 9e5 steps peak KE = %.3g m g d_p, "
-              "deepest overlap %.4f d_p, %zu contacts\n",
-              settled / scale, peak / scale, deepest / kD, sim.contacts().size());
+  std::printf(
+      "after settling KE = %.3g m g d_p; over the next 9e5 steps peak KE = %.3g m g d_p, "
+      "deepest overlap %.4f d_p, %zu contacts\n",
+      settled / scale, peak / scale, deepest / kD, sim.contacts().size());
   EXPECT_EQ(sim.present_mobile_count(), 150);
   // No growth. What stays is the spin of a few spheres about their contact normals, which
   // no torque of the law resists (μ_r = 0): constant but for round-off, which drifts it by
   // under 1e-9 of itself over the 9e5 steps, up or down with the order of the force sums.
   std::printf("peak / settled - 1 = %.3g\n", peak / settled - 1);
   EXPECT_LE(peak, settled * (1 + 1e-8) + 1e-12 * scale);
-  EXPECT_LT(peak, 1e-4 * scale);                      // at rest (a few spheres spin on their contacts)
+  EXPECT_LT(peak, 1e-4 * scale);  // at rest (a few spheres spin on their contacts)
   // The PHYSICS.md §2 cohesive equilibrium plus the weight of five spheres above stays well
   // below 1 % of d_p; 0.02 d_p bounds it.
   EXPECT_LT(deepest, 0.02 * kD);
@@ -103,9 +105,10 @@ TEST(HardCases, ABedWithTwentyPercentOverlapsExpandsAndEndsFiniteWithLessEnergyT
   Simulation sim(init, config);
   sim.step(20000);
   const double ke = sim.kinetic_energy();
-  std::printf("stored Hertz energy %.4g J in %d contacts; kinetic energy after 20000 steps %.4g J (%.1f %%), "
-              "deepest overlap left %.3g d_p\n",
-              stored, contacts, ke, 100 * ke / stored, deepest_overlap(sim) / kD);
+  std::printf(
+      "stored Hertz energy %.4g J in %d contacts; kinetic energy after 20000 steps %.4g J (%.1f %%), "
+      "deepest overlap left %.3g d_p\n",
+      stored, contacts, ke, 100 * ke / stored, deepest_overlap(sim) / kD);
   EXPECT_TRUE(std::isfinite(ke));
   EXPECT_GT(ke, 0.05 * stored);
   EXPECT_LT(ke, stored);
@@ -149,7 +152,8 @@ TEST(HardCases, AStableRunIsNeverStoppedByTheRunawayGuard) {
   // bounces, however often, without tripping it.
   SimulationConfig config;
   config.removal_box = RemovalBox{Vec3(-1e-3, -1e-3, -1e-4), Vec3(1e-3, 1e-3, 2e-3)};
-  Simulation sim({{3, Vec3(0, 0, 1.9e-3), kRadius}}, config, {std::make_shared<PlaneWall>(Vec3::Zero(), Vec3(0, 0, 1))});
+  Simulation sim({{3, Vec3(0, 0, 1.9e-3), kRadius}}, config,
+                 {std::make_shared<PlaneWall>(Vec3::Zero(), Vec3(0, 0, 1))});
   EXPECT_NO_THROW(sim.step(100000));
   EXPECT_LT(sim.particles().x[0].z(), 1.9e-3);
 }

@@ -101,7 +101,8 @@ TEST(KernelSelection, TheSwitchesPickTheGeneralKernel) {
   SimulationConfig config;
   config.material = paper_material(0.0);
   config.switches = {true, true, true};
-  const Simulation sim({{1, Vec3::Zero(), kRadius, true}, {2, Vec3(2 * kRadius * 0.999, 0, 0), kRadius, true},
+  const Simulation sim({{1, Vec3::Zero(), kRadius, true},
+                        {2, Vec3(2 * kRadius * 0.999, 0, 0), kRadius, true},
                         {3, Vec3(0, 0, 3 * kRadius), kRadius}},
                        config);
   EXPECT_EQ(sim.kernel_name(), "hertz/history/sjkr/cdt (particles only)");

@@ -24,8 +24,8 @@ TEST(NeighborList, ListsEveryPairWithinTheSkinOnceAndNoFrozenPair) {
   std::vector<ParticleInit> init;
   const double side = 800e-6;
   for (int k = 0; k < 3000; ++k)
-    init.push_back({1000 + 7 * k, side * Vec3(uniform(rng), uniform(rng), uniform(rng)),
-                    15e-6 + 15e-6 * uniform(rng), k % 3 == 0});
+    init.push_back({1000 + 7 * k, side * Vec3(uniform(rng), uniform(rng), uniform(rng)), 15e-6 + 15e-6 * uniform(rng),
+                    k % 3 == 0});
   SimulationConfig config;
   config.gravity = Vec3::Zero();
   config.max_overlap_fraction = 10;  // random placement overlaps; only the list is tested
@@ -55,8 +55,8 @@ TEST(NeighborList, ListsEveryPairWithinTheSkinOnceAndNoFrozenPair) {
       if (init[a].frozen && init[b].frozen &&
           (init[a].x - init[b].x).norm() < init[a].radius + init[b].radius + config.skin)
         ++frozen_pairs_in_range;
-  std::printf("%zu pairs listed, %zu expected; %zu frozen-frozen pairs in range, none listed\n",
-              listed.size(), expected.size(), frozen_pairs_in_range);
+  std::printf("%zu pairs listed, %zu expected; %zu frozen-frozen pairs in range, none listed\n", listed.size(),
+              expected.size(), frozen_pairs_in_range);
   EXPECT_GT(frozen_pairs_in_range, 100u);
   EXPECT_EQ(listed, expected);
 }
@@ -129,8 +129,7 @@ TEST(NeighborList, TangentialHistoryIsCarriedAcrossRebuilds) {
     SimulationConfig config;
     config.gravity = 9.81 * Vec3(std::sin(0.3), 0, -std::cos(0.3));
     config.threads = 1;
-    std::vector<ParticleInit> init = {{1, Vec3(0, 0, 0), kRadius, true},
-                                      {2, Vec3(0, 0, 2 * kRadius), kRadius}};
+    std::vector<ParticleInit> init = {{1, Vec3(0, 0, 0), kRadius, true}, {2, Vec3(0, 0, 2 * kRadius), kRadius}};
     if (with_flyer) init.push_back({3, Vec3(0, 1e-3, 0), kRadius, false, Vec3(0, 0, 2.0)});
     Simulation sim(init, config);
     sim.step(3000);
@@ -144,9 +143,8 @@ TEST(NeighborList, TangentialHistoryIsCarriedAcrossRebuilds) {
   std::int64_t quiet_rebuilds, busy_rebuilds;
   const auto quiet = run(false, quiet_rebuilds);
   const auto busy = run(true, busy_rebuilds);
-  std::printf("rebuilds: %lld without the flyer, %lld with it; |xi| = %.3e m\n",
-              static_cast<long long>(quiet_rebuilds), static_cast<long long>(busy_rebuilds),
-              quiet.first.norm());
+  std::printf("rebuilds: %lld without the flyer, %lld with it; |xi| = %.3e m\n", static_cast<long long>(quiet_rebuilds),
+              static_cast<long long>(busy_rebuilds), quiet.first.norm());
   EXPECT_GT(busy_rebuilds, 1000);
   EXPECT_GT(quiet.first.norm(), 1e-10) << "the resting contact should carry a loaded spring";
   EXPECT_EQ(quiet.first, busy.first);
@@ -163,7 +161,8 @@ TEST(NeighborList, ARebuildIntoReusedBuffersListsAndCarriesAsAFreshBuild) {
   std::vector<ParticleInit> init;
   const double side = 600e-6;
   for (int k = 0; k < 4000; ++k)
-    init.push_back({k, side * Vec3(uniform(rng), uniform(rng), uniform(rng)), 15e-6 + 10e-6 * uniform(rng), k % 5 == 0});
+    init.push_back(
+        {k, side * Vec3(uniform(rng), uniform(rng), uniform(rng)), 15e-6 + 10e-6 * uniform(rng), k % 5 == 0});
   const double r_max = 25e-6;
   for (const int threads : {1, 2}) {
     Particles p(init, 8000.0);
@@ -200,7 +199,9 @@ TEST(NeighborList, ARebuildIntoReusedBuffersListsAndCarriesAsAFreshBuild) {
         const std::int64_t a = p.id[list.first[k]], b = p.id[list.second[k]];
         const auto it = kept.find({a, b});
         const auto flipped = kept.find({b, a});  // listed the other way round before the re-sort
-        const Vec3 expected = it != kept.end() ? it->second : flipped != kept.end() ? Vec3(-flipped->second) : Vec3::Zero();
+        const Vec3 expected = it != kept.end()        ? it->second
+                              : flipped != kept.end() ? Vec3(-flipped->second)
+                                                      : Vec3::Zero();
         ASSERT_EQ(list.shear[k], expected) << "pair " << a << "-" << b << ", build " << build;
         carried += expected != Vec3::Zero();
       }

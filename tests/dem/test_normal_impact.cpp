@@ -78,8 +78,7 @@ class NormalImpact : public ::testing::TestWithParam<Case> {};
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   static const char* names[] = {"Sphere", "Frozen", "SdfPlane"};
   const int cm_per_s = static_cast<int>(std::lround(info.param.v0 * 100));
-  return std::string(names[static_cast<int>(info.param.partner)]) + "_" + std::to_string(cm_per_s) +
-         "cm_per_s";
+  return std::string(names[static_cast<int>(info.param.partner)]) + "_" + std::to_string(cm_per_s) + "cm_per_s";
 }
 
 TEST_P(NormalImpact, RestitutionAndContactDurationMatchTheHertzLawAtThePapersTimeStep) {
@@ -89,21 +88,21 @@ TEST_P(NormalImpact, RestitutionAndContactDurationMatchTheHertzLawAtThePapersTim
   const ImpactTheory theory = normal_impact_theory(material, got.reff, got.meff, c.v0);
   RecordProperty("restitution", std::to_string(got.restitution));
   RecordProperty("duration_us", std::to_string(got.duration * 1e6));
-  std::printf("impact v0 = %g m/s: e = %.5f (error %+.3f %%), duration %.4f us vs %.4f us (%+.3f %%)\n",
-              c.v0, got.restitution, 100 * (got.restitution / 0.64 - 1), got.duration * 1e6,
-              theory.duration * 1e6, 100 * (got.duration / theory.duration - 1));
+  std::printf("impact v0 = %g m/s: e = %.5f (error %+.3f %%), duration %.4f us vs %.4f us (%+.3f %%)\n", c.v0,
+              got.restitution, 100 * (got.restitution / 0.64 - 1), got.duration * 1e6, theory.duration * 1e6,
+              100 * (got.duration / theory.duration - 1));
   EXPECT_NEAR(theory.restitution, 0.64, 1e-4);  // the damping law is built to give e exactly
   EXPECT_NEAR(got.restitution, 0.64, 0.01 * 0.64);
   EXPECT_NEAR(got.duration, theory.duration, 0.02 * theory.duration);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    PaperMaterial, NormalImpact,
-    ::testing::Values(Case{Partner::Sphere, 0.01}, Case{Partner::Sphere, 0.1}, Case{Partner::Sphere, 1.0},
-                      Case{Partner::Frozen, 0.01}, Case{Partner::Frozen, 0.1}, Case{Partner::Frozen, 1.0},
-                      Case{Partner::SdfPlane, 0.01}, Case{Partner::SdfPlane, 0.1},
-                      Case{Partner::SdfPlane, 1.0}),
-    case_name);
+INSTANTIATE_TEST_SUITE_P(PaperMaterial, NormalImpact,
+                         ::testing::Values(Case{Partner::Sphere, 0.01}, Case{Partner::Sphere, 0.1},
+                                           Case{Partner::Sphere, 1.0}, Case{Partner::Frozen, 0.01},
+                                           Case{Partner::Frozen, 0.1}, Case{Partner::Frozen, 1.0},
+                                           Case{Partner::SdfPlane, 0.01}, Case{Partner::SdfPlane, 0.1},
+                                           Case{Partner::SdfPlane, 1.0}),
+                         case_name);
 
 // Without damping (e = 1) the duration is Hertz's closed form and no energy is lost.
 TEST(NormalImpact, UndampedContactTimeIsHertzsClosedForm) {
@@ -112,8 +111,8 @@ TEST(NormalImpact, UndampedContactTimeIsHertzsClosedForm) {
   for (double v0 : {0.01, 0.1, 1.0}) {
     const Impact got = collide(Partner::Frozen, v0, material, 1e-6);
     const double hertz = hertz_contact_time(material, got.reff, got.meff, v0);
-    std::printf("undamped v0 = %g m/s: e = %.6f, duration %.4f us vs Hertz %.4f us (%+.3f %%)\n", v0,
-                got.restitution, got.duration * 1e6, hertz * 1e6, 100 * (got.duration / hertz - 1));
+    std::printf("undamped v0 = %g m/s: e = %.6f, duration %.4f us vs Hertz %.4f us (%+.3f %%)\n", v0, got.restitution,
+                got.duration * 1e6, hertz * 1e6, 100 * (got.duration / hertz - 1));
     EXPECT_NEAR(got.restitution, 1.0, 0.005);
     EXPECT_NEAR(got.duration, hertz, 0.02 * hertz);
   }

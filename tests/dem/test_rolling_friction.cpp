@@ -13,13 +13,10 @@ double rolling_deceleration(bool frozen_floor, double mu_r) {
   const double v0 = 0.05;
   SimulationConfig config;
   config.material.rolling_friction = mu_r;
-  std::vector<ParticleInit> init = {
-      {1, Vec3(0, 0, kRadius), kRadius, false, Vec3(v0, 0, 0), Vec3(0, v0 / kRadius, 0)}};
+  std::vector<ParticleInit> init = {{1, Vec3(0, 0, kRadius), kRadius, false, Vec3(v0, 0, 0), Vec3(0, v0 / kRadius, 0)}};
   std::vector<std::shared_ptr<const WallField>> walls;
-  if (frozen_floor)
-    init.push_back({2, Vec3(0, 0, -10.0), 10.0, true});  // a 10 m frozen sphere: a flat floor here
-  else
-    walls.push_back(sdf_plane(0.0, 3e-3, 20e-6, 60e-6));
+  if (frozen_floor) init.push_back({2, Vec3(0, 0, -10.0), 10.0, true});  // a 10 m frozen sphere: a flat floor here
+  else walls.push_back(sdf_plane(0.0, 3e-3, 20e-6, 60e-6));
   Simulation sim(init, config, walls);
   EXPECT_EQ(sim.kernel_name().find("cdt") != std::string::npos, mu_r > 0) << sim.kernel_name();
   auto speed = [&] {

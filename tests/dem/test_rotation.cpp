@@ -91,9 +91,10 @@ void expect_lab_path(const Vec3& gravity) {
     worst_spin = std::max(worst_spin, (w_lab - spin_lab).norm());
   }
   const double travel = (w0 * 0.1 + 0.5 * gravity * 0.01).norm(), speed = (w0 + gravity * 0.1).norm();
-  std::printf("gravity %.3g: largest lab error of the position %.3g m (travel %.3g m), velocity %.3g m/s "
-              "(of %.3g), spin %.3g rad/s (of %.3g)\n",
-              gravity.norm(), worst_x, travel, worst_v, speed, worst_spin, spin_lab.norm());
+  std::printf(
+      "gravity %.3g: largest lab error of the position %.3g m (travel %.3g m), velocity %.3g m/s "
+      "(of %.3g), spin %.3g rad/s (of %.3g)\n",
+      gravity.norm(), worst_x, travel, worst_v, speed, worst_spin, spin_lab.norm());
   // Round-off: 10⁵ steps of relative error ~10⁻¹⁶ each. A scheme that added the inertial forces
   // to velocity Verlet would be off by (|Ω|Δt)² ≈ 4·10⁻⁹ per step.
   EXPECT_LT(worst_x, 1e-10 * travel);
@@ -103,9 +104,7 @@ void expect_lab_path(const Vec3& gravity) {
 
 TEST(Rotation, AFreeSphereInASpinningTiltingPartFollowsAStraightLineInTheLab) { expect_lab_path(Vec3::Zero()); }
 
-TEST(Rotation, AFreeSphereInASpinningTiltingPartFallsOnItsLabParabola) {
-  expect_lab_path(Vec3(0.0, 0.0, -9.81));
-}
+TEST(Rotation, AFreeSphereInASpinningTiltingPartFallsOnItsLabParabola) { expect_lab_path(Vec3(0.0, 0.0, -9.81)); }
 
 TEST(Rotation, TheTimeStepGuardRefusesTiltRampsAndWallSpeedsItCannotResolve) {
   const Material m = paper_material();

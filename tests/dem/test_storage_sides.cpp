@@ -19,8 +19,8 @@ TEST(StorageSides, OnlyTheSeparatorHasPairsIntoTheSecondSide) {
   std::mt19937_64 rng(7);
   std::vector<ParticleInit> init;
   for (int k = 0; k < 10000; ++k)
-    init.push_back({k + 1, Vec3(1.5e-3 * uniform(rng), 1e-3 * uniform(rng), 3e-3 * uniform(rng)),
-                    20e-6 + 10e-6 * uniform(rng)});
+    init.push_back(
+        {k + 1, Vec3(1.5e-3 * uniform(rng), 1e-3 * uniform(rng), 3e-3 * uniform(rng)), 20e-6 + 10e-6 * uniform(rng)});
   SimulationConfig config;
   config.max_overlap_fraction = 10;  // random placement overlaps; only the order is tested
   config.threads = 1;

@@ -26,8 +26,7 @@ TEST(Tangential, SlidingSphereEndsRollingAtFiveSeventhsOfItsSpeed) {
     const Snapshot s = sim.snapshot();
     const int k = s.id[0] == 1 ? 0 : 1;
     const double slip = s.v[k].x() - s.omega[k].y() * kRadius;  // contact-point speed
-    std::printf("%s: v/v0 = %.6f (5/7 = %.6f), slip %.2e m/s\n", floor_name(floor), s.v[k].x() / v0,
-                5.0 / 7.0, slip);
+    std::printf("%s: v/v0 = %.6f (5/7 = %.6f), slip %.2e m/s\n", floor_name(floor), s.v[k].x() / v0, 5.0 / 7.0, slip);
     EXPECT_NEAR(s.v[k].x() / v0, 5.0 / 7.0, 0.002) << floor_name(floor);
     EXPECT_LT(std::abs(slip), 1e-3 * v0) << floor_name(floor);
   }
@@ -74,8 +73,8 @@ TEST(Tangential, InclinedBlockSlidesAboveTheCoulombAngle) {
   for (Floor floor : {Floor::SdfPlane, Floor::FrozenSphere}) {
     const double expected = std::atan(0.5);
     const double got = critical_angle(floor, true, 20 * kPi / 180, 35 * kPi / 180);
-    std::printf("%s: block slides above %.3f deg, atan(mu) = %.3f deg\n", floor_name(floor),
-                got * 180 / kPi, expected * 180 / kPi);
+    std::printf("%s: block slides above %.3f deg, atan(mu) = %.3f deg\n", floor_name(floor), got * 180 / kPi,
+                expected * 180 / kPi);
     EXPECT_NEAR(got, expected, 0.02 * kPi / 180) << floor_name(floor);
   }
 }
@@ -85,8 +84,8 @@ TEST(Tangential, InclinedSphereSlipsAboveTheRollingCoulombAngle) {
   for (Floor floor : {Floor::SdfPlane, Floor::FrozenSphere}) {
     const double expected = std::atan(3.5 * 0.5);
     const double got = critical_angle(floor, false, 50 * kPi / 180, 70 * kPi / 180);
-    std::printf("%s: sphere slips above %.3f deg, atan(7 mu / 2) = %.3f deg\n", floor_name(floor),
-                got * 180 / kPi, expected * 180 / kPi);
+    std::printf("%s: sphere slips above %.3f deg, atan(7 mu / 2) = %.3f deg\n", floor_name(floor), got * 180 / kPi,
+                expected * 180 / kPi);
     EXPECT_NEAR(got, expected, 0.02 * kPi / 180) << floor_name(floor);
   }
 }
@@ -131,9 +130,8 @@ TEST(Tangential, HistoryVanishesWhenTheContactOpens) {
   SimulationConfig config;
   config.gravity = Vec3::Zero();
   config.skin = 20e-6;
-  const std::vector<ParticleInit> init = {
-      {1, Vec3(0, 0, 2 * kRadius + 0.1e-6), kRadius, false, Vec3(0.02, 0, -0.05)},
-      {2, Vec3(0, 0, 0), kRadius, true}};
+  const std::vector<ParticleInit> init = {{1, Vec3(0, 0, 2 * kRadius + 0.1e-6), kRadius, false, Vec3(0.02, 0, -0.05)},
+                                          {2, Vec3(0, 0, 0), kRadius, true}};
   Simulation sim(init, config);
   double peak = 0;
   bool opened = false;

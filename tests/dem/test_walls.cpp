@@ -30,11 +30,11 @@ double resting_overlap() {
 TEST(Walls, SdfWallRestsASphereWhereHertzBalancesItsWeight) {
   for (double offset : {0.0, kRadius}) {
     // φ = φ_grid + offset: the wall the sphere sees stands `offset` below the grid's plane.
-    const Snapshot s = settle({{1, Vec3(0, 0, kRadius - offset + 0.1e-6), kRadius}},
-                              sdf_plane(0.0, 400e-6, 5e-6, 60e-6, offset));
+    const Snapshot s =
+        settle({{1, Vec3(0, 0, kRadius - offset + 0.1e-6), kRadius}}, sdf_plane(0.0, 400e-6, 5e-6, 60e-6, offset));
     const double expected = -offset + kRadius - resting_overlap();
-    std::printf("offset %.1f um: rests at z = %.9e m, expected %.9e m (overlap %.3e m)\n", offset * 1e6,
-                s.x[0].z(), expected, resting_overlap());
+    std::printf("offset %.1f um: rests at z = %.9e m, expected %.9e m (overlap %.3e m)\n", offset * 1e6, s.x[0].z(),
+                expected, resting_overlap());
     // The grid stores float distances: ~1e-12 m each at 20 µm from the surface, so 2e-11 m
     // (0.3 % of the resting overlap) bounds what interpolating them can give.
     EXPECT_NEAR(s.x[0].z(), expected, 2e-11);
@@ -87,8 +87,8 @@ TEST(Walls, ASphereRestsAgainstAnSdfWallAndAFrozenParticleAtOnce) {
   }
   EXPECT_TRUE(wall && frozen);
   const Vec3 weight = sphere_mass(kRadius) * config.gravity;
-  std::printf("contact forces sum to (%.4e, %.4e, %.4e) N against the weight (%.4e, %.4e, %.4e) N\n",
-              total.x(), total.y(), total.z(), weight.x(), weight.y(), weight.z());
+  std::printf("contact forces sum to (%.4e, %.4e, %.4e) N against the weight (%.4e, %.4e, %.4e) N\n", total.x(),
+              total.y(), total.z(), weight.x(), weight.y(), weight.z());
   EXPECT_LT((total + weight).norm(), 1e-6 * weight.norm());
 }
 

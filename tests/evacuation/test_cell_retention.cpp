@@ -47,8 +47,8 @@ TEST(ArrayCells, EveryCentreInTheArrayIsInExactlyOneCellFacesIncluded) {
 TEST(ArrayCells, CountsSkipTheWallAndAddUpToThePresentPowder) {
   const ArrayCells cells(kL, {2, 1, 2});
   dem::Snapshot s;
-  const std::vector<Vec3> at{{0, 0, 0}, {0.6e-3, 0, 0}, {0.5e-3, 0, 0}, {0, 0, 0.7e-3}, {1.2e-3, 0.1e-3, 1.4e-3},
-                             {0.1e-3, 0, 0.1e-3}};
+  const std::vector<Vec3> at{{0, 0, 0},      {0.6e-3, 0, 0},           {0.5e-3, 0, 0},
+                             {0, 0, 0.7e-3}, {1.2e-3, 0.1e-3, 1.4e-3}, {0.1e-3, 0, 0.1e-3}};
   for (std::size_t k = 0; k < at.size(); ++k) {
     s.id.push_back(static_cast<std::int64_t>(k + 1));
     s.x.push_back(at[k]);
@@ -100,13 +100,13 @@ TEST(CellRetention, AnArrayLosesPowderOnlyThroughItsOuterFaces) {
   config.gravity = Vec3::Zero();
   const double a = 0.5 * kL, R = dem::test::kRadius, gap = 10e-6;
   const std::vector<dem::ParticleInit> init{
-      {1, Vec3(a - gap, 0, 0), R, false, Vec3(1, 0, 0)},           // x = a: between cells (0,0,0) and (1,0,0)
-      {2, Vec3(0, 0, a - gap), R, false, Vec3(0, 0, 1)},           // z = a: between (0,0,0) and (0,0,1)
+      {1, Vec3(a - gap, 0, 0), R, false, Vec3(1, 0, 0)},                   // x = a: between cells (0,0,0) and (1,0,0)
+      {2, Vec3(0, 0, a - gap), R, false, Vec3(0, 0, 1)},                   // z = a: between (0,0,0) and (0,0,1)
       {3, Vec3(a + gap, 0, 1.5 * kL - 0.2e-3), R, false, Vec3(-1, 0, 0)},  // back into (0,0,1)
-      {4, Vec3(1.5 * kL - gap, 0, 0), R, false, Vec3(1, 0, 0)},    // the outer face x = 3a
-      {5, Vec3(0, a - gap, kL), R, false, Vec3(0, 1, 0)},          // the outer face y = a
-      {6, Vec3(kL, 0, 1.5 * kL - gap), R, false, Vec3(0, 0, 1)},   // the outer face z = 3a
-      {7, Vec3(-a + gap, 0, 0), R, false, Vec3(-1, 0, 0)},         // the outer face x = −a
+      {4, Vec3(1.5 * kL - gap, 0, 0), R, false, Vec3(1, 0, 0)},            // the outer face x = 3a
+      {5, Vec3(0, a - gap, kL), R, false, Vec3(0, 1, 0)},                  // the outer face y = a
+      {6, Vec3(kL, 0, 1.5 * kL - gap), R, false, Vec3(0, 0, 1)},           // the outer face z = 3a
+      {7, Vec3(-a + gap, 0, 0), R, false, Vec3(-1, 0, 0)},                 // the outer face x = −a
   };
   dem::Simulation sim(init, config);
   const ArrayCells cells(kL, c.shell.cells);

@@ -6,21 +6,21 @@
 // a clip edge of the cell: each runs, finite, on its side.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <unistd.h>
 
 #include "common/error.hpp"
 #include "common/splitmix.hpp"
+#include "config/scene_config.hpp"
 #include "dem/simulation.hpp"
 #include "evacuation/evacuation_run.hpp"
 #include "evacuation/evacuation_setup.hpp"
 #include "evacuation/leakage.hpp"
 #include "packing/scene.hpp"
-#include "config/scene_config.hpp"
 
 namespace tpms::evacuation {
 namespace {
@@ -28,8 +28,8 @@ namespace {
 constexpr double kD = 45e-6;
 
 // A Gyroid cell of L = cells_dp d_p, shell thickness_dp d_p thick.
-config::SceneConfig config_of(double cells_dp, double thickness_dp, const std::string& wall,
-                               double youngs_modulus, double time_step) {
+config::SceneConfig config_of(double cells_dp, double thickness_dp, const std::string& wall, double youngs_modulus,
+                              double time_step) {
   std::ostringstream t;
   t << "[cell]\ntype = \"gyroid\"\nsize = \"" << cells_dp * 45 << "um\"\nthickness = \"" << thickness_dp * 45
     << "um\"\nshell = \"levelset\"\n"
@@ -188,12 +188,13 @@ TEST(ShellHardCases, SpheresOnTheSdfZeroLevelAtItsBandEdgeAndAtAClipEdgeRunFinit
   const dem::Snapshot end = sim.snapshot();
   bool clip_sphere_left = true;
   for (std::int64_t id : end.id) clip_sphere_left &= id != 3;
-  std::printf("after 2000 steps: %zu of 3 spheres in the cell; the band-edge sphere came within %.3f d_p "
-              "of the wall's zero level (touching: < %.3f) and left it at %.3f m/s (0.5 m/s in)\n",
-              end.id.size(), nearest / kD, r / kD, away);
-  EXPECT_LT(nearest, r);        // the sphere from the band's edge met the wall
-  EXPECT_GT(nearest, 0.5 * r);  // without a deep overlap
-  EXPECT_GT(away, 0.2);         // and bounced (e = 0.64 head on)
+  std::printf(
+      "after 2000 steps: %zu of 3 spheres in the cell; the band-edge sphere came within %.3f d_p "
+      "of the wall's zero level (touching: < %.3f) and left it at %.3f m/s (0.5 m/s in)\n",
+      end.id.size(), nearest / kD, r / kD, away);
+  EXPECT_LT(nearest, r);          // the sphere from the band's edge met the wall
+  EXPECT_GT(nearest, 0.5 * r);    // without a deep overlap
+  EXPECT_GT(away, 0.2);           // and bounced (e = 0.64 head on)
   EXPECT_TRUE(clip_sphere_left);  // the clip-edge sphere left through the face, removed
   LeakWatch leaks(packing::stored_regions(c, s.c2, s.c3), c.kept_side);
   leaks.look(sim.snapshot());

@@ -4,9 +4,9 @@
 
 #include <fstream>
 
+#include "../dem/dem_test_support.hpp"
 #include "common/error.hpp"
 #include "liggghts/data_file.hpp"
-#include "../dem/dem_test_support.hpp"
 
 namespace tpms::liggghts {
 namespace {
@@ -19,8 +19,8 @@ TEST(LammpsData, RoundTripsToTheBit) {
   data.density = 7980;
   data.box_lo = Vec3(-1e-3, -2e-3, -3e-3);
   data.box_hi = Vec3(1e-3, 2e-3, 3e-3);
-  data.particles.push_back({7, Vec3(1.0 / 3 * 1e-4, -2.0 / 7 * 1e-5, 1e-9), 22.5e-6, false,
-                            Vec3(0.1, -1.0 / 3, 1e-17), Vec3(1.0 / 7, 2, 3)});
+  data.particles.push_back({7, Vec3(1.0 / 3 * 1e-4, -2.0 / 7 * 1e-5, 1e-9), 22.5e-6, false, Vec3(0.1, -1.0 / 3, 1e-17),
+                            Vec3(1.0 / 7, 2, 3)});
   data.particles.push_back({3, Vec3(0, 1e-4, 2e-4), 11.25e-6, true});
   const auto path = scratch_dir("data") / "a.data";
   write_lammps_data(path, data, "round trip");
@@ -42,7 +42,7 @@ TEST(LammpsData, RoundTripsToTheBit) {
 TEST(LammpsData, AMalformedFileIsRefusedWithItsLine) {
   const auto path = scratch_dir("data_bad") / "b.data";
   std::ofstream(path) << "comment\n1 atoms\n2 atom types\n-1 1 xlo xhi\n-1 1 ylo yhi\n-1 1 zlo zhi\nAtoms\n"
-                          "1 3 4.5e-5 7980 0 0 0\n";
+                         "1 3 4.5e-5 7980 0 0 0\n";
   try {
     read_lammps_data(path);
     ADD_FAILURE() << "accepted atom type 3";

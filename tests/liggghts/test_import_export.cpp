@@ -3,10 +3,10 @@
 // data/scenes/default.toml's setup, moved onto the scene's cell; bad files are refused.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "common/error.hpp"
 #include "liggghts/export.hpp"
@@ -33,9 +33,7 @@ std::string slurp(const fs::path& path) {
   return s.str();
 }
 
-SceneConfig small_config() {
-  return read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes/test_small.toml");
-}
+SceneConfig small_config() { return read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes/test_small.toml"); }
 
 TEST(LiggghtsImport, ExportThenImportGivesTheSameScene) {
   const SceneConfig config = small_config();
@@ -103,21 +101,20 @@ TEST(LiggghtsImport, ExportThenImportGivesTheSameScene) {
 // flags, comments and a Velocities section.
 TEST(LiggghtsImport, MicroUnitsWithTheStudysDefaults) {
   const fs::path dir = scratch("micro");
-  std::ofstream(dir / "cell.data")
-      << "LIGGGHTS data file in units micro\n"
-         "# a comment line\n"
-         "4 atoms   # two of each\n"
-         "2 atom types\n"
-         "\n"
-         "0 1350 xlo xhi\n0 1350 ylo yhi\n0 1350 zlo zhi\n\n"
-         "Atoms # granular\n\n"
-         "10 1 45 7.98 675 675 100\n"
-         "11 2 45 7.98 675 675 675 0 0 0\n"
-         "\n"
-         "12 2 45 7.98 700 650 1350   # on the top face\n"
-         "13 1 40 7.98 0 0 0\n"
-         "\nVelocities\n\n"
-         "10 0 0 0 0 0 0\n11 0.5 0 -1 0.25 0 0\n12 0 0 0 0 0 0\n13 0 1 0 0 0 0\n";
+  std::ofstream(dir / "cell.data") << "LIGGGHTS data file in units micro\n"
+                                      "# a comment line\n"
+                                      "4 atoms   # two of each\n"
+                                      "2 atom types\n"
+                                      "\n"
+                                      "0 1350 xlo xhi\n0 1350 ylo yhi\n0 1350 zlo zhi\n\n"
+                                      "Atoms # granular\n\n"
+                                      "10 1 45 7.98 675 675 100\n"
+                                      "11 2 45 7.98 675 675 675 0 0 0\n"
+                                      "\n"
+                                      "12 2 45 7.98 700 650 1350   # on the top face\n"
+                                      "13 1 40 7.98 0 0 0\n"
+                                      "\nVelocities\n\n"
+                                      "10 0 0 0 0 0 0\n11 0.5 0 -1 0.25 0 0\n12 0 0 0 0 0 0\n13 0 1 0 0 0 0\n";
   LiggghtsImportOptions o;
   o.units = liggghts::LammpsUnits::Micro;
   const ImportedScene in = import_liggghts(dir / "cell.data", o, "micro test");
@@ -211,18 +208,20 @@ TEST(LiggghtsImport, RefusesWhatDoesNotDescribeTheScene) {
   std::ofstream(dir / "good.data") << file(cube, good_atom);
   EXPECT_EQ(import_liggghts(dir / "good.data", with_config, "t").scene.counts.trapped, 2u);
 
-  expect(file(cube, "3 2 5e-5 7980 0 1e-4 0"), "line 10: diameter 50 um differs from 45 um on line 9: the mobile spheres have 2 diameters, but the config's bed has one",
-         with_config);
+  expect(
+      file(cube, "3 2 5e-5 7980 0 1e-4 0"),
+      "line 10: diameter 50 um differs from 45 um on line 9: the mobile spheres have 2 diameters, but the config's bed has one",
+      with_config);
   LiggghtsImportOptions narrow = with_config;
   narrow.config->sizes = SizeDistribution::table({40e-6, 45e-6, 48e-6}, {0.25, 0.5, 0.25});
-  expect(file(cube, "3 2 5e-5 7980 0 1e-4 0"), "line 10: diameter 50 um is outside the config's size distribution (40 um to 48 um)",
-         narrow);
+  expect(file(cube, "3 2 5e-5 7980 0 1e-4 0"),
+         "line 10: diameter 50 um is outside the config's size distribution (40 um to 48 um)", narrow);
   expect(file("-3.6e-4 4.6e-4", good_atom), "the box is 0.72 mm x 0.72 mm x 0.82 mm", with_config);
   expect(file("-3.6e-4 4.6e-4", good_atom), "not a cube", LiggghtsImportOptions{});
   LiggghtsImportOptions big_spheres = with_config;
   big_spheres.config->diameter = 50e-6;
-  expect(file(cube, good_atom), "line 9: the mobile spheres' diameter 45 um differs from the config's bed diameter 50 um",
-         big_spheres);
+  expect(file(cube, good_atom),
+         "line 9: the mobile spheres' diameter 45 um differs from the config's bed diameter 50 um", big_spheres);
   LiggghtsImportOptions all_frozen = with_config;
   all_frozen.frozen_types = {1, 2};
   expect(file(cube, good_atom), "no atom is of a mobile type", all_frozen);

@@ -16,9 +16,9 @@
 #include <sstream>
 
 #include "dem/contact_law.hpp"
-#include "liggghts/data_file.hpp"
 #include "dem/simulation.hpp"
 #include "dem_test_support.hpp"
+#include "liggghts/data_file.hpp"
 
 namespace tpms::dem::test {
 namespace {
@@ -39,12 +39,11 @@ std::string liggghts_material(double kc, CoulombCap cap = CoulombCap::Repulsive)
        "fix m3 all property/global coefficientRestitution peratomtypepair 2 0.64 0.64 0.64 0.64\n"
        "fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5\n";
   if (kc > 0)
-    s << "fix m5 all property/global cohesionEnergyDensity peratomtypepair 2 " << kc << " " << kc
-      << " " << kc << " " << kc << "\n"
+    s << "fix m5 all property/global cohesionEnergyDensity peratomtypepair 2 " << kc << " " << kc << " " << kc << " "
+      << kc << "\n"
       << "pair_style gran model hertz tangential history cohesion sjkr"
       << (cap == CoulombCap::Net ? " tangential_reduce on" : "") << "\n";
-  else
-    s << "pair_style gran model hertz tangential history\n";
+  else s << "pair_style gran model hertz tangential history\n";
   s << "pair_coeff * *\ntimestep 1e-6\n";
   return s.str();
 }
@@ -75,8 +74,7 @@ std::map<long long, std::map<long long, DumpAtom>> read_dump(const std::filesyst
       std::istringstream w(line);
       long long id;
       DumpAtom a;
-      if (w >> id >> a.x.x() >> a.x.y() >> a.x.z() >> a.v.x() >> a.v.y() >> a.v.z() >> a.f.x() >>
-          a.f.y() >> a.f.z())
+      if (w >> id >> a.x.x() >> a.x.y() >> a.x.z() >> a.v.x() >> a.v.y() >> a.v.z() >> a.f.x() >> a.f.y() >> a.f.z())
         frames[step][id] = a;
     }
   }
@@ -84,8 +82,7 @@ std::map<long long, std::map<long long, DumpAtom>> read_dump(const std::filesyst
 }
 
 const char* kDumpColumns = "id x y z vx vy vz fx fy fz";
-const char* kDumpFormat =
-    "\"%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\"";
+const char* kDumpFormat = "\"%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\"";
 
 // A loaded cohesive pair held at a fixed overlap of 0.5 µm while one sphere slides past the
 // other at 1 cm/s (neither is integrated): the tangential force saturates at the cap. The
@@ -97,9 +94,9 @@ Vec3 sliding_cohesive_pair_force() {
   const V3<double> delta{0, 0, 4.45e-5}, zero{0, 0, 0};
   V3<double> shear = zero, f = zero;
   for (int k = 0; k < 2000; ++k)  // LIGGGHTS' set-up evaluation does not advance ξ
-    f = ContactLaw<Cohesion, NoRolling>::sphere(c, 1e-6, true, delta, std::sqrt(squared_norm(delta)), kRadius,
-                                                kRadius, kRadius / 2, std::sqrt(m / 2), V3<double>{0.01, 0, 0},
-                                                zero, zero, zero, shear)
+    f = ContactLaw<Cohesion, NoRolling>::sphere(c, 1e-6, true, delta, std::sqrt(squared_norm(delta)), kRadius, kRadius,
+                                                kRadius / 2, std::sqrt(m / 2), V3<double>{0.01, 0, 0}, zero, zero, zero,
+                                                shear)
             .force;
   return to_vec3(f);
 }
@@ -116,18 +113,16 @@ TEST(SjkrCoulombCapVsLiggghts, RepulsiveCapIsTheDefaultAndNetCapIsTangentialRedu
                             "create_atoms 1 single 0 0 4.45e-5 units box\n"
                             "set atom * diameter 4.5e-5 density 7980\n"
                             "velocity all set 0 0 0 units box\nset atom 2 vx 0.01\n"
-                            "dump d all custom 2000 dump.${NAME} " + kDumpColumns +
-                            "\ndump_modify d sort id format " + kDumpFormat + "\nrun 2000\n";
+                            "dump d all custom 2000 dump.${NAME} " +
+                            kDumpColumns + "\ndump_modify d sort id format " + kDumpFormat + "\nrun 2000\n";
   run_liggghts(dir, input, {{"TR", ""}, {"NAME", "default"}});
   run_liggghts(dir, input, {{"TR", "tangential_reduce on"}, {"NAME", "reduce"}});
   const DumpAtom lig_default = read_dump(dir / "dump.default")[2000][2];
   const DumpAtom lig_reduce = read_dump(dir / "dump.reduce")[2000][2];
   const Vec3 repulsive = sliding_cohesive_pair_force<SjkrCohesion>();
   const Vec3 net = sliding_cohesive_pair_force<SjkrNetCapCohesion>();
-  std::printf("tangential force: repulsive cap %.10e N, LIGGGHTS default %.10e N\n", repulsive.x(),
-              lig_default.f.x());
-  std::printf("tangential force: net cap %.10e N, LIGGGHTS tangential_reduce on %.10e N\n", net.x(),
-              lig_reduce.f.x());
+  std::printf("tangential force: repulsive cap %.10e N, LIGGGHTS default %.10e N\n", repulsive.x(), lig_default.f.x());
+  std::printf("tangential force: net cap %.10e N, LIGGGHTS tangential_reduce on %.10e N\n", net.x(), lig_reduce.f.x());
   std::printf("normal force: engine %.10e N, LIGGGHTS %.10e N\n", repulsive.z(), lig_default.f.z());
   EXPECT_NEAR(repulsive.x(), lig_default.f.x(), 1e-9 * std::abs(lig_default.f.x()));
   EXPECT_NEAR(repulsive.z(), lig_default.f.z(), 1e-9 * std::abs(lig_default.f.z()));
@@ -153,8 +148,8 @@ std::map<long long, DumpAtom> bouncing_in_liggghts(const std::string& skin, cons
                             "set atom * diameter 4.5e-5 density 7980\n"
                             "group mob type 1\ngroup fro type 2\nvelocity all set 0 0 0 units box\n"
                             "set atom 3 vx 0.02 vz 0.05\nfix fr fro freeze\nfix int mob nve/sphere\n"
-                            "dump d mob custom 1000 dump.b " + kDumpColumns +
-                            "\ndump_modify d sort id format " + kDumpFormat + "\nrun 1000\n";
+                            "dump d mob custom 1000 dump.b " +
+                            kDumpColumns + "\ndump_modify d sort id format " + kDumpFormat + "\nrun 1000\n";
   run_liggghts(dir, input, {{"SKIN", skin}, {"CDF", factor}});
   return read_dump(dir / "dump.b")[1000];
 }
@@ -183,8 +178,8 @@ TEST(HistoryVsLiggghts, HistoryIsClearedWhenAContactOpens) {
     const DumpAtom engine = bouncing_in_engine(skin);
     const double dx = (engine.x - cleared_rebuilt.x).norm() / kD;
     const double dx_stale = (engine.x - stale_no_rebuild.x).norm() / kD;
-    std::printf("skin %g: |x - LIGGGHTS(cleared)| = %.2e d_p, |x - LIGGGHTS(default, stale)| = %.2e d_p\n",
-                skin, dx, dx_stale);
+    std::printf("skin %g: |x - LIGGGHTS(cleared)| = %.2e d_p, |x - LIGGGHTS(default, stale)| = %.2e d_p\n", skin, dx,
+                dx_stale);
     EXPECT_LT(dx, 1e-9);
     EXPECT_LT((engine.v - cleared_rebuilt.v).norm(), 1e-9 * engine.v.norm());
     EXPECT_GT(dx_stale, 1e-4) << "LIGGGHTS' default no longer keeps the stale history";
@@ -225,16 +220,21 @@ void cohesive_collapse_vs_liggghts(CoulombCap cap) {
   const LammpsData data = collapse_scene();
   write_lammps_data(dir / "scene.data", data, "cohesive collapse, test SceneVsLiggghts");
   const int long_steps = 20000, dump_every = 500;
-  const std::string input =
-      std::string(kLiggghtsHeader) + "read_data scene.data\nneighbor 5e-6 bin\n"
-      "neigh_modify delay 0 contact_distance_factor 1.1 exclude type 2 2\n" + liggghts_material(35000, cap) +
-      "group mobile type 1\ngroup frozen type 2\nfix fr frozen freeze\n"
-      "fix grav all gravity 9.81 vector 0 0 -1\nfix int mobile nve/sphere\n"
-      "compute ke mobile ke\ncompute rke mobile erotate/sphere\n"
-      "thermo_style custom step c_ke c_rke\nthermo_modify norm no format float %.17g\n"
-      "thermo " + std::to_string(dump_every) + "\n"
-      "dump d mobile custom " + std::to_string(dump_every) + " dump.collapse " + kDumpColumns +
-      "\ndump_modify d sort id format " + kDumpFormat + "\nrun " + std::to_string(long_steps) + "\n";
+  const std::string input = std::string(kLiggghtsHeader) +
+                            "read_data scene.data\nneighbor 5e-6 bin\n"
+                            "neigh_modify delay 0 contact_distance_factor 1.1 exclude type 2 2\n" +
+                            liggghts_material(35000, cap) +
+                            "group mobile type 1\ngroup frozen type 2\nfix fr frozen freeze\n"
+                            "fix grav all gravity 9.81 vector 0 0 -1\nfix int mobile nve/sphere\n"
+                            "compute ke mobile ke\ncompute rke mobile erotate/sphere\n"
+                            "thermo_style custom step c_ke c_rke\nthermo_modify norm no format float %.17g\n"
+                            "thermo " +
+                            std::to_string(dump_every) +
+                            "\n"
+                            "dump d mobile custom " +
+                            std::to_string(dump_every) + " dump.collapse " + kDumpColumns +
+                            "\ndump_modify d sort id format " + kDumpFormat + "\nrun " + std::to_string(long_steps) +
+                            "\n";
   const std::string screen = run_liggghts(dir, input);
   const auto frames = read_dump(dir / "dump.collapse");
   // The thermo table: step, translational and rotational kinetic energy.
@@ -308,8 +308,8 @@ void cohesive_collapse_vs_liggghts(CoulombCap cap) {
     sum_lig += l / outputs;
     for (int v = 0; v <= kVariants; ++v) mean[v] += ke[v][k] / outputs;
     if (step <= 2000 && std::abs(l / e - 1) > 1e-9) agree_before_chaos = false;
-    std::printf("%6d  %.6e    %.6e     %+.2e          %+.2e %+.2e\n", step, e, l, l / e - 1,
-                ke[1][k] / e - 1, ke[2][k] / e - 1);
+    std::printf("%6d  %.6e    %.6e     %+.2e          %+.2e %+.2e\n", step, e, l, l / e - 1, ke[1][k] / e - 1,
+                ke[2][k] / e - 1);
   }
   double ensemble = 0, spread = 0;
   for (double m : mean) ensemble += m / mean.size();
@@ -317,8 +317,8 @@ void cohesive_collapse_vs_liggghts(CoulombCap cap) {
   spread = std::sqrt(spread);
   std::printf("max |x - x_LIGGGHTS| after 2000 steps: %.3e d_p (%s cap), %.3e d_p with the other cap\n",
               short_run_deviation, coulomb_cap_name(cap).c_str(), other_cap_deviation);
-  std::printf("largest KE difference: LIGGGHTS %.3e J, perturbed engine %.3e J (peak KE %.3e J)\n",
-              worst_lig, worst_chaos, peak);
+  std::printf("largest KE difference: LIGGGHTS %.3e J, perturbed engine %.3e J (peak KE %.3e J)\n", worst_lig,
+              worst_chaos, peak);
   std::printf("mean KE over the run: engine ensemble %.5e J +- %.2f %% (1 sd of %d runs), LIGGGHTS %.5e J (%+.2f %%)\n",
               ensemble, 100 * spread / ensemble, kVariants + 1, sum_lig, 100 * (sum_lig / ensemble - 1));
   ::testing::Test::RecordProperty("max_deviation_dp_at_2000", std::to_string(short_run_deviation));

@@ -95,14 +95,17 @@ TEST(Carve, AnArrayIsCarvedInEveryCellAsItsFirstCellIs) {
       ASSERT_EQ(whole.counts.wall, first.counts.wall);
       ASSERT_EQ(whole.counts.wall_dropped, first.counts.wall_dropped);
       std::vector<int> role_whole(bed.centres.size(), -1), role_first(bed.centres.size(), -1);
-      for (std::size_t k = 0; k < whole.ids.size(); ++k) role_whole[whole.ids[k] - 1] = static_cast<int>(whole.roles[k]);
-      for (std::size_t k = 0; k < first.ids.size(); ++k) role_first[first.ids[k] - 1] = static_cast<int>(first.roles[k]);
+      for (std::size_t k = 0; k < whole.ids.size(); ++k)
+        role_whole[whole.ids[k] - 1] = static_cast<int>(whole.roles[k]);
+      for (std::size_t k = 0; k < first.ids.size(); ++k)
+        role_first[first.ids[k] - 1] = static_cast<int>(first.roles[k]);
       EXPECT_EQ(role_whole, role_first);
       // Each cell holds a quarter of the trapped spheres, within the bed's noise.
       std::vector<double> trapped(4, 0.0);
       for (std::size_t k = 0; k < whole.counts.trapped; ++k) trapped[cell_of[whole.ids[k] - 1]] += 1.0;
       for (double n : trapped)
-        EXPECT_NEAR(n, 0.25 * static_cast<double>(whole.counts.trapped), 0.1 * static_cast<double>(whole.counts.trapped))
+        EXPECT_NEAR(n, 0.25 * static_cast<double>(whole.counts.trapped),
+                    0.1 * static_cast<double>(whole.counts.trapped))
             << surface::type_name(type) << " " << surface::shell_kind_name(kind);
     }
   }

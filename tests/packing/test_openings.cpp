@@ -32,8 +32,8 @@ const surface::Box kBox{Vec3::Constant(-12 * kD), Vec3::Constant(12 * kD)};
 // Powder inside the ball: at its centre, 3 d_p from it, and touching its wall (5 d_p from the
 // centre: its own clearance is half a diameter, less than any hole's, so only its pocket's
 // core tells its exit), and one sphere between the ball and the box.
-const std::vector<Vec3> kInside{Vec3::Zero(), Vec3(3 * kD, 0, 0), Vec3(0, -2 * kD, -2 * kD), Vec3(0, 0, 3 * kD),
-                                Vec3(0, 5 * kD, 0), Vec3(0, 0, -5 * kD)};
+const std::vector<Vec3> kInside{Vec3::Zero(),       Vec3(3 * kD, 0, 0), Vec3(0, -2 * kD, -2 * kD),
+                                Vec3(0, 0, 3 * kD), Vec3(0, 5 * kD, 0), Vec3(0, 0, -5 * kD)};
 const Vec3 kOutside(10 * kD, 10 * kD, -10 * kD);
 
 TEST(Openings, PowderInAClosedBallIsSealedAndPowderOutsideItIsOpen) {

@@ -39,9 +39,8 @@ TEST(RandomBed, ReachesThePackingFractionWithShallowOverlaps) {
   const BedOptions o = cube(14);
   const Bed bed = pack_random_bed(o);
   const double phi = static_cast<double>(bed.centres.size()) * std::numbers::pi / 6.0 * kD * kD * kD / o.box.volume();
-  std::printf("N = %zu, phi = %.4f, deepest overlap %.4f %% of d_p, coordination %.2f, %d steps\n",
-              bed.centres.size(), phi, 100 * bed.stats.deepest_overlap, bed.stats.mean_coordination,
-              bed.stats.iterations);
+  std::printf("N = %zu, phi = %.4f, deepest overlap %.4f %% of d_p, coordination %.2f, %d steps\n", bed.centres.size(),
+              phi, 100 * bed.stats.deepest_overlap, bed.stats.mean_coordination, bed.stats.iterations);
   EXPECT_NEAR(phi, 0.62, 0.001);
   EXPECT_NEAR(bed.stats.packing_fraction, phi, 1e-12);
   // Checked independently of the relaxation's own neighbour list, across the periodic faces.

@@ -1,14 +1,14 @@
 // Scene configs (TOML) and scene files (HDF5): what is written is read back exactly.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 #include <fstream>
 #include <iterator>
+#include <numbers>
 #include <utility>
 #include <vector>
-#include <unistd.h>
 
 #include "common/error.hpp"
 #include "packing/scene.hpp"
@@ -57,13 +57,14 @@ TEST(SceneConfig, AProtocolIsResolvedWrittenAndReadBackExactly) {
   // Miller indices and numbers give the same unit directions.
   EXPECT_EQ(parse_direction("[1-10]", "d"), Vec3(1, -1, 0).normalized());
   EXPECT_EQ(parse_direction("[-1-1-1]", "d"), parse_direction("[-1, -1, -1]", "d"));
-  const SceneConfig c = with("up = \"[111]\"\nvibration_frequency = 200\nvibration_peak_acceleration = 5\n"
-                             "vibration_start = 0.001\nvibration_sweep_to = 400\n");
+  const SceneConfig c = with(
+      "up = \"[111]\"\nvibration_frequency = 200\nvibration_peak_acceleration = 5\n"
+      "vibration_start = 0.001\nvibration_sweep_to = 400\n");
   const double run_end = static_cast<double>(c.run.steps) * c.run.time_step;
   const dem::Vibration v = c.protocol.vibration(run_end);
-  EXPECT_EQ(v.direction, Vec3(1, 1, 1).normalized());  // along up unless given
+  EXPECT_EQ(v.direction, Vec3(1, 1, 1).normalized());                                   // along up unless given
   EXPECT_NEAR(v.amplitude * std::pow(2 * std::numbers::pi * 200, 2), 5 * 9.81, 1e-12);  // Γg = A(2πf₀)²
-  EXPECT_EQ(v.stop, run_end);  // unset: the run's end
+  EXPECT_EQ(v.stop, run_end);                                                           // unset: the run's end
   EXPECT_EQ(v.sweep_to, 400);
   // config.toml holds the resolved values (the peak acceleration as given only as a comment),
   // and reads back to the same run and the same text.
@@ -125,7 +126,8 @@ TEST(SceneConfig, ASizeDistributionIsWrittenAndReadBackExactly) {
     EXPECT_EQ(back.sizes->d_max(), c.sizes->d_max());
     EXPECT_EQ(back.sizes->sigma(), c.sizes->sigma());
   }
-  const SceneConfig table = parse_scene_config(small_with_sizes("sizes = [\"15um\", \"30um\", 0.045]\nfractions = [0.2, 0.5, 0.3]"), "t");
+  const SceneConfig table =
+      parse_scene_config(small_with_sizes("sizes = [\"15um\", \"30um\", 0.045]\nfractions = [0.2, 0.5, 0.3]"), "t");
   EXPECT_EQ(table.diameter, 30e-6);
   EXPECT_DOUBLE_EQ(table.sizes->sizes()[2], 45e-6);  // a bare number is in mm
   // One way only, and every size must fit the cell.
@@ -137,7 +139,8 @@ TEST(SceneConfig, ASizeDistributionIsWrittenAndReadBackExactly) {
            {"d10 = \"20um\"\nd50 = \"30um\"\nd90 = \"44um\"\nd_max = \"200um\"", "the largest diameter"},
            {"d10 = \"40um\"\nd50 = \"30um\"\nd90 = \"44um\"", "bad: bed.d10 = 40 um"},
            {"sizes = [\"30um\"]\nfractions = [1]\nd_min = \"15um\"", "they go with bed.d10, bed.d50 and bed.d90 only"},
-           {"d10 = \"2um\"\nd50 = \"30um\"\nd90 = \"44um\"\nd_min = \"0.01um\"\nd_max = \"50um\"", "million spheres (allowed: up to 100 million)"}}) {
+           {"d10 = \"2um\"\nd50 = \"30um\"\nd90 = \"44um\"\nd_min = \"0.01um\"\nd_max = \"50um\"",
+            "million spheres (allowed: up to 100 million)"}}) {
     try {
       validate(parse_scene_config(small_with_sizes(sizes), "bad"));
       ADD_FAILURE() << "accepted: " << sizes;

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "common/error.hpp"
-#include "packing/random_bed.hpp"
 #include "config/size_distribution.hpp"
+#include "packing/random_bed.hpp"
 
 namespace tpms::packing {
 using config::SizeDistribution;
@@ -136,13 +136,19 @@ TEST(SizeDistribution, BadDistributionsAreRefusedNamingTheValue) {
   expect_error_naming([] { SizeDistribution::log_normal(40 * kUm, 30 * kUm, 50 * kUm); }, "bed.d10 = 40 um");
   expect_error_naming([] { SizeDistribution::log_normal(20 * kUm, 30 * kUm, 25 * kUm); }, "bed.d90 = 25 um");
   expect_error_naming([] { SizeDistribution::log_normal(-20 * kUm, 30 * kUm, 45 * kUm); }, "bed.d10 = -20 um");
-  expect_error_naming([] { SizeDistribution::log_normal(20 * kUm, 30 * kUm, 45 * kUm, 35 * kUm); }, "bed.d_min = 35 um");
-  expect_error_naming([] { SizeDistribution::log_normal(20 * kUm, 30 * kUm, 45 * kUm, std::nullopt, -1 * kUm); }, "bed.d_max = -1 um");
+  expect_error_naming([] { SizeDistribution::log_normal(20 * kUm, 30 * kUm, 45 * kUm, 35 * kUm); },
+                      "bed.d_min = 35 um");
+  expect_error_naming([] { SizeDistribution::log_normal(20 * kUm, 30 * kUm, 45 * kUm, std::nullopt, -1 * kUm); },
+                      "bed.d_max = -1 um");
   expect_error_naming([] { SizeDistribution::log_normal(20 * kUm, 30 * kUm, 45 * kUm, 0.0); }, "bed.d_min = 0 um");
   expect_error_naming([] { SizeDistribution::table({15 * kUm, -30 * kUm}, {0.5, 0.5}); }, "bed.sizes[1] = -30 um");
   expect_error_naming([] { SizeDistribution::table({30 * kUm, 15 * kUm}, {0.5, 0.5}); }, "bed.sizes[1] = 15 um");
   expect_error_naming([] { SizeDistribution::table({15 * kUm, 30 * kUm}, {0.5, 0.6}); }, "bed.fractions sum to 1.1");
-  expect_error_naming([] { SizeDistribution::table({15 * kUm, 30 * kUm}, {1.0}); }, "bed.fractions has 1 values for 2 sizes");
+  expect_error_naming(
+      [] {
+        SizeDistribution::table({15 * kUm, 30 * kUm}, {1.0});
+      },
+      "bed.fractions has 1 values for 2 sizes");
   expect_error_naming([] { SizeDistribution::table({15 * kUm, 30 * kUm}, {-0.5, 1.5}); }, "bed.fractions[0] = -0.5");
   expect_error_naming([] { SizeDistribution::table({}, {}); }, "bed.sizes is empty");
 }
@@ -165,8 +171,8 @@ TEST(RandomBed, ASizeDistributionReachesThePackingFractionAndFollowsTheDistribut
   double volume = 0.0;
   for (double d : bed.diameters) volume += std::numbers::pi / 6.0 * d * d * d;
   const double phi = volume / o.box.volume();
-  std::printf("N = %zu, phi = %.5f, deepest overlap %.4f %% of the smaller diameter, %d steps\n",
-              bed.centres.size(), phi, 100 * bed.stats.deepest_overlap, bed.stats.iterations);
+  std::printf("N = %zu, phi = %.5f, deepest overlap %.4f %% of the smaller diameter, %d steps\n", bed.centres.size(),
+              phi, 100 * bed.stats.deepest_overlap, bed.stats.iterations);
   EXPECT_NEAR(phi, 0.62, 0.001);  // one largest sphere is 0.0005 of this box
   EXPECT_NEAR(bed.stats.packing_fraction, phi, 1e-9);
   EXPECT_EQ(bed.largest_diameter, 45 * kUm);

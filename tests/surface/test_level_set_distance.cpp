@@ -15,8 +15,7 @@ TEST(LevelSetDistance, EqualsBruteForceMinimumOverSurfacePoints) {
   constexpr double L = 4.5e-3;
   for (TpmsType type : kAllTypes) {
     const Tpms t(type, L);
-    const std::vector<SurfaceSample> coarse =
-        sample_surface(t, 0.0, cell_array_box(L, {1, 1, 1}), L / 16);
+    const std::vector<SurfaceSample> coarse = sample_surface(t, 0.0, cell_array_box(L, {1, 1, 1}), L / 16);
     std::mt19937 rng(11);
     std::uniform_int_distribution<std::size_t> pick(0, coarse.size() - 1);
     std::uniform_real_distribution<double> u(-1.0, 1.0);

@@ -3,11 +3,11 @@
 // naming the problem; the part's solid classifies points as the carving rule asks.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "common/error.hpp"
 #include "surface/part.hpp"
@@ -92,7 +92,8 @@ TEST(Part, BadStlsAreRefusedNamingTheProblem) {
   TriangleMesh inside_out = cube;
   for (auto& t : inside_out.triangles) std::swap(t[1], t[2]);
   write_binary_stl(dir / "inside_out.stl", inside_out, "inside out");
-  EXPECT_NE(refusal(dir / "inside_out.stl").find("is inside-out"), std::string::npos) << refusal(dir / "inside_out.stl");
+  EXPECT_NE(refusal(dir / "inside_out.stl").find("is inside-out"), std::string::npos)
+      << refusal(dir / "inside_out.stl");
 
   TriangleMesh two = cube;  // two closed cubes that overlap: each fine, together crossing
   add_cube(two, Vec3(0.5e-3, 0.5e-3, 0.5e-3), 1e-3);
@@ -115,7 +116,8 @@ TEST(Part, BadStlsAreRefusedNamingTheProblem) {
   TriangleMesh nested = cube;  // an outward cube inside another: no volume is bounded
   add_cube(nested, Vec3(0.25e-3, 0.25e-3, 0.25e-3), 0.5e-3);
   write_binary_stl(dir / "nested.stl", nested, "nested");
-  EXPECT_NE(refusal(dir / "nested.stl").find("does not bound a volume"), std::string::npos) << refusal(dir / "nested.stl");
+  EXPECT_NE(refusal(dir / "nested.stl").find("does not bound a volume"), std::string::npos)
+      << refusal(dir / "nested.stl");
 
   TriangleMesh not_a_number = cube;
   not_a_number.vertices[3].x() = std::nan("");
@@ -128,9 +130,10 @@ TEST(Part, BadStlsAreRefusedNamingTheProblem) {
   write_binary_stl(dir / "apart.stl", apart, "apart");
   EXPECT_EQ(refusal(dir / "apart.stl"), "accepted");
 
-  std::ofstream(dir / "ascii.stl") << "solid cube\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
-                                      "   vertex 0 1 0\n  endloop\n endfacet\nendsolid cube\n"
-                                   << std::string(80, ' ');
+  std::ofstream(dir / "ascii.stl")
+      << "solid cube\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
+         "   vertex 0 1 0\n  endloop\n endfacet\nendsolid cube\n"
+      << std::string(80, ' ');
   EXPECT_NE(refusal(dir / "ascii.stl").find("is an ASCII STL"), std::string::npos) << refusal(dir / "ascii.stl");
   EXPECT_NE(refusal(dir / "missing.stl").find("cannot open STL"), std::string::npos);
   fs::remove_all(dir);
@@ -145,11 +148,11 @@ TEST(PartSolid, OutsideIsThePowdersTheWallIsWithinTInsideDeeperIsDeleted) {
   const double t = 100e-6, voxel = 10e-6;
   const PartSolid solid(*part, t, 90e-6, voxel);
   // The cube, centred on the origin: its top face at z = 0.5 mm.
-  EXPECT_EQ(solid.classify(Vec3(0, 0, 0)), Region::SideB);            // 0.5 mm deep
-  EXPECT_EQ(solid.classify(Vec3(0, 0, 0.45e-3)), Region::Wall);       // 50 µm below the top face
-  EXPECT_EQ(solid.classify(Vec3(0, 0, 0.35e-3)), Region::SideB);      // 150 µm below it
-  EXPECT_EQ(solid.classify(Vec3(0, 0, 0.52e-3)), Region::SideA);      // above it
-  EXPECT_EQ(solid.classify(Vec3(-0.8e-3, 0, 0)), Region::SideA);      // far outside, beyond the band
+  EXPECT_EQ(solid.classify(Vec3(0, 0, 0)), Region::SideB);        // 0.5 mm deep
+  EXPECT_EQ(solid.classify(Vec3(0, 0, 0.45e-3)), Region::Wall);   // 50 µm below the top face
+  EXPECT_EQ(solid.classify(Vec3(0, 0, 0.35e-3)), Region::SideB);  // 150 µm below it
+  EXPECT_EQ(solid.classify(Vec3(0, 0, 0.52e-3)), Region::SideA);  // above it
+  EXPECT_EQ(solid.classify(Vec3(-0.8e-3, 0, 0)), Region::SideA);  // far outside, beyond the band
   // Depths: exact at the voxels, trilinear between; on a flat face exact everywhere.
   EXPECT_NEAR(solid.side_distance(Vec3(0, 0, 0.45e-3), Region::SideA, 90e-6), 50e-6, 1e-9);
   EXPECT_NEAR(solid.side_distance(Vec3(0, 0, 0.45e-3), Region::SideB, 90e-6), 50e-6, 1e-9);

@@ -18,8 +18,7 @@ TriangleMesh box_mesh(const Vec3& lo, const Vec3& hi) {
   for (int i = 0; i < 8; ++i) {
     m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
   }
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : quads) {
     m.triangles.push_back({q[0], q[1], q[2]});
     m.triangles.push_back({q[0], q[2], q[3]});
@@ -66,7 +65,11 @@ TEST(SdfGrid, WritesAndReadsBackTheSameGrid) {
 
 TEST(SdfGrid, RefusesAFileThatIsNotAGrid) {
   const auto path = std::filesystem::temp_directory_path() / "tpms_test_not_a_grid.vdb";
-  { std::FILE* f = std::fopen(path.c_str(), "w"); std::fputs("hello", f); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs("hello", f);
+    std::fclose(f);
+  }
   EXPECT_THROW(SdfGrid::read(path), Error);
   std::filesystem::remove(path);
 }

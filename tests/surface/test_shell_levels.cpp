@@ -16,8 +16,7 @@ namespace {
 constexpr double kDp = 45e-6;
 constexpr double kL = 100 * kDp;
 
-ShellSpec paper_cell(TpmsType type, ShellKind kind,
-                     std::optional<Calibration> calibration = std::nullopt) {
+ShellSpec paper_cell(TpmsType type, ShellKind kind, std::optional<Calibration> calibration = std::nullopt) {
   ShellSpec spec;
   spec.type = type;
   spec.cell_size = kL;
@@ -93,7 +92,7 @@ TEST(ShellSpec, RefusesThicknessesOutsideTheAllowedRange) {
 
 TEST(ShellSpec, ClassifiesWallAndBothSides) {
   const Shell shell = make_shell(paper_cell(TpmsType::SchwarzP, ShellKind::LevelSet));
-  EXPECT_EQ(shell.classify(Vec3::Zero()), Region::SideA);                    // f = −3
-  EXPECT_EQ(shell.classify(Vec3::Constant(kL / 2)), Region::SideB);          // f = +3
-  EXPECT_EQ(shell.classify(Vec3(kL / 4, kL / 4, kL / 4)), Region::Wall);     // f = 0
+  EXPECT_EQ(shell.classify(Vec3::Zero()), Region::SideA);                 // f = −3
+  EXPECT_EQ(shell.classify(Vec3::Constant(kL / 2)), Region::SideB);       // f = +3
+  EXPECT_EQ(shell.classify(Vec3(kL / 4, kL / 4, kL / 4)), Region::Wall);  // f = 0
 }

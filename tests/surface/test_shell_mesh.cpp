@@ -11,8 +11,8 @@
 #include <random>
 
 #include "surface/level_set_distance.hpp"
-#include "surface/shell_sdf.hpp"
 #include "surface/shell_mesher.hpp"
+#include "surface/shell_sdf.hpp"
 #include "surface/shell_spec.hpp"
 #include "surface/stl.hpp"
 #include "surface/volume_fractions.hpp"
@@ -73,8 +73,7 @@ struct Case {
 };
 
 std::string case_name(const testing::TestParamInfo<Case>& info) {
-  return std::string(type_name(info.param.type)) + "_" +
-         std::string(shell_kind_name(info.param.kind));
+  return std::string(type_name(info.param.type)) + "_" + std::string(shell_kind_name(info.param.kind));
 }
 
 class ShellMesh : public testing::TestWithParam<Case> {};
@@ -108,8 +107,7 @@ TEST_P(ShellMesh, StlIsClosedMatchesBandVolumeAndSdfMatchesDistance) {
   const double voxel = sdf_options.voxel, half_width = sdf_options.half_width;
   const double clip_margin = std::max(half_width, 2 * options.facet_size);
   // The refinement the SDF is built from stays closed and oriented, and bounds the band too.
-  const TriangleMesh fine = refine_towards_shell(mesh, shell, cell, sdf_options.max_turn,
-                                                 sdf_options.max_levels);
+  const TriangleMesh fine = refine_towards_shell(mesh, shell, cell, sdf_options.max_turn, sdf_options.max_levels);
   EXPECT_TRUE(closed_and_consistently_oriented(fine));
   EXPECT_NEAR(fine.volume() / band_volume, 1.0, 0.01);
   RefinementStats refinement;
@@ -137,11 +135,11 @@ TEST_P(ShellMesh, StlIsClosedMatchesBandVolumeAndSdfMatchesDistance) {
     }
     ++tested;
   }
-  std::printf("%s: %zu triangles, volume %.5f of Monte Carlo; SDF (%zu voxels, mesh refined "
-              "%d level(s)): worst distance error %.2f um, worst normal error %.2f deg over %d\n",
-              case_name({GetParam(), 0}).c_str(), mesh.triangles.size(),
-              read.volume() / band_volume, grid.active_voxels(), refinement.levels,
-              worst_distance * 1e6, worst_angle, normals);
+  std::printf(
+      "%s: %zu triangles, volume %.5f of Monte Carlo; SDF (%zu voxels, mesh refined "
+      "%d level(s)): worst distance error %.2f um, worst normal error %.2f deg over %d\n",
+      case_name({GetParam(), 0}).c_str(), mesh.triangles.size(), read.volume() / band_volume, grid.active_voxels(),
+      refinement.levels, worst_distance * 1e6, worst_angle, normals);
   EXPECT_LT(worst_distance, voxel / 2) << "worst distance error " << worst_distance * 1e6 << " um";
   EXPECT_GT(normals, 1000);
   EXPECT_LT(worst_angle, 5.0) << "worst normal error " << worst_angle << " deg";

@@ -19,26 +19,27 @@ constexpr double kA = kL / 2;
 const double kPi = std::numbers::pi;
 
 // A point given in the paper's mapped coordinates x̄ = π(x − a)/a.
-Vec3 from_mapped(double X, double Y, double Z) {
-  return Vec3(kA + X * kA / kPi, kA + Y * kA / kPi, kA + Z * kA / kPi);
-}
+Vec3 from_mapped(double X, double Y, double Z) { return Vec3(kA + X * kA / kPi, kA + Y * kA / kPi, kA + Z * kA / kPi); }
 
 }  // namespace
 
 TEST(Tpms, VanishesOnPointsKnownInClosedForm) {
   // Each point is derived by hand from the formula; see the comment beside it.
-  struct Case { TpmsType type; Vec3 x; };
-  const double c_iwp = std::acos((4.0 - std::sqrt(24.0)) / 4.0);   // 4c − 2c² + 1 = 0
-  const double c_frd = std::acos((4.0 - std::sqrt(32.0)) / 8.0);   // −4c² + 4c + 1 = 0
+  struct Case {
+    TpmsType type;
+    Vec3 x;
+  };
+  const double c_iwp = std::acos((4.0 - std::sqrt(24.0)) / 4.0);  // 4c − 2c² + 1 = 0
+  const double c_frd = std::acos((4.0 - std::sqrt(32.0)) / 8.0);  // −4c² + 4c + 1 = 0
   const Case cases[] = {
-      {TpmsType::SchwarzP, Vec3(kA / 2, kA / 2, kA / 2)},          // cos(−π/2)·3 = 0
-      {TpmsType::SchwarzP, from_mapped(0.0, kPi, kPi / 2)},        // 1 − 1 + 0
-      {TpmsType::Gyroid, Vec3(0, 0, 0)},                           // x̄ = −π: all sines 0
-      {TpmsType::Gyroid, Vec3(kA, kA, kA)},                        // x̄ = 0: all sines 0
-      {TpmsType::Diamond, from_mapped(kPi / 2, 0.0, 0.3)},         // cos x̄ = 0, sin ȳ = 0
+      {TpmsType::SchwarzP, Vec3(kA / 2, kA / 2, kA / 2)},    // cos(−π/2)·3 = 0
+      {TpmsType::SchwarzP, from_mapped(0.0, kPi, kPi / 2)},  // 1 − 1 + 0
+      {TpmsType::Gyroid, Vec3(0, 0, 0)},                     // x̄ = −π: all sines 0
+      {TpmsType::Gyroid, Vec3(kA, kA, kA)},                  // x̄ = 0: all sines 0
+      {TpmsType::Diamond, from_mapped(kPi / 2, 0.0, 0.3)},   // cos x̄ = 0, sin ȳ = 0
       {TpmsType::IWP, from_mapped(0.0, 0.0, c_iwp)},
       {TpmsType::FRD, from_mapped(0.0, 0.0, c_frd)},
-      {TpmsType::I2Y, from_mapped(0.0, 0.0, kPi / 3)},             // 1 + 2cos(2π/3) = 0
+      {TpmsType::I2Y, from_mapped(0.0, 0.0, kPi / 3)},  // 1 + 2cos(2π/3) = 0
   };
   for (const Case& c : cases) {
     const Tpms t(c.type, kL);

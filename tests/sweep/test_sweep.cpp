@@ -4,10 +4,10 @@
 // scene with the same settings, run.checkpoint_every aside).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "common/error.hpp"
 #include "common/output_file.hpp"
@@ -98,7 +98,8 @@ TEST(SweepPrepare, ARunThatDiedBeforeItsFirstCheckpointGoesAndEachRunGetsItsConf
   const Plan p = plan(small_request(s.dir));
   const Job& dead = p.jobs[0];
   fs::create_directories(dead.run);
-  write_text_atomically(fs::path(dead.run) / "config.toml", "# scene: " + dead.scene + "\n" + config::to_toml(dead.config));
+  write_text_atomically(fs::path(dead.run) / "config.toml",
+                        "# scene: " + dead.scene + "\n" + config::to_toml(dead.config));
   prepare(p);
   EXPECT_FALSE(fs::exists(dead.run));
   for (const Job& j : p.jobs)

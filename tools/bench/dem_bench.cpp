@@ -14,8 +14,8 @@
 //       each of N threads does the same fixed arithmetic (vector multiply-adds, no memory
 //       traffic) and the seconds are printed: what the machine's cores deliver together at
 //       that moment, the ceiling for any code's thread scaling there.
-#include <CLI/CLI.hpp>
 #include <omp.h>
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -24,9 +24,9 @@
 #include <random>
 
 #include "common/error.hpp"
-#include "liggghts/data_file.hpp"
 #include "dem/plane_wall.hpp"
 #include "dem/simulation.hpp"
+#include "liggghts/data_file.hpp"
 
 namespace {
 
@@ -68,8 +68,8 @@ int make_bed(const std::string& out, int count, int steps) {
     sim.step(std::min(5000, steps - done));
     double top = 0;
     for (const Vec3& x : sim.particles().x) top = std::max(top, x.z());
-    std::fprintf(stderr, "settling: %6.1f ms, kinetic energy per particle %.3e J, top %.1f d_p\n",
-                 sim.time() * 1e3, sim.kinetic_energy() / count, top / d);
+    std::fprintf(stderr, "settling: %6.1f ms, kinetic energy per particle %.3e J, top %.1f d_p\n", sim.time() * 1e3,
+                 sim.kinetic_energy() / count, top / d);
   }
   LammpsData data;
   data.density = config.material.density;
@@ -102,11 +102,12 @@ int run_bed(const std::string& path, double kc, int threads, int steps, bool sjk
   const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   const double rate = static_cast<double>(data.particles.size()) * steps / seconds;
   const StepTimes& t = sim.step_times();
-  std::printf("particles %zu steps %d threads %d seconds %.4f cpu_seconds %.4f particle_steps_per_s %.6e "
-              "rebuilds %lld pairs %zu integration_s %.4f rebuilds_s %.4f forces_s %.4f kernel '%s'\n",
-              data.particles.size(), steps, threads, seconds, cpu_seconds, rate,
-              static_cast<long long>(sim.neighbor_rebuilds()), sim.pair_count(), t.integration, t.rebuilds,
-              t.forces, sim.kernel_name().c_str());
+  std::printf(
+      "particles %zu steps %d threads %d seconds %.4f cpu_seconds %.4f particle_steps_per_s %.6e "
+      "rebuilds %lld pairs %zu integration_s %.4f rebuilds_s %.4f forces_s %.4f kernel '%s'\n",
+      data.particles.size(), steps, threads, seconds, cpu_seconds, rate,
+      static_cast<long long>(sim.neighbor_rebuilds()), sim.pair_count(), t.integration, t.rebuilds, t.forces,
+      sim.kernel_name().c_str());
   return 0;
 }
 
@@ -125,12 +126,12 @@ int run_checkpoint(const std::string& path, int threads, int steps) {
   sim.step(steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const StepTimes& t = sim.step_times();
-  std::printf("mobile %lld total %zu pairs %zu crossing %zu steps %d threads %d seconds %.4f particle_steps_per_s %.6e "
-              "rebuilds %lld integration_s %.4f rebuilds_s %.4f forces_s %.4f kernel '%s'\n",
-              static_cast<long long>(mobile), sim.particles().size(), pairs, crossing, steps, threads, seconds,
-              static_cast<double>(mobile) * steps / seconds,
-              static_cast<long long>(sim.neighbor_rebuilds() - rebuilds), t.integration, t.rebuilds, t.forces,
-              sim.kernel_name().c_str());
+  std::printf(
+      "mobile %lld total %zu pairs %zu crossing %zu steps %d threads %d seconds %.4f particle_steps_per_s %.6e "
+      "rebuilds %lld integration_s %.4f rebuilds_s %.4f forces_s %.4f kernel '%s'\n",
+      static_cast<long long>(mobile), sim.particles().size(), pairs, crossing, steps, threads, seconds,
+      static_cast<double>(mobile) * steps / seconds, static_cast<long long>(sim.neighbor_rebuilds() - rebuilds),
+      t.integration, t.rebuilds, t.forces, sim.kernel_name().c_str());
   return 0;
 }
 

@@ -9,12 +9,12 @@
 
 #include "calibration/heap_test.hpp"
 #include "calibration/kc_match.hpp"
+#include "commands.hpp"
 #include "common/error.hpp"
 #include "common/number_list.hpp"
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
 #include "common/units.hpp"
-#include "commands.hpp"
 #include "config_options.hpp"
 #include "evacuation/progress_bar.hpp"
 
@@ -39,23 +39,26 @@ int calibrate(const std::string& config_path, const config::Settings& settings, 
   std::printf("heap test (PHYSICS.md §8): base radius %g d_p, column %g base radii high, material and bed of %s\n",
               o.base_radius_dp, o.column_height, config_path.c_str());
   std::printf("kc_kJ_per_m3 seed angle_deg apex_over_d heap_spheres column_spheres t_end_s at_rest stands wall_s\n");
-  std::string csv = "kc_kJ_per_m3,seed,angle_deg,apex_over_d,heap_spheres,column_spheres,t_end_s,at_rest,stands,wall_s\n";
+  std::string csv =
+      "kc_kJ_per_m3,seed,angle_deg,apex_over_d,heap_spheres,column_spheres,t_end_s,at_rest,stands,wall_s\n";
   std::vector<calibration::AngleAtKc> curve;
   for (const double kc : kc_values) {
     calibration::AngleAtKc at{joules_per_m3(kc), {}};
     for (const std::uint64_t seed : seed_values) {
       evacuation::ProgressBar bar("heap k_c " + exact(kc) + " seed " + std::to_string(seed));
       const calibration::HeapTestResult r = calibration::run_heap_test(
-          c, joules_per_m3(kc), seed, o, threads, [&](double t, double end) { bar.update(t / end, "t = " + exact(std::round(t * 1e4) / 1e4) + " s"); });
+          c, joules_per_m3(kc), seed, o, threads,
+          [&](double t, double end) { bar.update(t / end, "t = " + exact(std::round(t * 1e4) / 1e4) + " s"); });
       bar.finish();
       char row[256];
-      std::snprintf(row, sizeof row, "%g,%llu,%.4f,%.4f,%zu,%zu,%.4f,%s,%s,%.1f", kc, static_cast<unsigned long long>(seed),
-                    r.angle.degrees, r.angle.apex / c.diameter, r.angle.spheres, r.column, r.time,
-                    r.at_rest ? "true" : "false", r.stands ? "true" : "false", r.seconds);
+      std::snprintf(row, sizeof row, "%g,%llu,%.4f,%.4f,%zu,%zu,%.4f,%s,%s,%.1f", kc,
+                    static_cast<unsigned long long>(seed), r.angle.degrees, r.angle.apex / c.diameter, r.angle.spheres,
+                    r.column, r.time, r.at_rest ? "true" : "false", r.stands ? "true" : "false", r.seconds);
       csv += std::string(row) + "\n";
       std::string line = row;
       std::replace(line.begin(), line.end(), ',', ' ');
-      std::printf("%s%s%s\n", line.c_str(), r.stands ? "   (the column stands: cohesion holds a steep face, reported as 90 deg)" : "",
+      std::printf("%s%s%s\n", line.c_str(),
+                  r.stands ? "   (the column stands: cohesion holds a steep face, reported as 90 deg)" : "",
                   r.at_rest ? "" : "   (not at rest by the end: the angle is that of a moving heap)");
       std::fflush(stdout);
       at.degrees.push_back(r.angle.degrees);
@@ -64,7 +67,8 @@ int calibrate(const std::string& config_path, const config::Settings& settings, 
   }
   write_text_atomically(out, csv);
   std::printf("\nk_c (kJ/m^3)  angle of repose (deg), mean +- sd over %zu packing(s)\n", seed_values.size());
-  for (const calibration::AngleAtKc& a : curve) std::printf("%12g  %.2f +- %.2f\n", kilojoules_per_m3(a.kc), a.mean(), a.sd());
+  for (const calibration::AngleAtKc& a : curve)
+    std::printf("%12g  %.2f +- %.2f\n", kilojoules_per_m3(a.kc), a.mean(), a.sd());
   std::printf("wrote %s\n", out.c_str());
   if (angle) {
     const calibration::KcMatch m = calibration::match_kc(curve, *angle);
@@ -93,7 +97,8 @@ Command add_calibrate(CLI::App& app, const Context&) {
   cmd->add_option("--config", o->config, "scene config whose [material], [bed] and [run] time step the heaps use")
       ->capture_default_str();
   cmd->add_option("--kc", o->kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
-  cmd->add_option("--seeds", o->seeds, "comma-separated packing seeds (the spread is the uncertainty)")->capture_default_str();
+  cmd->add_option("--seeds", o->seeds, "comma-separated packing seeds (the spread is the uncertainty)")
+      ->capture_default_str();
   cmd->add_option("--angle", o->angle, "a measured angle of repose (deg): print the k_c that matches it");
   cmd->add_option("--base-radius", o->heap.base_radius_dp, "base radius in d_p")->capture_default_str();
   cmd->add_option("--column-height", o->heap.column_height, "column height in base radii")->capture_default_str();
@@ -102,7 +107,8 @@ Command add_calibrate(CLI::App& app, const Context&) {
   o->settings.add(*cmd, [](const config::Key&) { return false; });
   return {cmd, [o] {
             if (o->threads < 0) throw Error("--threads " + std::to_string(o->threads) + " must be >= 0");
-            return calibrate(o->config, o->settings.settings(), o->kcs, o->seeds, o->angle, o->heap, o->out, o->threads);
+            return calibrate(o->config, o->settings.settings(), o->kcs, o->seeds, o->angle, o->heap, o->out,
+                             o->threads);
           }};
 }
 

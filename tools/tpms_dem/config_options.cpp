@@ -21,13 +21,15 @@ void ConfigOptions::add(CLI::App& app, const std::function<bool(const config::Ke
     };
     // Numbers and true/false are read by CLI11, so its own message names a malformed one.
     if (k.kind == config::Kind::Number)
-      app.add_option_function<double>(option, [add_setting](double v) { add_setting(exact(v)); }, k.help);
+      app.add_option_function<double>(
+          option, [add_setting](double v) { add_setting(exact(v)); }, k.help);
     else if (k.kind == config::Kind::Integer)
-      app.add_option_function<long long>(option, [add_setting](long long v) { add_setting(std::to_string(v)); }, k.help);
+      app.add_option_function<long long>(
+          option, [add_setting](long long v) { add_setting(std::to_string(v)); }, k.help);
     else if (k.kind == config::Kind::Bool)
-      app.add_option_function<bool>(option, [add_setting](bool v) { add_setting(v ? "true" : "false"); }, k.help);
-    else
-      app.add_option_function<std::string>(option, add_setting, k.help);
+      app.add_option_function<bool>(
+          option, [add_setting](bool v) { add_setting(v ? "true" : "false"); }, k.help);
+    else app.add_option_function<std::string>(option, add_setting, k.help);
   }
 }
 

@@ -1,9 +1,9 @@
 // tpms_dem contact-curve: the cohesive pair's equilibrium against k_c (PHYSICS.md §2 check).
 #include <cstdio>
 
+#include "commands.hpp"
 #include "common/number_list.hpp"
 #include "common/units.hpp"
-#include "commands.hpp"
 #include "evacuation/contact_curve.hpp"
 
 namespace tpms::cli {

@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "commands.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
-#include "commands.hpp"
 #include "config_options.hpp"
 #include "dem/time_step_guard.hpp"
 #include "evacuation/evacuation_run.hpp"
@@ -22,15 +22,16 @@ int report(const evacuation::RunResult& r) {
 // The scene's config with the settings, or with the [material], [run] and [protocol] of the
 // config file at path, whose [cell] and [bed] must be the scene's: one packed bed, run with
 // other physics or settings.
-config::SceneConfig run_config(const config::SceneConfig& scene, const std::string& scene_path,
-                               const std::string& path, const config::Settings& settings) {
+config::SceneConfig run_config(const config::SceneConfig& scene, const std::string& scene_path, const std::string& path,
+                               const config::Settings& settings) {
   for (const config::Setting& s : settings)
     if (s.key.rfind("cell.", 0) == 0 || s.key.rfind("bed.", 0) == 0)
       throw Error(s.option + ": the scene's [cell] and [bed] are fixed (pack another scene to change them)");
   if (path.empty()) return config::with_settings(scene, settings, scene_path);
   const config::SceneConfig c = config::read_scene_config(path, settings);
   if (!config::same_bed(c, scene))
-    throw Error("--config " + path + " has a different [cell] or [bed] than the scene (only [material], "
+    throw Error("--config " + path +
+                " has a different [cell] or [bed] than the scene (only [material], "
                 "[run] and [protocol] may differ)");
   return c;
 }
@@ -42,7 +43,8 @@ void check_steps(const config::SceneConfig& c) {
   std::string warning;
   const double r = 0.5 * c.diameter;
   dem::check_time_step(c.run.time_step, c.material, r, warning);
-  if (c.protocol.vibrates()) dem::check_vibration(c.run.time_step, c.material, r, config::resolved_vibration(c), warning);
+  if (c.protocol.vibrates())
+    dem::check_vibration(c.run.time_step, c.material, r, config::resolved_vibration(c), warning);
 }
 
 }  // namespace
@@ -71,8 +73,9 @@ Command add_evacuate(CLI::App& app, const Context&) {
               if (!o->scene.empty() || !o->out.empty() || !o->config.empty())
                 throw Error("--resume takes the run directory alone (no --scene/--out/--config)");
               if (!o->settings.settings_except({"run.steps"}).empty())
-                throw Error("--resume continues the run with its own settings: only --steps (a later end) and "
-                            "--threads may be given with it");
+                throw Error(
+                    "--resume continues the run with its own settings: only --steps (a later end) and "
+                    "--threads may be given with it");
               std::optional<std::int64_t> steps;
               for (const config::Setting& s : settings) {
                 char* end = nullptr;
@@ -82,15 +85,17 @@ Command add_evacuate(CLI::App& app, const Context&) {
               }
               return report(evacuation::resume_evacuation(o->resume, o->threads, steps));
             }
-            if (o->scene.empty() || o->out.empty()) throw Error("evacuate needs --scene and --out (or --resume RUN_DIR)");
+            if (o->scene.empty() || o->out.empty())
+              throw Error("evacuate needs --scene and --out (or --resume RUN_DIR)");
             const config::SceneConfig c =
                 run_config(packing::scene_file_config(o->scene), o->scene, o->config, settings);
             check_steps(c);
             const packing::Scene scene = packing::read_scene(o->scene);
-            std::printf("scene %s: %zu trapped, %zu wall particles; wall %s, k_c = %g kJ/m^3 (%s Coulomb cap), %lld steps\n",
-                        o->scene.c_str(), scene.counts.trapped, scene.counts.wall,
-                        config::wall_kind_name(c.run.wall).c_str(), kilojoules_per_m3(c.material.cohesion_energy_density),
-                        dem::coulomb_cap_name(c.material.coulomb_cap).c_str(), static_cast<long long>(c.run.steps));
+            std::printf(
+                "scene %s: %zu trapped, %zu wall particles; wall %s, k_c = %g kJ/m^3 (%s Coulomb cap), %lld steps\n",
+                o->scene.c_str(), scene.counts.trapped, scene.counts.wall, config::wall_kind_name(c.run.wall).c_str(),
+                kilojoules_per_m3(c.material.cohesion_energy_density),
+                dem::coulomb_cap_name(c.material.coulomb_cap).c_str(), static_cast<long long>(c.run.steps));
             return report(evacuation::run_evacuation(scene, c, o->scene, o->out, o->threads));
           }};
 }

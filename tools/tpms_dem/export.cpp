@@ -1,8 +1,8 @@
 // tpms_dem export --liggghts: a scene as a LIGGGHTS case (data file, in.evacuate, run.sh).
 #include <cstdio>
 
-#include "common/error.hpp"
 #include "commands.hpp"
+#include "common/error.hpp"
 #include "config_options.hpp"
 #include "liggghts/export.hpp"
 
@@ -29,9 +29,10 @@ Command add_export(CLI::App& app, const Context&) {
             if (ec) throw Error("cannot create '" + o->out + "': " + ec.message());
             liggghts::export_liggghts(scene, config, o->out);
             const char* out = o->out.c_str();
-            std::printf("wrote %s/data.liggghts and %s/in.evacuate (run: %s/run.sh [NP]; read back: tpms_dem import-run "
-                        "--liggghts %s --out RUN_DIR)\n",
-                        out, out, out, out);
+            std::printf(
+                "wrote %s/data.liggghts and %s/in.evacuate (run: %s/run.sh [NP]; read back: tpms_dem import-run "
+                "--liggghts %s --out RUN_DIR)\n",
+                out, out, out, out);
             return 0;
           }};
 }

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "commands.hpp"
 #include "common/error.hpp"
 #include "common/number_list.hpp"
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
-#include "commands.hpp"
 #include "liggghts/import.hpp"
 #include "liggghts/run_import.hpp"
 
@@ -17,8 +17,8 @@ namespace {
 // A list of atom types "1,2" (an integer from 1 to 1 000 000 each); may be empty.
 std::vector<int> atom_types(const std::string& list, const std::string& option) {
   std::vector<int> types;
-  for (const double t : number_list(list, option, {.noun = "an atom type (an integer >= 1)", .min = 1.0, .integer = true,
-                                                   .non_empty = false})) {
+  for (const double t : number_list(
+           list, option, {.noun = "an atom type (an integer >= 1)", .min = 1.0, .integer = true, .non_empty = false})) {
     if (t > 1000000) throw Error(option + ": '" + exact(t) + "' is not an atom type (an integer >= 1)");
     types.push_back(static_cast<int>(t));
   }
@@ -35,9 +35,8 @@ std::string type_set(const liggghts::ImportedScene& in, bool frozen) {
   for (int t : seen) s += (s.empty() ? "" : ",") + std::to_string(t);
   return s.empty() ? "none" : s;
 }
-int import(const std::string& file, const std::string& out, const std::string& frozen,
-               const std::string& mobile, const std::string& units, const std::string& config_path,
-               const std::string& prov) {
+int import(const std::string& file, const std::string& out, const std::string& frozen, const std::string& mobile,
+           const std::string& units, const std::string& config_path, const std::string& prov) {
   liggghts::LiggghtsImportOptions o;
   o.frozen_types = atom_types(frozen, "--frozen-types");
   o.mobile_types = atom_types(mobile, "--mobile-types");
@@ -105,7 +104,8 @@ Command add_import_run(CLI::App& app, const Context&) {
                         o->case_dir.c_str(), r.processes, r.processes == 1 ? "" : "es", r.outputs,
                         static_cast<long long>(r.last_step), r.final_retention);
             if (!r.complete)
-              std::printf("note: the run stopped before the case's last step; %s has no summary.json\n", o->out.c_str());
+              std::printf("note: the run stopped before the case's last step; %s has no summary.json\n",
+                          o->out.c_str());
             std::printf("wrote %s\n", o->out.c_str());
             return 0;
           }};

@@ -36,9 +36,9 @@ void set_runtime_environment(char** argv) {
   }
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables == nullptr || std::strstr(tunables, "glibc.malloc.hugetlb") == nullptr) {
-    const std::string value =
-        tunables == nullptr || *tunables == '\0' ? "glibc.malloc.hugetlb=1"
-                                                 : std::string(tunables) + ":glibc.malloc.hugetlb=1";
+    const std::string value = tunables == nullptr || *tunables == '\0'
+                                  ? "glibc.malloc.hugetlb=1"
+                                  : std::string(tunables) + ":glibc.malloc.hugetlb=1";
     ::setenv("GLIBC_TUNABLES", value.c_str(), 1);
     changed = true;
   }
@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const Context ctx{provenance(argc, argv)};
   const std::vector<Command> commands = {
-      add_pack(app, ctx),     add_evacuate(app, ctx),    add_sweep(app, ctx),         add_export(app, ctx),
-      add_openings(app, ctx), add_import(app, ctx),      add_import_run(app, ctx),    add_contact_curve(app, ctx),
+      add_pack(app, ctx),       add_evacuate(app, ctx), add_sweep(app, ctx),      add_export(app, ctx),
+      add_openings(app, ctx),   add_import(app, ctx),   add_import_run(app, ctx), add_contact_curve(app, ctx),
       add_rest_check(app, ctx), add_calibrate(app, ctx)};
   return tpms::run_command_line(app, argc, argv, "tpms_dem", [&] {
     for (const Command& c : commands)

@@ -5,18 +5,20 @@
 #include <cmath>
 #include <cstdio>
 
+#include "commands.hpp"
 #include "common/error.hpp"
 #include "common/number_list.hpp"
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
-#include "commands.hpp"
 #include "packing/openings.hpp"
 
 namespace tpms::cli {
 namespace {
 
 int openings(const std::string& scene_path, double voxel, const std::string& widths, const std::string& out) {
-  const std::vector<double> below = number_list(widths, "--widths list", {.noun = "a width in particle diameters (a number > 0)", .min_open = true, .distinct = true});
+  const std::vector<double> below =
+      number_list(widths, "--widths list",
+                  {.noun = "a width in particle diameters (a number > 0)", .min_open = true, .distinct = true});
   // At most half a diameter: two wall centres never share a voxel then (docs/OPENINGS.md).
   if (!(voxel > 0.0 && voxel <= 0.5))
     throw Error("--voxel " + exact(voxel) + " is not allowed (allowed: 0 < voxel <= 0.5 d_p)");
@@ -24,9 +26,8 @@ int openings(const std::string& scene_path, double voxel, const std::string& wid
   const double d = scene.config.diameter;
   packing::OpeningsGrid grid;
   const auto started = std::chrono::steady_clock::now();
-  const std::vector<double> width = packing::exit_widths(scene, voxel, &grid, [](const std::string& stage) {
-    std::fprintf(stderr, "openings: %s\n", stage.c_str());
-  });
+  const std::vector<double> width = packing::exit_widths(
+      scene, voxel, &grid, [](const std::string& stage) { std::fprintf(stderr, "openings: %s\n", stage.c_str()); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const std::size_t n = width.size();  // the trapped spheres: the scene's first n
   std::printf("openings of %s: %zu trapped spheres, voxel %g d_p, %dx%dx%d voxels, %.1f s\n", scene_path.c_str(), n,
@@ -41,7 +42,8 @@ int openings(const std::string& scene_path, double voxel, const std::string& wid
   std::printf("sealed (exit narrower than the sphere itself): %.2f %%\n", percent(sealed));
   std::printf("exit_width_below_dp percent_of_trapped\n");
   for (const double w : below)
-    std::printf("%g %.2f\n", w, percent(std::count_if(width.begin(), width.end(), [&](double x) { return x < w * d; })));
+    std::printf("%g %.2f\n", w,
+                percent(std::count_if(width.begin(), width.end(), [&](double x) { return x < w * d; })));
   std::printf("pocket opens onto a box face: %.2f %%\n", percent(open));
   if (out.empty()) return 0;
   write_file_atomically(out, [&](std::FILE* f) {

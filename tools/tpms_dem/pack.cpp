@@ -2,9 +2,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "commands.hpp"
 #include "common/error.hpp"
 #include "common/output_file.hpp"
-#include "commands.hpp"
 #include "config_options.hpp"
 #include "evacuation/progress_bar.hpp"
 
@@ -17,21 +17,24 @@ packing::Scene pack_scene(const config::SceneConfig& config, const std::string& 
   bar.finish();
   std::printf("cell: %s\n", surface::describe(config.shell).c_str());
   const packing::BedStats& b = scene.bed;
-  std::printf("bed: %zu spheres, phi = %.4f, mean coordination %.2f, deepest overlap %.4f%% of the smaller "
-              "diameter, %d relaxation steps, %.1f s\n",
-              b.count, b.packing_fraction, b.mean_coordination, 100.0 * b.deepest_overlap, b.iterations, b.seconds);
+  std::printf(
+      "bed: %zu spheres, phi = %.4f, mean coordination %.2f, deepest overlap %.4f%% of the smaller "
+      "diameter, %d relaxation steps, %.1f s\n",
+      b.count, b.packing_fraction, b.mean_coordination, 100.0 * b.deepest_overlap, b.iterations, b.seconds);
   if (config.sizes) {
     const config::SizeDistribution& d = *config.sizes;
     std::vector<double> drawn;
     for (const double r : scene.radius) drawn.push_back(2.0 * r);
     const auto q = [&](double f) { return 1e6 * config::volume_quantile(drawn, f); };
     if (d.is_table())
-      std::printf("sizes: a table of %zu sizes by volume, %.4g-%.4g um", d.sizes().size(), 1e6 * d.d_min(), 1e6 * d.d_max());
-    else
-      std::printf("sizes: log-normal by volume fitted to D10/D50/D90 = %.4g/%.4g/%.4g um (mu = ln %.4g um, sigma = %.4f), "
-                  "truncated to %.4g-%.4g um",
-                  1e6 * d.d10(), 1e6 * d.d50(), 1e6 * d.d90(), 1e6 * std::exp(d.mu()), d.sigma(), 1e6 * d.d_min(),
+      std::printf("sizes: a table of %zu sizes by volume, %.4g-%.4g um", d.sizes().size(), 1e6 * d.d_min(),
                   1e6 * d.d_max());
+    else
+      std::printf(
+          "sizes: log-normal by volume fitted to D10/D50/D90 = %.4g/%.4g/%.4g um (mu = ln %.4g um, sigma = %.4f), "
+          "truncated to %.4g-%.4g um",
+          1e6 * d.d10(), 1e6 * d.d50(), 1e6 * d.d90(), 1e6 * std::exp(d.mu()), d.sigma(), 1e6 * d.d_min(),
+          1e6 * d.d_max());
     std::printf("; d_p = %.4g um (its volume median); the scene's spheres: D10/D50/D90 = %.4g/%.4g/%.4g um by volume\n",
                 1e6 * config.diameter, q(0.1), q(0.5), q(0.9));
   }
@@ -51,8 +54,9 @@ Command add_pack(CLI::App& app, const Context& ctx) {
   CLI::App* cmd = app.add_subcommand("pack", "pack and carve a bed: scene config (TOML) -> scene file (HDF5)");
   cmd->add_option("--config", o->config, "scene config, e.g. data/scenes/default.toml")->required();
   cmd->add_option("--out", o->out, "scene file to write")->required();
-  cmd->add_option("--stl", o->stl, "a part (binary STL, mm) instead of the config's [cell]: its wall thickness the "
-                                   "config's, L its box's longest edge");
+  cmd->add_option("--stl", o->stl,
+                  "a part (binary STL, mm) instead of the config's [cell]: its wall thickness the "
+                  "config's, L its box's longest edge");
   o->settings.add(*cmd, [](const config::Key& k) { return k.path() == "bed.seed" || k.path() == "cell.cells"; });
   return {cmd, [o, prov = ctx.provenance] {
             config::SceneConfig c = config::read_scene_config(o->config, o->settings.settings());

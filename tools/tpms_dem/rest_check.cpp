@@ -2,8 +2,8 @@
 // would have ended each, what it would have held, and what the run still lost after that point.
 #include <cstdio>
 
-#include "common/error.hpp"
 #include "commands.hpp"
+#include "common/error.hpp"
 #include "evacuation/rest_watch.hpp"
 #include "evacuation/retention.hpp"
 
@@ -43,7 +43,8 @@ int rest_check(const std::vector<std::string>& dirs) {
 Command add_rest_check(CLI::App& app, const Context&) {
   auto dirs = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand(
-      "rest-check", "for runs made to the end: where the stop-at-rest rule would have ended them, and what they lost after");
+      "rest-check",
+      "for runs made to the end: where the stop-at-rest rule would have ended them, and what they lost after");
   cmd->add_option("run_dirs", *dirs, "run directories")->required();
   return {cmd, [dirs] { return rest_check(*dirs); }};
 }

@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <thread>
 
+#include "commands.hpp"
 #include "common/error.hpp"
 #include "common/number_list.hpp"
 #include "common/output_file.hpp"
-#include "commands.hpp"
 #include "config_options.hpp"
 #include "sweep/sweep.hpp"
 
@@ -27,51 +27,54 @@ Command add_sweep(CLI::App& app, const Context& ctx) {
   cmd->add_option("--kc", o->kcs, "comma-separated k_c list (kJ/m^3)")->capture_default_str();
   cmd->add_option("--out", o->out, "directory for the scenes and run directories")->required();
   cmd->add_option("--jobs", o->jobs, "runs at once (default: the core count)");
-  cmd->add_option("--sizes", o->sizes, "comma-separated cell edges in particle diameters, e.g. 20,30,50 (default: the "
-                                       "config's; steps and outputs scaled to the same t*)");
+  cmd->add_option("--sizes", o->sizes,
+                  "comma-separated cell edges in particle diameters, e.g. 20,30,50 (default: the "
+                  "config's; steps and outputs scaled to the same t*)");
   cmd->add_flag("--fit-shell", o->fit_shell,
                 "where a size's thickest allowed shell (L/6) is thinner than the config's, use it (default: refuse)");
   o->settings.add(*cmd, [](const config::Key& k) { return run_key_but_kc(k) || k.path() == "cell.cells"; });
-  return {cmd, [o, ctx] {
-            sweep::Request r;
-            r.base = config::read_scene_config(o->config, o->settings.settings());  // a bad setting fails here
-            if (r.base.shell.part)
-              throw Error("--config " + o->config + " is a part (cell.stl): sweep varies TPMS types and cell sizes "
-                          "(run pack and evacuate for a part)");
-            r.kcs = number_list(o->kcs, "--kc list", {.noun = "a cohesion energy density >= 0 (kJ/m^3)"});
-            std::sort(r.kcs.begin(), r.kcs.end());
-            if (std::adjacent_find(r.kcs.begin(), r.kcs.end()) != r.kcs.end())
-              throw Error("--kc list '" + o->kcs + "' gives a k_c twice");
-            for (const std::string& t : split_list(o->types)) {
-              const surface::TpmsType type = surface::parse_type(t);
-              if (std::find(r.types.begin(), r.types.end(), type) != r.types.end())
-                throw Error("--types list '" + o->types + "' gives " + std::string(surface::type_name(type)) + " twice");
-              r.types.push_back(type);
-            }
-            if (!o->sizes.empty())
-              r.sizes_dp = number_list(o->sizes, "--sizes list",
-                                       {.noun = "a cell edge in particle diameters (a number > 0)", .min_open = true,
-                                        .distinct = true});
-            r.fit_shell = o->fit_shell;
-            r.out = o->out;
-            const sweep::Plan plan = sweep::plan(r);
-            for (const std::string& note : plan.notes) std::printf("%s\n", note.c_str());
-            std::filesystem::create_directories(o->out);
-            check_writable(std::filesystem::path(o->out) / "sweep.csv");
-            for (const auto& [path, c] : plan.to_pack) packing::write_scene(path, pack_scene(c, ctx.provenance));
-            sweep::prepare(plan);
-            const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-            std::printf("sweep: %zu runs, %d at a time\n", plan.jobs.size(), jobs);
-            for (const sweep::Job& j : plan.jobs)
-              if (j.done) std::printf("reused %s (finished)\n", j.run.c_str());
-            const int failures = sweep::run(plan.jobs, jobs, ctx.self, [](const sweep::Job& j) {
-              std::printf("%s %s (k_c = %g)\n", j.resume ? "resumed" : "started", j.run.c_str(), j.kc);
-              std::fflush(stdout);
-            });
-            sweep::write_table(std::filesystem::path(o->out) / "sweep.csv", plan.jobs);
-            std::printf("wrote %s\n", (std::filesystem::path(o->out) / "sweep.csv").c_str());
-            return failures == 0 ? 0 : 1;
-          }};
+  return {
+      cmd, [o, ctx] {
+        sweep::Request r;
+        r.base = config::read_scene_config(o->config, o->settings.settings());  // a bad setting fails here
+        if (r.base.shell.part)
+          throw Error("--config " + o->config +
+                      " is a part (cell.stl): sweep varies TPMS types and cell sizes "
+                      "(run pack and evacuate for a part)");
+        r.kcs = number_list(o->kcs, "--kc list", {.noun = "a cohesion energy density >= 0 (kJ/m^3)"});
+        std::sort(r.kcs.begin(), r.kcs.end());
+        if (std::adjacent_find(r.kcs.begin(), r.kcs.end()) != r.kcs.end())
+          throw Error("--kc list '" + o->kcs + "' gives a k_c twice");
+        for (const std::string& t : split_list(o->types)) {
+          const surface::TpmsType type = surface::parse_type(t);
+          if (std::find(r.types.begin(), r.types.end(), type) != r.types.end())
+            throw Error("--types list '" + o->types + "' gives " + std::string(surface::type_name(type)) + " twice");
+          r.types.push_back(type);
+        }
+        if (!o->sizes.empty())
+          r.sizes_dp = number_list(
+              o->sizes, "--sizes list",
+              {.noun = "a cell edge in particle diameters (a number > 0)", .min_open = true, .distinct = true});
+        r.fit_shell = o->fit_shell;
+        r.out = o->out;
+        const sweep::Plan plan = sweep::plan(r);
+        for (const std::string& note : plan.notes) std::printf("%s\n", note.c_str());
+        std::filesystem::create_directories(o->out);
+        check_writable(std::filesystem::path(o->out) / "sweep.csv");
+        for (const auto& [path, c] : plan.to_pack) packing::write_scene(path, pack_scene(c, ctx.provenance));
+        sweep::prepare(plan);
+        const int jobs = o->jobs > 0 ? o->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        std::printf("sweep: %zu runs, %d at a time\n", plan.jobs.size(), jobs);
+        for (const sweep::Job& j : plan.jobs)
+          if (j.done) std::printf("reused %s (finished)\n", j.run.c_str());
+        const int failures = sweep::run(plan.jobs, jobs, ctx.self, [](const sweep::Job& j) {
+          std::printf("%s %s (k_c = %g)\n", j.resume ? "resumed" : "started", j.run.c_str(), j.kc);
+          std::fflush(stdout);
+        });
+        sweep::write_table(std::filesystem::path(o->out) / "sweep.csv", plan.jobs);
+        std::printf("wrote %s\n", (std::filesystem::path(o->out) / "sweep.csv").c_str());
+        return failures == 0 ? 0 : 1;
+      }};
 }
 
 }  // namespace tpms::cli
