@@ -7,25 +7,22 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/named_values.hpp"
 #include "common/number_text.hpp"
 
 namespace tpms::config {
 
-std::string wall_kind_name(WallKind kind) { return kind == WallKind::Sdf ? "sdf" : "particles"; }
+namespace {
+constexpr std::array<NamedValue<WallKind>, 2> kWallKinds = {
+    {{WallKind::Particles, "particles"}, {WallKind::Sdf, "sdf"}}};
+constexpr std::array<NamedValue<surface::Region>, 2> kSides = {
+    {{surface::Region::SideA, "A", "f < 0, below the band"}, {surface::Region::SideB, "B", "f > 0"}}};
+}  // namespace
 
-WallKind parse_wall_kind(const std::string& name) {
-  if (name == "particles") return WallKind::Particles;
-  if (name == "sdf") return WallKind::Sdf;
-  throw Error("unknown wall kind '" + name + "' (valid: particles, sdf)");
-}
-
-std::string side_name(surface::Region side) { return side == surface::Region::SideB ? "B" : "A"; }
-
-surface::Region parse_side(const std::string& name) {
-  if (name == "A") return surface::Region::SideA;
-  if (name == "B") return surface::Region::SideB;
-  throw Error("unknown side '" + name + "' (valid: A (f < 0, below the band), B (f > 0))");
-}
+std::string wall_kind_name(WallKind kind) { return name_of(kWallKinds, kind); }
+WallKind parse_wall_kind(const std::string& name) { return value_named(kWallKinds, name, "wall kind"); }
+std::string side_name(surface::Region side) { return name_of(kSides, side); }
+surface::Region parse_side(const std::string& name) { return value_named(kSides, name, "side"); }
 
 Vec3 parse_direction(const std::string& text, const std::string& what) {
   const auto bad = [&]() -> Error {

@@ -4,18 +4,18 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "common/named_values.hpp"
 
 namespace tpms::dem {
 
-std::string coulomb_cap_name(CoulombCap cap) { return cap == CoulombCap::Net ? "net" : "repulsive"; }
+namespace {
+constexpr std::array<NamedValue<CoulombCap>, 2> kCaps = {
+    {{CoulombCap::Repulsive, "repulsive", "mu times the Hertz force with damping"},
+     {CoulombCap::Net, "net", "mu times that force plus the SJKR cohesion"}}};
+}  // namespace
 
-CoulombCap parse_coulomb_cap(const std::string& name) {
-  if (name == "repulsive") return CoulombCap::Repulsive;
-  if (name == "net") return CoulombCap::Net;
-  throw Error("unknown Coulomb cap '" + name +
-              "' (valid: repulsive (mu times the Hertz force with damping), net (mu times that force "
-              "plus the SJKR cohesion))");
-}
+std::string coulomb_cap_name(CoulombCap cap) { return name_of(kCaps, cap); }
+CoulombCap parse_coulomb_cap(const std::string& name) { return value_named(kCaps, name, "Coulomb cap"); }
 
 Material paper_material(double cohesion_energy_density) {
   return Material{2.11e6, 0.3, 7980.0, 0.5, 0.0, 0.64, cohesion_energy_density};

@@ -91,29 +91,13 @@ std::string type_list(const std::vector<int>& types) {
 
 // The section names LAMMPS/LIGGGHTS know besides Atoms and Velocities.
 bool other_lammps_section(const std::string& name) {
-  static const std::set<std::string> names = {"Masses",
-                                              "Ellipsoids",
-                                              "Lines",
-                                              "Triangles",
-                                              "Bodies",
-                                              "Bonds",
-                                              "Angles",
-                                              "Dihedrals",
-                                              "Impropers",
-                                              "Pair Coeffs",
-                                              "PairIJ Coeffs",
-                                              "Bond Coeffs",
-                                              "Angle Coeffs",
-                                              "Dihedral Coeffs",
-                                              "Improper Coeffs",
-                                              "BondBond Coeffs",
-                                              "BondAngle Coeffs",
-                                              "MiddleBondTorsion Coeffs",
-                                              "EndBondTorsion Coeffs",
-                                              "AngleTorsion Coeffs",
-                                              "AngleAngleTorsion Coeffs",
-                                              "BondBond13 Coeffs",
-                                              "AngleAngle Coeffs"};
+  // clang-format off
+  static const std::set<std::string> names = {
+      "Masses", "Ellipsoids", "Lines", "Triangles", "Bodies", "Bonds", "Angles", "Dihedrals", "Impropers",
+      "Pair Coeffs", "PairIJ Coeffs", "Bond Coeffs", "Angle Coeffs", "Dihedral Coeffs", "Improper Coeffs",
+      "BondBond Coeffs", "BondAngle Coeffs", "MiddleBondTorsion Coeffs", "EndBondTorsion Coeffs",
+      "AngleTorsion Coeffs", "AngleAngleTorsion Coeffs", "BondBond13 Coeffs", "AngleAngle Coeffs"};
+  // clang-format on
   return names.count(name) > 0;
 }
 

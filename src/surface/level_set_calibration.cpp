@@ -5,18 +5,19 @@
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/named_values.hpp"
 #include "surface/shell_thickness.hpp"
 #include "surface/surface_samples.hpp"
 
 namespace tpms::surface {
 
-std::string_view calibration_name(Calibration c) { return c == Calibration::Paper ? "paper" : "mean-thickness"; }
+namespace {
+constexpr std::array<NamedValue<Calibration>, 2> kCalibrations = {
+    {{Calibration::Paper, "paper"}, {Calibration::MeanThickness, "mean-thickness"}}};
+}  // namespace
 
-Calibration parse_calibration(const std::string& name) {
-  if (name == "paper") return Calibration::Paper;
-  if (name == "mean-thickness") return Calibration::MeanThickness;
-  throw Error("unknown calibration '" + name + "' (valid: paper, mean-thickness)");
-}
+std::string_view calibration_name(Calibration c) { return name_of(kCalibrations, c); }
+Calibration parse_calibration(const std::string& name) { return value_named(kCalibrations, name, "calibration"); }
 
 std::optional<LevelSetLevels> paper_levels(TpmsType type, double cell_size, double thickness) {
   const double s = std::sin(std::numbers::pi * thickness / cell_size);                           // sin(nπd_p/(2a))

@@ -4,17 +4,18 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/named_values.hpp"
 #include "surface/level_set_distance.hpp"
 
 namespace tpms::surface {
 
-std::string_view shell_kind_name(ShellKind kind) { return kind == ShellKind::LevelSet ? "levelset" : "distance"; }
+namespace {
+constexpr std::array<NamedValue<ShellKind>, 2> kShellKinds = {
+    {{ShellKind::LevelSet, "levelset"}, {ShellKind::Distance, "distance"}}};
+}  // namespace
 
-ShellKind parse_shell_kind(const std::string& name) {
-  if (name == "levelset") return ShellKind::LevelSet;
-  if (name == "distance") return ShellKind::Distance;
-  throw Error("unknown shell kind '" + name + "' (valid: levelset, distance)");
-}
+std::string_view shell_kind_name(ShellKind kind) { return name_of(kShellKinds, kind); }
+ShellKind parse_shell_kind(const std::string& name) { return value_named(kShellKinds, name, "shell kind"); }
 
 Shell Shell::level_set(const Tpms& tpms, double c2, double c3, double nominal_thickness) {
   if (!(c2 * c3 < 0.0) || !std::isfinite(c2) || !std::isfinite(c3)) {

@@ -20,68 +20,41 @@ std::vector<RetentionRow> rows(const std::vector<std::pair<std::int64_t, double>
   return out;
 }
 
+// The tables of rows read best as written.
+// clang-format off
 TEST(RestWatch, AtRestAfterHalfAUnitOfQuiet) {
   // Peak 1 at t* 0.1, quiet (no loss, energy 1e-5) from t* 0.3: at rest at t* 0.8.
-  const auto r = rows({{100, 0},
-                       {90, 1},
-                       {80, 0.5},
-                       {80, 1e-5},
-                       {80, 1e-5},
-                       {80, 1e-5},
-                       {80, 1e-5},
-                       {80, 1e-5},
-                       {80, 1e-5},
-                       {80, 1e-5}});
+  const auto r = rows({{100, 0}, {90, 1}, {80, 0.5}, {80, 1e-5}, {80, 1e-5}, {80, 1e-5}, {80, 1e-5}, {80, 1e-5},
+                       {80, 1e-5}, {80, 1e-5}});
   EXPECT_EQ(first_rest_row(r, RestWatch(0.0)), 7u);
 }
 
 TEST(RestWatch, ALossOrAStirStartsTheStretchAgain) {
   // A sphere leaves at t* 0.5, and at t* 0.9 the energy rises to 1e-3 of the peak.
-  const auto lost = rows({{100, 0},
-                          {90, 1},
-                          {90, 1e-6},
-                          {90, 1e-6},
-                          {90, 1e-6},
-                          {89, 1e-6},
-                          {89, 1e-6},
-                          {89, 1e-6},
-                          {89, 1e-6},
-                          {89, 1e-6},
-                          {89, 1e-6},
-                          {89, 1e-6}});
+  const auto lost = rows({{100, 0}, {90, 1}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {89, 1e-6}, {89, 1e-6}, {89, 1e-6},
+                          {89, 1e-6}, {89, 1e-6}, {89, 1e-6}, {89, 1e-6}});
   EXPECT_EQ(first_rest_row(lost, RestWatch(0.0)), 10u);
-  const auto stirred = rows({{100, 0},
-                             {90, 1},
-                             {90, 1e-6},
-                             {90, 1e-6},
-                             {90, 1e-6},
-                             {90, 1e-6},
-                             {90, 1e-3},
-                             {90, 1e-6},
-                             {90, 1e-6},
-                             {90, 1e-6},
-                             {90, 1e-6},
-                             {90, 1e-6},
-                             {90, 1e-6}});
+  const auto stirred = rows({{100, 0}, {90, 1}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {90, 1e-3},
+                             {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}, {90, 1e-6}});
   EXPECT_EQ(first_rest_row(stirred, RestWatch(0.0)), 11u);
 }
 
 TEST(RestWatch, NeverAtRestWhileDrainingOrWithoutMotion) {
-  EXPECT_EQ(
-      first_rest_row(rows({{100, 0}, {90, 1}, {80, 1e-6}, {70, 1e-6}, {60, 1e-6}, {50, 1e-6}, {40, 1e-6}, {30, 1e-6}}),
-                     RestWatch(1.0)),
-      8u);
+  EXPECT_EQ(first_rest_row(rows({{100, 0}, {90, 1}, {80, 1e-6}, {70, 1e-6}, {60, 1e-6}, {50, 1e-6}, {40, 1e-6},
+                                 {30, 1e-6}}),
+                           RestWatch(1.0)),
+            8u);
   // Compared with the peak alone, a scene in which nothing ever moves is not called at rest.
-  EXPECT_EQ(
-      first_rest_row(rows({{100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}}), RestWatch(0.0)), 7u);
+  EXPECT_EQ(first_rest_row(rows({{100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}}), RestWatch(0.0)), 7u);
 }
 
 TEST(RestWatch, ABedThatJammedAtOnceIsStillWithoutMuchOfAPeak) {
   // The energy falls to 1e-2 of its peak and stays there: never 1e-4 of it, but from t* 0.3
   // (the last loss at 0.2) below 0.02 per sphere, so at rest at t* 0.7 when that is the bound.
-  const auto r = rows({{100, 0}, {99, 100}, {98, 60}, {98, 1}, {98, 1}, {98, 1}, {98, 1}, {98, 1}, {98, 1}, {98, 1}});
+  const auto r = rows({{100, 0}, {99, 100}, {98, 60}, {98, 1}, {98, 1}, {98, 1}, {98, 1}, {98, 1}, {98, 1},
+                       {98, 1}});
   EXPECT_EQ(first_rest_row(r, RestWatch(0.0)), r.size());
-  EXPECT_EQ(first_rest_row(r, RestWatch(0.02)), 7u);        // 0.02 * 98 = 1.96 > 1
+  EXPECT_EQ(first_rest_row(r, RestWatch(0.02)), 7u);  // 0.02 * 98 = 1.96 > 1
   EXPECT_EQ(first_rest_row(r, RestWatch(0.01)), r.size());  // 0.98 < 1: still moving
 }
 
@@ -102,8 +75,8 @@ TEST(RestWatch, TheStillEnergyIsThatOfASphereAtAHundredthOfSqrtGd) {
 TEST(RestWatch, WhileThePartVibratesThePowderCountsAsMoving) {
   // Jammed and still from the start: at rest at t* 0.5 alone, at t* 0.5 after the end of a
   // vibration that ran to t* 0.3, and the watch of a config takes its vibration's end.
-  const auto r = rows(
-      {{100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}});
+  const auto r = rows({{100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0}, {100, 0},
+                       {100, 0}, {100, 0}});
   EXPECT_EQ(first_rest_row(r, RestWatch(1.0)), 5u);
   EXPECT_EQ(first_rest_row(r, RestWatch(1.0, 0.3)), 8u);
   config::SceneConfig c;
@@ -130,6 +103,8 @@ TEST(RestWatch, ARotatingPartIsNotAtRestBeforeItsLastTiltNorEverWhileItSpins) {
   c.protocol.rotation_rate = 10.0;
   EXPECT_EQ(first_rest_row(many, rest_watch_for(c)), many.size());
 }
+
+// clang-format on
 
 }  // namespace
 }  // namespace tpms::evacuation

@@ -4,6 +4,7 @@
 include(GoogleTest)
 add_executable(test_liggghts test_data_file.cpp test_import_export.cpp test_vs_liggghts.cpp)
 target_link_libraries(test_liggghts PRIVATE tpms_liggghts dem_test_support GTest::gtest_main)
+target_include_directories(test_liggghts PRIVATE ${PROJECT_SOURCE_DIR}/tests/packing)
 target_compile_definitions(test_liggghts PRIVATE TPMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_liggghts DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

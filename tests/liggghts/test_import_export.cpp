@@ -11,6 +11,7 @@
 #include "common/error.hpp"
 #include "liggghts/export.hpp"
 #include "liggghts/import.hpp"
+#include "scene_expect.hpp"
 
 namespace tpms::liggghts {
 namespace {
@@ -62,17 +63,8 @@ TEST(LiggghtsImport, ExportThenImportGivesTheSameScene) {
   EXPECT_EQ(back.data.atom_types, 2);
   for (std::size_t i = 0; i < back.data.type.size(); ++i)
     ASSERT_EQ(back.data.type[i], back.data.particles[i].frozen ? 1 : 2) << i;
-  EXPECT_EQ(s.id, scene.id);
-  EXPECT_EQ(s.x, scene.x);  // %.17g reads back to the same double
-  EXPECT_EQ(s.radius, scene.radius);
-  EXPECT_EQ(s.role, scene.role);
-  EXPECT_EQ(s.v, scene.v);
-  EXPECT_EQ(s.omega, scene.omega);
-  EXPECT_EQ(s.counts.trapped, scene.counts.trapped);
+  packing::test::expect_same_scene(s, scene);
   EXPECT_EQ(s.counts.wall, scene.counts.wall);
-  EXPECT_EQ(to_toml(s.config), to_toml(scene.config));
-  EXPECT_EQ(s.c2, scene.c2);
-  EXPECT_EQ(s.c3, scene.c3);
   EXPECT_EQ(back.frozen_with_velocity, 0u);
   // The bed the packer made: no overlap deeper than its target, as pack reports.
   EXPECT_LE(s.bed.deepest_overlap, config.max_overlap);

@@ -12,6 +12,7 @@
 
 #include "common/error.hpp"
 #include "packing/scene.hpp"
+#include "scene_expect.hpp"
 
 namespace tpms::packing {
 using namespace config;
@@ -177,13 +178,7 @@ TEST(Scene, WrittenAndReadBackExactly) {
   const fs::path path = scratch("s.h5");
   write_scene(path, s);
   const Scene r = read_scene(path);
-  EXPECT_EQ(to_toml(r.config), to_toml(s.config));
-  EXPECT_EQ(r.id, s.id);
-  EXPECT_EQ(r.x, s.x);
-  EXPECT_EQ(r.radius, s.radius);
-  EXPECT_EQ(r.role, s.role);
-  EXPECT_EQ(r.c2, s.c2);
-  EXPECT_EQ(r.counts.trapped, s.counts.trapped);
+  test::expect_same_scene(r, s);
   EXPECT_EQ(r.counts.wall_dropped, s.counts.wall_dropped);
   EXPECT_EQ(r.bed.packing_fraction, s.bed.packing_fraction);
   EXPECT_EQ(r.provenance, "test");
