@@ -52,7 +52,8 @@ std::optional<T> TomlTable::typed(const std::string& k, bool required, bool (tom
                                   const char* must_be) {
   const toml::node* n = find(k, required);
   if (!n) return std::nullopt;
-  if ((n->*is)()) return *n->value<T>();
+  // value<T>() is empty for an integer a double cannot hold exactly (beyond 2^53).
+  if (const auto v = n->value<T>(); v && (n->*is)()) return *v;
   fail(k, what(k) + " must be " + must_be);
 }
 
@@ -77,7 +78,7 @@ std::optional<double> TomlTable::length(const std::string& k, bool required) {
   if (!n) return std::nullopt;
   try {
     if (n->is_string()) return parse_length(*n->value<std::string>(), what(k));
-    if (n->is_floating_point() || n->is_integer()) return *n->value<double>() * 1e-3;
+    if (const auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer())) return *v * 1e-3;
   } catch (const Error& e) {
     fail(k, e.what());
   }
@@ -126,8 +127,8 @@ std::vector<double> TomlTable::array(const std::string& k, bool lengths) {
   for (const toml::node& item : *a) {
     if (lengths && item.is_string()) {
       values.push_back(convert(k, [&] { return parse_length(*item.value<std::string>(), key(k)); }));
-    } else if (item.is_floating_point() || item.is_integer()) {
-      values.push_back(*item.value<double>() * (lengths ? 1e-3 : 1.0));
+    } else if (const auto v = item.value<double>(); v && (item.is_floating_point() || item.is_integer())) {
+      values.push_back(*v * (lengths ? 1e-3 : 1.0));
     } else {
       fail(k, what(k) + " must be " + what_it_is);
     }

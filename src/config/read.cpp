@@ -230,7 +230,11 @@ SceneConfig read_config(toml::table root, const std::string& source, const std::
   try {
     validate(c);
   } catch (const Error& e) {
-    throw Error(source + ": " + e.what());
+    // What no single key checks: named with the file and the settings laid over it.
+    std::string with;
+    for (const Setting& t : settings)
+      with += (with.empty() ? " with " : ", ") + t.option + (t.option.rfind("--set ", 0) == 0 ? "=" : " ") + t.value;
+    throw Error(source + with + ": " + e.what());
   }
   return c;
 }
@@ -266,6 +270,17 @@ SceneConfig read_scene_config(const std::filesystem::path& path, const Settings&
 SceneConfig with_settings(const SceneConfig& c, const Settings& settings, const std::string& source) {
   if (settings.empty()) return c;
   return read_config(parse_toml(to_toml(c), source), source, {}, settings, c.shell.part);
+}
+
+void check_run_settings(const Settings& settings) {
+  for (const Setting& s : settings)
+    if (s.key.rfind("cell.", 0) == 0 || s.key.rfind("bed.", 0) == 0)
+      throw Error(s.option + ": the scene's [cell] and [bed] are fixed (pack another scene to change them)");
+}
+
+SceneConfig with_run_settings(const SceneConfig& scene, const Settings& settings, const std::string& source) {
+  check_run_settings(settings);
+  return with_settings(scene, settings, source);
 }
 
 }  // namespace tpms::config

@@ -127,6 +127,11 @@ SceneConfig parse_scene_config(const std::string& text, const std::string& sourc
 SceneConfig read_scene_config(const std::filesystem::path& path, const Settings& settings = {});
 // c with the settings applied, read and checked as a file would be (c's part is kept).
 SceneConfig with_settings(const SceneConfig& c, const Settings& settings, const std::string& source);
+// A packed scene's config with settings of its [material], [run] and [protocol]: its [cell]
+// and [bed] are the bed's, and a setting of them is an Error naming the setting.
+SceneConfig with_run_settings(const SceneConfig& scene, const Settings& settings, const std::string& source);
+// Throws Error unless every setting is of [material], [run] or [protocol].
+void check_run_settings(const Settings& settings);
 // The config with every value resolved, as TOML that parse_scene_config reads back exactly.
 std::string to_toml(const SceneConfig& config);
 // The vibration c's protocol asks for over c's run (inactive when it does not vibrate).

@@ -128,6 +128,20 @@ TEST(Settings, ErrorsNameTheKeyOrTheOptionThatSetIt) {
   EXPECT_EQ(error_of([] { parse_scene_config("[cell]\n", "f.toml"); }), "f.toml: missing key cell.type");
 }
 
+TEST(Settings, TheLaterSettingOfAKeyWinsAndAScenesBedIsFixed) {
+  const SceneConfig base = read_scene_config(kScenes / "default.toml");
+  EXPECT_EQ(with_settings(base, {parse_set("run.steps=10"), {"run.steps", "20", "--steps"}}, "s").run.steps, 20);
+  EXPECT_EQ(error_of([&] { with_run_settings(base, {parse_set("bed.seed=2")}, "s"); }),
+            "--set bed.seed: the scene's [cell] and [bed] are fixed (pack another scene to change them)");
+  EXPECT_EQ(with_run_settings(base, {parse_set("run.steps=30")}, "s").run.steps, 30);
+  // An integer no double holds exactly is not taken for a number.
+  EXPECT_EQ(error_of([&] { with_settings(base, {parse_set("material.friction=9007199254740993")}, "s"); }),
+            "--set material.friction must be a number");
+  // What no single key checks names the file and the settings.
+  EXPECT_EQ(error_of([&] { with_settings(base, {parse_set("run.skin=1m")}, "s.h5"); }),
+            "s.h5 with --set run.skin=1m: run.skin = 1 m is not allowed (allowed: 0 < skin <= d_p)");
+}
+
 TEST(Settings, AnAmplitudeReplacesAPeakAccelerationAndTheOtherWayRound) {
   const SceneConfig base = read_scene_config(kScenes / "default.toml");
   const SceneConfig shaken = with_settings(

@@ -30,7 +30,7 @@ int calibrate(const std::string& config_path, const config::Settings& settings, 
   if (kc_values.empty() || std::adjacent_find(kc_values.begin(), kc_values.end()) != kc_values.end())
     throw Error("--kc list '" + kcs + "' must name each k_c once");
   std::vector<std::uint64_t> seed_values;
-  for (const double v : number_list(seeds, "--seeds list", {.noun = "a seed (an integer >= 0)", .integer = true}))
+  for (const std::int64_t v : integer_list(seeds, "--seeds list", {.noun = "a seed (an integer >= 0)"}))
     seed_values.push_back(static_cast<std::uint64_t>(v));
   if (angle && !(*angle > 0.0 && *angle < 90.0))
     throw Error("--angle " + exact(*angle) + " deg is not allowed (allowed: 0 < angle < 90)");

@@ -4,15 +4,15 @@
 
 namespace tpms::cli {
 
+// Each option's callback runs as the option is parsed, so the settings keep the order they were
+// typed in (a later setting of a key wins, as in a file read top to bottom).
 void ConfigOptions::add(CLI::App& app, const std::function<bool(const config::Key&)>& wanted) {
   auto settings = settings_;
-  app.add_option_function<std::vector<std::string>>(
-         "--set",
-         [settings](const std::vector<std::string>& items) {
-           for (const std::string& item : items) settings->push_back(config::parse_set(item));
-         },
+  app.add_option_function<std::string>(
+         "--set", [settings](const std::string& item) { settings->push_back(config::parse_set(item)); },
          "set a config key, table.key=value (repeatable), e.g. --set run.steps=1000 --set cell.type=gyroid")
-      ->take_all();
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->trigger_on_parse();
   for (const config::Key& k : config::keys()) {
     if (!*k.option || !wanted(k)) continue;
     const std::string option = std::string("--") + k.option, key = k.path();
@@ -20,16 +20,18 @@ void ConfigOptions::add(CLI::App& app, const std::function<bool(const config::Ke
       settings->push_back({key, value, option});
     };
     // Numbers and true/false are read by CLI11, so its own message names a malformed one.
+    CLI::Option* o = nullptr;
     if (k.kind == config::Kind::Number)
-      app.add_option_function<double>(
+      o = app.add_option_function<double>(
           option, [add_setting](double v) { add_setting(exact(v)); }, k.help);
     else if (k.kind == config::Kind::Integer)
-      app.add_option_function<long long>(
+      o = app.add_option_function<long long>(
           option, [add_setting](long long v) { add_setting(std::to_string(v)); }, k.help);
     else if (k.kind == config::Kind::Bool)
-      app.add_option_function<bool>(
+      o = app.add_option_function<bool>(
           option, [add_setting](bool v) { add_setting(v ? "true" : "false"); }, k.help);
-    else app.add_option_function<std::string>(option, add_setting, k.help);
+    else o = app.add_option_function<std::string>(option, add_setting, k.help);
+    o->trigger_on_parse();
   }
 }
 

@@ -1,10 +1,12 @@
 // tpms_dem evacuate: a scene's evacuation into a run directory, or a stopped run resumed.
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 
 #include "commands.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
+#include "config/keys.hpp"
 #include "config_options.hpp"
 #include "dem/time_step_guard.hpp"
 #include "evacuation/evacuation_run.hpp"
@@ -24,10 +26,8 @@ int report(const evacuation::RunResult& r) {
 // other physics or settings.
 config::SceneConfig run_config(const config::SceneConfig& scene, const std::string& scene_path, const std::string& path,
                                const config::Settings& settings) {
-  for (const config::Setting& s : settings)
-    if (s.key.rfind("cell.", 0) == 0 || s.key.rfind("bed.", 0) == 0)
-      throw Error(s.option + ": the scene's [cell] and [bed] are fixed (pack another scene to change them)");
-  if (path.empty()) return config::with_settings(scene, settings, scene_path);
+  if (path.empty()) return config::with_run_settings(scene, settings, scene_path);
+  config::check_run_settings(settings);
   const config::SceneConfig c = config::read_scene_config(path, settings);
   if (!config::same_bed(c, scene))
     throw Error("--config " + path +
@@ -77,11 +77,16 @@ Command add_evacuate(CLI::App& app, const Context&) {
                     "--resume continues the run with its own settings: only --steps (a later end) and "
                     "--threads may be given with it");
               std::optional<std::int64_t> steps;
+              // The later end, checked by the key's own range.
+              const config::Key& key = *config::find_key("run.steps");
               for (const config::Setting& s : settings) {
-                char* end = nullptr;
-                steps = std::strtoll(s.value.c_str(), &end, 10);
-                if (end == s.value.c_str() || *end != '\0' || *steps < 1)
-                  throw Error(s.option + " " + s.value + " is not allowed (allowed: an integer >= 1)");
+                std::int64_t v = 0;
+                const auto [end, ec] = std::from_chars(s.value.data(), s.value.data() + s.value.size(), v);
+                if (ec != std::errc() || end != s.value.data() + s.value.size() ||
+                    !key.range.contains(static_cast<double>(v)))
+                  throw Error(s.option + (s.option.rfind("--set ", 0) == 0 ? "=" : " ") + s.value +
+                              " is not allowed (allowed: an integer " + key.range.text() + ")");
+                steps = v;
               }
               return report(evacuation::resume_evacuation(o->resume, o->threads, steps));
             }

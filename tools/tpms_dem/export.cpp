@@ -22,7 +22,8 @@ Command add_export(CLI::App& app, const Context&) {
   o->settings.add(*cmd, run_key);
   return {cmd, [o] {
             const packing::Scene scene = packing::read_scene(o->scene);
-            const config::SceneConfig config = config::with_settings(scene.config, o->settings.settings(), o->scene);
+            const config::SceneConfig config =
+                config::with_run_settings(scene.config, o->settings.settings(), o->scene);
             liggghts::check_exportable(config);
             std::error_code ec;
             std::filesystem::create_directories(o->out, ec);

@@ -6,7 +6,6 @@
 #include "commands.hpp"
 #include "common/error.hpp"
 #include "common/number_list.hpp"
-#include "common/number_text.hpp"
 #include "common/output_file.hpp"
 #include "liggghts/import.hpp"
 #include "liggghts/run_import.hpp"
@@ -17,11 +16,9 @@ namespace {
 // A list of atom types "1,2" (an integer from 1 to 1 000 000 each); may be empty.
 std::vector<int> atom_types(const std::string& list, const std::string& option) {
   std::vector<int> types;
-  for (const double t : number_list(
-           list, option, {.noun = "an atom type (an integer >= 1)", .min = 1.0, .integer = true, .non_empty = false})) {
-    if (t > 1000000) throw Error(option + ": '" + exact(t) + "' is not an atom type (an integer >= 1)");
+  for (const std::int64_t t : integer_list(
+           list, option, {.noun = "an atom type (an integer >= 1)", .min = 1.0, .max = 1000000.0, .non_empty = false}))
     types.push_back(static_cast<int>(t));
-  }
   return types;
 }
 
