@@ -99,6 +99,16 @@ mkdir full && touch full/x
 expect_error "is not empty" evacuate --scene scene.h5 --out full
 expect_error "no checkpoint.bin" evacuate --resume full
 expect_error "--kc list" contact-curve --kc 10,abc
+# --set: any key, checked as in a file; a scene's [cell] and [bed] are fixed once packed.
+expect_error "--set run.stepz: unknown key (allowed: cell.stl" evacuate --scene scene.h5 --out run --set run.stepz=5
+expect_error "--set 'steps' is not a setting" evacuate --scene scene.h5 --out run --set steps
+expect_error "--set run.steps=0 is not allowed (allowed: >= 1)" evacuate --scene scene.h5 --out run --set run.steps=0
+expect_error "--set run.steps must be an integer" evacuate --scene scene.h5 --out run --set run.steps=many
+expect_error "--set run.reorder_every=-1 is not allowed" evacuate --scene scene.h5 --out run --set run.reorder_every=-1
+expect_error "--set bed.seed: the scene's [cell] and [bed] are fixed" evacuate --scene scene.h5 --out run --set bed.seed=2
+expect_error "--set cell.thickness: the scene's [cell] and [bed] are fixed" export --liggghts --scene scene.h5 --out lig --set cell.thickness=80um
+expect_error "--set cell.type: unknown TPMS type 'octet'" pack --config "$good" --set cell.type=octet --out s.h5
+expect_error "with --set run.skin=1m: run.skin = 1 m is not allowed" pack --config "$good" --set run.skin=1m --out s.h5
 expect_error "octet" sweep --config "$good" --types p,octet --kc 0 --out sweep
 expect_error "--voxel 0.75 is not allowed (allowed: 0 < voxel <= 0.5 d_p)" openings --scene scene.h5 --voxel 0.75 --out widths.csv
 expect_error "--widths list: 'wide' is not a width in particle diameters" openings --scene scene.h5 --widths 1,wide --out widths.csv
