@@ -45,16 +45,22 @@ def parse_header_comment(line, path, keys):
     return out
 
 
-def read_csv_table(path, columns, skip_lines=0):
-    """Reads a numeric CSV whose header (after skip_lines lines) names `columns` (first
-    column may be text when columns[0] starts with '@'). Returns (header_lines, rows)."""
+def read_text(path, kind):
+    """The text of a UTF-8 file; RunError naming the path if it cannot be read or is not
+    `kind` (for the message: "a text CSV")."""
     try:
         with open(path, "r", encoding="utf-8") as f:
-            lines = f.read().splitlines()
+            return f.read()
     except OSError as e:
         raise RunError(f"cannot read '{path}': {e.strerror}") from None
     except UnicodeDecodeError:
-        raise RunError(f"'{path}' is not a text CSV") from None
+        raise RunError(f"'{path}' is not {kind}") from None
+
+
+def read_csv_table(path, columns, skip_lines=0):
+    """Reads a numeric CSV whose header (after skip_lines lines) names `columns` (first
+    column may be text when columns[0] starts with '@'). Returns (header_lines, rows)."""
+    lines = read_text(path, "a text CSV").splitlines()
     if len(lines) < skip_lines + 1:
         raise RunError(f"'{path}' is empty or truncated")
     head = lines[:skip_lines]
@@ -110,13 +116,7 @@ def read_toml(path):
 
 def read_number_file(path):
     """A file holding one number (a study's RUN.seconds, LIGGGHTS' wall_seconds: the last word)."""
-    try:
-        with open(path, "r", encoding="utf-8") as f:
-            words = f.read().split()
-    except OSError as e:
-        raise RunError(f"cannot read '{path}': {e.strerror}") from None
-    except UnicodeDecodeError:
-        raise RunError(f"'{path}' is not a text file") from None
+    words = read_text(path, "a text file").split()
     try:
         return float(words[-1])
     except (IndexError, ValueError):
