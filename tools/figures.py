@@ -8,10 +8,14 @@
   figures.py cells RUN_DIR --out PNG                    retention per cell of an array
   figures.py chart RUN_DIR... --out PNG [--paper]       design chart: one panel per type
   figures.py all RUN_DIR... --out-dir DIR
+  figures.py drain-map MAP_DIR --out PNG [--slices N]   where the powder stays (+ N z slices)
+  figures.py drain-map-orientations MAP_DIR --out PNG   retention against the build direction
 
 A run directory is what `tpms_dem evacuate` writes (retention.csv, config.toml,
 summary.json once finished, paper_times/slice_<k>.csv and histogram_<k>.csv,
-retention_cells.csv).
+retention_cells.csv). A map directory is what `tpms_dem drain-map` writes (summary.json,
+drain_map.vti, and orientations.csv when several build directions were ranked); --slices N
+writes N horizontal slices more, beside --out as <stem>_slice_<k>.png (k = 1..N, lowest first).
 Every input is read and checked before any figure is drawn; a bad one gives a one-line
 error naming the path and exit status 1, and no PNG (each PNG is written under a temporary
 name in its directory and renamed into place).
@@ -31,6 +35,8 @@ from tpms_runs import (PAPER_TIMES, T_LABEL, TYPE_NAMES, Histograms, PaperTime, 
 from tpms_runs import run_command  # noqa: E402
 from figures_parts.cells import fig_cells  # noqa: E402
 from figures_parts.common import PROG, FigError, save, warn  # noqa: E402
+from figures_parts.drain_map import DrainMap, fig_drain_map, fig_drain_slice, slice_layers  # noqa: E402
+from figures_parts.drain_orientations import fig_orientations, read_orientations  # noqa: E402
 from figures_parts.final import fig_chart, fig_final  # noqa: E402
 from figures_parts.paper_times import fig_histograms, fig_slices, wall_slice  # noqa: E402,F401
 from figures_parts.repose import fig_repose, read_heaps  # noqa: E402
@@ -90,6 +96,20 @@ def cmd_repose(a):
     if len(labels) != len(tables):
         raise FigError(f"--labels gives {len(labels)} labels for {len(tables)} CSV files")
     print(save(fig_repose(tables, labels, a.angle, a.title), a.out))
+
+
+def cmd_drain_map(a):
+    dm = DrainMap(a.map_dir)
+    layers = slice_layers(dm, a.slices)  # checked before anything is drawn
+    print(save(fig_drain_map(dm), a.out))
+    stem = os.path.splitext(a.out)[0]
+    for n, k in enumerate(layers, start=1):
+        print(save(fig_drain_slice(dm, k, n, len(layers)), f"{stem}_slice_{n}.png"))
+
+
+def cmd_drain_map_orientations(a):
+    summary, rows = read_orientations(a.map_dir)
+    print(save(fig_orientations(summary, rows), a.out))
 
 
 def cmd_all(a):
@@ -170,6 +190,19 @@ def main(argv=None):
     s.add_argument("--angle", type=float, help="a measured angle to mark (deg)")
     s.add_argument("--title")
     s.set_defaults(func=cmd_repose)
+
+    s = sub.add_parser("drain-map", help="a 'tpms_dem drain-map' directory: where the powder stays, "
+                       "three slices by class and the retained voxels in 3D")
+    s.add_argument("map_dir", metavar="MAP_DIR")
+    s.add_argument("--out", required=True, metavar="PNG")
+    s.add_argument("--slices", type=int, default=0, metavar="N",
+                   help="also N horizontal (z) slices, beside --out as <stem>_slice_<k>.png (default 0)")
+    s.set_defaults(func=cmd_drain_map)
+    s = sub.add_parser("drain-map-orientations", help="a 'tpms_dem drain-map --orientations' directory: "
+                       "retention against the build direction on an equal-area map")
+    s.add_argument("map_dir", metavar="MAP_DIR")
+    s.add_argument("--out", required=True, metavar="PNG")
+    s.set_defaults(func=cmd_drain_map_orientations)
 
     s = sub.add_parser("all", help="retention, histograms, slices, cells (and final for several runs)")
     s.add_argument("run_dirs", nargs="+", metavar="RUN_DIR")

@@ -8,6 +8,10 @@ and the skip/resume rule they share (tpms_runs.run_state, the rule of `tpms_dem 
   study.py powder-table OUT         powder_study.sh: a markdown table, OUT/powder.csv
   study.py protocol-table OUT       protocol_study.sh: OUT/protocols.csv, its rows on stdout
   study.py protocol-figures OUT     protocol_study.sh: orientation, rotation, vibration maps
+  study.py orifice-table OUT [--figure PNG]   orifice_study.sh: OUT/orifice.csv, OUT/critical_width.csv
+  study.py drain-map-table OUT --chart DESIGN_CHART.md [--figure PNG]   drain_map_study.sh:
+                                    the map beside the chart's DEM, OUT/drain_map_vs_dem.csv
+  study.py drain-map-parts-table OUT   drain_map_parts_study.sh: OUT/drain_map_parts.csv
   study.py sdf-vs-mesh-table OUT    sdf_vs_mesh_study.sh: a markdown table, OUT/sdf_vs_mesh.csv
   study.py vs-liggghts-table WORK [MAX_PP]   vs_liggghts_evacuation.sh: the curves side by
                                     side; exit status 1 when particles and LIGGGHTS differ by
@@ -18,6 +22,7 @@ A bad or missing input gives a one-line error naming the path and exit status 1.
 
 import argparse
 import csv
+import json
 import os
 import sys
 
@@ -149,6 +154,234 @@ def cmd_powder_table(a):
         print(f"| {row[0]} | {row[1]} | {row[2]} | {row[3]} | {row[4]} | {row[5]:.2f} | {row[6]:.2f} | {row[7]:.3f} "
               f"| {row[8]:.2f} | {row[9]:.0f} |")
     write_csv(os.path.join(a.out, "powder.csv"), POWDER_HEADER, rows)
+
+
+# ----------------------------------------------------------------------------- orifice_study.sh
+
+ORIFICE_HEADER = ["D_over_dp", "kc", "seed", "trapped", "final_percent", "end_t_norm", "at_rest", "flows"]
+CRITICAL_HEADER = ["kc", "w_c_over_dp", "largest_all_clog_over_dp", "smallest_all_flow_over_dp", "seeds"]
+
+
+def orifice_rows(out):
+    """One row per finished run OUT/D<D>_kc<K>_s<SEED>: a hopper flows when it discharged more
+    than half its powder."""
+    rows = []
+    for run in need(find_runs(out, "D*_kc*_s*", finished=True), "D*_kc*_s*/summary.json", out):
+        d, rest = run.name[1:].split("_kc")
+        kc, seed = rest.split("_s")
+        s = run.summary
+        final = float(s["final_retention_percent"])
+        rows.append([float(d), float(kc), int(seed), s["trapped_initial"], final, s["t_norm_end"],
+                     bool(s["stopped_at_rest"]), final < 50.0])
+    rows.sort(key=lambda r: (r[1], r[0], r[2]))
+    return rows
+
+
+def critical_widths(rows):
+    """Per k_c: the orifice (d_p) at which half the seeds flow, interpolated linearly in the share
+    that flows between the tested orifices on either side (the first crossing from below); inf
+    where no orifice tested lets half of them flow, 0 where the smallest one already does."""
+    out = []
+    for kc in sorted({r[1] for r in rows}):
+        by_d = {}
+        for r in rows:
+            if r[1] == kc:
+                by_d.setdefault(r[0], []).append(r[7])
+        ds = sorted(by_d)
+        share = [sum(by_d[d]) / len(by_d[d]) for d in ds]
+        w = float("inf")
+        for i, (d, f) in enumerate(zip(ds, share)):
+            if f >= 0.5:
+                w = d if i == 0 else ds[i - 1] + (0.5 - share[i - 1]) / (f - share[i - 1]) * (d - ds[i - 1])
+                break
+        all_clog = max([d for d, f in zip(ds, share) if f == 0.0], default=0.0)
+        all_flow = min([d for d, f in zip(ds, share) if f == 1.0], default=float("inf"))
+        out.append([kc, w, all_clog, all_flow, max(len(v) for v in by_d.values())])
+    return out
+
+
+def cmd_orifice_table(a):
+    rows = orifice_rows(a.out)
+    print("| D (d_p) | k_c | seed | trapped | final % | ended at t* | flows |")
+    print("|---|---|---|---|---|---|---|")
+    for r in rows:
+        rest = " (at rest)" if r[6] else ""
+        print(f"| {r[0]:g} | {r[1]:g} | {r[2]} | {r[3]} | {r[4]:.2f} | {r[5]:.2f}{rest} | {'yes' if r[7] else 'no'} |")
+    write_csv(os.path.join(a.out, "orifice.csv"), ORIFICE_HEADER, rows)
+    crit = critical_widths(rows)
+    print()
+    print("| k_c | w_c (d_p) | all clog up to (d_p) | all flow from (d_p) | seeds |")
+    print("|---|---|---|---|---|")
+    for c in crit:
+        print(f"| {c[0]:g} | {c[1]:.2f} | {c[2]:g} | {c[3]:g} | {c[4]} |")
+    write_csv(os.path.join(a.out, "critical_width.csv"), CRITICAL_HEADER, crit)
+    if a.figure:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.2))
+        for kc in sorted({r[1] for r in rows}):
+            ds = sorted({r[0] for r in rows if r[1] == kc})
+            share = [sum(r[7] for r in rows if r[1] == kc and r[0] == d) / sum(1 for r in rows if r[1] == kc and r[0] == d)
+                     for d in ds]
+            left.plot(ds, share, marker="o", label=f"k_c = {kc:g}")
+        left.axhline(0.5, color="grey", lw=0.6, ls=":")
+        left.set_xlabel("orifice D (d_p)")
+        left.set_ylabel("share of packings that flow")
+        left.legend(fontsize=8)
+        kcs = [c[0] for c in crit if c[1] != float("inf")]
+        w = [c[1] for c in crit if c[1] != float("inf")]
+        lo = [c[1] - c[2] for c in crit if c[1] != float("inf")]
+        hi = [c[3] - c[1] if c[3] != float("inf") else 0.0 for c in crit if c[1] != float("inf")]
+        right.errorbar(kcs, w, yerr=[lo, hi], marker="s", capsize=3)
+        right.set_xlabel("k_c (kJ/m³)")
+        right.set_ylabel("critical width w_c (d_p)")
+        right.set_title("half the packings flow; bars: all clog / all flow (where tried)", fontsize=9)
+        fig.tight_layout()
+        tmp = a.figure + ".tmp.png"
+        fig.savefig(tmp, dpi=130)
+        os.replace(tmp, a.figure)
+        print(f"wrote {a.figure}")
+
+
+# ----------------------------------------------------------------------------- drain_map_study.sh
+
+DRAIN_HEADER = ["type", "L_dp", "kc", "map_percent", "pocket_percent", "throat_percent", "enclosed_percent",
+                "dem_percent", "dem_at_rest"]
+
+
+def chart_rows(path):
+    """The design chart's DEM rows (docs/DESIGN_CHART.md's table): (type, L, k_c) -> (final %, at rest)."""
+    rows = {}
+    try:
+        with open(path) as f:
+            for line in f:
+                cells = [c.strip() for c in line.strip().strip("|").split("|")]
+                if len(cells) == 10 and cells[2] == "1x1x1":
+                    rows[(cells[0], int(cells[1]), float(cells[3]))] = (float(cells[6]), "at rest" in cells[7])
+    except OSError as e:
+        raise RunError(f"cannot read the chart '{path}': {e.strerror}")
+    if not rows:
+        raise RunError(f"'{path}' has no design-chart table")
+    return rows
+
+
+def ranks(xs):
+    """Ranks from 1, ties given their mean rank."""
+    order = sorted(range(len(xs)), key=lambda i: xs[i])
+    r = [0.0] * len(xs)
+    i = 0
+    while i < len(order):
+        j = i
+        while j + 1 < len(order) and xs[order[j + 1]] == xs[order[i]]:
+            j += 1
+        for k in range(i, j + 1):
+            r[order[k]] = (i + j) / 2.0 + 1.0
+        i = j + 1
+    return r
+
+
+def spearman(a, b):
+    ra, rb = ranks(a), ranks(b)
+    ma, mb = sum(ra) / len(ra), sum(rb) / len(rb)
+    cov = sum((x - ma) * (y - mb) for x, y in zip(ra, rb))
+    va = sum((x - ma) ** 2 for x in ra) ** 0.5
+    vb = sum((y - mb) ** 2 for y in rb) ** 0.5
+    return cov / (va * vb) if va > 0 and vb > 0 else float("nan")
+
+
+def drain_map_rows(out, chart):
+    dem = chart_rows(chart)
+    rows = []
+    for name in sorted(os.listdir(out)):
+        path = os.path.join(out, name, "summary.json")
+        if not os.path.isfile(path):
+            continue
+        with open(path) as f:
+            s = json.load(f)
+        key = (s["type"], round(s["cell_size_m"] / s["d_p_m"]), float(s["kc_kJ_per_m3"]))
+        if key not in dem:
+            continue
+        c = s["classes"]
+        rows.append([key[0], key[1], key[2], s["retained_percent"], c["pocket"]["percent_of_void"],
+                     c["throat"]["percent_of_void"], c["enclosed"]["percent_of_void"], dem[key][0], dem[key][1]])
+    if not rows:
+        raise RunError(f"no drain map in '{out}' matches a row of the chart '{chart}'")
+    return rows
+
+
+def cmd_drain_map_table(a):
+    rows = drain_map_rows(a.out, a.chart)
+    print("| type | L (d_p) | k_c | map % | pocket | throat | enclosed | DEM final % |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        rest = " (at rest)" if r[8] else ""
+        print(f"| {r[0]} | {r[1]} | {r[2]:g} | {r[3]:.1f} | {r[4]:.1f} | {r[5]:.1f} | {r[6]:.1f} | {r[7]:.1f}{rest} |")
+    write_csv(os.path.join(a.out, "drain_map_vs_dem.csv"), DRAIN_HEADER, rows)
+    print()
+    print("| k_c | cases | Spearman | mean abs. error (points) | jammed right | jammed in DEM |")
+    print("|---|---|---|---|---|---|")
+    for kc in sorted({r[2] for r in rows}) + [None]:
+        sel = [r for r in rows if kc is None or r[2] == kc]
+        mae = sum(abs(r[3] - r[7]) for r in sel) / len(sel)
+        right = sum((r[3] >= 50.0) == (r[7] >= 50.0) for r in sel)
+        jammed = sum(r[7] >= 50.0 for r in sel)
+        label = "all" if kc is None else f"{kc:g}"
+        print(f"| {label} | {len(sel)} | {spearman([r[3] for r in sel], [r[7] for r in sel]):.3f} | {mae:.1f} "
+              f"| {right} of {len(sel)} | {jammed} |")
+    if a.figure:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(5.2, 5.0))
+        for kc, marker in zip(sorted({r[2] for r in rows}), "osD^v"):
+            sel = [r for r in rows if r[2] == kc]
+            ax.scatter([r[7] for r in sel], [r[3] for r in sel], marker=marker, label=f"k_c = {kc:g} kJ/m³")
+        rest = [r for r in rows if r[8]]
+        ax.scatter([r[7] for r in rest], [r[3] for r in rest], s=90, facecolors="none", edgecolors="black",
+                   linewidths=0.7, label="DEM at rest")
+        ax.plot([0, 100], [0, 100], color="grey", lw=0.8)
+        ax.axhline(50, color="grey", lw=0.5, ls=":")
+        ax.axvline(50, color="grey", lw=0.5, ls=":")
+        ax.set_xlabel("DEM final retention % (design chart)")
+        ax.set_ylabel("drain map: retained %")
+        ax.set_xlim(-2, 102)
+        ax.set_ylim(-2, 102)
+        ax.legend(loc="lower right")
+        ax.set_title("drain map against DEM, 18 cells × 3 k_c")
+        fig.tight_layout()
+        tmp = a.figure + ".tmp.png"
+        fig.savefig(tmp, dpi=130)
+        os.replace(tmp, a.figure)
+        print(f"\nwrote {a.figure}")
+
+
+PARTS_HEADER = ["part", "kc", "seed", "map_percent", "pocket_percent", "throat_percent", "enclosed_percent",
+                "dem_percent", "dem_at_rest", "dem_end_t_norm"]
+
+
+def cmd_drain_map_parts_table(a):
+    rows = []
+    for run in need(find_runs(a.out, "*_kc*_s*", finished=True), "*_kc*_s*/summary.json", a.out):
+        part_kc, seed = run.name.rsplit("_s", 1)
+        part, kc = part_kc.rsplit("_kc", 1)
+        path = os.path.join(a.out, f"{part_kc}.map", "summary.json")
+        try:
+            with open(path) as f:
+                m = json.load(f)
+        except OSError as e:
+            raise RunError(f"cannot read '{path}': {e.strerror}")
+        c, s = m["classes"], run.summary
+        rows.append([part, float(kc), int(seed), m["retained_percent"], c["pocket"]["percent_of_void"],
+                     c["throat"]["percent_of_void"], c["enclosed"]["percent_of_void"],
+                     float(s["final_retention_percent"]), bool(s["stopped_at_rest"]), float(s["t_norm_end"])])
+    print("| part | k_c | seed | map % | pocket | throat | enclosed | DEM final % | DEM ends at t* |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        rest = " (at rest)" if r[8] else ""
+        print(f"| {r[0]} | {r[1]:g} | {r[2]} | {r[3]:.1f} | {r[4]:.1f} | {r[5]:.1f} | {r[6]:.1f} | {r[7]:.1f} "
+              f"| {r[9]:.2f}{rest} |")
+    write_csv(os.path.join(a.out, "drain_map_parts.csv"), PARTS_HEADER, rows)
 
 
 # ----------------------------------------------------------------------------- protocol_study.sh
@@ -369,6 +602,14 @@ def main(argv=None):
     s.add_argument("--types", nargs="+", required=True)
     s.add_argument("--seeds", nargs="+", required=True)
     out_command("powder-table", "powder_study.sh: OUT/powder.csv and a markdown table", cmd_powder_table)
+    s = out_command("orifice-table", "orifice_study.sh: OUT/orifice.csv and OUT/critical_width.csv", cmd_orifice_table)
+    s.add_argument("--figure")
+    s = out_command("drain-map-table", "drain_map_study.sh: the map beside the design chart's DEM",
+                    cmd_drain_map_table)
+    s.add_argument("--chart", required=True)
+    s.add_argument("--figure")
+    out_command("drain-map-parts-table", "drain_map_parts_study.sh: the map beside DEM on the channel parts",
+                cmd_drain_map_parts_table)
     out_command("protocol-table", "protocol_study.sh: OUT/protocols.csv", cmd_protocol_table)
     out_command("protocol-figures", "protocol_study.sh: orientation, rotation and vibration-map figures",
                 cmd_protocol_figures)

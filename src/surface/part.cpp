@@ -81,14 +81,7 @@ std::shared_ptr<const Part> load_part(const std::filesystem::path& stl, const st
   if (!expected_fingerprint.empty() && part->fingerprint != expected_fingerprint)
     throw Error(name + " has changed since the scene was packed (fingerprint " + part->fingerprint + ", the scene's " +
                 expected_fingerprint + ")");
-  if (bytes.size() >= 84) {
-    std::uint32_t count = 0;
-    for (int k = 0; k < 4; ++k)
-      count |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[80 + k])) << (8 * k);
-    if (bytes.compare(0, 5, "solid") == 0 && bytes.size() != 84 + 50 * static_cast<std::size_t>(count))
-      throw Error(name + " is an ASCII STL (allowed: binary STL; convert it, e.g. with admesh -b)");
-  }
-  part->mesh = read_binary_stl(stl);
+  part->mesh = read_stl(stl, bytes);
   // The bytes a scene was packed from passed the checks then (CGAL's take seconds on a large part).
   if (expected_fingerprint.empty()) check_part_mesh(part->mesh, name);
   Vec3 lo = part->mesh.vertices.front(), hi = lo;

@@ -1,5 +1,5 @@
 #pragma once
-// Binary STL in millimetres (the unit slicers assume), written atomically.
+// STL in millimetres (the unit slicers assume): binary written atomically; binary or ASCII read.
 #include <filesystem>
 #include <string>
 
@@ -11,5 +11,18 @@ void write_binary_stl(const std::filesystem::path& path, const TriangleMesh& mes
 
 // Reads a binary STL back (metres), merging bit-identical vertices.
 TriangleMesh read_binary_stl(const std::filesystem::path& path);
+
+// An ASCII STL (solid, facet normal, outer loop, three vertex lines, endloop, endfacet,
+// endsolid; the default export of OpenSCAD and most CAD tools), its coordinates read as floats
+// (a binary STL's precision) and merged as read_binary_stl does. Throws Error naming the file
+// and the line of a malformed one.
+TriangleMesh read_ascii_stl(const std::filesystem::path& path);
+
+// True where the file's bytes are an ASCII STL: they begin with "solid" and are not the
+// size a binary STL's triangle count gives.
+bool is_ascii_stl(const std::string& bytes);
+
+// Either form, as the bytes (the file's) show.
+TriangleMesh read_stl(const std::filesystem::path& path, const std::string& bytes);
 
 }  // namespace tpms::surface

@@ -69,3 +69,6 @@ add_test(NAME tpms_dem_stl_part_is_the_built_in_cell_and_runs
 set_tests_properties(tpms_dem_stl_part_is_the_built_in_cell_and_runs PROPERTIES TIMEOUT 300)
 add_test(NAME tpms_dem_openings_finds_the_sealed_frd_chamber
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_openings.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+add_test(NAME tpms_dem_drain_map_classes_channels_and_refuses_bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_drain_map.sh $<TARGET_FILE:tpms_dem_cli>)
+set_tests_properties(tpms_dem_drain_map_classes_channels_and_refuses_bad_input PROPERTIES TIMEOUT 300)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tools/figures.py on a small synthetic run directory: `all` writes valid, non-trivial PNGs;
 # a run without summary.json is left out of final.png with a warning; bad input gives a
-# one-line error naming the path, exit != 0, and no PNG (nor temporary file) left.
+# one-line error naming the path, exit != 0, and no PNG (nor temporary file) left. The drain-map
+# figures: tests/python/test_drain_map_figures.py.
 # Usage: figures.sh [path/to/figures.py]   (default: tools/figures.py next to this test)
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -134,6 +135,10 @@ assert done.rest_hold is None
 t, r = figures.study_curve(done)
 assert t[0] == 0 and r[0] == 100 and len(t) == 51, (len(t), r[:2])
 EOF
+
+# drain-map and drain-map-orientations on a made-up `tpms_dem drain-map` directory, and their bad input.
+"$py" "$here/../python/test_drain_map_figures.py" "$(dirname "$fig")" > drain_map.log 2>&1 ||
+  fail "test_drain_map_figures.py: $(tail -20 drain_map.log)"
 
 # Bad input. expect_error <text the one-line message must hold> <args...>; writes under bad/.
 mkdir -p bad notarun

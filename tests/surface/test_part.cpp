@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -130,11 +131,35 @@ TEST(Part, BadStlsAreRefusedNamingTheProblem) {
   write_binary_stl(dir / "apart.stl", apart, "apart");
   EXPECT_EQ(refusal(dir / "apart.stl"), "accepted");
 
-  std::ofstream(dir / "ascii.stl")
-      << "solid cube\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
-         "   vertex 0 1 0\n  endloop\n endfacet\nendsolid cube\n"
-      << std::string(80, ' ');
-  EXPECT_NE(refusal(dir / "ascii.stl").find("is an ASCII STL"), std::string::npos) << refusal(dir / "ascii.stl");
+  // An ASCII STL of the cube (OpenSCAD's default export) reads as the binary one does; a
+  // malformed one is refused naming its line.
+  {
+    std::ofstream ascii(dir / "ascii.stl");
+    ascii << "solid cube\n";
+    for (const auto& t : cube.triangles) {
+      ascii << " facet normal 0 0 0\n  outer loop\n";
+      for (const int v : t) {
+        char line[96];
+        std::snprintf(line, sizeof line, "   vertex %.9g %.9g %.9g\n", static_cast<float>(cube.vertices[v].x() * 1e3),
+                      static_cast<float>(cube.vertices[v].y() * 1e3), static_cast<float>(cube.vertices[v].z() * 1e3));
+        ascii << line;
+      }
+      ascii << "  endloop\n endfacet\n";
+    }
+    ascii << "endsolid cube\n";
+  }
+  write_binary_stl(dir / "binary.stl", cube, "cube");
+  const auto from_ascii = load_part(dir / "ascii.stl");
+  const auto from_binary = load_part(dir / "binary.stl");
+  EXPECT_EQ(from_ascii->mesh.triangles, from_binary->mesh.triangles);
+  EXPECT_EQ(from_ascii->mesh.vertices, from_binary->mesh.vertices);
+  std::ofstream(dir / "bad_ascii.stl") << "solid cube\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
+                                          "   vertex 1 zero 0\n";
+  EXPECT_NE(refusal(dir / "bad_ascii.stl").find("line 5: 'zero' is not a coordinate"), std::string::npos)
+      << refusal(dir / "bad_ascii.stl");
+  std::ofstream(dir / "cut_ascii.stl") << "solid cube\n facet normal 0 0 1\n";
+  EXPECT_NE(refusal(dir / "cut_ascii.stl").find("where 'outer loop' was expected"), std::string::npos)
+      << refusal(dir / "cut_ascii.stl");
   EXPECT_NE(refusal(dir / "missing.stl").find("cannot open STL"), std::string::npos);
   fs::remove_all(dir);
 }

@@ -30,3 +30,12 @@ PAPER_FINAL = {
     "i2y": [(0, 2.65), (35, 75.69)],
     "iwp": [(0, 4.59), (35, 15.07)],
 }
+
+# The classes of a `tpms_dem drain-map` voxel (drain_map.vti's values 0-4): name, colour.
+DRAIN_CLASSES = (
+    ("solid / no powder", "#9a9a9a"),
+    ("drains", "#f3ecd6"),
+    ("pocket (gravity)", "#1f5fbf"),
+    ("throat (opening < $w_c$)", "#ff8c1a"),
+    ("enclosed", "#d62728"),
+)

@@ -32,11 +32,19 @@ Command add_import_run(CLI::App& app, const Context& ctx);
 Command add_contact_curve(CLI::App& app, const Context& ctx);
 Command add_rest_check(CLI::App& app, const Context& ctx);
 Command add_calibrate(CLI::App& app, const Context& ctx);
+Command add_drain_map(CLI::App& app, const Context& ctx);
 
 // Packs and carves the scene of a config with a progress bar and prints what it made (pack, sweep).
 packing::Scene pack_scene(const config::SceneConfig& config, const std::string& provenance);
 
+// A file of data/, as installed or in the source tree ("scenes/default.toml").
+std::string installed_data(const std::string& relative);
 // The default scene, as installed or in the source tree (the commands' default --config).
-std::string default_scene();
+inline std::string default_scene() { return installed_data("scenes/default.toml"); }
+
+// c with a user's part instead of its [cell] (PHYSICS.md §5.8): its wall thickness c's, L the
+// part's box's longest edge, steps and outputs scaled so the run keeps its end in t*. A
+// setting of cell.cells among `settings` is an Error.
+config::SceneConfig with_stl_part(config::SceneConfig c, const std::string& stl, const config::Settings& settings);
 
 }  // namespace tpms::cli

@@ -60,13 +60,14 @@ std::string provenance(int argc, char** argv) {
 
 }  // namespace
 
-std::string default_scene() {
+std::string installed_data(const std::string& relative) {
   std::error_code ec;
   const std::filesystem::path bin = std::filesystem::canonical("/proc/self/exe", ec).parent_path();
   // The build tree (build/tools/tpms_dem) or an install (PREFIX/bin/tpms_dem).
-  for (const char* relative : {"../../data/scenes/default.toml", "../share/tpms_evacuation/data/scenes/default.toml"})
-    if (std::filesystem::exists(bin / relative, ec)) return std::filesystem::weakly_canonical(bin / relative).string();
-  return "data/scenes/default.toml";
+  for (const std::string root : {"../../data/", "../share/tpms_evacuation/data/"})
+    if (std::filesystem::exists(bin / (root + relative), ec))
+      return std::filesystem::weakly_canonical(bin / (root + relative)).string();
+  return "data/" + relative;
 }
 
 }  // namespace tpms::cli
@@ -79,9 +80,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const Context ctx{provenance(argc, argv)};
   const std::vector<Command> commands = {
-      add_pack(app, ctx),       add_evacuate(app, ctx), add_sweep(app, ctx),      add_export(app, ctx),
-      add_openings(app, ctx),   add_import(app, ctx),   add_import_run(app, ctx), add_contact_curve(app, ctx),
-      add_rest_check(app, ctx), add_calibrate(app, ctx)};
+      add_pack(app, ctx),       add_evacuate(app, ctx),  add_sweep(app, ctx),      add_export(app, ctx),
+      add_openings(app, ctx),   add_import(app, ctx),    add_import_run(app, ctx), add_contact_curve(app, ctx),
+      add_rest_check(app, ctx), add_calibrate(app, ctx), add_drain_map(app, ctx)};
   return tpms::run_command_line(app, argc, argv, "tpms_dem", [&] {
     for (const Command& c : commands)
       if (c.app->parsed()) return c.run();

@@ -45,6 +45,18 @@ packing::Scene pack_scene(const config::SceneConfig& config, const std::string& 
   return scene;
 }
 
+config::SceneConfig with_stl_part(config::SceneConfig c, const std::string& stl, const config::Settings& settings) {
+  for (const config::Setting& s : settings)
+    if (s.key == "cell.cells") throw Error("--cells applies to TPMS arrays, not to a part (--stl)");
+  c.shell.part = surface::load_part(stl);
+  const double length = c.shell.part->box.size().maxCoeff();
+  c = config::at_size(c, length / c.diameter);  // the run keeps its end in t*
+  c.shell.cell_size = length;
+  c.shell.cells = {1, 1, 1};
+  c.shell.calibration.reset();
+  return c;
+}
+
 Command add_pack(CLI::App& app, const Context& ctx) {
   struct Options {
     std::string config, out, stl;
@@ -55,21 +67,12 @@ Command add_pack(CLI::App& app, const Context& ctx) {
   cmd->add_option("--config", o->config, "scene config, e.g. data/scenes/default.toml")->required();
   cmd->add_option("--out", o->out, "scene file to write")->required();
   cmd->add_option("--stl", o->stl,
-                  "a part (binary STL, mm) instead of the config's [cell]: its wall thickness the "
+                  "a part (binary or ASCII STL, mm) instead of the config's [cell]: its wall thickness the "
                   "config's, L its box's longest edge");
   o->settings.add(*cmd, [](const config::Key& k) { return k.path() == "bed.seed" || k.path() == "cell.cells"; });
   return {cmd, [o, prov = ctx.provenance] {
             config::SceneConfig c = config::read_scene_config(o->config, o->settings.settings());
-            if (!o->stl.empty()) {  // PHYSICS.md §5.8
-              for (const config::Setting& s : o->settings.settings())
-                if (s.key == "cell.cells") throw Error("--cells applies to TPMS arrays, not to a part (--stl)");
-              c.shell.part = surface::load_part(o->stl);
-              const double length = c.shell.part->box.size().maxCoeff();
-              c = config::at_size(c, length / c.diameter);  // the run keeps its end in t*
-              c.shell.cell_size = length;
-              c.shell.cells = {1, 1, 1};
-              c.shell.calibration.reset();
-            }
+            if (!o->stl.empty()) c = with_stl_part(c, o->stl, o->settings.settings());
             check_writable(o->out);
             packing::write_scene(o->out, pack_scene(c, prov));
             std::printf("wrote %s\n", o->out.c_str());

@@ -1,0 +1,166 @@
+#include "drainage/drain_classes.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "common/distance_transform.hpp"
+#include "common/error.hpp"
+#include "common/number_text.hpp"
+#include "voxel/widest_path.hpp"
+
+namespace tpms::drainage {
+namespace {
+
+// Clearances and heights are kept in steps of voxel / kSteps (16 bits).
+constexpr int kSteps = 16;
+constexpr std::uint16_t kMaxLevel = std::numeric_limits<std::uint16_t>::max();
+// kOpen: within w_c/2 of a voxel of clearance w_c/2 or more (the space that balls w_c wide
+// sweep, the floor of a wide passage included); kNook: void with a wide way out that is not.
+enum Reach : std::uint8_t { kSolid = 0, kOpen = 1, kNook = 2, kThroat = 3, kEnclosed = 4 };
+
+// The clearance of each void voxel: the distance from its centre to the solid's surface, as
+// the least |x − c_s| − depth_s over the boundary voxels s nearest to the voxel and to its 26
+// neighbours (an exact Euclidean feature transform of the boundary voxels): finer than a voxel
+// where the nearest boundary voxel lies along the surface's normal. At least one step;
+// kMaxLevel without any solid; 0 in the solid.
+std::vector<std::uint16_t> clearance(const VoidSpace& space) {
+  const voxel::VoxelGrid& grid = space.grid;
+  std::vector<int> seed(grid.count(), -1);
+  for (std::size_t k = 0; k < space.boundary.size(); ++k) seed[space.boundary[k]] = static_cast<int>(k);
+  const std::vector<int> nearest = nearest_seed(grid.n(), std::move(seed));
+  std::vector<std::uint16_t> level(grid.count());
+  const double step = grid.voxel() / kSteps;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < static_cast<std::int64_t>(grid.count()); ++v) {
+    if (!space.is_void[v]) continue;
+    const Vec3 x = grid.centre(v);
+    double g = std::numeric_limits<double>::infinity();
+    grid.for_block(v, [&](std::size_t u, int, int, int) {
+      const int s = nearest[u];
+      if (s >= 0) g = std::min(g, (x - grid.centre(space.boundary[s])).norm() - space.depth[s]);
+    });
+    level[v] = static_cast<std::uint16_t>(std::clamp(std::floor(g / step), 1.0, static_cast<double>(kMaxLevel)));
+  }
+  return level;
+}
+
+}  // namespace
+
+const char* class_name(VoxelClass c) {
+  switch (c) {
+    case VoxelClass::Solid: return "solid";
+    case VoxelClass::Drains: return "drains";
+    case VoxelClass::Pocket: return "pocket";
+    case VoxelClass::Throat: return "throat";
+    case VoxelClass::Enclosed: return "enclosed";
+  }
+  return "?";
+}
+
+ThroatMap::ThroatMap(VoidSpace space, double critical_width, const Progress& progress) : grid_(space.grid) {
+  if (!(critical_width > 0.0))
+    throw Error("the critical width " + exact(critical_width) + " m is not allowed (allowed: > 0)");
+  const voxel::VoxelGrid& grid = grid_;
+  const double step = grid.voxel() / kSteps;
+  wide_ = static_cast<std::uint16_t>(std::clamp(std::ceil(0.5 * critical_width / step), 1.0, double(kMaxLevel)));
+  if (progress) progress("clearances");
+  level_ = clearance(space);
+  if (progress) progress("widest ways out");
+  const std::vector<std::uint16_t> best = voxel::widest_exit(grid, level_);
+  if (progress) progress("pockets and throats");
+  voxel::PocketCores cores(grid, level_);
+  reach_ = std::move(space.is_void);
+  for (std::size_t v = 0; v < grid.count(); ++v) {
+    if (!reach_[v]) continue;
+    if (best[v] == 0) {
+      reach_[v] = kEnclosed;
+      continue;
+    }
+    reach_[v] = best[cores.of(v)] < wide_ ? kThroat : kNook;
+  }
+  // The open space: the wide voxels (each reaches a face through wide voxels: it climbs to its
+  // core through wider ones, and its core's way out is wide) and what lies within w_c/2 of them.
+  std::vector<std::uint8_t> wide(grid.count());
+  for (std::size_t v = 0; v < grid.count(); ++v) wide[v] = reach_[v] == kNook && level_[v] >= wide_;
+  const std::vector<float> d2 = squared_distance_to_seeds(grid.n(), wide);
+  const double reach_voxels = 0.5 * critical_width / grid.voxel();
+  for (std::size_t v = 0; v < grid.count(); ++v)
+    if (reach_[v] == kNook && d2[v] <= reach_voxels * reach_voxels) reach_[v] = kOpen;
+}
+
+std::vector<VoxelClass> ThroatMap::classify(const Vec3& up_in, double repose_deg) const {
+  if (!(repose_deg >= 0.0 && repose_deg <= 90.0))
+    throw Error("the angle of repose " + exact(repose_deg) + " deg is not allowed (allowed: 0 to 90)");
+  const Vec3 up = up_in.normalized();
+  const double h = grid_.voxel();
+  const std::array<int, 3>& n = grid_.n();
+  // Heights in integer steps of zstep above the lowest voxel centre.
+  double zmin = std::numeric_limits<double>::infinity();
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 c(corner & 1 ? n[0] - 1 : 0, corner & 2 ? n[1] - 1 : 0, corner & 4 ? n[2] - 1 : 0);
+    zmin = std::min(zmin, (h * c).dot(up));
+  }
+  // 16 steps to a voxel, or coarser where the grid's diagonal would take more than 16 bits.
+  const double zstep = std::max(h / kSteps, h * Vec3(n[0], n[1], n[2]).norm() / 60000.0);
+  const double tan_repose = repose_deg >= 90.0 ? 1e3 : std::min(1e3, std::tan(repose_deg * M_PI / 180.0));
+  // The cost of each of the 26 steps: the rise a surface at the angle of repose gains over the
+  // step's horizontal length.
+  std::array<std::int32_t, 27> rise{};
+  for (int dk = -1; dk <= 1; ++dk)
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        const Vec3 s = h * Vec3(di, dj, dk);
+        const double horizontal = (s - s.dot(up) * up).norm();
+        rise[(dk + 1) * 9 + (dj + 1) * 3 + (di + 1)] =
+            static_cast<std::int32_t>(std::lround(tan_repose * horizontal / zstep));
+      }
+  const auto height = [&](std::size_t v) {
+    const std::array<int, 3> c = grid_.cell(v);
+    return static_cast<std::int32_t>(std::lround((h * Vec3(c[0], c[1], c[2])).dot(up) / zstep - zmin / zstep));
+  };
+  // A spill level above every voxel holds them all alike: levels are kept at most that high.
+  const std::int32_t top = static_cast<std::int32_t>(std::lround(h * Vec3(n[0], n[1], n[2]).norm() / zstep)) + 1;
+  // The spill level of each voxel with a way out: a flood from the face voxels upwards in
+  // level (a bucket queue; levels only grow along a path), through the open space and from it
+  // into the nooks beside it, never back.
+  constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
+  std::vector<std::uint16_t> spill(grid_.count(), kUnreached);
+  std::vector<std::vector<std::uint32_t>> bucket;
+  const auto push = [&](std::size_t v, std::int32_t s) {
+    if (static_cast<std::size_t>(s) >= bucket.size()) bucket.resize(static_cast<std::size_t>(s) + 1);
+    spill[v] = static_cast<std::uint16_t>(s);
+    bucket[s].push_back(static_cast<std::uint32_t>(v));
+  };
+  for (std::size_t v = 0; v < grid_.count(); ++v)
+    if ((reach_[v] == kOpen || reach_[v] == kNook) && grid_.on_face(v)) push(v, height(v));
+  for (std::size_t s = 0; s < bucket.size(); ++s) {
+    while (!bucket[s].empty()) {  // a step that rises nothing pushes onto this same level
+      const std::uint32_t v = bucket[s].back();
+      bucket[s].pop_back();
+      if (spill[v] != s) continue;  // reached again, lower
+      const bool from_open = reach_[v] == kOpen;
+      grid_.for_block(v, [&](std::size_t u, int di, int dj, int dk) {
+        if (!(reach_[u] == kNook || (from_open && reach_[u] == kOpen))) return;
+        const std::int32_t through =
+            std::max(height(u), static_cast<std::int32_t>(s) + rise[(dk + 1) * 9 + (dj + 1) * 3 + di + 1]);
+        if (through < spill[u]) push(u, std::min(through, top));
+      });
+    }
+    std::vector<std::uint32_t>().swap(bucket[s]);
+  }
+  std::vector<VoxelClass> out(grid_.count(), VoxelClass::Solid);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < static_cast<std::int64_t>(grid_.count()); ++v) {
+    switch (reach_[v]) {
+      case kSolid: break;
+      case kEnclosed: out[v] = VoxelClass::Enclosed; break;
+      case kThroat: out[v] = VoxelClass::Throat; break;
+      default: out[v] = spill[v] > height(v) ? VoxelClass::Pocket : VoxelClass::Drains;
+    }
+  }
+  return out;
+}
+
+}  // namespace tpms::drainage

@@ -1,0 +1,53 @@
+#pragma once
+// tpms_dem drain-map's work (docs/DRAIN_MAP.md): a scene config's void space, voxelised and
+// classed under gravity for one build direction or many, with the powder's measured rules.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "config/scene_config.hpp"
+#include "drainage/drain_classes.hpp"
+#include "drainage/pockets.hpp"
+#include "drainage/rules.hpp"
+
+namespace tpms::drainage {
+
+// What stays for one build direction.
+struct Retained {
+  Vec3 up;
+  std::string label;                           // as the user named it ("[001]"), or the direction
+  std::array<std::size_t, kClasses> voxels{};  // per VoxelClass
+  std::size_t void_voxels() const { return voxels[1] + voxels[2] + voxels[3] + voxels[4]; }
+  std::size_t retained_voxels() const { return voxels[2] + voxels[3] + voxels[4]; }
+  double retained_percent() const {
+    return void_voxels() ? 100.0 * static_cast<double>(retained_voxels()) / static_cast<double>(void_voxels()) : 0.0;
+  }
+};
+
+// The counts of each class.
+Retained count_classes(const std::vector<VoxelClass>& classes, const Vec3& up, const std::string& label);
+
+// The powder's mass in a volume of void (kg): the bed's packing fraction times the solid density.
+double powder_mass(const config::SceneConfig& config, double volume);
+
+// N directions spread near-uniformly over the sphere (a Fibonacci lattice), the first +z.
+std::vector<Vec3> sphere_directions(int n);
+
+// summary.json: the scene, the rule used, the voxel, the retained volume and mass by class,
+// the largest regions, and (if more than one direction was searched) the ranking's best.
+void write_summary(const std::filesystem::path& path, const config::SceneConfig& config, const Rule& rule,
+                   const voxel::VoxelGrid& grid, const Retained& map, const std::vector<Region>& regions,
+                   const std::vector<Retained>& ranking, double seconds);
+
+// The ranking of build directions as CSV, best (least retained) first.
+void write_ranking(const std::filesystem::path& path, const config::SceneConfig& config, double voxel_volume,
+                   const std::vector<Retained>& ranking);
+
+// The map as VTK image data (ParaView: one cell per voxel, the class as UInt8, metres).
+void write_vti(const std::filesystem::path& path, const voxel::VoxelGrid& grid, const std::vector<VoxelClass>& classes);
+
+// The map as a sparse OpenVDB Int32 grid "class" (the void voxels active, millimetres).
+void write_vdb(const std::filesystem::path& path, const voxel::VoxelGrid& grid, const std::vector<VoxelClass>& classes,
+               const std::string& description);
+
+}  // namespace tpms::drainage

@@ -1,0 +1,41 @@
+#pragma once
+// The drain map's two rules, measured with this project's DEM and kept as a table
+// (data/drain_rules.csv, docs/DRAIN_MAP.md): per cohesion k_c, the critical width w_c below
+// which an opening holds the powder (hopper drains, tools/orifice_study.sh) and the angle of
+// repose a powder surface keeps (the fixed-base heap, tpms_dem calibrate). Between two rows
+// both are interpolated linearly in k_c; outside the rows the table has no answer.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tpms::drainage {
+
+struct RuleRow {
+  double kc = 0.0;                          // kJ/m³
+  double critical_width_dp = 0.0;           // w_c in d_p
+  double repose_deg = 0.0;                  // 90: a column of it stands
+  std::string width_source, repose_source;  // how each was measured: the command and its output
+};
+
+struct Rule {
+  double kc = 0.0, critical_width_dp = 0.0, repose_deg = 0.0;
+  std::string explanation;  // which rows, how interpolated, and where they come from
+};
+
+class RuleTable {
+ public:
+  // Throws Error naming the file and line: unreadable, a bad header or number, k_c not
+  // increasing, a width not > 0, an angle outside 0..90, no rows.
+  static RuleTable read(const std::filesystem::path& path);
+  // Throws Error naming k_c and the range the table covers.
+  Rule at(double kc) const;
+  const std::vector<RuleRow>& rows() const { return rows_; }
+  const std::string& material() const { return material_; }  // the "# material:" line
+
+ private:
+  std::filesystem::path path_;
+  std::string material_;
+  std::vector<RuleRow> rows_;
+};
+
+}  // namespace tpms::drainage

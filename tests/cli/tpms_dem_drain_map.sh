@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# tpms_dem drain-map end to end (docs/DRAIN_MAP.md): a block with a straight vertical channel 8
+# d_p wide drains whole at k_c = 0 (w_c 3.75 d_p) and one 2 d_p wide holds all behind its
+# throat; the ASCII and binary STL of one part give the same map; 1 and 2 threads the same map;
+# an orientation search ranks and writes its CSV; the default scene's map names its files; bad
+# input is one line, exit != 0 and nothing written.
+set -u
+bin=$(realpath "$1")
+here=$(dirname "$(realpath "$0")")
+source "$here/scratch.sh"
+source "$here/expect_error.sh"
+retained() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['retained_percent'])" "$1/summary.json"; }
+/usr/bin/python3 "$here/voxel_stl.py" wide 12 4 0.09
+/usr/bin/python3 "$here/voxel_stl.py" narrow 12 1 0.09
+"$bin" drain-map --stl wide.stl --out wide >/dev/null 2>&1 || fail "drain-map on wide.stl failed"
+"$bin" drain-map --stl narrow.stl --out narrow >/dev/null 2>&1 || fail "drain-map on narrow.stl failed"
+[ "$(retained wide)" = "0.0" ] || fail "the 8 d_p channel keeps $(retained wide) %, expected 0"
+[ "$(retained narrow)" = "100.0" ] || fail "the 2 d_p channel keeps $(retained narrow) %, expected 100"
+grep -q '"throat"' narrow/summary.json || fail "no throat class in narrow/summary.json"
+"$bin" drain-map --stl wide_ascii.stl --out wide_ascii >/dev/null 2>&1 || fail "drain-map on the ASCII STL failed"
+cmp -s wide/drain_map.vti wide_ascii/drain_map.vti || fail "the ASCII and binary STL give different maps"
+"$bin" drain-map --out one --threads 1 --kc 15 --explain > one.txt 2>&1 || fail "drain-map on the default scene failed"
+"$bin" drain-map --out two --threads 2 --kc 15 >/dev/null 2>&1 || fail "drain-map --threads 2 failed"
+cmp -s one/drain_map.vti two/drain_map.vti || fail "1 and 2 threads give different maps"
+grep -q "interpolated linearly in k_c" one.txt || fail "--explain at k_c 15 does not say it interpolated: $(cat one.txt)"
+for f in summary.json drain_map.vti drain_map.vdb; do [ -s "one/$f" ] || fail "one/$f missing"; done
+"$bin" drain-map --out search --orientations "[001],[100],[00-1]" > search.txt 2>&1 || fail "--orientations failed"
+[ "$(($(wc -l < search/orientations.csv) - 1))" -eq 3 ] || fail "orientations.csv has not 3 rows"
+grep -q "^best of 3 directions" search.txt || fail "the best direction is not printed: $(cat search.txt)"
+expect_error "--voxel 0.1 d_p is not allowed (allowed: 0.125 to 4" drain-map --out x --voxel 0.1
+expect_error "--voxel 5 d_p is not allowed" drain-map --out x --voxel 5
+expect_error "--orientations" drain-map --out x --orientations "[000]"
+expect_error "has an empty item" drain-map --out x --orientations "[001],,[100]"
+expect_error "--orientations 0 is not allowed" drain-map --out x --orientations 0
+expect_error "k_c = 50 kJ/m^3 is outside the drain rules" drain-map --out x --kc 50
+expect_error "is open" drain-map --out x --stl wide_open.stl
+expect_error "cannot open STL" drain-map --out x --stl missing.stl
+expect_error "drain rules" drain-map --out x --rules missing.csv
+[ "$failures" -eq 0 ] || exit 1
+echo "PASS: drain-map classes the channels, reads ASCII as binary, is thread-independent and refuses bad input"

@@ -1,0 +1,76 @@
+// The drain map's rule table (data/drain_rules.csv): rows read, interpolated linearly in k_c,
+// refused outside them and when malformed; the bundled table reads.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/error.hpp"
+#include "drainage/rules.hpp"
+
+namespace tpms::drainage {
+namespace {
+
+namespace fs = std::filesystem;
+const char* kHeader = "kc_kJ_per_m3,critical_width_dp,repose_deg,width_source,repose_source\n";
+
+fs::path table(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / ("tpms_rules_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+std::string refusal(const fs::path& p) {
+  try {
+    RuleTable::read(p);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(DrainRules, RowsAreInterpolatedLinearlyInKcAndRefusedOutsideThem) {
+  const fs::path p = table("ok.csv", std::string("# material: test powder\n") + kHeader +
+                                         "0,4,26,hoppers A,heaps A\n20,10,34,hoppers B,heaps B\n");
+  const RuleTable t = RuleTable::read(p);
+  EXPECT_EQ(t.material(), "test powder");
+  const Rule at0 = t.at(0.0);
+  EXPECT_EQ(at0.critical_width_dp, 4.0);
+  EXPECT_NE(at0.explanation.find("hoppers A"), std::string::npos);
+  const Rule mid = t.at(5.0);
+  EXPECT_DOUBLE_EQ(mid.critical_width_dp, 5.5);
+  EXPECT_DOUBLE_EQ(mid.repose_deg, 28.0);
+  EXPECT_NE(mid.explanation.find("interpolated"), std::string::npos);
+  EXPECT_EQ(t.at(20.0).repose_deg, 34.0);
+  try {
+    t.at(25.0);
+    FAIL() << "k_c 25 accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("k_c = 25 kJ/m^3 is outside the drain rules"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DrainRules, AMalformedTableIsRefusedNamingItsLine) {
+  EXPECT_NE(refusal(table("h.csv", "kc,w\n0,1\n")).find("line 1: the header must be"), std::string::npos);
+  EXPECT_NE(refusal(table("n.csv", std::string(kHeader) + "0,four,26,a,b\n")).find("line 2: 'four' is not a number"),
+            std::string::npos);
+  EXPECT_NE(refusal(table("o.csv", std::string(kHeader) + "10,4,26,a,b\n5,4,26,a,b\n")).find("does not increase"),
+            std::string::npos);
+  EXPECT_NE(refusal(table("w.csv", std::string(kHeader) + "0,0,26,a,b\n")).find("critical width 0 d_p"),
+            std::string::npos);
+  EXPECT_NE(refusal(table("a.csv", std::string(kHeader) + "0,4,95,a,b\n")).find("angle of repose 95"),
+            std::string::npos);
+  EXPECT_NE(refusal(table("f.csv", std::string(kHeader) + "0,4,26,a,b,c\n")).find("6 fields"), std::string::npos);
+  EXPECT_NE(refusal(table("e.csv", kHeader)).find("no rows"), std::string::npos);
+  EXPECT_NE(refusal("/nonexistent/rules.csv").find("cannot be read"), std::string::npos);
+}
+
+TEST(DrainRules, TheBundledTableReads) {
+  const RuleTable t = RuleTable::read(fs::path(TPMS_SOURCE_DIR) / "data/drain_rules.csv");
+  EXPECT_EQ(t.rows().front().kc, 0.0);
+  EXPECT_FALSE(t.material().empty());
+}
+
+}  // namespace
+}  // namespace tpms::drainage
