@@ -96,12 +96,6 @@ std::vector<VoxelClass> ThroatMap::classify(const Vec3& up_in, double repose_deg
   const Vec3 up = up_in.normalized();
   const double h = grid_.voxel();
   const std::array<int, 3>& n = grid_.n();
-  // Heights in integer steps of zstep above the lowest voxel centre.
-  double zmin = std::numeric_limits<double>::infinity();
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 c(corner & 1 ? n[0] - 1 : 0, corner & 2 ? n[1] - 1 : 0, corner & 4 ? n[2] - 1 : 0);
-    zmin = std::min(zmin, (h * c).dot(up));
-  }
   // 16 steps to a voxel, or coarser where the grid's diagonal would take more than 16 bits.
   const double zstep = std::max(h / kSteps, h * Vec3(n[0], n[1], n[2]).norm() / 60000.0);
   const double tan_repose = repose_deg >= 90.0 ? 1e3 : std::min(1e3, std::tan(repose_deg * M_PI / 180.0));
@@ -116,10 +110,20 @@ std::vector<VoxelClass> ThroatMap::classify(const Vec3& up_in, double repose_deg
         rise[(dk + 1) * 9 + (dj + 1) * 3 + (di + 1)] =
             static_cast<std::int32_t>(std::lround(tan_repose * horizontal / zstep));
       }
-  const auto height = [&](std::size_t v) {
+  // Heights in integer steps of zstep above the lowest voxel centre, from a fixed-point height
+  // (1/1024 of a step) linear in the cell indices, so a neighbour's is its voxel's plus a
+  // constant of the step (off by under half a step across 2^19 voxels).
+  constexpr int kFine = 10;
+  std::array<std::int64_t, 3> per_axis{};
+  for (int a = 0; a < 3; ++a) per_axis[a] = std::llround(h * up[a] / zstep * (1 << kFine));
+  std::int64_t lowest = 0;
+  for (int a = 0; a < 3; ++a) lowest += std::min<std::int64_t>(0, per_axis[a] * (n[a] - 1));
+  const auto fine_height = [&](std::size_t v) {
     const std::array<int, 3> c = grid_.cell(v);
-    return static_cast<std::int32_t>(std::lround((h * Vec3(c[0], c[1], c[2])).dot(up) / zstep - zmin / zstep));
+    return c[0] * per_axis[0] + c[1] * per_axis[1] + c[2] * per_axis[2] - lowest;
   };
+  const auto height_of = [&](std::int64_t fine) { return static_cast<std::int32_t>(fine >> kFine); };
+  const auto height = [&](std::size_t v) { return height_of(fine_height(v)); };
   // A spill level above every voxel holds them all alike: levels are kept at most that high.
   const std::int32_t top = static_cast<std::int32_t>(std::lround(h * Vec3(n[0], n[1], n[2]).norm() / zstep)) + 1;
   // The spill level of each voxel with a way out: a flood from the face voxels upwards in
@@ -141,10 +145,12 @@ std::vector<VoxelClass> ThroatMap::classify(const Vec3& up_in, double repose_deg
       bucket[s].pop_back();
       if (spill[v] != s) continue;  // reached again, lower
       const bool from_open = reach_[v] == kOpen;
+      const std::int64_t fv = fine_height(v);
       grid_.for_block(v, [&](std::size_t u, int di, int dj, int dk) {
         if (!(reach_[u] == kNook || (from_open && reach_[u] == kOpen))) return;
+        const std::int32_t hu = height_of(fv + di * per_axis[0] + dj * per_axis[1] + dk * per_axis[2]);
         const std::int32_t through =
-            std::max(height(u), static_cast<std::int32_t>(s) + rise[(dk + 1) * 9 + (dj + 1) * 3 + di + 1]);
+            std::max(hu, static_cast<std::int32_t>(s) + rise[(dk + 1) * 9 + (dj + 1) * 3 + di + 1]);
         if (through < spill[u]) push(u, std::min(through, top));
       });
     }

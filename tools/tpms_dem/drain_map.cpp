@@ -149,21 +149,25 @@ int drain_map(const Options& o, const std::string& provenance) {
   };
   stage("voxelising the void space");
   const drainage::ThroatMap throats(drainage::void_space(c, o.voxel * d), rule.critical_width_dp * d, stage);
-  std::vector<drainage::Retained> ranking;
-  std::vector<drainage::VoxelClass> map;
+  // One flood per direction, as many at a time as there are threads (each flood is serial and
+  // needs 3 bytes a voxel); then the best direction's map again. Ties keep the order given.
+  std::vector<drainage::Retained> ranking(directions.size());
+  std::size_t done = 0;
+#pragma omp parallel for schedule(dynamic, 1) if (directions.size() > 1)
   for (std::size_t i = 0; i < directions.size(); ++i) {
+    const std::vector<drainage::VoxelClass> classes = throats.classify(directions[i].first, rule.repose_deg);
+    ranking[i] = drainage::count_classes(classes, directions[i].first, directions[i].second);
+#pragma omp critical
     if (directions.size() > 1)
-      stage("direction " + std::to_string(i + 1) + " of " + std::to_string(directions.size()) + ", up " +
-            directions[i].second);
-    std::vector<drainage::VoxelClass> classes = throats.classify(directions[i].first, rule.repose_deg);
-    ranking.push_back(drainage::count_classes(classes, directions[i].first, directions[i].second));
-    if (i == 0 || ranking.back().retained_voxels() < ranking.front().retained_voxels()) map.swap(classes);
-    if (ranking.back().retained_voxels() < ranking.front().retained_voxels())
-      std::swap(ranking.front(), ranking.back());
+      stage(std::to_string(++done) + " of " + std::to_string(directions.size()) + " directions (up " +
+            directions[i].second + ": " + std::to_string(ranking[i].retained_percent()) + " %)");
   }
-  std::stable_sort(ranking.begin() + 1, ranking.end(), [](const drainage::Retained& a, const drainage::Retained& b) {
+  std::stable_sort(ranking.begin(), ranking.end(), [](const drainage::Retained& a, const drainage::Retained& b) {
     return a.retained_voxels() < b.retained_voxels();
   });
+  const std::vector<drainage::VoxelClass> map =
+      directions.size() > 1 ? throats.classify(ranking.front().up, rule.repose_deg)
+                            : throats.classify(directions.front().first, rule.repose_deg);
   stage("retained regions");
   const std::vector<drainage::Region> regions = drainage::retained_regions(throats.grid(), map, 10);
   const drainage::Retained& best = ranking.front();
