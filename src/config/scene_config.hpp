@@ -152,4 +152,9 @@ inline constexpr double kMaxBedSpheres = 1e8;
 // Throws Error for a value out of range (also used after command-line overrides).
 void validate(const SceneConfig& config);
 
+// Throws Error where the config's box would hold more than kMaxBedSpheres spheres: checked
+// before a bed is packed (packing::make_scene), not on reading a config, which the drain map
+// reads at any size.
+void check_bed_size(const SceneConfig& config);
+
 }  // namespace tpms::config

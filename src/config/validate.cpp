@@ -74,18 +74,6 @@ void validate(const SceneConfig& c) {
   if (c.sizes && c.sizes->d_max() > c.shell.cell_size / 4.0)
     throw Error("bed: the largest diameter " + um_text(c.sizes->d_max()) +
                 " is not allowed (allowed: up to L/4 = " + um_text(c.shell.cell_size / 4.0) + ")");
-  {
-    // A rough count (the box, φ of it solid) keeps a far-reaching distribution or a large part
-    // from asking for more spheres than any machine holds.
-    const double box = surface::clip_box(c.shell).volume();
-    const double per_volume =
-        c.sizes ? c.sizes->spheres_per_volume() : 6.0 / (std::numbers::pi * c.diameter * c.diameter * c.diameter);
-    const double count = c.packing_fraction * box * per_volume;
-    if (count > kMaxBedSpheres)
-      throw Error("bed: the box holds about " + exact(std::round(count / 1e6)) + " million spheres (allowed: up to " +
-                  exact(kMaxBedSpheres / 1e6) + " million): " +
-                  (c.sizes ? "raise d_min or use a smaller box" : "use larger spheres or a smaller box"));
-  }
   if (c.sizes && c.diameter != c.sizes->reference_diameter())
     throw Error("bed.diameter = " + exact(c.diameter) + " m differs from the size distribution's reference diameter " +
                 exact(c.sizes->reference_diameter()) + " m");
@@ -98,6 +86,19 @@ void validate(const SceneConfig& c) {
   if (!p.up.allFinite() || std::abs(p.up.norm() - 1.0) > 1e-12) throw Error("protocol.up must be a unit direction");
   validate_vibration(c);
   validate_rotation(c);
+}
+
+// A rough count (the box, φ of it solid) keeps a far-reaching distribution or a large part from
+// asking for more spheres than any machine holds.
+void check_bed_size(const SceneConfig& c) {
+  const double box = surface::clip_box(c.shell).volume();
+  const double per_volume =
+      c.sizes ? c.sizes->spheres_per_volume() : 6.0 / (std::numbers::pi * c.diameter * c.diameter * c.diameter);
+  const double count = c.packing_fraction * box * per_volume;
+  if (count > kMaxBedSpheres)
+    throw Error("bed: the box holds about " + exact(std::round(count / 1e6)) + " million spheres (allowed: up to " +
+                exact(kMaxBedSpheres / 1e6) + " million for a bed; the drain map takes any size): " +
+                (c.sizes ? "raise d_min or use a smaller box" : "use larger spheres or a smaller box"));
 }
 
 }  // namespace tpms::config

@@ -67,18 +67,20 @@ ThroatMap::ThroatMap(VoidSpace space, double critical_width, const Progress& pro
   wide_ = static_cast<std::uint16_t>(std::clamp(std::ceil(0.5 * critical_width / step), 1.0, double(kMaxLevel)));
   if (progress) progress("clearances");
   level_ = clearance(space);
-  if (progress) progress("widest ways out");
-  const std::vector<std::uint16_t> best = voxel::widest_exit(grid, level_);
-  if (progress) progress("pockets and throats");
-  voxel::PocketCores cores(grid, level_);
   reach_ = std::move(space.is_void);
-  for (std::size_t v = 0; v < grid.count(); ++v) {
-    if (!reach_[v]) continue;
-    if (best[v] == 0) {
-      reach_[v] = kEnclosed;
-      continue;
+  {  // the widest ways and the cores freed before the open space's transform (the peak memory)
+    if (progress) progress("widest ways out");
+    const std::vector<std::uint16_t> best = voxel::widest_exit(grid, level_);
+    if (progress) progress("pockets and throats");
+    voxel::PocketCores cores(grid, level_);
+    for (std::size_t v = 0; v < grid.count(); ++v) {
+      if (!reach_[v]) continue;
+      if (best[v] == 0) {
+        reach_[v] = kEnclosed;
+        continue;
+      }
+      reach_[v] = best[cores.of(v)] < wide_ ? kThroat : kNook;
     }
-    reach_[v] = best[cores.of(v)] < wide_ ? kThroat : kNook;
   }
   // The open space: the wide voxels (each reaches a face through wide voxels: it climbs to its
   // core through wider ones, and its core's way out is wide) and what lies within w_c/2 of them.

@@ -46,7 +46,8 @@ void write_ranking(const std::filesystem::path& path, const config::SceneConfig&
 // The map as VTK image data (ParaView: one cell per voxel, the class as UInt8, metres).
 void write_vti(const std::filesystem::path& path, const voxel::VoxelGrid& grid, const std::vector<VoxelClass>& classes);
 
-// The map as a sparse OpenVDB Int32 grid "class" (the void voxels active, millimetres).
+// The powder that stays as a sparse OpenVDB Int32 grid "class" (the retained voxels active with
+// their class, millimetres); the VTI has every class.
 void write_vdb(const std::filesystem::path& path, const voxel::VoxelGrid& grid, const std::vector<VoxelClass>& classes,
                const std::string& description);
 

@@ -17,10 +17,11 @@ void write_vdb(const std::filesystem::path& path, const voxel::VoxelGrid& grid, 
   const Vec3 origin = (grid.lo() + 0.5 * grid.voxel() * Vec3::Ones()) * kMillimetresPerMetre;  // voxel (0,0,0)'s centre
   t->postTranslate(openvdb::Vec3d(origin[0], origin[1], origin[2]));
   g->setTransform(t);
-  g->insertMeta("classes", openvdb::StringMetadata("0 solid, 1 drains, 2 pocket, 3 throat, 4 enclosed"));
+  g->insertMeta("classes",
+                openvdb::StringMetadata("active: 2 pocket, 3 throat, 4 enclosed; inactive (0): solid or drains"));
   openvdb::Int32Grid::Accessor a = g->getAccessor();
   for (std::size_t v = 0; v < grid.count(); ++v) {
-    if (classes[v] == VoxelClass::Solid) continue;
+    if (classes[v] == VoxelClass::Solid || classes[v] == VoxelClass::Drains) continue;
     const std::array<int, 3> c = grid.cell(v);
     a.setValue(openvdb::Coord(c[0], c[1], c[2]), static_cast<int>(classes[v]));
   }

@@ -29,6 +29,7 @@ std::shared_ptr<const surface::Regions> stored_regions(const config::SceneConfig
 Scene make_scene(const config::SceneConfig& config, const std::string& provenance,
                  const std::function<void(const std::string&, double)>& progress) {
   validate(config);
+  config::check_bed_size(config);
   const bool part = config.shell.part != nullptr;
   std::optional<surface::Shell> shell;
   if (!part) shell = surface::make_shell(config.shell);

@@ -35,6 +35,7 @@ config::SceneConfig sized(const Request& r, surface::TpmsType t, double n, Plan&
   }
   try {
     config::validate(c);
+    config::check_bed_size(c);  // every point before the first is packed
   } catch (const Error& e) {
     throw Error((n > 0.0 ? "--sizes " + exact(n) + ": " : std::string()) + e.what());
   }

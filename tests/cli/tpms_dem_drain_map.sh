@@ -3,7 +3,7 @@
 # d_p wide drains whole at k_c = 0 (w_c 3.75 d_p) and one 2 d_p wide holds all behind its
 # throat; the ASCII and binary STL of one part give the same map; 1 and 2 threads the same map;
 # an orientation search ranks and writes its CSV; the default scene's map names its files; bad
-# input is one line, exit != 0 and nothing written.
+# input is one line, exit != 0 and nothing written; a lattice too large for a DEM bed is mapped.
 set -u
 bin=$(realpath "$1")
 here=$(dirname "$(realpath "$0")")
@@ -27,6 +27,12 @@ for f in summary.json drain_map.vti drain_map.vdb; do [ -s "one/$f" ] || fail "o
 "$bin" drain-map --out search --orientations "[001],[100],[00-1]" > search.txt 2>&1 || fail "--orientations failed"
 [ "$(($(wc -l < search/orientations.csv) - 1))" -eq 3 ] || fail "orientations.csv has not 3 rows"
 grep -q "^best of 3 directions" search.txt || fail "the best direction is not printed: $(cat search.txt)"
+# A lattice beyond a DEM bed's 10^8 spheres (16^3 cells of 1.35 mm, 21.6 mm): the map takes it,
+# pack refuses it before packing.
+"$bin" drain-map --cells 16x16x16 --voxel 4 --out big >/dev/null 2>&1 || fail "drain-map refused a 16x16x16 lattice"
+[ -s big/summary.json ] || fail "no big/summary.json"
+expect_error "million spheres (allowed: up to 100 million for a bed" pack --config "$here/../../data/scenes/default.toml" \
+  --cells 16x16x16 --out big.h5
 expect_error "--voxel 0.1 d_p is not allowed (allowed: 0.125 to 4" drain-map --out x --voxel 0.1
 expect_error "--voxel 5 d_p is not allowed" drain-map --out x --voxel 5
 expect_error "--orientations" drain-map --out x --orientations "[000]"

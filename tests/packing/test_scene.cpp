@@ -141,9 +141,11 @@ TEST(SceneConfig, ASizeDistributionIsWrittenAndReadBackExactly) {
            {"d10 = \"40um\"\nd50 = \"30um\"\nd90 = \"44um\"", "bad: bed.d10 = 40 um"},
            {"sizes = [\"30um\"]\nfractions = [1]\nd_min = \"15um\"", "they go with bed.d10, bed.d50 and bed.d90 only"},
            {"d10 = \"2um\"\nd50 = \"30um\"\nd90 = \"44um\"\nd_min = \"0.01um\"\nd_max = \"50um\"",
-            "million spheres (allowed: up to 100 million)"}}) {
+            "million spheres (allowed: up to 100 million for a bed"}}) {
     try {
-      validate(parse_scene_config(small_with_sizes(sizes), "bad"));
+      const SceneConfig c = parse_scene_config(small_with_sizes(sizes), "bad");
+      validate(c);
+      check_bed_size(c);  // before packing (make_scene), not on reading
       ADD_FAILURE() << "accepted: " << sizes;
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();

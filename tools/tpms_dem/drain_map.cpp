@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "commands.hpp"
 #include "common/error.hpp"
@@ -148,14 +149,16 @@ int drain_map(const Options& o, const std::string& provenance) {
                  std::chrono::duration<double>(clock::now() - started).count());
   };
   stage("voxelising the void space");
-  const drainage::ThroatMap throats(drainage::void_space(c, o.voxel * d), rule.critical_width_dp * d, stage);
+  auto throats =
+      std::make_unique<const drainage::ThroatMap>(drainage::void_space(c, o.voxel * d), rule.critical_width_dp * d, stage);
+  const voxel::VoxelGrid grid = throats->grid();
   // One flood per direction, as many at a time as there are threads (each flood is serial and
   // needs 3 bytes a voxel); then the best direction's map again. Ties keep the order given.
   std::vector<drainage::Retained> ranking(directions.size());
   std::size_t done = 0;
 #pragma omp parallel for schedule(dynamic, 1) if (directions.size() > 1)
   for (std::size_t i = 0; i < directions.size(); ++i) {
-    const std::vector<drainage::VoxelClass> classes = throats.classify(directions[i].first, rule.repose_deg);
+    const std::vector<drainage::VoxelClass> classes = throats->classify(directions[i].first, rule.repose_deg);
     ranking[i] = drainage::count_classes(classes, directions[i].first, directions[i].second);
 #pragma omp critical
     if (directions.size() > 1)
@@ -166,17 +169,18 @@ int drain_map(const Options& o, const std::string& provenance) {
     return a.retained_voxels() < b.retained_voxels();
   });
   const std::vector<drainage::VoxelClass> map =
-      directions.size() > 1 ? throats.classify(ranking.front().up, rule.repose_deg)
-                            : throats.classify(directions.front().first, rule.repose_deg);
+      directions.size() > 1 ? throats->classify(ranking.front().up, rule.repose_deg)
+                            : throats->classify(directions.front().first, rule.repose_deg);
   stage("retained regions");
-  const std::vector<drainage::Region> regions = drainage::retained_regions(throats.grid(), map, 10);
+  throats.reset();  // its 3 bytes a voxel are not needed for the regions and files
+  const std::vector<drainage::Region> regions = drainage::retained_regions(grid, map, 10);
   const drainage::Retained& best = ranking.front();
   const double seconds = std::chrono::duration<double>(clock::now() - started).count();
   std::filesystem::create_directories(out);
-  const double cell = std::pow(throats.grid().voxel(), 3);
-  drainage::write_summary(out / "summary.json", c, rule, throats.grid(), best, regions, ranking, seconds);
-  drainage::write_vti(out / "drain_map.vti", throats.grid(), map);
-  drainage::write_vdb(out / "drain_map.vdb", throats.grid(), map, provenance);
+  const double cell = std::pow(grid.voxel(), 3);
+  drainage::write_summary(out / "summary.json", c, rule, grid, best, regions, ranking, seconds);
+  drainage::write_vti(out / "drain_map.vti", grid, map);
+  drainage::write_vdb(out / "drain_map.vdb", grid, map, provenance);
   if (ranking.size() > 1) drainage::write_ranking(out / "orientations.csv", c, cell, ranking);
   const auto pct = [&](int k) { return 100.0 * best.voxels[k] / std::max<std::size_t>(1, best.void_voxels()); };
   std::printf(
