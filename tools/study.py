@@ -44,6 +44,23 @@ def write_csv(path, header, rows):
     os.replace(tmp, path)
 
 
+def pyplot():
+    """matplotlib's pyplot, headless (imported only by the tables that draw a figure)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def save_figure(fig, path):
+    """A figure as a PNG, written under a temporary name and renamed into place."""
+    fig.tight_layout()
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=130)
+    os.replace(tmp, path)
+    print(f"wrote {path}")
+
+
 def need(runs, what, out):
     if not runs:
         raise RunError(f"no finished run ({what}) in '{out}'")
@@ -216,9 +233,7 @@ def cmd_orifice_table(a):
         print(f"| {c[0]:g} | {c[1]:.2f} | {c[2]:g} | {c[3]:g} | {c[4]} |")
     write_csv(os.path.join(a.out, "critical_width.csv"), CRITICAL_HEADER, crit)
     if a.figure:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = pyplot()
         fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.2))
         for kc in sorted({r[1] for r in rows}):
             ds = sorted({r[0] for r in rows if r[1] == kc})
@@ -237,11 +252,7 @@ def cmd_orifice_table(a):
         right.set_xlabel("k_c (kJ/m³)")
         right.set_ylabel("critical width w_c (d_p)")
         right.set_title("half the packings flow; bars: all clog / all flow (where tried)", fontsize=9)
-        fig.tight_layout()
-        tmp = a.figure + ".tmp.png"
-        fig.savefig(tmp, dpi=130)
-        os.replace(tmp, a.figure)
-        print(f"wrote {a.figure}")
+        save_figure(fig, a.figure)
 
 
 # ----------------------------------------------------------------------------- drain_map_study.sh
@@ -330,9 +341,7 @@ def cmd_drain_map_table(a):
         print(f"| {label} | {len(sel)} | {spearman([r[3] for r in sel], [r[7] for r in sel]):.3f} | {mae:.1f} "
               f"| {right} of {len(sel)} | {jammed} |")
     if a.figure:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = pyplot()
         fig, ax = plt.subplots(figsize=(5.2, 5.0))
         for kc, marker in zip(sorted({r[2] for r in rows}), "osD^v"):
             sel = [r for r in rows if r[2] == kc]
@@ -349,11 +358,7 @@ def cmd_drain_map_table(a):
         ax.set_ylim(-2, 102)
         ax.legend(loc="lower right")
         ax.set_title("drain map against DEM, 18 cells × 3 k_c")
-        fig.tight_layout()
-        tmp = a.figure + ".tmp.png"
-        fig.savefig(tmp, dpi=130)
-        os.replace(tmp, a.figure)
-        print(f"\nwrote {a.figure}")
+        save_figure(fig, a.figure)
 
 
 PARTS_HEADER = ["part", "kc", "seed", "map_percent", "pocket_percent", "throat_percent", "enclosed_percent",
@@ -430,9 +435,7 @@ def cmd_protocol_figures(a):
     curves("up", "orientation.png")
     curves("rot", "rotation.png")
     curves("g50_up", "orientation_gyroid_L50.png")
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     # The vibration maps, one panel per jammed cell: final retention over acceleration x frequency
     # (a blank square: a point not run).
     maps = [("vib_", "Schwarz-P, 30 $d_p$"), ("p50_vib_", "Schwarz-P, 50 $d_p$"), ("g50_vib_", "Gyroid, 50 $d_p$")]

@@ -1,27 +1,22 @@
 // CGAL's clip, kept out of every other translation unit (slow to compile).
 #include "surface/mesh_clip.hpp"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/clip.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <vector>
 
 #include "common/error.hpp"
+#include "surface/cgal_surface_mesh.hpp"
 
 namespace tpms::surface {
 
 TriangleMesh clip_to_box(const TriangleMesh& mesh, const Box& box) {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Mesh = CGAL::Surface_mesh<K::Point_3>;
-  Mesh sm;
-  std::vector<Mesh::Vertex_index> v;
-  v.reserve(mesh.vertices.size());
-  for (const Vec3& p : mesh.vertices) v.push_back(sm.add_vertex(K::Point_3(p.x(), p.y(), p.z())));
-  for (const auto& t : mesh.triangles)
-    if (sm.add_face(v[t[0]], v[t[1]], v[t[2]]) == Mesh::null_face())
-      throw Error("clip_to_box: the mesh is not a 2-manifold surface");
+  using K = CgalKernel;
+  using Mesh = CgalMesh;
+  std::optional<Mesh> cgal = to_cgal_mesh(mesh);
+  if (!cgal) throw Error("clip_to_box: the mesh is not a 2-manifold surface");
+  Mesh& sm = *cgal;
   const K::Iso_cuboid_3 cuboid(K::Point_3(box.lo.x(), box.lo.y(), box.lo.z()),
                                K::Point_3(box.hi.x(), box.hi.y(), box.hi.z()));
   namespace params = CGAL::parameters;

@@ -149,8 +149,8 @@ int drain_map(const Options& o, const std::string& provenance) {
                  std::chrono::duration<double>(clock::now() - started).count());
   };
   stage("voxelising the void space");
-  auto throats =
-      std::make_unique<const drainage::ThroatMap>(drainage::void_space(c, o.voxel * d), rule.critical_width_dp * d, stage);
+  auto throats = std::make_unique<const drainage::ThroatMap>(drainage::void_space(c, o.voxel * d),
+                                                             rule.critical_width_dp * d, stage);
   const voxel::VoxelGrid grid = throats->grid();
   // One flood per direction, as many at a time as there are threads (each flood is serial and
   // needs 3 bytes a voxel); then the best direction's map again. Ties keep the order given.
@@ -168,9 +168,9 @@ int drain_map(const Options& o, const std::string& provenance) {
   std::stable_sort(ranking.begin(), ranking.end(), [](const drainage::Retained& a, const drainage::Retained& b) {
     return a.retained_voxels() < b.retained_voxels();
   });
-  const std::vector<drainage::VoxelClass> map =
-      directions.size() > 1 ? throats->classify(ranking.front().up, rule.repose_deg)
-                            : throats->classify(directions.front().first, rule.repose_deg);
+  const std::vector<drainage::VoxelClass> map = directions.size() > 1
+                                                    ? throats->classify(ranking.front().up, rule.repose_deg)
+                                                    : throats->classify(directions.front().first, rule.repose_deg);
   stage("retained regions");
   throats.reset();  // its 3 bytes a voxel are not needed for the regions and files
   const std::vector<drainage::Region> regions = drainage::retained_regions(grid, map, 10);
