@@ -68,10 +68,6 @@ bool is_part(const SceneConfig& c) { return c.shell.part != nullptr; }
 bool is_tpms(const SceneConfig& c) { return c.shell.part == nullptr; }
 std::string nothing(const SceneConfig&) { return ""; }  // written with the first key of its group
 
-std::string cells_text(const std::array<int, 3>& n) {
-  return std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" + std::to_string(n[2]);
-}
-
 const char* const kSizeGroup = "one of: diameter; d10, d50, d90 (with d_min, d_max); sizes with fractions";
 
 // One entry a key, as it reads best: the table is kept out of clang-format.
@@ -99,7 +95,7 @@ std::vector<Key> make_keys() {
        .by_group = true, NAMED(shell.kind, surface::shell_kind_name, surface::parse_shell_kind), .written = is_tpms},
       {.table = "cell", .name = "cells", .kind = Kind::Text, .option = "cells",
        .help = "array of cells NxMxK, e.g. 2x2x2", .by_group = true,
-       .get_text = [](const SceneConfig& c) { return cells_text(c.shell.cells); },
+       .get_text = [](const SceneConfig& c) { return surface::cells_text(c.shell.cells); },
        .set_text = [](SceneConfig& c, const std::string& text, const std::string&) {
          c.shell.cells = surface::parse_cells(text);
        },

@@ -45,9 +45,7 @@ void write_summary(const std::filesystem::path& path, const config::SceneConfig&
   nlohmann::ordered_json j;
   j["type"] = config.shell.part ? std::string("part") : std::string(surface::type_name(config.shell.type));
   if (config.shell.part) j["part_stl"] = config.shell.part->source.string();
-  else
-    j["cells"] = std::to_string(config.shell.cells[0]) + "x" + std::to_string(config.shell.cells[1]) + "x" +
-                 std::to_string(config.shell.cells[2]);
+  else j["cells"] = surface::cells_text(config.shell.cells);
   j["cell_size_m"] = config.shell.cell_size;
   j["d_p_m"] = config.diameter;
   j["kc_kJ_per_m3"] = rule.kc;

@@ -64,7 +64,7 @@ void write_summary(const std::filesystem::path& path, const config::SceneConfig&
   j["trapped_final"] = last.count;
   j["final_retention_percent"] = last.percent;
   const std::array<int, 3>& n = config.shell.cells;
-  j["cells"] = std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" + std::to_string(n[2]);
+  j["cells"] = surface::cells_text(n);
   const ArrayCells cells(config.shell.cell_size, n);
   nlohmann::ordered_json per_cell = nlohmann::ordered_json::array();
   for (std::size_t c = 0; c < facts.cells_initial.size(); ++c) {

@@ -155,10 +155,9 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
     c = *o.config;
     const std::array<int, 3>& n = c.shell.cells;
     const Vec3 cells = surface::clip_box(c.shell).size();
-    const std::string config_box = c.shell.part
-                                       ? "the config's part's box is "
-                                       : "the config's cells (" + std::to_string(n[0]) + "x" + std::to_string(n[1]) +
-                                             "x" + std::to_string(n[2]) + " of " + mm(c.shell.cell_size) + ") are ";
+    const std::string config_box =
+        c.shell.part ? "the config's part's box is "
+                     : "the config's cells (" + surface::cells_text(n) + " of " + mm(c.shell.cell_size) + ") are ";
     for (int a = 0; a < 3; ++a)
       if (!agree(size[a], cells[a]))
         throw Error(where + ": the box is " + box_text + ", but " + config_box + mm(cells.x()) + " x " + mm(cells.y()) +

@@ -98,6 +98,10 @@ std::array<int, 3> parse_cells(const std::string& text) {
   return cells;
 }
 
+std::string cells_text(const std::array<int, 3>& n) {
+  return std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" + std::to_string(n[2]);
+}
+
 std::string describe(const ShellSpec& spec) {
   if (spec.part) {
     const Vec3 size = spec.part->box.size();
@@ -110,8 +114,7 @@ std::string describe(const ShellSpec& spec) {
   if (spec.kind == ShellKind::LevelSet) {
     s += " (" + std::string(calibration_name(resolved_calibration(spec))) + " levels)";
   }
-  s += ", " + std::to_string(spec.cells[0]) + "x" + std::to_string(spec.cells[1]) + "x" +
-       std::to_string(spec.cells[2]) + " cells";
+  s += ", " + cells_text(spec.cells) + " cells";
   return s;
 }
 

@@ -47,6 +47,8 @@ inline constexpr int kMaxCellsPerAxis = 16;
 
 // "NxMxK" → {N, M, K}; throws Error naming the text: malformed, or a count outside 1..16.
 std::array<int, 3> parse_cells(const std::string& text);
+// {N, M, K} → "NxMxK", as parse_cells reads it (an array of cells, a voxel grid's size).
+std::string cells_text(const std::array<int, 3>& n);
 
 std::string describe(const ShellSpec& spec);  // one line, units included
 
