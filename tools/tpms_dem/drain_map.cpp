@@ -114,16 +114,14 @@ int drain_map(const Options& o, const std::string& provenance) {
   const drainage::RuleTable table = drainage::RuleTable::read(o.rules);
   const drainage::Rule rule = table.at(c.material.cohesion_energy_density / 1e3);
   const voxel::VoxelGrid probe = voxel::VoxelGrid::centred(surface::clip_box(c.shell), o.voxel * d, "drain-map");
-  // The peak (docs/DRAIN_MAP.md, "Speed and memory"): the void mask, clearances, widest ways and
-  // pocket cores (1 + 2 + 2 + 4 bytes), or the distance transform's labels and distances with
-  // the mask (4 + 4 + 1), and a margin for the flood's queues.
-  constexpr double kBytesPerVoxel = 14.0;
+  // The peak measured, 8.6-9.6 bytes a voxel (docs/DRAIN_MAP.md, "Speed and memory": the void
+  // mask, clearances, widest ways and pocket cores, 1 + 2 + 2 + 4 bytes), with a margin.
+  constexpr double kBytesPerVoxel = 11.0;
   const double need = kBytesPerVoxel * static_cast<double>(probe.count());
   const double have = static_cast<double>(available_memory());
   if (need > 0.9 * have)
-    throw Error("the drain-map grid of " + std::to_string(probe.n()[0]) + "x" + std::to_string(probe.n()[1]) + "x" +
-                std::to_string(probe.n()[2]) + " voxels at --voxel " + exact(o.voxel) + " d_p needs about " +
-                exact(std::round(need / 1e8) / 10.0) + " GB (allowed: 90 % of the " +
+    throw Error("the drain-map grid of " + surface::cells_text(probe.n()) + " voxels at --voxel " + exact(o.voxel) +
+                " d_p needs about " + exact(std::round(need / 1e8) / 10.0) + " GB (allowed: 90 % of the " +
                 exact(std::round(have / 1e8) / 10.0) + " GB available): take a larger voxel");
   std::filesystem::path out(o.out);
   if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
