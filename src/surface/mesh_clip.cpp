@@ -4,6 +4,7 @@
 #include <CGAL/Polygon_mesh_processing/clip.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include <map>
 #include <vector>
 
 #include "common/error.hpp"
@@ -23,18 +24,27 @@ TriangleMesh clip_to_box(const TriangleMesh& mesh, const Box& box) {
   if (!CGAL::Polygon_mesh_processing::clip(sm, cuboid, params::clip_volume(true)))
     throw Error("clip_to_box: CGAL could not cut the mesh to the box");
   CGAL::Polygon_mesh_processing::triangulate_faces(sm);
+
+  // The corners as a binary STL stores them (floats in mm), corners that then coincide merged
+  // (a cut point and a corner of the part a rounding apart) and the triangles left without area
+  // dropped (the edge between two merged corners collapses with its two triangles), so the
+  // written file reads back as this mesh.
   TriangleMesh out;
+  std::map<std::array<float, 3>, int> merged;
   std::vector<int> index(sm.number_of_vertices() + sm.number_of_removed_vertices(), -1);
   for (const Mesh::Vertex_index u : sm.vertices()) {
-    index[u] = static_cast<int>(out.vertices.size());
     const K::Point_3& p = sm.point(u);
-    out.vertices.push_back(Vec3(p.x(), p.y(), p.z()));
+    const std::array<float, 3> f{static_cast<float>(p.x() * 1e3), static_cast<float>(p.y() * 1e3),
+                                 static_cast<float>(p.z() * 1e3)};
+    const auto [it, added] = merged.emplace(f, static_cast<int>(out.vertices.size()));
+    if (added) out.vertices.push_back(Vec3(f[0], f[1], f[2]) / 1e3);
+    index[u] = it->second;
   }
   for (const Mesh::Face_index f : sm.faces()) {
     std::array<int, 3> t{};
     int k = 0;
     for (const Mesh::Vertex_index u : CGAL::vertices_around_face(sm.halfedge(f), sm)) t[k++] = index[u];
-    out.triangles.push_back(t);
+    if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0]) out.triangles.push_back(t);
   }
   return out;
 }

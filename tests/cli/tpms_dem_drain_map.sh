@@ -3,7 +3,8 @@
 # d_p wide drains whole at k_c = 0 (w_c 3.75 d_p) and one 2 d_p wide holds all behind its
 # throat; the ASCII and binary STL of one part give the same map; 1 and 2 threads the same map;
 # an orientation search ranks and writes its CSV; the default scene's map names its files; bad
-# input is one line, exit != 0 and nothing written; a lattice too large for a DEM bed is mapped.
+# input is one line, exit != 0 and nothing written; a lattice too large for a DEM bed is mapped; --extract
+# writes a region that reads back as a part.
 set -u
 bin=$(realpath "$1")
 here=$(dirname "$(realpath "$0")")
@@ -42,5 +43,14 @@ expect_error "k_c = 50 kJ/m^3 is outside the drain rules" drain-map --out x --kc
 expect_error "is open" drain-map --out x --stl wide_open.stl
 expect_error "cannot open STL" drain-map --out x --stl missing.stl
 expect_error "drain rules" drain-map --out x --rules missing.csv
+# --extract: a region of the part as a closed STL that pack takes; a bad box is refused.
+"$bin" drain-map --stl wide.stl --extract "-0.3,-0.3,-0.3,0.3,0.3,0.3" --out region.stl >/dev/null 2>&1 ||
+  fail "--extract failed"
+"$bin" drain-map --stl region.stl --out region_map >/dev/null 2>&1 || fail "the extracted region does not read back"
+expect_error "is not a box" drain-map --stl wide.stl --extract "1,2,3" --out x.stl
+expect_error "does not overlap the part's box" drain-map --stl wide.stl --extract "5,5,5,6,6,6" --out x.stl
+expect_error "(allowed: a file name ending in .stl)" drain-map --stl wide.stl --extract "0,0,0,0.1,0.1,0.1" --out x.vti
+expect_error "--orientations does not apply with --extract" drain-map --extract "0,0,0,0.1,0.1,0.1" --out x.stl \
+  --orientations 3
 [ "$failures" -eq 0 ] || exit 1
 echo "PASS: drain-map classes the channels, reads ASCII as binary, is thread-independent and refuses bad input"
