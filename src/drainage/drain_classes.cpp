@@ -8,6 +8,7 @@
 #include "common/distance_transform.hpp"
 #include "common/error.hpp"
 #include "common/number_text.hpp"
+#include "surface/shell_spec.hpp"
 #include "voxel/widest_path.hpp"
 
 namespace tpms::drainage {
@@ -59,37 +60,62 @@ const char* class_name(VoxelClass c) {
   return "?";
 }
 
-ThroatMap::ThroatMap(VoidSpace space, double critical_width, const Progress& progress) : grid_(space.grid) {
+ThroatMap::ThroatMap(VoidSpace space, double critical_width, const Progress& progress)
+    : grid_(space.grid), bricks_(space.grid.n()) {
   if (!(critical_width > 0.0))
     throw Error("the critical width " + exact(critical_width) + " m is not allowed (allowed: > 0)");
+  if (*std::max_element(grid_.n().begin(), grid_.n().end()) >= 1 << 21)  // the floods' queues hold 21 bits an axis
+    throw Error("the drain-map grid of " + surface::cells_text(grid_.n()) +
+                " voxels is too long (allowed: under 2^21 voxels along each axis)");
   const voxel::VoxelGrid& grid = grid_;
   const double step = grid.voxel() / kSteps;
-  wide_ = static_cast<std::uint16_t>(std::clamp(std::ceil(0.5 * critical_width / step), 1.0, double(kMaxLevel)));
+  const auto wide_level =
+      static_cast<std::uint16_t>(std::clamp(std::ceil(0.5 * critical_width / step), 1.0, double(kMaxLevel)));
   if (progress) progress("clearances");
-  level_ = clearance(space);
-  reach_ = std::move(space.is_void);
+  std::vector<std::uint16_t> level = clearance(space);
+  std::vector<std::uint8_t> reach = std::move(space.is_void);
   {  // the widest ways and the cores freed before the open space's transform (the peak memory)
-    if (progress) progress("widest ways out");
-    const std::vector<std::uint16_t> best = voxel::widest_exit(grid, level_);
+    // The widest ways (one flood) and the pocket cores (one ascent from each void voxel) need
+    // only the clearances: the two run side by side where there are two threads.
+    if (progress) progress("widest ways out and pocket cores");
+    std::vector<std::uint16_t> best;
+    voxel::PocketCores cores(grid, level);
+#pragma omp parallel sections
+    {
+#pragma omp section
+      best = voxel::widest_exit(grid, level);
+#pragma omp section
+      for (std::size_t v = 0; v < grid.count(); ++v)
+        if (reach[v]) cores.of(v);
+    }
     if (progress) progress("pockets and throats");
-    voxel::PocketCores cores(grid, level_);
     for (std::size_t v = 0; v < grid.count(); ++v) {
-      if (!reach_[v]) continue;
+      if (!reach[v]) continue;
       if (best[v] == 0) {
-        reach_[v] = kEnclosed;
+        reach[v] = kEnclosed;
         continue;
       }
-      reach_[v] = best[cores.of(v)] < wide_ ? kThroat : kNook;
+      reach[v] = best[cores.of(v)] < wide_level ? kThroat : kNook;
     }
   }
   // The open space: the wide voxels (each reaches a face through wide voxels: it climbs to its
   // core through wider ones, and its core's way out is wide) and what lies within w_c/2 of them.
-  std::vector<std::uint8_t> wide(grid.count());
-  for (std::size_t v = 0; v < grid.count(); ++v) wide[v] = reach_[v] == kNook && level_[v] >= wide_;
-  const std::vector<float> d2 = squared_distance_to_seeds(grid.n(), wide);
-  const double reach_voxels = 0.5 * critical_width / grid.voxel();
-  for (std::size_t v = 0; v < grid.count(); ++v)
-    if (reach_[v] == kNook && d2[v] <= reach_voxels * reach_voxels) reach_[v] = kOpen;
+  {
+    std::vector<std::uint8_t> wide(grid.count());
+    for (std::size_t v = 0; v < grid.count(); ++v) wide[v] = reach[v] == kNook && level[v] >= wide_level;
+    std::vector<std::uint16_t>().swap(level);
+    const std::vector<float> d2 = squared_distance_to_seeds(grid.n(), wide);
+    const double reach_voxels = 0.5 * critical_width / grid.voxel();
+    for (std::size_t v = 0; v < grid.count(); ++v)
+      if (reach[v] == kNook && d2[v] <= reach_voxels * reach_voxels) reach[v] = kOpen;
+  }
+  // Kept in the floods' brick order, solid in the padding.
+  reach_.assign(bricks_.count(), kSolid);
+  const std::array<int, 3>& n = grid.n();
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) reach_[bricks_.index(i, j, k)] = reach[grid.index(i, j, k)];
 }
 
 std::vector<VoxelClass> ThroatMap::classify(const Vec3& up_in, double repose_deg) const {
@@ -98,8 +124,8 @@ std::vector<VoxelClass> ThroatMap::classify(const Vec3& up_in, double repose_deg
   const Vec3 up = up_in.normalized();
   const double h = grid_.voxel();
   const std::array<int, 3>& n = grid_.n();
-  // 16 steps to a voxel, or coarser where the grid's diagonal would take more than 16 bits.
-  const double zstep = std::max(h / kSteps, h * Vec3(n[0], n[1], n[2]).norm() / 60000.0);
+  // 16 steps to a voxel, or coarser where the grid's diagonal would take more than 15 bits.
+  const double zstep = std::max(h / kSteps, h * Vec3(n[0], n[1], n[2]).norm() / 30000.0);
   const double tan_repose = repose_deg >= 90.0 ? 1e3 : std::min(1e3, std::tan(repose_deg * M_PI / 180.0));
   // The cost of each of the 26 steps: the rise a surface at the angle of repose gains over the
   // step's horizontal length.
@@ -120,54 +146,82 @@ std::vector<VoxelClass> ThroatMap::classify(const Vec3& up_in, double repose_deg
   for (int a = 0; a < 3; ++a) per_axis[a] = std::llround(h * up[a] / zstep * (1 << kFine));
   std::int64_t lowest = 0;
   for (int a = 0; a < 3; ++a) lowest += std::min<std::int64_t>(0, per_axis[a] * (n[a] - 1));
-  const auto fine_height = [&](std::size_t v) {
-    const std::array<int, 3> c = grid_.cell(v);
+  const auto fine_height = [&](const std::array<int, 3>& c) {
     return c[0] * per_axis[0] + c[1] * per_axis[1] + c[2] * per_axis[2] - lowest;
   };
   const auto height_of = [&](std::int64_t fine) { return static_cast<std::int32_t>(fine >> kFine); };
-  const auto height = [&](std::size_t v) { return height_of(fine_height(v)); };
   // A spill level above every voxel holds them all alike: levels are kept at most that high.
   const std::int32_t top = static_cast<std::int32_t>(std::lround(h * Vec3(n[0], n[1], n[2]).norm() / zstep)) + 1;
   // The spill level of each voxel with a way out: a flood from the face voxels upwards in
   // level (a bucket queue; levels only grow along a path), through the open space and from it
-  // into the nooks beside it, never back.
-  constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
-  std::vector<std::uint16_t> spill(grid_.count(), kUnreached);
-  std::vector<std::vector<std::uint32_t>> bucket;
-  const auto push = [&](std::size_t v, std::int32_t s) {
+  // into the nooks beside it, never back. Every voxel ends at its least level over all paths,
+  // whatever the order a level's voxels are taken in. One 16-bit word a voxel, in brick order,
+  // is all the flood reads: the level in 15 bits (kUnreached until reached; 0 where no powder
+  // passes, which no level undercuts) and kOpenBit for the open space.
+  constexpr std::uint16_t kOpenBit = 1u << 15, kLevel = kOpenBit - 1, kUnreached = kLevel;
+  std::vector<std::uint16_t> spill(bricks_.count());
+  for (std::size_t b = 0; b < spill.size(); ++b)
+    spill[b] = reach_[b] == kOpen ? kOpenBit | kUnreached : reach_[b] == kNook ? kUnreached : 0;
+  // Each level's voxels as their cell indices, 21 bits each (no division to find a voxel's
+  // neighbours in brick order).
+  std::vector<std::vector<std::uint64_t>> bucket;
+  const auto push = [&](const std::array<int, 3>& c, std::size_t b, std::int32_t s) {
     if (static_cast<std::size_t>(s) >= bucket.size()) bucket.resize(static_cast<std::size_t>(s) + 1);
-    spill[v] = static_cast<std::uint16_t>(s);
-    bucket[s].push_back(static_cast<std::uint32_t>(v));
+    spill[b] = static_cast<std::uint16_t>((spill[b] & kOpenBit) | s);
+    bucket[s].push_back(static_cast<std::uint64_t>(c[0]) | static_cast<std::uint64_t>(c[1]) << 21 |
+                        static_cast<std::uint64_t>(c[2]) << 42);
   };
-  for (std::size_t v = 0; v < grid_.count(); ++v)
-    if ((reach_[v] == kOpen || reach_[v] == kNook) && grid_.on_face(v)) push(v, height(v));
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j) {
+      const bool whole_row = k == 0 || k == n[2] - 1 || j == 0 || j == n[1] - 1;
+      for (int i = 0; i < n[0]; i += whole_row || i == n[0] - 1 ? 1 : n[0] - 1) {
+        const std::size_t b = bricks_.index(i, j, k);
+        if (reach_[b] == kOpen || reach_[b] == kNook) push({i, j, k}, b, height_of(fine_height({i, j, k})));
+      }
+    }
+  constexpr std::uint64_t kMask = (1u << 21) - 1;
   for (std::size_t s = 0; s < bucket.size(); ++s) {
     while (!bucket[s].empty()) {  // a step that rises nothing pushes onto this same level
-      const std::uint32_t v = bucket[s].back();
+      const std::uint64_t packed = bucket[s].back();
       bucket[s].pop_back();
-      if (spill[v] != s) continue;  // reached again, lower
-      const bool from_open = reach_[v] == kOpen;
-      const std::int64_t fv = fine_height(v);
-      grid_.for_block(v, [&](std::size_t u, int di, int dj, int dk) {
-        if (!(reach_[u] == kNook || (from_open && reach_[u] == kOpen))) return;
-        const std::int32_t hu = height_of(fv + di * per_axis[0] + dj * per_axis[1] + dk * per_axis[2]);
-        const std::int32_t through =
-            std::max(hu, static_cast<std::int32_t>(s) + rise[(dk + 1) * 9 + (dj + 1) * 3 + di + 1]);
-        if (through < spill[u]) push(u, std::min(through, top));
-      });
+      const std::array<int, 3> c{static_cast<int>(packed & kMask), static_cast<int>(packed >> 21 & kMask),
+                                 static_cast<int>(packed >> 42)};
+      std::array<std::array<std::size_t, 3>, 3> along;  // [axis][step + 1]
+      for (int a = 0; a < 3; ++a)
+        for (int d = -1; d <= 1; ++d) along[a][d + 1] = bricks_.along(a, c[a] + d);
+      const std::size_t b = along[0][1] + along[1][1] + along[2][1];
+      if ((spill[b] & kLevel) != s) continue;  // reached again, lower
+      const bool from_open = spill[b] & kOpenBit;
+      const std::int64_t fb = fine_height(c);
+      for (int dk = std::max(-1, -c[2]); dk <= std::min(1, n[2] - 1 - c[2]); ++dk)
+        for (int dj = std::max(-1, -c[1]); dj <= std::min(1, n[1] - 1 - c[1]); ++dj)
+          for (int di = std::max(-1, -c[0]); di <= std::min(1, n[0] - 1 - c[0]); ++di) {
+            const std::size_t u = along[2][dk + 1] + along[1][dj + 1] + along[0][di + 1];
+            const std::uint16_t at = spill[u];
+            if (!from_open && (at & kOpenBit)) continue;
+            const std::int32_t hu = height_of(fb + di * per_axis[0] + dj * per_axis[1] + dk * per_axis[2]);
+            const std::int32_t through =
+                std::min(top, std::max(hu, static_cast<std::int32_t>(s) + rise[(dk + 1) * 9 + (dj + 1) * 3 + di + 1]));
+            if (through < (at & kLevel)) push({c[0] + di, c[1] + dj, c[2] + dk}, u, through);
+          }
     }
-    std::vector<std::uint32_t>().swap(bucket[s]);
+    std::vector<std::uint64_t>().swap(bucket[s]);
   }
   std::vector<VoxelClass> out(grid_.count(), VoxelClass::Solid);
 #pragma omp parallel for schedule(static)
-  for (std::int64_t v = 0; v < static_cast<std::int64_t>(grid_.count()); ++v) {
-    switch (reach_[v]) {
-      case kSolid: break;
-      case kEnclosed: out[v] = VoxelClass::Enclosed; break;
-      case kThroat: out[v] = VoxelClass::Throat; break;
-      default: out[v] = spill[v] > height(v) ? VoxelClass::Pocket : VoxelClass::Drains;
-    }
-  }
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const std::size_t b = bricks_.index(i, j, k);
+        VoxelClass& o = out[grid_.index(i, j, k)];
+        switch (reach_[b]) {
+          case kSolid: break;
+          case kEnclosed: o = VoxelClass::Enclosed; break;
+          case kThroat: o = VoxelClass::Throat; break;
+          default:
+            o = (spill[b] & kLevel) > height_of(fine_height({i, j, k})) ? VoxelClass::Pocket : VoxelClass::Drains;
+        }
+      }
   return out;
 }
 

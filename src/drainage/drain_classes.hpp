@@ -19,6 +19,7 @@
 
 #include "common/vec3.hpp"
 #include "drainage/void_space.hpp"
+#include "voxel/brick_order.hpp"
 #include "voxel/voxel_grid.hpp"
 
 namespace tpms::drainage {
@@ -39,18 +40,12 @@ class ThroatMap {
   std::vector<VoxelClass> classify(const Vec3& up, double repose_deg) const;
 
   const voxel::VoxelGrid& grid() const { return grid_; }
-  // Per voxel: 0 solid, 1 in a passage at least w_c wide, 2 in a nook beside one, 3 behind a
-  // throat, 4 enclosed.
-  const std::vector<std::uint8_t>& reach() const { return reach_; }
-  // Per voxel: the clearance in steps of voxel/16 (0 in the solid).
-  const std::vector<std::uint16_t>& level() const { return level_; }
-  std::uint16_t wide_level() const { return wide_; }  // the clearance of a way w_c wide
 
  private:
   voxel::VoxelGrid grid_;
+  voxel::BrickOrder bricks_;
+  // Per voxel, in brick order (the floods' order): what lets its powder out, without gravity.
   std::vector<std::uint8_t> reach_;
-  std::vector<std::uint16_t> level_;
-  std::uint16_t wide_ = 0;
 };
 
 }  // namespace tpms::drainage

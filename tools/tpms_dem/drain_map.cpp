@@ -151,26 +151,32 @@ int drain_map(const Options& o, const std::string& provenance) {
                                                              rule.critical_width_dp * d, stage);
   const voxel::VoxelGrid grid = throats->grid();
   // One flood per direction, as many at a time as there are threads (each flood is serial and
-  // needs 3 bytes a voxel); then the best direction's map again. Ties keep the order given.
+  // needs 3 bytes a voxel); the best direction's map is kept (the first given among equals).
   std::vector<drainage::Retained> ranking(directions.size());
-  std::size_t done = 0;
+  std::vector<drainage::VoxelClass> map;
+  std::size_t done = 0, best_index = 0;
 #pragma omp parallel for schedule(dynamic, 1) if (directions.size() > 1)
   for (std::size_t i = 0; i < directions.size(); ++i) {
-    const std::vector<drainage::VoxelClass> classes = throats->classify(directions[i].first, rule.repose_deg);
+    std::vector<drainage::VoxelClass> classes = throats->classify(directions[i].first, rule.repose_deg);
     ranking[i] = drainage::count_classes(classes, directions[i].first, directions[i].second);
 #pragma omp critical
-    if (directions.size() > 1)
-      stage(std::to_string(++done) + " of " + std::to_string(directions.size()) + " directions (up " +
-            directions[i].second + ": " + std::to_string(ranking[i].retained_percent()) + " %)");
+    {
+      const std::size_t kept = map.empty() ? 0 : ranking[best_index].retained_voxels();
+      if (map.empty() || ranking[i].retained_voxels() < kept ||
+          (ranking[i].retained_voxels() == kept && i < best_index)) {
+        map.swap(classes);
+        best_index = i;
+      }
+      if (directions.size() > 1)
+        stage(std::to_string(++done) + " of " + std::to_string(directions.size()) + " directions (up " +
+              directions[i].second + ": " + std::to_string(ranking[i].retained_percent()) + " %)");
+    }
   }
   std::stable_sort(ranking.begin(), ranking.end(), [](const drainage::Retained& a, const drainage::Retained& b) {
     return a.retained_voxels() < b.retained_voxels();
   });
-  const std::vector<drainage::VoxelClass> map = directions.size() > 1
-                                                    ? throats->classify(ranking.front().up, rule.repose_deg)
-                                                    : throats->classify(directions.front().first, rule.repose_deg);
   stage("retained regions");
-  throats.reset();  // its 3 bytes a voxel are not needed for the regions and files
+  throats.reset();  // its byte a voxel is not needed for the regions and files
   const std::vector<drainage::Region> regions = drainage::retained_regions(grid, map, 10);
   const drainage::Retained& best = ranking.front();
   const double seconds = std::chrono::duration<double>(clock::now() - started).count();
