@@ -5,8 +5,8 @@
 # with the bundled rules, then the table beside the chart's DEM final retention, the rank
 # correlation, the mean absolute error and the share of jammed cases predicted jammed
 # (study.py drain-map-table; OUT/drain_map_vs_dem.csv and, with FIGURE, that figure).
-# Environment: OUT (default out/drain_map), VOXEL (d_p, default 0.5), FIGURE (a PNG path),
-# BIN (default build/tools/tpms_dem).
+# Environment: OUT (default out/drain_map), VOXEL (d_p, default 0.5), RULES (a rules CSV, default
+# the bundled data/drain_rules.csv), FIGURE (a PNG path), BIN (default build/tools/tpms_dem).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/tools/study_run.sh"
@@ -18,7 +18,7 @@ for type in schwarz_p gyroid diamond iwp frd i2y; do
       name=${type}_L${L}_kc$kc
       [ -f "$out/$name/summary.json" ] && continue
       "$bin" drain-map --set cell.type="$type" --set cell.size="$(awk -v L="$L" 'BEGIN { print L * 0.045 }')mm" \
-        --set cell.thickness="$thickness" --kc "$kc" --voxel "${VOXEL:-0.5}" --out "$out/$name" > "$out/$name.log" 2>&1
+        --set cell.thickness="$thickness" --kc "$kc" --voxel "${VOXEL:-0.5}" ${RULES:+--rules "$RULES"} --out "$out/$name" > "$out/$name.log" 2>&1
       echo "$name: $(grep '^up' "$out/$name.log")"
     done
   done

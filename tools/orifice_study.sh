@@ -1,19 +1,28 @@
 #!/usr/bin/env bash
-# The hopper drains that measure the drain-map's critical width w_c (docs/DRAIN_MAP.md; a study,
-# not a test): the hopper of data/parts/hopper.scad (a column 14 d_p wide, or D + 2 d_p, on a
-# 30-degree cone that ends in a round orifice of diameter D at the bottom face), made by OpenSCAD for each D, packed
-# as a part (`pack --stl`, the default scene's bed and material, wall particles 2 d_p thick),
-# and drained under gravity at each k_c from each bed SEED until at rest or 0.6 s. A hopper
-# that discharges more than half its powder flows; w_c(k_c) is the orifice at which half the
-# seeds flow (study.py orifice-table, which writes OUT/orifice.csv and OUT/critical_width.csv).
+# The orifice drains that measure the drain-map's critical width w_c (docs/DRAIN_MAP.md; a study,
+# not a test), through one of two parts that OpenSCAD makes for each opening D:
+# - PART=hopper (default, data/parts/hopper.scad): a column 14 d_p wide, or D + 2 d_p, on a
+#   30-degree cone that ends in a round orifice of diameter D at the bottom face;
+# - PART=saddle (data/parts/saddle.scad): a closed chamber 24 d_p wide above a neck D wide whose
+#   wall curves both ways, as a TPMS cell's neck does, opening at the bottom face.
+# Each is packed as a part (`pack --stl`, the default scene's bed and material, wall particles
+# 2 d_p thick) and drained under gravity at each k_c from each bed SEED until at rest or 0.6 s.
+# A part that discharges more than half its powder flows; w_c(k_c) is the opening at which half
+# the seeds flow (study.py orifice-table, which writes OUT/orifice.csv and OUT/critical_width.csv).
 # A run with summary.json is skipped, one with a checkpoint resumed (tools/study_run.sh).
-# Environment: OUT (default out/orifice), ORIFICES (in d_p, default "2 3 4 5 6 8 10 12"),
-# KCS (kJ/m^3, default "0 20 35"), SEEDS (default "1 2 3"), JOBS (runs at a time, one thread
-# each, default 2), FIGURE (a PNG of the flowing share and w_c), BIN (default build/tools/tpms_dem).
+# Environment: PART, OUT (default out/orifice for the hopper, out/saddle for the saddle),
+# ORIFICES (in d_p, default "2 3 4 5 6 8 10 12"), KCS (kJ/m^3, default "0 20 35"), SEEDS
+# (default "1 2 3"), JOBS (runs at a time, one thread each, default 2), FIGURE (a PNG of the
+# flowing share and w_c), BIN (default build/tools/tpms_dem).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/tools/study_run.sh"
-study_paths orifice
+part=${PART:-hopper}
+case $part in
+  hopper) study_paths orifice ;;
+  saddle) study_paths saddle ;;
+  *) echo "orifice_study.sh: PART=$part is not allowed (allowed: hopper, saddle)" >&2; exit 1 ;;
+esac
 command -v openscad >/dev/null || { echo "orifice_study.sh: no openscad (apt-get install openscad)" >&2; exit 1; }
 jobs=${JOBS:-2}
 one() {  # D_over_d kc seed
@@ -21,9 +30,9 @@ one() {  # D_over_d kc seed
   evacuate_or_resume "$bin" "$scene" "$out/$name" 1 "$name" --kc "$2" --steps 600000
 }
 for D in ${ORIFICES:-2 3 4 5 6 8 10 12}; do
-  stl=$out/hopper_D$D.stl
+  stl=$out/${part}_D$D.stl
   [ -f "$stl" ] || openscad --export-format binstl -D "D=$(awk -v D="$D" 'BEGIN { print D * 0.045 }')" \
-    -o "$stl" "$root/data/parts/hopper.scad" > "$out/hopper_D$D.log" 2>&1
+    -o "$stl" "$root/data/parts/$part.scad" > "$out/${part}_D$D.log" 2>&1
   for seed in ${SEEDS:-1 2 3}; do
     [ -f "$out/D${D}_s$seed.h5" ] || "$bin" pack --config "$root/data/scenes/default.toml" --stl "$stl" \
       --set cell.thickness=90um --seed "$seed" --out "$out/D${D}_s$seed.h5" > "$out/D${D}_s$seed.pack.log"

@@ -47,6 +47,40 @@ std::vector<std::uint16_t> clearance(const VoidSpace& space) {
   return level;
 }
 
+// An exit is a patch of open voxels on the box's faces (connected through face voxels): a ball
+// w_c wide leaves through it only if its centre can reach the face there, that is if the patch
+// holds a wide voxel. The open voxels of a patch without one (an orifice narrower than w_c that
+// balls above it touch, as a hopper's) become nooks: what lies in them falls out, the open
+// space behind them does not.
+void narrow_exits_closed(const voxel::VoxelGrid& grid, const std::vector<std::uint8_t>& wide,
+                         std::vector<std::uint8_t>& reach) {
+  constexpr std::uint8_t kSeen = 0xff;
+  const std::array<int, 3>& n = grid.n();
+  std::vector<std::size_t> patch, stack;
+  const auto walk = [&](std::size_t start) {
+    if (reach[start] != kOpen) return;
+    patch.clear();
+    stack.assign(1, start);
+    reach[start] = kSeen;
+    bool has_wide = false;
+    while (!stack.empty()) {
+      const std::size_t v = stack.back();
+      stack.pop_back();
+      patch.push_back(v);
+      has_wide = has_wide || wide[v];
+      grid.for_block(v, [&](std::size_t u, int, int, int) {
+        if (reach[u] == kOpen && grid.on_face(u)) reach[u] = kSeen, stack.push_back(u);
+      });
+    }
+    for (const std::size_t v : patch) reach[v] = has_wide ? kOpen : kNook;
+  };
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j) {
+      const bool whole_row = k == 0 || k == n[2] - 1 || j == 0 || j == n[1] - 1;
+      for (int i = 0; i < n[0]; i += whole_row || i == n[0] - 1 ? 1 : n[0] - 1) walk(grid.index(i, j, k));
+    }
+}
+
 }  // namespace
 
 const char* class_name(VoxelClass c) {
@@ -108,6 +142,7 @@ ThroatMap::ThroatMap(VoidSpace space, double critical_width, const Progress& pro
     const double reach_voxels = 0.5 * critical_width / grid.voxel();
     for (std::size_t v = 0; v < grid.count(); ++v)
       if (reach[v] == kNook && d2[v] <= reach_voxels * reach_voxels) reach[v] = kOpen;
+    narrow_exits_closed(grid, wide, reach);
   }
   // Kept in the floods' brick order, solid in the padding.
   reach_.assign(bricks_.count(), kSolid);

@@ -1,5 +1,6 @@
 // The drain map's classifier on shapes whose answer is known by hand (docs/DRAIN_MAP.md): a
-// closed hollow ball, a U-tube, straight channels wider and narrower than w_c, a cup tilted
+// closed hollow ball, a U-tube, straight channels wider and narrower than w_c, a hopper whose
+// orifice is narrower than w_c, a cup tilted
 // past its rim angle, a horizontal channel against the angle of repose, the same part turned
 // by 90 degrees, and 1 against 2 threads.
 #include <gtest/gtest.h>
@@ -98,6 +99,18 @@ TEST(DrainClasses, ANarrowNeckBelowDoesNotLetAChamberOut) {
     EXPECT_EQ(at(g, m, 15, 15, 15), chimney ? VoxelClass::Pocket : VoxelClass::Throat) << chimney;
     EXPECT_EQ(at(g, m, 15, 15, 3), VoxelClass::Throat) << chimney;  // the neck itself
   }
+}
+
+// A hopper: a funnel open at the top face that narrows to an orifice 7 wide in the bottom face
+// (its voxels' clearance about 2.3). Balls w_c = 10 wide, centred 2 above the orifice, reach
+// into it but cannot leave through it: the funnel keeps its powder (a pocket: its only wide way
+// out rises); with w_c = 4 the orifice passes them and it drains.
+TEST(DrainClasses, AnOrificeNarrowerThanTheCriticalWidthHoldsTheHopperAboveIt) {
+  const voxel::VoxelGrid g = block(30, 30, 30);
+  const VoidSpace s =
+      carve(g, [](int i, int j, int k) { return std::hypot(i - 14.5, j - 14.5) < std::min(3.5 + 1.5 * k, 12.0); });
+  EXPECT_EQ(at(g, ThroatMap(s, 10.0).classify(kUp, 30.0), 14, 14, 12), VoxelClass::Pocket);
+  EXPECT_EQ(at(g, ThroatMap(s, 4.0).classify(kUp, 30.0), 14, 14, 12), VoxelClass::Drains);
 }
 
 // A cup 20 wide and 10 deep, open at the top face. Upright it keeps all but the layer at the
