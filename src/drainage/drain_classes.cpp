@@ -54,10 +54,10 @@ std::vector<std::uint16_t> clearance(const VoidSpace& space) {
 // space behind them does not.
 void narrow_exits_closed(const voxel::VoxelGrid& grid, const std::vector<std::uint8_t>& wide,
                          std::vector<std::uint8_t>& reach) {
-  constexpr std::uint8_t kSeen = 0xff;
-  const std::array<int, 3>& n = grid.n();
+  constexpr std::uint8_t kSeen = 0xff, kExit = 0xfe;  // in a patch being walked; in a wide one
   std::vector<std::size_t> patch, stack;
-  const auto walk = [&](std::size_t start) {
+  grid.for_each_on_faces([&](int i, int j, int k) {
+    const std::size_t start = grid.index(i, j, k);
     if (reach[start] != kOpen) return;
     patch.clear();
     stack.assign(1, start);
@@ -72,13 +72,11 @@ void narrow_exits_closed(const voxel::VoxelGrid& grid, const std::vector<std::ui
         if (reach[u] == kOpen && grid.on_face(u)) reach[u] = kSeen, stack.push_back(u);
       });
     }
-    for (const std::size_t v : patch) reach[v] = has_wide ? kOpen : kNook;
-  };
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j) {
-      const bool whole_row = k == 0 || k == n[2] - 1 || j == 0 || j == n[1] - 1;
-      for (int i = 0; i < n[0]; i += whole_row || i == n[0] - 1 ? 1 : n[0] - 1) walk(grid.index(i, j, k));
-    }
+    for (const std::size_t v : patch) reach[v] = has_wide ? kExit : std::uint8_t{kNook};
+  });
+  grid.for_each_on_faces([&](int i, int j, int k) {
+    if (reach[grid.index(i, j, k)] == kExit) reach[grid.index(i, j, k)] = kOpen;
+  });
 }
 
 }  // namespace
@@ -206,14 +204,10 @@ std::vector<VoxelClass> ThroatMap::classify(const Vec3& up_in, double repose_deg
     bucket[s].push_back(static_cast<std::uint64_t>(c[0]) | static_cast<std::uint64_t>(c[1]) << 21 |
                         static_cast<std::uint64_t>(c[2]) << 42);
   };
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j) {
-      const bool whole_row = k == 0 || k == n[2] - 1 || j == 0 || j == n[1] - 1;
-      for (int i = 0; i < n[0]; i += whole_row || i == n[0] - 1 ? 1 : n[0] - 1) {
-        const std::size_t b = bricks_.index(i, j, k);
-        if (reach_[b] == kOpen || reach_[b] == kNook) push({i, j, k}, b, height_of(fine_height({i, j, k})));
-      }
-    }
+  grid_.for_each_on_faces([&](int i, int j, int k) {
+    const std::size_t b = bricks_.index(i, j, k);
+    if (reach_[b] == kOpen || reach_[b] == kNook) push({i, j, k}, b, height_of(fine_height({i, j, k})));
+  });
   constexpr std::uint64_t kMask = (1u << 21) - 1;
   for (std::size_t s = 0; s < bucket.size(); ++s) {
     while (!bucket[s].empty()) {  // a step that rises nothing pushes onto this same level

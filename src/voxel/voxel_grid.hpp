@@ -78,6 +78,15 @@ class VoxelGrid {
         for (int di = std::max(-1, -c[0]); di <= std::min(1, n_[0] - 1 - c[0]); ++di)
           f(index(c[0] + di, c[1] + dj, c[2] + dk), di, dj, dk);
   }
+  // f(i, j, k) for every voxel on the grid's faces, once each, z then y then x from low to high.
+  template <class F>
+  void for_each_on_faces(F&& f) const {
+    for (int k = 0; k < n_[2]; ++k)
+      for (int j = 0; j < n_[1]; ++j) {
+        const bool whole_row = k == 0 || k == n_[2] - 1 || j == 0 || j == n_[1] - 1;
+        for (int i = 0; i < n_[0]; i += whole_row || i == n_[0] - 1 ? 1 : n_[0] - 1) f(i, j, k);
+      }
+  }
   // f(u) for the (up to) six voxels that share a face with v.
   template <class F>
   void for_faces(std::size_t v, F&& f) const {
