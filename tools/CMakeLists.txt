@@ -4,7 +4,8 @@ target_compile_definitions(tpms_mesh PRIVATE TPMS_VERSION="${PROJECT_VERSION}")
 # The library target tpms_dem is the engine; the program of the same name is this target.
 add_executable(tpms_dem_cli tpms_dem/main.cpp tpms_dem/config_options.cpp tpms_dem/pack.cpp tpms_dem/evacuate.cpp
   tpms_dem/sweep.cpp tpms_dem/export.cpp tpms_dem/openings.cpp tpms_dem/import.cpp tpms_dem/contact_curve.cpp
-  tpms_dem/rest_check.cpp tpms_dem/calibrate.cpp tpms_dem/drain_map.cpp)
+  tpms_dem/rest_check.cpp tpms_dem/calibrate.cpp tpms_dem/drain_map.cpp
+  tpms_dem/poured_bed.cpp)
 target_include_directories(tpms_dem_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(tpms_dem_cli PROPERTIES OUTPUT_NAME tpms_dem)
 target_link_libraries(tpms_dem_cli PRIVATE tpms_calibration tpms_evacuation tpms_liggghts tpms_sweep tpms_drainage CLI11::CLI11)

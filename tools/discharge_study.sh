@@ -16,7 +16,8 @@
 #   of 0.75 container diameters (1.5 there), seed 1.
 # Then `study.py discharge-figures`. Environment: OUT (default out/discharge), BIN (default
 # build/tools/tpms_dem), THREADS (default 2), KC (kJ/m^3, default 0), FIGURES (a folder for the
-# PNGs), STAGES (default "beverloo clog hall checks").
+# PNGs), STAGES (default "beverloo clog hall checks"), OPTIONS (more calibrate options for every
+# run, e.g. "--set material.youngs_modulus=2.11e8 --set run.time_step=1e-7" with its own OUT).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/tools/study_run.sh"
@@ -28,7 +29,7 @@ one() {  # name, then the calibrate options
   echo "$(date +%H:%M:%S) $name"
   rm -f "$out/${name}_fit.csv"
   "$bin" calibrate --config "$root/data/scenes/default.toml" --kc "$kc" --threads "$threads" \
-    --out "$out/$name.csv" "$@" > "$out/$name.log" 2>&1 || { echo "$name failed (see $out/$name.log)"; exit 1; }
+    --out "$out/$name.csv" ${OPTIONS:-} "$@" > "$out/$name.log" 2>&1 || { echo "$name failed (see $out/$name.log)"; exit 1; }
 }
 for stage in ${STAGES:-beverloo clog hall checks}; do
   case $stage in

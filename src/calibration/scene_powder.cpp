@@ -1,9 +1,13 @@
 #include "calibration/scene_powder.hpp"
 
+#include "common/error.hpp"
+
 namespace tpms::calibration {
 
 packing::Bed scene_bed(const config::SceneConfig& c, const surface::Box& box, std::uint64_t seed,
                        std::optional<double> packing_fraction) {
+  if (c.poured_packing && !packing_fraction)
+    throw Error("bed.packing_fraction = \"poured\" is measured before a test's bed is packed (PHYSICS.md §10)");
   packing::BedOptions o;
   o.box = box;
   o.diameter = c.diameter;

@@ -33,6 +33,7 @@ Range between(double lo, double hi, bool lo_open, bool hi_open) { return Range{l
 
 std::string Key::value_text(const SceneConfig& c) const {
   const std::string u = *unit ? std::string(" ") + unit : std::string();
+  if (kind == Kind::NumberOrWord && !get_text(c).empty()) return "\"" + get_text(c) + "\"";
   if (get_number) return exact(get_number(c) / scale) + u;
   if (get_integer) return std::to_string(get_integer(c)) + u;
   if (get_bool) return get_bool(c) ? "true" : "false";
@@ -116,9 +117,13 @@ std::vector<Key> make_keys() {
        .help = "a table of diameters (with fractions)", .write = nothing},
       {.table = "bed", .name = "fractions", .kind = Kind::Numbers,
        .help = "the volume fraction of each of sizes, summing to 1", .write = nothing},
-      {.table = "bed", .name = "packing_fraction", .kind = Kind::Number, .required = true,
-       .help = "solid volume fraction phi of the bed", .has_range = true, .range = between(0.0, 0.63, true, false),
-       NUMBER(packing_fraction)},
+      {.table = "bed", .name = "packing_fraction", .kind = Kind::NumberOrWord, .required = true,
+       .help = "solid volume fraction phi of the bed, or \"poured\": the poured test's phi of this powder",
+       .has_range = true, .range = between(0.0, 0.63, true, false), .word = "poured",
+       .get_number = [](const SceneConfig& c) -> double { return c.packing_fraction; },
+       .set_number = [](SceneConfig& c, double v) { c.packing_fraction = v, c.poured_packing = false; },
+       .get_text = [](const SceneConfig& c) { return std::string(c.poured_packing ? "poured" : ""); },
+       .set_text = [](SceneConfig& c, const std::string&, const std::string&) { c.poured_packing = true; }},
       {.table = "bed", .name = "seed", .kind = Kind::Integer, .required = true, .option = "seed",
        .help = "random seed of the bed", .has_range = true, .range = at_least(0.0),
        .get_integer = [](const SceneConfig& c) { return static_cast<std::int64_t>(c.seed); },

@@ -15,15 +15,17 @@
 namespace tpms::config {
 
 enum class Kind {
-  Number,     // a TOML number (times in s, rates in their unit)
-  Integer,    // a TOML integer
-  Bool,       // true or false
-  Text,       // a string: a name from a list, a path
-  Length,     // a string with a unit ("45um") or a bare number in millimetres; metres inside
-  Direction,  // "[hkl]" or three numbers, made unit (parse_direction)
-  Tilt,       // [[t, degrees], ...] or "t:deg,t:deg" (parse_tilt)
-  Lengths,    // a non-empty array of lengths
-  Numbers,    // a non-empty array of numbers
+  Number,        // a TOML number (times in s, rates in their unit)
+  Integer,       // a TOML integer
+  Bool,          // true or false
+  Text,          // a string: a name from a list, a path
+  Length,        // a string with a unit ("45um") or a bare number in millimetres; metres inside
+  Direction,     // "[hkl]" or three numbers, made unit (parse_direction)
+  Tilt,          // [[t, degrees], ...] or "t:deg,t:deg" (parse_tilt)
+  Lengths,       // a non-empty array of lengths
+  Numbers,       // a non-empty array of numbers
+  NumberOrWord,  // a number in the key's range, or its one word in quotes (Key::word; get_text gives
+                 // the word when it holds, set_text sets it)
 };
 
 // An interval of allowed values; a bound that is not given is infinite.
@@ -51,7 +53,8 @@ struct Key {
   bool has_range = false;
   Range range;
   bool always = true;
-  double scale = 1.0;  // a Number's value inside = its TOML value × scale (kJ/m³ → J/m³)
+  double scale = 1.0;     // a Number's value inside = its TOML value × scale (kJ/m³ → J/m³)
+  const char* word = "";  // NumberOrWord: the word allowed instead of a number
   // Another key of the table that a setting of this one removes (one of two ways to say a thing).
   const char* replaces = "";
   // Read by its table's group (read.cpp: a cell's TPMS or part keys), not key by key.

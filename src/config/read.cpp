@@ -78,6 +78,17 @@ void read_key(TomlTable& t, const Key& k, SceneConfig& c) {
       for (const auto& [time, degrees] : *pairs) text += (text.empty() ? "" : ",") + exact(time) + ":" + exact(degrees);
       return set_text(text);
     }
+    case Kind::NumberOrWord: {
+      const toml::node* n = t.find(name, k.required);
+      if (!n) return;
+      if (const auto text = n->value<std::string>(); n->is_string()) {
+        if (*text != k.word) t.not_allowed(name, "\"" + *text + "\"", k.range.text() + " or \"" + k.word + "\"");
+        return set_text(*text);
+      }
+      if (!n->is_number()) t.fail(name, t.what(name) + " must be a number or \"" + k.word + "\"");
+      if (const auto v = t.number(name, true)) check(*v, exact(*v)), k.set_number(c, *v * k.scale);
+      return;
+    }
     case Kind::Lengths:
     case Kind::Numbers: return;  // only in groups
   }
@@ -175,6 +186,7 @@ void set_node(toml::table& table, const Key& k, const std::string& value) {
       case Kind::Integer:
       case Kind::Bool: fits = true; break;
       case Kind::Text: fits = n.is_string(); break;
+      case Kind::NumberOrWord: fits = n.is_number() || n.is_string(); break;
       case Kind::Length: fits = n.is_string() || n.is_number(); break;
       case Kind::Direction: fits = n.is_string() || (a && a->size() == 3); break;
       case Kind::Tilt: fits = n.is_string() || (a && !a->empty() && a->front().is_array()); break;

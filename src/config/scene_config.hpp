@@ -99,6 +99,10 @@ struct SceneConfig {
     return sizes ? material.density / sizes->spheres_per_volume() : dem::sphere_mass(material.density, diameter);
   }
   double packing_fraction = 0.62;
+  // `packing_fraction = "poured"`: the bed is packed at its powder's poured packing fraction
+  // (PHYSICS.md §10), measured before the bed is packed (the tools' with_poured_packing), which
+  // then sets packing_fraction and clears this.
+  bool poured_packing = false;
   double max_overlap = 0.005;  // fraction of the smaller diameter of a pair
   std::uint64_t seed = 1;
   bool keep_unreachable_wall = false;  // keep wall spheres no trapped sphere can reach (cost study)
@@ -139,8 +143,10 @@ dem::Vibration resolved_vibration(const SceneConfig& c);
 // The rotation c's protocol asks for, about the centre of c's cell box (inactive without one).
 dem::Rotation resolved_rotation(const SceneConfig& c);
 
-// Whether a and b have the same [cell] and [bed] (one packed bed), whatever their material,
-// run and protocol.
+// Whether a and b have the same [cell] and [bed] (one packed bed), whatever their run and
+// protocol, and whatever their material unless both beds are poured (φ is then the material's);
+// a poured bed and a bed at a number are the same bed at any number (the bed packed from a
+// poured config holds the number measured).
 bool same_bed(const SceneConfig& a, const SceneConfig& b);
 // The config at another cell edge L' = size_dp · d_p: the same shell thickness, and steps and
 // outputs scaled by √(L'/L), so the run ends and outputs at the same t* = t/√(2L/g).

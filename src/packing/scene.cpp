@@ -29,6 +29,8 @@ std::shared_ptr<const surface::Regions> stored_regions(const config::SceneConfig
 Scene make_scene(const config::SceneConfig& config, const std::string& provenance,
                  const std::function<void(const std::string&, double)>& progress) {
   validate(config);
+  if (config.poured_packing)
+    throw Error("bed.packing_fraction = \"poured\" is measured before a bed is packed (PHYSICS.md §10)");
   config::check_bed_size(config);
   const bool part = config.shell.part != nullptr;
   std::optional<surface::Shell> shell;

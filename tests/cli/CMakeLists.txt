@@ -57,6 +57,9 @@ add_test(NAME tpms_dem_calibrate_orifice_follows_beverloo_and_clogs
 set_tests_properties(tpms_dem_calibrate_orifice_follows_beverloo_and_clogs PROPERTIES TIMEOUT 300)
 add_test(NAME tpms_dem_calibrate_pours_a_bed_looser_with_cohesion
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_calibrate_poured.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+add_test(NAME tpms_dem_pack_pours_a_poured_bed_first
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_pack_poured.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE}
+                 ${PROJECT_SOURCE_DIR}/docs/poured_default.csv)
 add_test(NAME tpms_dem_calibrate_reads_an_angle_and_a_hall_time
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_calibrate_readings.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
 add_test(NAME tpms_dem_array_of_cells_runs_counts_each_cell_and_resumes

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 
@@ -140,6 +142,40 @@ TEST(Settings, TheLaterSettingOfAKeyWinsAndAScenesBedIsFixed) {
   // What no single key checks names the file and the settings.
   EXPECT_EQ(error_of([&] { with_settings(base, {parse_set("run.skin=1m")}, "s.h5"); }),
             "s.h5 with --set run.skin=1m: run.skin = 1 m is not allowed (allowed: 0 < skin <= d_p)");
+}
+
+// `packing_fraction = "poured"` (PHYSICS.md §10): the word or a number in range, written back as
+// given, and a poured bed is one bed with the bed packed from it (which holds the φ measured).
+TEST(KeyTable, APouredPackingFractionReadsWritesAndComparesAsOneBed) {
+  const SceneConfig base = read_scene_config(kScenes / "default.toml");
+  const SceneConfig poured = with_settings(base, {parse_set("bed.packing_fraction=poured")}, "s");
+  EXPECT_TRUE(poured.poured_packing);
+  EXPECT_NE(to_toml(poured).find("packing_fraction = \"poured\"\n"), std::string::npos);
+  EXPECT_EQ(to_toml(parse_scene_config(to_toml(poured), "p.toml")), to_toml(poured));
+  EXPECT_EQ(find_key("bed.packing_fraction")->value_text(poured), "\"poured\"");
+  // A number given later is the bed's again.
+  const SceneConfig number = with_settings(poured, {parse_set("bed.packing_fraction=0.58")}, "s");
+  EXPECT_FALSE(number.poured_packing);
+  EXPECT_EQ(number.packing_fraction, 0.58);
+  EXPECT_NE(to_toml(number).find("packing_fraction = 0.58\n"), std::string::npos);
+  EXPECT_EQ(error_of([&] { with_settings(base, {parse_set("bed.packing_fraction=pored")}, "s"); }),
+            "--set bed.packing_fraction=\"pored\" is not allowed (allowed: > 0 and <= 0.63 or \"poured\")");
+  EXPECT_EQ(error_of([&] { with_settings(base, {parse_set("bed.packing_fraction=0.7")}, "s"); }),
+            "--set bed.packing_fraction=0.7 is not allowed (allowed: > 0 and <= 0.63)");
+  std::ifstream in(kScenes / "default.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("packing_fraction = 0.62"), 23, "packing_fraction = true");
+  EXPECT_EQ(error_of([&] { parse_scene_config(text, "f.toml"); }),
+            "f.toml: bed.packing_fraction must be a number or \"poured\"");
+  // The bed packed from a poured config is that bed at any φ; two poured beds need one material.
+  EXPECT_TRUE(same_bed(poured, number));
+  EXPECT_TRUE(same_bed(number, poured));
+  SceneConfig cohesive = poured;
+  cohesive.material.cohesion_energy_density = 35e3;
+  EXPECT_FALSE(same_bed(poured, cohesive));
+  SceneConfig cohesive_number = number;
+  cohesive_number.material.cohesion_energy_density = 35e3;
+  EXPECT_TRUE(same_bed(number, cohesive_number));
 }
 
 TEST(Settings, AnAmplitudeReplacesAPeakAccelerationAndTheOtherWayRound) {

@@ -58,9 +58,10 @@ std::vector<calibration::SeedsAtKc> heaps(const config::SceneConfig& c, const st
   for (const double kc : kc_values) {
     calibration::SeedsAtKc at{joules_per_m3(kc), {}};
     for (const std::uint64_t seed : seed_values) {
+      const config::SceneConfig bed = with_poured_packing(c, joules_per_m3(kc), seed, threads);
       evacuation::ProgressBar bar("heap k_c " + exact(kc) + " seed " + std::to_string(seed));
       const calibration::HeapTestResult r = calibration::run_heap_test(
-          c, joules_per_m3(kc), seed, o, threads,
+          bed, joules_per_m3(kc), seed, o, threads,
           [&](double t, double end) { bar.update(t / end, "t = " + exact(std::round(t * 1e4) / 1e4) + " s"); });
       bar.finish();
       char row[256];
@@ -180,14 +181,18 @@ std::vector<calibration::HallAtKc> orifices(const config::SceneConfig& c, const 
     std::vector<calibration::Discharge> flowing;
     double bulk = 0.0;
     std::size_t runs = 0;
+    std::vector<config::SceneConfig> beds;  // one a seed, poured once for every width
+    for (const std::uint64_t seed : seed_values)
+      beds.push_back(with_poured_packing(c, joules_per_m3(kc), seed, threads));
     for (const double width : widths)
-      for (const std::uint64_t seed : seed_values) {
+      for (std::size_t s = 0; s < seed_values.size(); ++s) {
+        const std::uint64_t seed = seed_values[s];
         calibration::OrificeTestOptions one = o;
         one.orifice_dp = width;
         evacuation::ProgressBar bar("orifice " + exact(width) + " d_p k_c " + exact(kc) + " seed " +
                                     std::to_string(seed));
         const calibration::OrificeTestResult r = calibration::run_orifice_test(
-            c, joules_per_m3(kc), seed, one, threads,
+            beds[s], joules_per_m3(kc), seed, one, threads,
             [&](std::size_t spheres, std::int64_t steps) {
               std::fprintf(stderr, "orifice %g d_p, k_c %g kJ/m^3, seed %llu: %zu spheres, at most %lld steps\n", width,
                            kc, static_cast<unsigned long long>(seed), spheres, static_cast<long long>(steps));
@@ -343,10 +348,11 @@ calibration::KcRange read_hall(const std::vector<calibration::HallAtKc>& curve, 
 void read_density(const std::vector<calibration::SeedsAtKc>& curve, double g_per_cm3, const config::SceneConfig& c,
                   const std::string& beyond) {
   const double solid = c.material.density / 1e3, phi = g_per_cm3 / solid;
-  std::printf(
-      "apparent density %g g/cm^3 of a %g g/cm^3 solid: poured phi = %.4f; the scene's bed is packed at phi = "
-      "%.4f (%+.1f %% against it)\n",
-      g_per_cm3, solid, phi, c.packing_fraction, 100.0 * (c.packing_fraction / phi - 1.0));
+  std::printf("apparent density %g g/cm^3 of a %g g/cm^3 solid: poured phi = %.4f", g_per_cm3, solid, phi);
+  if (c.poured_packing) std::printf("; the scene's bed is poured (bed.packing_fraction = \"poured\")\n");
+  else
+    std::printf("; the scene's bed is packed at phi = %.4f (%+.1f %% against it)\n", c.packing_fraction,
+                100.0 * (c.packing_fraction / phi - 1.0));
   std::fflush(stdout);  // before an error of the reading
   const std::optional<calibration::KcMatch> m = calibration::match_kc(points_of(curve), phi);
   if (!m) {

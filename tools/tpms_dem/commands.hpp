@@ -34,8 +34,15 @@ Command add_rest_check(CLI::App& app, const Context& ctx);
 Command add_calibrate(CLI::App& app, const Context& ctx);
 Command add_drain_map(CLI::App& app, const Context& ctx);
 
-// Packs and carves the scene of a config with a progress bar and prints what it made (pack, sweep).
+// Packs and carves the scene of a config with a progress bar and prints what it made (pack,
+// sweep); a poured bed is poured first (with_poured_packing, at the config's cohesion and seed).
 packing::Scene pack_scene(const config::SceneConfig& config, const std::string& provenance);
+
+// c itself, or where its bed is `packing_fraction = "poured"` c at the packing fraction the poured
+// test (PHYSICS.md §10, its default container and cloud) measures for c's powder at cohesion kc
+// (J/m³) from the packing seed, printed with a progress bar. Throws Error where that bed is not at
+// rest by the test's end.
+config::SceneConfig with_poured_packing(config::SceneConfig c, double kc, std::uint64_t seed, int threads);
 
 // A file of data/, as installed or in the source tree ("scenes/default.toml").
 std::string installed_data(const std::string& relative);

@@ -131,6 +131,8 @@ int drain_map(const Options& o, const std::string& provenance) {
   if (!std::filesystem::is_directory(existing) || ::access(existing.c_str(), W_OK) != 0)
     throw Error("--out " + o.out + " cannot be written (" + existing.string() + " is not a writable directory)");
 
+  // The powder's mass by class needs its packing fraction.
+  c = with_poured_packing(c, c.material.cohesion_energy_density, c.seed, o.threads);
   std::printf(
       "drain-map: %s; %dx%dx%d voxels of %g d_p (%.3g um), about %.2g GB\n",
       c.shell.part ? ("part " + c.shell.part->source.filename().string()).c_str() : surface::describe(c.shell).c_str(),

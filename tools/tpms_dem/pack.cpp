@@ -10,7 +10,9 @@
 
 namespace tpms::cli {
 
-packing::Scene pack_scene(const config::SceneConfig& config, const std::string& provenance) {
+packing::Scene pack_scene(const config::SceneConfig& poured_or_not, const std::string& provenance) {
+  const config::SceneConfig config =
+      with_poured_packing(poured_or_not, poured_or_not.material.cohesion_energy_density, poured_or_not.seed, 0);
   evacuation::ProgressBar bar("pack");
   packing::Scene scene =
       packing::make_scene(config, provenance, [&](const std::string& stage, double f) { bar.update(f, stage); });

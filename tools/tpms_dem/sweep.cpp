@@ -7,6 +7,7 @@
 #include "common/error.hpp"
 #include "common/number_list.hpp"
 #include "common/output_file.hpp"
+#include "common/units.hpp"
 #include "config_options.hpp"
 #include "sweep/sweep.hpp"
 
@@ -45,6 +46,13 @@ Command add_sweep(CLI::App& app, const Context& ctx) {
         std::sort(r.kcs.begin(), r.kcs.end());
         if (std::adjacent_find(r.kcs.begin(), r.kcs.end()) != r.kcs.end())
           throw Error("--kc list '" + o->kcs + "' gives a k_c twice");
+        if (r.base.poured_packing) {  // the bed is poured at the runs' k_c
+          if (r.kcs.size() != 1)
+            throw Error("--kc list '" + o->kcs +
+                        "' has several k_c, and a sweep's runs of one type and size share one bed: a poured "
+                        "bed (bed.packing_fraction = \"poured\") is poured at one k_c (allowed: one k_c a sweep)");
+          r.base.material.cohesion_energy_density = joules_per_m3(r.kcs.front());
+        }
         for (const std::string& t : split_list(o->types)) {
           const surface::TpmsType type = surface::parse_type(t);
           if (std::find(r.types.begin(), r.types.end(), type) != r.types.end())
