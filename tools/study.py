@@ -12,7 +12,7 @@ and the skip/resume rule they share (tpms_runs.run_state, the rule of `tpms_dem 
   study.py drain-map-table OUT --chart DESIGN_CHART.md [--figure PNG]   drain_map_study.sh:
                                     the map beside the chart's DEM, OUT/drain_map_vs_dem.csv
   study.py drain-map-parts-table OUT   drain_map_parts_study.sh: OUT/drain_map_parts.csv
-  study.py discharge-figures OUT [--figures DIR]   discharge_study.sh: Beverloo's fit per packing,
+  study.py discharge-figures OUT [--figures DIR] [--compare DIR=LABEL ...]   discharge_study.sh: Beverloo's fit per packing,
                                     the clogging table, the Hall times (beverloo.png, clogging.png,
                                     hall_kc.png)
   study.py poured-table OUT [--figure PNG]   poured_study.sh: the poured packing fraction and
@@ -386,41 +386,53 @@ def clog_table(out, figure):
         save_figure(fig, os.path.join(figure, "clogging.png"))
 
 
-def hall_table(out, figure):
-    """Per Hall fit: k_c, C, k and the Hall time with its band, or no flow; with a figure, the Hall
-    time against k_c beside the published range of 316L PBF powders."""
+def hall_points(out):
+    """OUT's Hall fits, printed: (k_c, Hall time, low, high) per fit, the time None for no flow."""
     _, fits = stage_files(out, "hall")
     points = []
     for f in calibrate_rows(fits, FIT_COLUMNS, "fit"):
         kc = float(f["kc_kJ_per_m3"])
+        where = os.path.join(os.path.basename(out), os.path.basename(f["path"]))
         if f["C"] == "":
             why = "no flow" if f["hall_s_per_50g"] == "no flow" else "too few flowing runs for a fit"
-            print(f"Hall, {os.path.basename(f['path'])}: k_c = {f['kc_kJ_per_m3']}: {why}")
+            print(f"Hall, {where}: k_c = {f['kc_kJ_per_m3']}: {why}")
             if why == "no flow":
                 points.append((kc, None, None, None))
             continue
-        print(f"Hall, {os.path.basename(f['path'])}: k_c = {f['kc_kJ_per_m3']} kJ/m^3: C = {float(f['C']):.3f}, "
+        print(f"Hall, {where}: k_c = {f['kc_kJ_per_m3']} kJ/m^3: C = {float(f['C']):.3f}, "
               f"k = {float(f['k']):.2f}, {float(f['hall_s_per_50g']):.3g} s per 50 g "
               f"({f['hall_s_low']} to {f['hall_s_high']} s)")
         high = float("inf") if f["hall_s_high"] == "no flow" else float(f["hall_s_high"])
         points.append((kc, float(f["hall_s_per_50g"]), float(f["hall_s_low"]), high))
-    if not (figure and points):
+    return sorted(points, key=lambda p: (p[0], p[1] is None))
+
+
+def hall_table(out, figure, compare=()):
+    """Per Hall fit: k_c, C, k and the Hall time with its band, or no flow; with a figure, the Hall
+    time against k_c beside the published range of 316L PBF powders, and the fits of each
+    (folder, label) of `compare` (another modulus, other orifices) beside OUT's."""
+    series = [(hall_points(out), "this engine, the default material (each packing's fit)")]
+    series += [(hall_points(d), label) for d, label in compare]
+    if not (figure and series[0][0]):
         return
-    points.sort()
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    flows = [p for p in points if p[1] is not None]
-    top = max([p[1] for p in flows] + [20.0]) * 1.6
+    every = [p for points, _ in series for p in points]
+    top = max([p[1] for p in every if p[1] is not None] + [20.0]) * 1.6
     ax.axhspan(14, 20, color="0.88", label="published 316L PBF powders, 15-45 um (14-20 s)")
-    if flows:
-        ax.errorbar([p[0] for p in flows], [p[1] for p in flows],
+    for n, (points, label) in enumerate(series):
+        flows = [p for p in points if p[1] is not None]
+        if not flows:
+            continue
+        shift = 0.4 * n  # k_c apart a little, so that the bars of one k_c do not hide each other
+        ax.errorbar([p[0] + shift for p in flows], [p[1] for p in flows],
                     yerr=[[p[1] - p[2] for p in flows], [min(p[3], top) - p[1] for p in flows]],
-                    marker="o", capsize=3, ls="none", color="C0",
-                    label="this engine, the default material (each packing's fit)")
+                    marker="osD^v"[n % 5], capsize=3, ls="none", color=f"C{n}", label=label)
         kcs = sorted({p[0] for p in flows})
-        ax.plot(kcs, [50.0 / (sum(50.0 / p[1] for p in flows if p[0] == k) / sum(p[0] == k for p in flows))
-                      for k in kcs], color="C0", lw=1)  # through the mean flow rate per k_c
-    stuck = [p[0] for p in points if p[1] is None]
+        ax.plot([k + shift for k in kcs],
+                [50.0 / (sum(50.0 / p[1] for p in flows if p[0] == k) / sum(p[0] == k for p in flows)) for k in kcs],
+                color=f"C{n}", lw=1)  # through the mean flow rate per k_c
+    stuck = sorted({p[0] for p in every if p[1] is None})
     if stuck:
         ax.plot(stuck, [top * 0.95] * len(stuck), "x", color="C3", ms=9, label="no flow: every simulated funnel clogged (narrower than ASTM's)")
     ax.set_xlabel("k_c (kJ/m^3)")
@@ -456,6 +468,9 @@ def gather_csvs(paths, out_path):
 def cmd_discharge_figures(a):
     if not os.path.isdir(a.out):
         raise RunError(f"'{a.out}' is not a folder")
+    for c in a.compare:
+        if "=" not in c or not os.path.isdir(c.split("=", 1)[0]):
+            raise RunError(f"--compare '{c}' is not allowed (allowed: DIR=LABEL, DIR a folder of Hall fits)")
     runs, fits = [], []
     for stage in ("beverloo", "clog", "hall", "check"):
         r, f = stage_files(a.out, stage)
@@ -467,7 +482,7 @@ def cmd_discharge_figures(a):
         os.makedirs(a.figures, exist_ok=True)
     beverloo_table(a.out, a.figures)
     clog_table(a.out, a.figures)
-    hall_table(a.out, a.figures)
+    hall_table(a.out, a.figures, [tuple(c.split("=", 1)) for c in a.compare])
     checks_table(a.out)
 
 
@@ -875,6 +890,8 @@ def main(argv=None):
     s = out_command("discharge-figures", "discharge_study.sh: Beverloo, clogging and Hall tables (and PNGs)",
                     cmd_discharge_figures)
     s.add_argument("--figures", metavar="DIR")
+    s.add_argument("--compare", metavar="DIR=LABEL", action="append", default=[],
+                   help="another study's folder of Hall fits, plotted beside OUT's with LABEL (repeatable)")
     s = sub.add_parser("vs-liggghts-table", help="vs_liggghts_evacuation.sh: the curves side by side")
     s.add_argument("work", metavar="WORK")
     s.add_argument("max_pp", metavar="MAX_PP", type=float, nargs="?", default=3.0)
