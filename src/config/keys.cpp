@@ -33,7 +33,7 @@ Range between(double lo, double hi, bool lo_open, bool hi_open) { return Range{l
 
 std::string Key::value_text(const SceneConfig& c) const {
   const std::string u = *unit ? std::string(" ") + unit : std::string();
-  if (kind == Kind::NumberOrWord && !get_text(c).empty()) return "\"" + get_text(c) + "\"";
+  if (holds_word(c)) return "\"" + get_text(c) + "\"";
   if (get_number) return exact(get_number(c) / scale) + u;
   if (get_integer) return std::to_string(get_integer(c)) + u;
   if (get_bool) return get_bool(c) ? "true" : "false";

@@ -78,6 +78,8 @@ struct Key {
 
   std::string path() const { return std::string(table) + "." + name; }
   bool plain() const { return get_number || get_integer || get_bool || get_text; }
+  // A NumberOrWord key holding its word: the value is written as "word".
+  bool holds_word(const SceneConfig& c) const { return kind == Kind::NumberOrWord && !get_text(c).empty(); }
   // The value as a message shows it, with its unit: "-5 Hz", "1e-05 m", "true".
   std::string value_text(const SceneConfig& c) const;
 };

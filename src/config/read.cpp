@@ -38,8 +38,9 @@ std::shared_ptr<const surface::Part> load_config_part(const std::filesystem::pat
 void read_key(TomlTable& t, const Key& k, SceneConfig& c) {
   const std::string name = k.name;
   const std::string unit = *k.unit ? std::string(" ") + k.unit : std::string();
+  const std::string allowed = k.range.text() + (*k.word ? std::string(" or \"") + k.word + "\"" : std::string());
   const auto check = [&](double v, const std::string& text) {
-    if (k.has_range && !k.range.contains(v)) t.not_allowed(name, text + unit, k.range.text());
+    if (k.has_range && !k.range.contains(v)) t.not_allowed(name, text + unit, allowed);
   };
   const auto set_text = [&](const std::string& text) {
     try {
@@ -82,7 +83,7 @@ void read_key(TomlTable& t, const Key& k, SceneConfig& c) {
       const toml::node* n = t.find(name, k.required);
       if (!n) return;
       if (const auto text = n->value<std::string>(); n->is_string()) {
-        if (*text != k.word) t.not_allowed(name, "\"" + *text + "\"", k.range.text() + " or \"" + k.word + "\"");
+        if (*text != k.word) t.not_allowed(name, "\"" + *text + "\"", allowed);
         return set_text(*text);
       }
       if (!n->is_number()) t.fail(name, t.what(name) + " must be a number or \"" + k.word + "\"");

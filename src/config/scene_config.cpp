@@ -120,12 +120,7 @@ std::string tilt_text(const std::vector<TiltAngle>& tilt) {
 
 bool same_bed(const SceneConfig& a, const SceneConfig& b) {
   SceneConfig a_on_b = a;
-  // A poured bed's packing fraction is its material's (PHYSICS.md §10), and a bed packed from a
-  // poured one's config holds the packing fraction measured.
-  if (a.poured_packing != b.poured_packing) {
-    a_on_b.packing_fraction = b.packing_fraction;
-    a_on_b.poured_packing = b.poured_packing;
-  }
+  // A poured bed's packing fraction is its material's (PHYSICS.md §10).
   if (!(a.poured_packing && b.poured_packing)) a_on_b.material = b.material;
   a_on_b.run = b.run;
   a_on_b.protocol = b.protocol;

@@ -144,9 +144,9 @@ dem::Vibration resolved_vibration(const SceneConfig& c);
 dem::Rotation resolved_rotation(const SceneConfig& c);
 
 // Whether a and b have the same [cell] and [bed] (one packed bed), whatever their run and
-// protocol, and whatever their material unless both beds are poured (φ is then the material's);
-// a poured bed and a bed at a number are the same bed at any number (the bed packed from a
-// poured config holds the number measured).
+// protocol, and whatever their material unless both beds are poured (φ is then the material's).
+// A poured bed and the bed packed from it (which holds the φ measured) are not: the poured one
+// is resolved first (the tools' with_poured_packing).
 bool same_bed(const SceneConfig& a, const SceneConfig& b);
 // The config at another cell edge L' = size_dp · d_p: the same shell thickness, and steps and
 // outputs scaled by √(L'/L), so the run ends and outputs at the same t* = t/√(2L/g).

@@ -15,7 +15,7 @@ std::string length_text(double metres) { return "\"" + exact(metres) + "m\""; }
 // A plain key's line: "name = value".
 std::string key_line(const Key& k, const SceneConfig& c) {
   std::string value;
-  if (k.kind == Kind::NumberOrWord && !k.get_text(c).empty()) value = "\"" + k.get_text(c) + "\"";
+  if (k.holds_word(c)) value = "\"" + k.get_text(c) + "\"";
   else if (k.get_number)
     value = k.kind == Kind::Length ? length_text(k.get_number(c)) : exact(k.get_number(c) / k.scale);
   else if (k.get_integer) value = std::to_string(k.get_integer(c));

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/error.hpp"
 #include "common/output_file.hpp"
 #include "surface/tpms_type.hpp"
 
@@ -18,6 +19,8 @@ Retained count_classes(const std::vector<VoxelClass>& classes, const Vec3& up, c
 }
 
 double powder_mass(const config::SceneConfig& config, double volume) {
+  if (config.poured_packing)
+    throw Error("bed.packing_fraction = \"poured\" is measured before the powder's mass (PHYSICS.md §10)");
   return config.packing_fraction * config.material.density * volume;
 }
 

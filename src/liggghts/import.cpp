@@ -201,6 +201,10 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
                 (o.config ? std::string(" (the config's [material] density)")
                           : std::string(" (the study's, docs/PHYSICS.md §1)")) +
                 units_hint(d.density, c.material.density, o.units));
+  if (c.poured_packing)
+    throw Error(
+        "bed.packing_fraction = \"poured\" packs a bed; an imported bed is the data file's (allowed: a "
+        "number in the config given to import)");
   try {
     validate(c);
   } catch (const Error& e) {

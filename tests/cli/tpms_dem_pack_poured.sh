@@ -24,10 +24,12 @@ assert bed and abs(float(bed[1]) - float(row["packing_fraction"])) < 0.002, bed 
 print(poured[0], "|", bed[0])
 PY
 "$bin" evacuate --scene poured.h5 --config poured.toml --steps 20 --out run > run.log 2>&1 || fail "evacuate --config poured.toml: $(tail -1 run.log)"
+grep -q '^packing_fraction = 0\.597' run/config.toml || fail "the run's config.toml does not hold the poured phi: $(grep packing_fraction run/config.toml)"
+grep -q "its bed is poured; the scene's phi = 0.5975 is taken as that bed" run.log || fail "evacuate --config poured.toml: $(head -1 run.log)"
 set +e  # expect_error runs commands that fail
 expect_error 'bed.packing_fraction="pored" is not allowed (allowed: > 0 and <= 0.63 or "poured")' pack --config "$config" --set bed.packing_fraction=pored --out x.h5
 sed 's/^packing_fraction = .*/packing_fraction = [0.6]/' "$config" > array.toml
 expect_error 'array.toml: bed.packing_fraction must be a number or "poured"' pack --config array.toml --out x.h5
-expect_error "a poured bed (bed.packing_fraction = \"poured\") is poured at one k_c (allowed: one k_c a sweep)" sweep --config poured.toml --kc 0,10 --out sweep
+expect_error "a poured bed (bed.packing_fraction = \"poured\") is poured at one k_c (allowed: one k_c per sweep)" sweep --config poured.toml --kc 0,10 --out sweep
 [ "$failures" -eq 0 ] || exit 1
 echo "PASS"

@@ -145,7 +145,8 @@ TEST(Settings, TheLaterSettingOfAKeyWinsAndAScenesBedIsFixed) {
 }
 
 // `packing_fraction = "poured"` (PHYSICS.md §10): the word or a number in range, written back as
-// given, and a poured bed is one bed with the bed packed from it (which holds the φ measured).
+// given; two poured beds are one bed only with one material, and a poured bed is not a bed at a
+// number (the tools resolve it first).
 TEST(KeyTable, APouredPackingFractionReadsWritesAndComparesAsOneBed) {
   const SceneConfig base = read_scene_config(kScenes / "default.toml");
   const SceneConfig poured = with_settings(base, {parse_set("bed.packing_fraction=poured")}, "s");
@@ -161,15 +162,15 @@ TEST(KeyTable, APouredPackingFractionReadsWritesAndComparesAsOneBed) {
   EXPECT_EQ(error_of([&] { with_settings(base, {parse_set("bed.packing_fraction=pored")}, "s"); }),
             "--set bed.packing_fraction=\"pored\" is not allowed (allowed: > 0 and <= 0.63 or \"poured\")");
   EXPECT_EQ(error_of([&] { with_settings(base, {parse_set("bed.packing_fraction=0.7")}, "s"); }),
-            "--set bed.packing_fraction=0.7 is not allowed (allowed: > 0 and <= 0.63)");
+            "--set bed.packing_fraction=0.7 is not allowed (allowed: > 0 and <= 0.63 or \"poured\")");
   std::ifstream in(kScenes / "default.toml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text.replace(text.find("packing_fraction = 0.62"), 23, "packing_fraction = true");
   EXPECT_EQ(error_of([&] { parse_scene_config(text, "f.toml"); }),
             "f.toml: bed.packing_fraction must be a number or \"poured\"");
-  // The bed packed from a poured config is that bed at any φ; two poured beds need one material.
-  EXPECT_TRUE(same_bed(poured, number));
-  EXPECT_TRUE(same_bed(number, poured));
+  EXPECT_FALSE(same_bed(poured, number));
+  EXPECT_FALSE(same_bed(number, poured));
+  EXPECT_TRUE(same_bed(poured, poured));
   SceneConfig cohesive = poured;
   cohesive.material.cohesion_energy_density = 35e3;
   EXPECT_FALSE(same_bed(poured, cohesive));

@@ -45,23 +45,39 @@ std::vector<double> distinct_sorted(const std::string& text, const std::string& 
   return values;
 }
 
+// The config of each k_c's (outer) and seed's (inner) bed: c itself, or where c's bed is poured
+// the bed poured at that k_c from that seed (PHYSICS.md §10), all poured before any run, so that
+// no pour fails once a run is made.
+std::vector<std::vector<config::SceneConfig>> beds(const config::SceneConfig& c, const std::vector<double>& kc_values,
+                                                   const std::vector<std::uint64_t>& seed_values, int threads) {
+  std::vector<std::vector<config::SceneConfig>> out;
+  for (const double kc : kc_values) {
+    out.emplace_back();
+    for (const std::uint64_t seed : seed_values)
+      out.back().push_back(with_poured_packing(c, joules_per_m3(kc), seed, threads));
+  }
+  return out;
+}
+
 std::vector<calibration::SeedsAtKc> heaps(const config::SceneConfig& c, const std::string& config_path,
                                           const std::vector<double>& kc_values,
                                           const std::vector<std::uint64_t>& seed_values,
                                           const calibration::HeapTestOptions& o, const std::string& out, int threads) {
+  const auto bed = beds(c, kc_values, seed_values, threads);
   std::printf("heap test (PHYSICS.md §8): base radius %g d_p, column %g base radii high, material and bed of %s\n",
               o.base_radius_dp, o.column_height, config_path.c_str());
   std::printf("kc_kJ_per_m3 seed angle_deg apex_over_d heap_spheres column_spheres t_end_s at_rest stands wall_s\n");
   std::string csv =
       "kc_kJ_per_m3,seed,angle_deg,apex_over_d,heap_spheres,column_spheres,t_end_s,at_rest,stands,wall_s\n";
   std::vector<calibration::SeedsAtKc> curve;
-  for (const double kc : kc_values) {
+  for (std::size_t i = 0; i < kc_values.size(); ++i) {
+    const double kc = kc_values[i];
     calibration::SeedsAtKc at{joules_per_m3(kc), {}};
-    for (const std::uint64_t seed : seed_values) {
-      const config::SceneConfig bed = with_poured_packing(c, joules_per_m3(kc), seed, threads);
+    for (std::size_t s = 0; s < seed_values.size(); ++s) {
+      const std::uint64_t seed = seed_values[s];
       evacuation::ProgressBar bar("heap k_c " + exact(kc) + " seed " + std::to_string(seed));
       const calibration::HeapTestResult r = calibration::run_heap_test(
-          bed, joules_per_m3(kc), seed, o, threads,
+          bed[i][s], joules_per_m3(kc), seed, o, threads,
           [&](double t, double end) { bar.update(t / end, "t = " + exact(std::round(t * 1e4) / 1e4) + " s"); });
       bar.finish();
       char row[256];
@@ -161,6 +177,7 @@ std::vector<calibration::HallAtKc> orifices(const config::SceneConfig& c, const 
     one.orifice_dp = width;
     calibration::container_width(one, c.largest_diameter() / c.diameter);
   }
+  const auto bed = beds(c, kc_values, seed_values, threads);
   std::printf(
       "%s (PHYSICS.md §9): fill %g container diameters, material and bed of %s; W over %g-%g of the "
       "column's mass discharged\n",
@@ -177,13 +194,11 @@ std::vector<calibration::HallAtKc> orifices(const config::SceneConfig& c, const 
       "hall_s_low,hall_s_high\n";
   std::vector<calibration::HallAtKc> hall_curve;
   const double no_flow = std::numeric_limits<double>::infinity();
-  for (const double kc : kc_values) {
+  for (std::size_t i = 0; i < kc_values.size(); ++i) {
+    const double kc = kc_values[i];
     std::vector<calibration::Discharge> flowing;
     double bulk = 0.0;
     std::size_t runs = 0;
-    std::vector<config::SceneConfig> beds;  // one a seed, poured once for every width
-    for (const std::uint64_t seed : seed_values)
-      beds.push_back(with_poured_packing(c, joules_per_m3(kc), seed, threads));
     for (const double width : widths)
       for (std::size_t s = 0; s < seed_values.size(); ++s) {
         const std::uint64_t seed = seed_values[s];
@@ -192,7 +207,7 @@ std::vector<calibration::HallAtKc> orifices(const config::SceneConfig& c, const 
         evacuation::ProgressBar bar("orifice " + exact(width) + " d_p k_c " + exact(kc) + " seed " +
                                     std::to_string(seed));
         const calibration::OrificeTestResult r = calibration::run_orifice_test(
-            beds[s], joules_per_m3(kc), seed, one, threads,
+            bed[i][s], joules_per_m3(kc), seed, one, threads,
             [&](std::size_t spheres, std::int64_t steps) {
               std::fprintf(stderr, "orifice %g d_p, k_c %g kJ/m^3, seed %llu: %zu spheres, at most %lld steps\n", width,
                            kc, static_cast<unsigned long long>(seed), spheres, static_cast<long long>(steps));

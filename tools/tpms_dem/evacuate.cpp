@@ -28,7 +28,13 @@ config::SceneConfig run_config(const config::SceneConfig& scene, const std::stri
                                const config::Settings& settings) {
   if (path.empty()) return config::with_run_settings(scene, settings, scene_path);
   config::check_run_settings(settings);
-  const config::SceneConfig c = config::read_scene_config(path, settings);
+  config::SceneConfig c = config::read_scene_config(path, settings);
+  if (c.poured_packing && !scene.poured_packing) {  // the scene holds the φ its bed was poured at
+    std::printf("--config %s: its bed is poured; the scene's phi = %.4f is taken as that bed\n", path.c_str(),
+                scene.packing_fraction);
+    c.packing_fraction = scene.packing_fraction;
+    c.poured_packing = false;
+  }
   if (!config::same_bed(c, scene))
     throw Error("--config " + path +
                 " has a different [cell] or [bed] than the scene (only [material], "

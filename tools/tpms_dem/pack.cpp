@@ -11,6 +11,7 @@
 namespace tpms::cli {
 
 packing::Scene pack_scene(const config::SceneConfig& poured_or_not, const std::string& provenance) {
+  config::check_bed_size(poured_or_not);  // before a pour (its φ is below 0.62's)
   const config::SceneConfig config =
       with_poured_packing(poured_or_not, poured_or_not.material.cohesion_energy_density, poured_or_not.seed, 0);
   evacuation::ProgressBar bar("pack");

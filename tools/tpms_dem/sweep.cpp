@@ -46,12 +46,12 @@ Command add_sweep(CLI::App& app, const Context& ctx) {
         std::sort(r.kcs.begin(), r.kcs.end());
         if (std::adjacent_find(r.kcs.begin(), r.kcs.end()) != r.kcs.end())
           throw Error("--kc list '" + o->kcs + "' gives a k_c twice");
-        if (r.base.poured_packing) {  // the bed is poured at the runs' k_c
+        if (r.base.poured_packing) {  // poured once, at the runs' k_c, for every type and size
           if (r.kcs.size() != 1)
             throw Error("--kc list '" + o->kcs +
                         "' has several k_c, and a sweep's runs of one type and size share one bed: a poured "
-                        "bed (bed.packing_fraction = \"poured\") is poured at one k_c (allowed: one k_c a sweep)");
-          r.base.material.cohesion_energy_density = joules_per_m3(r.kcs.front());
+                        "bed (bed.packing_fraction = \"poured\") is poured at one k_c (allowed: one k_c per sweep)");
+          r.base = with_poured_packing(r.base, joules_per_m3(r.kcs.front()), r.base.seed, 0);
         }
         for (const std::string& t : split_list(o->types)) {
           const surface::TpmsType type = surface::parse_type(t);
