@@ -60,6 +60,7 @@ void write_summary(const std::filesystem::path& path, const config::SceneConfig&
   j["grid"] = nlohmann::ordered_json::array({grid.n()[0], grid.n()[1], grid.n()[2]});
   j["up"] = vec(map.up);
   j["void_volume_m3"] = map.void_voxels() * cell;
+  j["packing_fraction"] = config.packing_fraction;  // of the powder's masses (a number, or the poured φ)
   j["powder_mass_kg"] = powder_mass(config, map.void_voxels() * cell);
   j["retained_percent"] = map.retained_percent();
   j["retained_volume_m3"] = map.retained_voxels() * cell;
