@@ -411,7 +411,7 @@ def hall_table(out, figure, compare=()):
     """Per Hall fit: k_c, C, k and the Hall time with its band, or no flow; with a figure, the Hall
     time against k_c beside the published range of 316L PBF powders, and the fits of each
     (folder, label) of `compare` (another modulus, other orifices) beside OUT's."""
-    series = [(hall_points(out), "this engine, the default material (each packing's fit)")]
+    series = [(hall_points(out), "this engine, the default material, E = 2.11 MPa (each packing's fit)")]
     series += [(hall_points(d), label) for d, label in compare]
     if not (figure and series[0][0]):
         return
