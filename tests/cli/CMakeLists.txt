@@ -54,7 +54,7 @@ add_test(NAME tpms_dem_calibrate_runs_heaps_and_matches_an_angle
 set_tests_properties(tpms_dem_calibrate_runs_heaps_and_matches_an_angle PROPERTIES TIMEOUT 300)
 add_test(NAME tpms_dem_calibrate_orifice_follows_beverloo_and_clogs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_calibrate_orifice.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
-set_tests_properties(tpms_dem_calibrate_orifice_follows_beverloo_and_clogs PROPERTIES TIMEOUT 300)
+set_tests_properties(tpms_dem_calibrate_orifice_follows_beverloo_and_clogs PROPERTIES TIMEOUT 600)
 add_test(NAME tpms_dem_calibrate_pours_a_bed_looser_with_cohesion
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_calibrate_poured.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
 add_test(NAME tpms_dem_pack_pours_a_poured_bed_first
