@@ -18,6 +18,9 @@ and the skip/resume rule they share (tpms_runs.run_state, the rule of `tpms_dem 
   study.py poured-table OUT [--figure PNG]   poured_study.sh: the poured packing fraction and
                                     apparent density per k_c (mean +- sd over the packings)
   study.py sdf-vs-mesh-table OUT    sdf_vs_mesh_study.sh: a markdown table, OUT/sdf_vs_mesh.csv
+  study.py realizations ENSEMBLE... --out CSV   realizations_study.sh: the spread of the final
+                                    retention, R(1) and R(2) against the number of realizations,
+                                    and the n at which the median's uncertainty is below 1 point
   study.py vs-liggghts-table WORK [MAX_PP]   vs_liggghts_evacuation.sh: the curves side by
                                     side; exit status 1 when particles and LIGGGHTS differ by
                                     MAX_PP points or more (default 3)
@@ -851,6 +854,62 @@ def cmd_vs_liggghts_table(a):
 # ----------------------------------------------------------------------------- main
 
 
+# ----------------------------------------------------------------------------- realizations
+
+REALIZATION_TIMES = (("final", None), ("R1", 1.0), ("R2", 2.0))
+
+
+def realization_values(ensemble):
+    """{quantity: [value of realization 1, 2, ...]} of a finished ensemble: the final retention
+    and R(1), R(2) (%, a realization at rest held at its last value)."""
+    run = RunDir(ensemble)
+    n = (run.summary or {}).get("realizations")
+    if run.band is None or not isinstance(n, int):
+        raise RunError(f"'{ensemble}' is not a finished ensemble of realizations")
+    values = {q: [] for q, _ in REALIZATION_TIMES}
+    for i in range(1, n + 1):
+        r = RunDir(os.path.join(ensemble, f"realization_{i}"))
+        for q, t in REALIZATION_TIMES:
+            values[q].append(r.final_retention() if t is None else r.held_retention().at(t, hold=True))
+    return run, values
+
+
+def median_se(values, n, rng, draws=4000):
+    """The standard error of the median of n realizations: the spread of the medians of n values
+    drawn with replacement from all of them (bootstrap)."""
+    import numpy as np
+    v = np.asarray(values, dtype=float)
+    return float(np.std(np.median(rng.choice(v, size=(draws, n), replace=True), axis=1)))
+
+
+def cmd_realizations(a):
+    import numpy as np
+    header = ["ensemble", "kc_kJ_per_m3", "quantity", "n", "median_percent", "min_percent", "max_percent",
+              "iqr_percent", "median_se_percent"]
+    rows, enough = [], []
+    for e in a.ensembles:
+        run, values = realization_values(e)
+        for q, _ in REALIZATION_TIMES:
+            v = values[q]
+            rng = np.random.default_rng(1)
+            first_below = None
+            for n in range(1, len(v) + 1):
+                w = np.asarray(v[:n])
+                se = median_se(v, n, rng)
+                if first_below is None and se < 1.0:
+                    first_below = n
+                rows.append([os.path.basename(os.path.normpath(e)), f"{run.kc:g}", q, n, f"{np.median(w):.3f}",
+                             f"{w.min():.3f}", f"{w.max():.3f}",
+                             f"{np.percentile(w, 75) - np.percentile(w, 25):.3f}", f"{se:.3f}"])
+            enough.append((run.kc, q, len(v), float(np.std(v, ddof=1)), first_below))
+    write_csv(a.out, header, rows)
+    print("| k_c | quantity | N | sd of one realization (points) | n for a median within 1 point |")
+    print("|---|---|---|---|---|")
+    for kc, q, n, sd, first in enough:
+        print(f"| {kc:g} | {q} | {n} | {sd:.2f} | {first if first else f'> {n}'} |")
+    print(f"wrote {a.out}")
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -892,6 +951,10 @@ def main(argv=None):
     s.add_argument("--figures", metavar="DIR")
     s.add_argument("--compare", metavar="DIR=LABEL", action="append", default=[],
                    help="another study's folder of Hall fits, plotted beside OUT's with LABEL (repeatable)")
+    s = sub.add_parser("realizations", help="realizations_study.sh: the spread against the number of realizations")
+    s.add_argument("ensembles", nargs="+", metavar="ENSEMBLE")
+    s.add_argument("--out", required=True)
+    s.set_defaults(func=cmd_realizations)
     s = sub.add_parser("vs-liggghts-table", help="vs_liggghts_evacuation.sh: the curves side by side")
     s.add_argument("work", metavar="WORK")
     s.add_argument("max_pp", metavar="MAX_PP", type=float, nargs="?", default=3.0)

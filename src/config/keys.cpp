@@ -190,6 +190,10 @@ std::vector<Key> make_keys() {
       {.table = "run", .name = "reorder_every", .kind = Kind::Integer,
        .help = "neighbour rebuilds between spatial re-sorts of the storage (0: never; results change in their last bits)",
        .has_range = true, .range = between(0.0, 1e6, false, false), INTEGER(run.reorder_every)},
+      {.table = "run", .name = "realizations", .kind = Kind::Integer, .option = "realizations",
+       .help = "runs of the scene that differ only by a time step 1e-7 apart, for a band on every "
+               "answer (PHYSICS.md §11)",
+       .has_range = true, .range = between(1.0, 256.0, false, false), INTEGER(run.realizations)},
 
       // [protocol] (PHYSICS.md §7): the vibration keys as given, written resolved for the run.
       {.table = "protocol", .name = "up", .kind = Kind::Direction, .option = "up",

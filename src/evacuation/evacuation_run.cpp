@@ -29,6 +29,8 @@ namespace {
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+using Handler = void (*)(int);
+Handler g_old_int = nullptr, g_old_term = nullptr;
 
 // Steps between looks at the clock and the signal flag.
 constexpr std::int64_t kChunk = 100;
@@ -52,8 +54,8 @@ Totals read_totals(const fs::path& path) {
 
 class Run {
  public:
-  Run(const fs::path& dir, const config::SceneConfig& config, int threads)
-      : dir_(dir), config_(config), threads_(threads), scales_{config.shell.cell_size, dem::kGravity},
+  Run(const fs::path& dir, const config::SceneConfig& config, int threads, const std::optional<RunShare>& share)
+      : dir_(dir), config_(config), threads_(threads), share_(share), scales_{config.shell.cell_size, dem::kGravity},
         cells_(config.shell.cell_size, config.shell.cells), rest_(rest_watch_for(config)) {}
 
   RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
@@ -63,8 +65,8 @@ class Run {
     s.config = config_;
     c2_ = scene.c2, c3_ = scene.c3;
     leaks_.emplace(packing::stored_regions(config_, c2_, c3_), config_.kept_side);
-    EvacuationSetup setup = make_evacuation(
-        s, threads_, [](const std::string& stage) { std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str()); });
+    EvacuationSetup setup =
+        share_ ? make_evacuation(s, threads_, share_->walls) : make_evacuation(s, threads_, print_stage);
     sdf_start_contacts_ = setup.sdf_start_contacts;
     wall_description_ = setup.wall_description;
     sim_.emplace(setup.particles, setup.config, setup.walls);
@@ -85,8 +87,7 @@ class Run {
   // extend: config_ has a later end than the run's config.toml (resume_evacuation checked it).
   RunResult resume(bool extend = false) {
     read_info();
-    auto walls = make_walls(config_, c2_, c3_,
-                            [](const std::string& stage) { std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str()); });
+    auto walls = share_ ? share_->walls : make_walls(config_, c2_, c3_, print_stage);
     sim_.emplace(dem::Simulation::restore(dir_ / "checkpoint.bin", walls, threads_));
     totals_ = read_totals(dir_ / "checkpoint.state");
     leaks_.emplace(packing::stored_regions(config_, c2_, c3_), config_.kept_side);
@@ -199,11 +200,11 @@ class Run {
   RunResult loop() {
     const std::int64_t total = config_.run.steps, every = config_.run.output_every;
     fs::create_directories(dir_ / "paper_times");
-    g_stop_signal = 0;
-    auto old_int = std::signal(SIGINT, on_stop_signal);
-    auto old_term = std::signal(SIGTERM, on_stop_signal);
+    std::optional<StopSignals> signals;  // an ensemble's realizations share the ensemble's
+    if (!share_) signals.emplace();
     start_ = last_checkpoint_ = std::chrono::steady_clock::now();
-    ProgressBar bar("evacuate", static_cast<double>(sim_->step_count()) / static_cast<double>(total));
+    std::optional<ProgressBar> bar;
+    if (!share_) bar.emplace("evacuate", static_cast<double>(sim_->step_count()) / static_cast<double>(total));
     RunResult result;
     result.run_dir = dir_;
     while (sim_->step_count() < total && !(config_.run.stop_at_rest && at_rest_)) {
@@ -228,33 +229,33 @@ class Run {
       std::snprintf(text, sizeof text, "step %lld/%lld t=%.4f s (t*=%.3f) retention %.2f%% %.3g p-steps/s",
                     static_cast<long long>(next), static_cast<long long>(total), sim_->time(),
                     sim_->time() / scales_.time(), rows_.back().percent, rate);
-      bar.update(static_cast<double>(next) / static_cast<double>(total), text);
-      const bool stop = g_stop_signal != 0;
+      const double fraction = static_cast<double>(next) / static_cast<double>(total);
+      if (bar) bar->update(fraction, text);
+      else share_->progress(fraction, text);
+      const bool stop = StopSignals::caught() != 0;
       if (stop || std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_).count() >=
                       config_.run.checkpoint_every) {
         checkpoint();
       }
       if (stop) {
-        bar.finish();
-        std::signal(SIGINT, old_int);
-        std::signal(SIGTERM, old_term);
+        if (bar) bar->finish();
+        if (share_) return result;  // the ensemble says how to continue
         std::fprintf(stderr,
                      "tpms_dem: stopped by signal %d at step %lld; checkpoint saved, continue with "
                      "'tpms_dem evacuate --resume %s'\n",
-                     static_cast<int>(g_stop_signal), static_cast<long long>(sim_->step_count()), dir_.c_str());
+                     StopSignals::caught(), static_cast<long long>(sim_->step_count()), dir_.c_str());
         return result;
       }
     }
-    bar.finish();
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
+    if (bar) bar->finish();
     if (sim_->step_count() < total)
       std::fprintf(stderr,
-                   "tpms_dem: at rest at step %lld (t*=%.3f): no sphere left for t* %.2f and the kinetic "
+                   "tpms_dem: %sat rest at step %lld (t*=%.3f): no sphere left for t* %.2f and the kinetic "
                    "energy stayed below %g of its peak; the run ends there, retention %.3f%% held to the "
                    "requested t*=%.3f (run.stop_at_rest)\n",
-                   static_cast<long long>(sim_->step_count()), rows_.back().t_norm, kRestStretch, kRestEnergyFraction,
-                   rows_.back().percent, static_cast<double>(total) * config_.run.time_step / scales_.time());
+                   share_ ? (dir_.filename().string() + ": ").c_str() : "", static_cast<long long>(sim_->step_count()),
+                   rows_.back().t_norm, kRestStretch, kRestEnergyFraction, rows_.back().percent,
+                   static_cast<double>(total) * config_.run.time_step / scales_.time());
     checkpoint();
     write_summary();
     result.complete = true;
@@ -286,6 +287,7 @@ class Run {
   fs::path dir_;
   config::SceneConfig config_;
   int threads_;
+  std::optional<RunShare> share_;
   Scales scales_;
   ArrayCells cells_;
   std::vector<std::int64_t> initial_cells_;  // trapped spheres in each cell at t = 0 (run_info.txt)
@@ -308,6 +310,19 @@ class Run {
 
 }  // namespace
 
+StopSignals::StopSignals() {
+  g_stop_signal = 0;
+  g_old_int = std::signal(SIGINT, on_stop_signal);
+  g_old_term = std::signal(SIGTERM, on_stop_signal);
+}
+
+StopSignals::~StopSignals() {
+  std::signal(SIGINT, g_old_int);
+  std::signal(SIGTERM, g_old_term);
+}
+
+int StopSignals::caught() { return static_cast<int>(g_stop_signal); }
+
 void prepare_run_dir(const fs::path& dir, const std::string& hint) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
@@ -322,11 +337,14 @@ void prepare_run_dir(const fs::path& dir, const std::string& hint) {
 }
 
 RunResult run_evacuation(const packing::Scene& scene, const config::SceneConfig& config, const fs::path& scene_path,
-                         const fs::path& run_dir, int threads) {
+                         const fs::path& run_dir, int threads, const std::optional<RunShare>& share) {
+  if (config.run.realizations != 1)
+    throw Error("run.realizations = " + std::to_string(config.run.realizations) +
+                ": an ensemble runs with run_realizations (evacuation/realizations.hpp)");
   config::validate(config);
   prepare_run_dir(run_dir, "choose another --out, or continue it with --resume");
   try {
-    return Run(run_dir, config, threads).fresh(scene, scene_path);
+    return Run(run_dir, config, threads, share).fresh(scene, scene_path);
   } catch (...) {
     // A run that failed before its first checkpoint leaves nothing behind.
     std::error_code ec;
@@ -335,7 +353,33 @@ RunResult run_evacuation(const packing::Scene& scene, const config::SceneConfig&
   }
 }
 
-RunResult resume_evacuation(const fs::path& run_dir, int threads, std::optional<std::int64_t> steps) {
+void check_extension(const fs::path& run_dir, const config::SceneConfig& config, std::int64_t steps) {
+  if (steps <= config.run.steps)
+    throw Error("--steps " + std::to_string(steps) + " is not beyond the run's end, step " +
+                std::to_string(config.run.steps) + " (--resume with --steps takes a run further)");
+  // A run writes an output at its end even off the output schedule; a longer run would not
+  // have it there, so such a run is not the first part of one.
+  if (config.run.steps % config.run.output_every != 0)
+    throw Error("cannot take '" + run_dir.string() + "' further: its end, step " + std::to_string(config.run.steps) +
+                ", is not a multiple of its output_every " + std::to_string(config.run.output_every) +
+                " (its last output is off the schedule a longer run keeps)");
+  // A vibration that lasts to the run's end would stop at the old end, not the new one.
+  if (config.protocol.vibrates() && config::resolved_vibration(config).stop >=
+                                        static_cast<double>(config.run.steps) * config.run.time_step * (1.0 - 1e-12))
+    throw Error("cannot take '" + run_dir.string() +
+                "' further: its vibration lasts to its end, and would stop "
+                "there instead of at the new end");
+}
+
+bool ended_at_rest(const fs::path& run_dir) {
+  if (!fs::exists(run_dir / "summary.json")) return false;
+  const config::SceneConfig config = config::read_scene_config(run_dir / "config.toml");
+  const std::vector<RetentionRow> rows = read_retention(run_dir / "retention.csv");
+  return rows.empty() || rows.back().step < config.run.steps;
+}
+
+RunResult resume_evacuation(const fs::path& run_dir, int threads, std::optional<std::int64_t> steps,
+                            const std::optional<RunShare>& share) {
   if (!fs::exists(run_dir / "checkpoint.bin"))
     throw Error("cannot resume '" + run_dir.string() +
                 "': no checkpoint.bin in it (not a run directory, or "
@@ -347,29 +391,14 @@ RunResult resume_evacuation(const fs::path& run_dir, int threads, std::optional<
                 "': the run is complete (summary.json exists; --steps N beyond " + std::to_string(config.run.steps) +
                 " takes it further)");
   if (steps) {
-    if (*steps <= config.run.steps)
-      throw Error("--steps " + std::to_string(*steps) + " is not beyond the run's end, step " +
-                  std::to_string(config.run.steps) + " (--resume with --steps takes a run further)");
-    // A run writes an output at its end even off the output schedule; a longer run would not
-    // have it there, so such a run is not the first part of one.
-    if (config.run.steps % config.run.output_every != 0)
-      throw Error("cannot take '" + run_dir.string() + "' further: its end, step " + std::to_string(config.run.steps) +
-                  ", is not a multiple of its output_every " + std::to_string(config.run.output_every) +
-                  " (its last output is off the schedule a longer run keeps)");
-    // A vibration that lasts to the run's end would stop at the old end, not the new one.
-    if (config.protocol.vibrates() && config::resolved_vibration(config).stop >=
-                                          static_cast<double>(config.run.steps) * config.run.time_step * (1.0 - 1e-12))
-      throw Error("cannot take '" + run_dir.string() +
-                  "' further: its vibration lasts to its end, and would stop "
-                  "there instead of at the new end");
-    const std::vector<RetentionRow> rows = read_retention(run_dir / "retention.csv");
-    if (finished && (rows.empty() || rows.back().step < config.run.steps))
+    check_extension(run_dir, config, *steps);
+    if (ended_at_rest(run_dir))
       throw Error("cannot take '" + run_dir.string() +
                   "' further: it ended at rest (run.stop_at_rest), so nothing "
                   "more would happen");
     config.run.steps = *steps;  // config.toml is rewritten once the run is restored (Run::resume)
   }
-  return Run(run_dir, config, threads).resume(steps.has_value());
+  return Run(run_dir, config, threads, share).resume(steps.has_value());
 }
 
 }  // namespace tpms::evacuation

@@ -12,30 +12,66 @@
 // checkpoint and writes the same retention.csv and retention_cells.csv, bit for bit, as an uninterrupted run.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "dem/wall_field.hpp"
 #include "packing/scene.hpp"
 
 namespace tpms::evacuation {
 
 struct RunResult {
-  bool complete = false;  // false: stopped by a signal, checkpoint saved
-  double final_retention = 0.0;
+  bool complete = false;         // false: stopped by a signal, checkpoint saved
+  double final_retention = 0.0;  // an ensemble's: the median (realizations.hpp)
   std::filesystem::path run_dir;
+  int realizations = 1;
+  double final_min = 0.0, final_max = 0.0;  // an ensemble's lowest and highest final retention
+};
+
+// What a run shares with the other realizations of its ensemble in one process
+// (realizations.hpp): the walls, built once; its progress, told to the ensemble instead of drawn;
+// the stop signals, which the ensemble catches (StopSignals) for all of them.
+struct RunShare {
+  std::vector<std::shared_ptr<const dem::WallField>> walls;
+  std::function<void(double fraction, const std::string& text)> progress;
+};
+
+// SIGINT and SIGTERM caught while it lives: a run checks stop_requested() between chunks of
+// steps, checkpoints and returns incomplete. The handlers before it are restored at its end.
+class StopSignals {
+ public:
+  StopSignals();
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  static int caught();  // the signal caught, 0 if none
 };
 
 // The scene's config may differ from the one stored in it only in [material], [run] and
 // [protocol] (a --config, the command-line overrides). Throws Error if run_dir exists and is not empty, or cannot
 // be written.
+// One realization: config.run.realizations must be 1 (realizations.hpp runs several). share: a
+// realization of an ensemble.
 RunResult run_evacuation(const packing::Scene& scene, const config::SceneConfig& config,
-                         const std::filesystem::path& scene_path, const std::filesystem::path& run_dir, int threads);
+                         const std::filesystem::path& scene_path, const std::filesystem::path& run_dir, int threads,
+                         const std::optional<RunShare>& share = std::nullopt);
 // steps: a later end than the run's (its config's [run] steps), to take a run, stopped or
 // finished, further; the result is the run that had been asked for with that end from the start
 // (retention.csv the same, bit for bit). A run that ended at rest, or whose end is off its
 // output schedule (steps not a multiple of output_every), is not taken further.
 RunResult resume_evacuation(const std::filesystem::path& run_dir, int threads,
-                            std::optional<std::int64_t> steps = std::nullopt);
+                            std::optional<std::int64_t> steps = std::nullopt,
+                            const std::optional<RunShare>& share = std::nullopt);
+
+// A finished run that ended at rest before its end (run.stop_at_rest): a longer run would add nothing.
+bool ended_at_rest(const std::filesystem::path& run_dir);
+
+// Throws Error, naming run_dir, unless a run of config can be taken on to steps: a later end, on
+// its output schedule, past any vibration that lasts to its end.
+void check_extension(const std::filesystem::path& run_dir, const config::SceneConfig& config, std::int64_t steps);
 
 // Creates run_dir, or checks that it is an empty, writable directory. Throws Error otherwise;
 // hint says what to do when it is not empty.

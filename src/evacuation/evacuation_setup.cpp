@@ -53,6 +53,11 @@ dem::SimulationConfig simulation_config(const config::SceneConfig& c, int thread
 
 EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
                                 const std::function<void(const std::string&)>& progress) {
+  return make_evacuation(scene, threads, make_walls(scene.config, scene.c2, scene.c3, progress));
+}
+
+EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
+                                std::vector<std::shared_ptr<const dem::WallField>> walls) {
   const config::SceneConfig& c = scene.config;
   EvacuationSetup s;
   s.config = simulation_config(c, threads);
@@ -64,7 +69,7 @@ EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
     if (!scene.v.empty() && !wall) p.v = scene.v[i], p.omega = scene.omega[i];
     s.particles.push_back(p);
   }
-  s.walls = make_walls(c, scene.c2, scene.c3, progress);
+  s.walls = std::move(walls);
   if (particle_wall) {
     s.wall_description = std::to_string(scene.counts.wall) + " frozen wall particles";
   } else {

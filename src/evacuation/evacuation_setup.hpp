@@ -39,5 +39,9 @@ std::vector<std::shared_ptr<const dem::WallField>> make_walls(
 
 EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
                                 const std::function<void(const std::string&)>& progress = {});
+// With the walls of make_walls for the scene's config and levels, built before (an ensemble's
+// realizations share them).
+EvacuationSetup make_evacuation(const packing::Scene& scene, int threads,
+                                std::vector<std::shared_ptr<const dem::WallField>> walls);
 
 }  // namespace tpms::evacuation

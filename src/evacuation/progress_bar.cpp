@@ -6,6 +6,9 @@
 #include <cmath>
 
 namespace tpms::evacuation {
+
+void print_stage(const std::string& stage) { std::fprintf(stderr, "tpms_dem: %s\n", stage.c_str()); }
+
 namespace {
 
 // "1h02m", "3m07s", "12s"

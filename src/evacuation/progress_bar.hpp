@@ -9,6 +9,9 @@
 
 namespace tpms::evacuation {
 
+// A stage of long set-up work (meshing the shell, building the SDF grid), one line on stderr.
+void print_stage(const std::string& stage);
+
 class ProgressBar {
  public:
   // start_fraction: the part already done before this process began (a resumed run), so the

@@ -1,3 +1,3 @@
 # The sweep scheduler: types × sizes × k_c as independent runs, reused and resumed.
 add_library(tpms_sweep STATIC sweep.cpp)
-target_link_libraries(tpms_sweep PUBLIC tpms_packing tpms_config PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(tpms_sweep PUBLIC tpms_packing tpms_config tpms_evacuation PRIVATE nlohmann_json::nlohmann_json)

@@ -12,6 +12,7 @@
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
 #include "common/units.hpp"
+#include "evacuation/realizations.hpp"
 #include "packing/scene.hpp"
 
 namespace fs = std::filesystem;
@@ -79,7 +80,7 @@ Plan plan(const Request& r) {
         j.config = config::parse_scene_config(config::to_toml(j.config), j.run + ".toml");
         const fs::path run(j.run);
         j.done = fs::exists(run / "summary.json");
-        j.resume = !j.done && fs::exists(run / "checkpoint.bin");
+        j.resume = evacuation::resumable(run);
         if (j.done || j.resume) {
           auto [scene_of_run, made] = run_config(run);
           made.run.checkpoint_every = j.config.run.checkpoint_every;
@@ -103,7 +104,7 @@ void prepare(const Plan& p) {
     // A run of this sweep that died before its first checkpoint leaves a directory nothing can
     // continue: it goes. Anything else in the way is left alone (and evacuate refuses it).
     std::error_code ec;
-    if (fs::exists(fs::path(j.run) / "config.toml", ec) && !fs::exists(fs::path(j.run) / "checkpoint.bin", ec) &&
+    if (fs::exists(fs::path(j.run) / "config.toml", ec) && !evacuation::resumable(j.run) &&
         fs::weakly_canonical(run_config(j.run).first, ec) == fs::weakly_canonical(j.scene, ec))
       fs::remove_all(j.run, ec);
     write_text_atomically(j.run + ".toml", config::to_toml(j.config));
@@ -158,17 +159,30 @@ int run(const std::vector<Job>& jobs, int at_once, const std::string& self,
 
 void write_table(const fs::path& csv, const std::vector<Job>& jobs) {
   write_file_atomically(csv, [&](std::FILE* f) {
-    std::fprintf(f, "type,size_dp,kc_kJ_per_m3,run_dir,final_retention_percent\n");
+    std::fprintf(f,
+                 "type,size_dp,kc_kJ_per_m3,run_dir,final_retention_percent,realizations,final_min_percent,"
+                 "final_max_percent\n");
     for (const Job& j : jobs) {
-      double final = NAN;
+      double final = NAN, lo = NAN, hi = NAN;  // an ensemble's median and range (PHYSICS.md §11)
       std::ifstream summary(fs::path(j.run) / "summary.json");
       if (summary) {
         const nlohmann::json s = nlohmann::json::parse(summary, nullptr, false);
-        if (s.is_object() && s.contains("final_retention_percent")) final = s["final_retention_percent"].get<double>();
+        if (s.is_object() && s.contains("final_retention_percent"))
+          final = lo = hi = s["final_retention_percent"].get<double>();
+        if (s.is_object() && s.contains("final_retention_band_percent")) {
+          lo = s["final_retention_band_percent"]["min"].get<double>();
+          hi = s["final_retention_band_percent"]["max"].get<double>();
+        }
       }
-      std::fprintf(f, "%s,%g,%g,%s,%.6f\n", j.type.c_str(), j.size_dp, j.kc, j.run.c_str(), final);
-      std::printf("%-10s L = %4g d_p  k_c = %5g kJ/m^3  final retention %.3f %%\n", j.type.c_str(), j.size_dp, j.kc,
-                  final);
+      const long long n = j.config.run.realizations;
+      std::fprintf(f, "%s,%g,%g,%s,%.6f,%lld,%.6f,%.6f\n", j.type.c_str(), j.size_dp, j.kc, j.run.c_str(), final, n, lo,
+                   hi);
+      if (n > 1)
+        std::printf("%-10s L = %4g d_p  k_c = %5g kJ/m^3  final retention %.3f %% (%lld realizations: %.3f-%.3f %%)\n",
+                    j.type.c_str(), j.size_dp, j.kc, final, n, lo, hi);
+      else
+        std::printf("%-10s L = %4g d_p  k_c = %5g kJ/m^3  final retention %.3f %%\n", j.type.c_str(), j.size_dp, j.kc,
+                    final);
     }
   });
 }

@@ -82,3 +82,6 @@ add_test(NAME tpms_dem_openings_finds_the_sealed_frd_chamber
 add_test(NAME tpms_dem_drain_map_classes_channels_and_refuses_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_drain_map.sh $<TARGET_FILE:tpms_dem_cli>)
 set_tests_properties(tpms_dem_drain_map_classes_channels_and_refuses_bad_input PROPERTIES TIMEOUT 300)
+add_test(NAME tpms_dem_realizations_reproduce_resume_and_band
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_realizations.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(tpms_dem_realizations_reproduce_resume_and_band PROPERTIES TIMEOUT 300)

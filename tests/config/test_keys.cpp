@@ -48,7 +48,8 @@ TEST(KeyTable, EveryBundledSceneWritesTheConfigItReads) {
 }
 
 // The default scene as earlier versions of the program wrote it (a run directory's
-// config.toml, the scene file's config), and run.reorder_every, the key added since.
+// config.toml, the scene file's config), and run.reorder_every and run.realizations, the keys
+// added since.
 TEST(KeyTable, TheDefaultSceneIsWrittenAsBefore) {
   const std::string expected =
       "[cell]\ntype = \"schwarz_p\"\nsize = \"0.00135m\"\nthickness = \"0.00018m\"\nshell = \"levelset\"\n"
@@ -58,7 +59,7 @@ TEST(KeyTable, TheDefaultSceneIsWrittenAsBefore) {
       "cohesion_kJ_per_m3 = 0\ncoulomb_cap = \"repulsive\"\n\n[run]\ntime_step = 1e-06\nsteps = 136850\n"
       "output_every = 2737\nwall = \"particles\"\nvoxel = \"1.5e-05m\"\nskin = \"5e-06m\"\ncheckpoint_every = 600\n"
       "stop_at_rest = true\nalways_cohesion_kernel = false\nalways_rolling_kernel = false\n"
-      "list_frozen_pairs = false\nreorder_every = 50\n\n[protocol]\nup = \"[0, 0, 1]\"\n";
+      "list_frozen_pairs = false\nreorder_every = 50\nrealizations = 1\n\n[protocol]\nup = \"[0, 0, 1]\"\n";
   EXPECT_EQ(to_toml(read_scene_config(kScenes / "default.toml")), expected);
 }
 

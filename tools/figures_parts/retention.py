@@ -20,6 +20,14 @@ def fig_retention(runs, labels=None, logy=False, title=None, paper=False, curves
         last = r.retention.percent[-1]
         colour = colours[i % len(colours)]
         hold = r.rest_hold
+        band = r.band
+        if band is not None:  # an ensemble: the median drawn, the quartiles and the range shaded
+            ax.fill_between(band.t_norm, band.lo, band.hi, color=colour, alpha=0.12, lw=0)
+            ax.fill_between(band.t_norm, band.q1, band.q3, color=colour, alpha=0.3, lw=0)
+            finals = (r.summary or {}).get("final_retention_band_percent", {})
+            lab += f", median of {band.realizations} realizations"
+            if finals:
+                lab += f" (final {finals['min']:.2f}-{finals['max']:.2f}%)"
         if hold:
             lab += f" ({last:.2f}% retained; at rest from {T_LABEL} = {hold[0]:.2f})"
         elif r.finished:

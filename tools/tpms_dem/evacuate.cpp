@@ -10,14 +10,21 @@
 #include "config_options.hpp"
 #include "dem/time_step_guard.hpp"
 #include "evacuation/evacuation_run.hpp"
+#include "evacuation/realizations.hpp"
 
 namespace tpms::cli {
 namespace {
 
 int report(const evacuation::RunResult& r) {
   if (!r.complete) return 130;
-  std::printf("final retention: %.3f %%\nrun directory: %s (summary.json, retention.csv, snapshots.xdmf)\n",
-              r.final_retention, r.run_dir.c_str());
+  if (r.realizations > 1)
+    std::printf(
+        "final retention: %.3f %% (median of %d realizations, %.3f-%.3f %%)\nrun directory: %s (summary.json, "
+        "retention_band.csv, realization_1..%d)\n",
+        r.final_retention, r.realizations, r.final_min, r.final_max, r.run_dir.c_str(), r.realizations);
+  else
+    std::printf("final retention: %.3f %%\nrun directory: %s (summary.json, retention.csv, snapshots.xdmf)\n",
+                r.final_retention, r.run_dir.c_str());
   return 0;
 }
 
@@ -94,6 +101,8 @@ Command add_evacuate(CLI::App& app, const Context&) {
                               " is not allowed (allowed: an integer " + key.range.text() + ")");
                 steps = v;
               }
+              if (evacuation::is_ensemble(o->resume))
+                return report(evacuation::resume_realizations(o->resume, o->threads, steps));
               return report(evacuation::resume_evacuation(o->resume, o->threads, steps));
             }
             if (o->scene.empty() || o->out.empty())
@@ -107,6 +116,8 @@ Command add_evacuate(CLI::App& app, const Context&) {
                 o->scene.c_str(), scene.counts.trapped, scene.counts.wall, config::wall_kind_name(c.run.wall).c_str(),
                 kilojoules_per_m3(c.material.cohesion_energy_density),
                 dem::coulomb_cap_name(c.material.coulomb_cap).c_str(), static_cast<long long>(c.run.steps));
+            if (c.run.realizations > 1)
+              return report(evacuation::run_realizations(scene, c, o->scene, o->out, o->threads));
             return report(evacuation::run_evacuation(scene, c, o->scene, o->out, o->threads));
           }};
 }

@@ -8,6 +8,7 @@ and the study scripts (study.py).
     run.finished           # summary.json is there
     run.retention          # retention.csv: .t_norm, .percent, .step, .count arrays, .at(t_norm)
     run.retention_at(1.0)  # linear between outputs; NaN beyond the curve's end
+    run.band               # an ensemble's (retention_band.csv): .q1, .q3, .lo, .hi; None for one run
     run.cells              # an array's per-cell retention (retention_cells.csv, summary's cell_retention)
     run.label()            # "Schwarz-P, $k_c$ = 0 kJ/m$^3$, particles wall"
 
@@ -28,7 +29,7 @@ __pycache__ in the source tree or the installed share/).
 
 from .cells import Cells, read_cells_csv, summary_cells
 from .cli import run_command
-from .curves import HERE, PAPER_CURVES, Curve, paper_curve, read_curve, study_curve
+from .curves import Band, HERE, PAPER_CURVES, Curve, paper_curve, read_curve, study_curve
 from .files import (RunError, parse_header_comment, parse_length_m, read_csv_table, read_json,
                     read_number_file, read_toml, scene_attribute, scene_of_config)
 from .labels import TYPE_NAMES, run_names, split_labels
@@ -41,7 +42,7 @@ from .state import (DIRECT_OPTIONS, LENGTH, OPTION_KEYS, PROTOCOL_OPTIONS, REMED
 __all__ = [
     "PAPER_TIMES", "TYPE_NAMES", "T_LABEL", "HERE", "PAPER_CURVES", "RunError", "parse_length_m",
     "parse_header_comment", "read_csv_table", "read_json", "read_toml", "read_number_file", "scene_attribute",
-    "Curve", "paper_curve", "study_curve", "read_curve", "PaperTime", "Slice", "Histograms", "Cells",
+    "Band", "Curve", "paper_curve", "study_curve", "read_curve", "PaperTime", "Slice", "Histograms", "Cells",
     "read_cells_csv", "summary_cells", "scene_of_config", "RunDir", "load_runs", "find_runs", "split_labels",
     "run_names", "OPTION_KEYS", "PROTOCOL_OPTIONS", "UNCOMPARED_OPTIONS", "UNCOMPARED_KEYS", "REMEDY",
     "option_pairs", "touched_keys", "DIRECT_OPTIONS", "LENGTH", "intended_values", "request_of", "request_path",

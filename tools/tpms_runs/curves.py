@@ -13,6 +13,15 @@ HERE = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 PAPER_CURVES = os.path.join(HERE, "..", "data", "paper", "retention_curves.csv")
 
 
+class Band:
+    """The band of an ensemble of realizations (retention_band.csv): at each t_norm the
+    quartiles q1, q3 and the lowest and highest retention (%) of the realizations."""
+
+    def __init__(self, t_norm, q1, q3, lo, hi, realizations):
+        self.t_norm, self.q1, self.q3, self.lo, self.hi = (np.asarray(v, dtype=float) for v in (t_norm, q1, q3, lo, hi))
+        self.realizations = realizations
+
+
 class Curve:
     """A retention curve: t_norm (t/sqrt(2L/g)) and percent arrays; step and count where the
     curve comes from a run's retention.csv (else None)."""

@@ -6,7 +6,7 @@ import re
 import numpy as np
 
 from .cells import Cells, read_cells_csv, summary_cells
-from .curves import Curve
+from .curves import Band, Curve
 from .files import RunError, parse_length_m, read_csv_table, read_json, read_toml, scene_of_config
 from .labels import TYPE_NAMES
 from .paper import PAPER_TIMES, Histograms, Slice
@@ -18,6 +18,7 @@ class RunDir:
     missing or damaged one)."""
 
     RETENTION_COLUMNS = ["step", "t_s", "t_norm", "count", "retention_percent", "kinetic_energy_J"]
+    BAND_COLUMNS = ["step", "t_norm", "median_percent", "q1_percent", "q3_percent", "min_percent", "max_percent"]
 
     def __init__(self, path):
         self.path = path
@@ -26,7 +27,12 @@ class RunDir:
         if not os.path.isdir(path):
             raise RunError(f"'{path}' is not a run directory (not a directory)")
         self.retention_csv = os.path.join(path, "retention.csv")
-        if not os.path.isfile(self.retention_csv):
+        self.band = None  # an ensemble's (PHYSICS.md §11): its retention is the median
+        ensemble = os.path.isfile(os.path.join(path, "realizations.txt"))
+        if ensemble and not os.path.isfile(os.path.join(path, "retention_band.csv")):
+            raise RunError(f"'{path}' is an ensemble of realizations not yet finished (no retention_band.csv; "
+                           f"continue it with tpms_dem evacuate --resume {path})")
+        if not ensemble and not os.path.isfile(self.retention_csv):
             raise RunError(f"'{path}' is not a run directory (no retention.csv)")
         self.summary_json = os.path.join(path, "summary.json")
         self.summary = read_json(self.summary_json) if os.path.exists(self.summary_json) else None
@@ -51,6 +57,25 @@ class RunDir:
         else:
             self.d = parse_length_m(d, f"'{cp}' [bed] diameter") if d is not None else None
 
+        if ensemble:
+            self._read_band(os.path.join(path, "retention_band.csv"))
+        else:
+            self._read_retention()
+        if np.any(np.diff(self.retention.t_norm) < 0):
+            raise RunError(f"'{self.retention_csv}': t_norm decreases")
+        self._cells = False  # not read yet
+
+    def _read_band(self, band_csv):
+        _, rows = read_csv_table(band_csv, self.BAND_COLUMNS)
+        if not rows:
+            raise RunError(f"'{band_csv}' has no rows")
+        a = np.array(rows, dtype=float)
+        self.retention_csv = band_csv
+        self.retention = Curve(a[:, 1], a[:, 2], step=a[:, 0])
+        n = (self.summary or {}).get("realizations")
+        self.band = Band(a[:, 1], a[:, 3], a[:, 4], a[:, 5], a[:, 6], n if isinstance(n, int) else None)
+
+    def _read_retention(self):
         columns = self.RETENTION_COLUMNS
         try:
             _, rows = read_csv_table(self.retention_csv, columns)
@@ -64,9 +89,6 @@ class RunDir:
             raise RunError(f"'{self.retention_csv}' has no rows")
         a = np.array(rows, dtype=float)
         self.retention = Curve(a[:, 2], a[:, 4], step=a[:, 0], count=a[:, 3])
-        if np.any(np.diff(self.retention.t_norm) < 0):
-            raise RunError(f"'{self.retention_csv}': t_norm decreases")
-        self._cells = False  # not read yet
 
     @property
     def name(self):

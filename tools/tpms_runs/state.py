@@ -21,6 +21,7 @@ OPTION_KEYS = {
     "--wall": ["run.wall"],
     "--checkpoint-every": ["run.checkpoint_every"],
     "--stop-at-rest": ["run.stop_at_rest"],
+    "--realizations": ["run.realizations"],
     "--config": ["material", "run", "protocol"],
 }
 PROTOCOL_OPTIONS = ("--up", "--vibration-", "--rotation-", "--tilt")
@@ -73,7 +74,7 @@ def touched_keys(pairs):
 # Options whose value is the config key's own (so config.toml can be checked against them).
 DIRECT_OPTIONS = {"--kc": "material.cohesion_kJ_per_m3", "--coulomb-cap": "material.coulomb_cap",
                   "--steps": "run.steps", "--output-every": "run.output_every", "--wall": "run.wall",
-                  "--stop-at-rest": "run.stop_at_rest"}
+                  "--stop-at-rest": "run.stop_at_rest", "--realizations": "run.realizations"}
 LENGTH = re.compile(r"\s*[-+0-9.eE]+\s*(m|cm|mm|um|µm)\s*")
 
 
@@ -223,7 +224,8 @@ def check_made_as_asked(run, scene, pairs):
 
 def run_state(run, scene, options=()):
     """The studies' skip/resume rule, the sweep's (`tpms_dem sweep`: src/sweep/): 'done' where
-    RUN has summary.json, 'resume' where it has checkpoint.bin, else 'fresh'. A finished or
+    RUN has summary.json, 'resume' where it has checkpoint.bin (or is an ensemble of realizations,
+    realizations.txt), else 'fresh'. A finished or
     stopped run made from another scene or with other settings is refused (RunError, see
     check_made_as_asked). For 'fresh', what is in the way goes only when it is a run of this
     scene that stopped before its first checkpoint (or an empty directory); anything else is
@@ -231,7 +233,7 @@ def run_state(run, scene, options=()):
     options besides --scene, --out and --resume (e.g. ['--kc', '35', '--threads', '2'])."""
     pairs = option_pairs(list(options))
     done = os.path.isfile(os.path.join(run, "summary.json"))
-    if done or os.path.isfile(os.path.join(run, "checkpoint.bin")):
+    if done or any(os.path.isfile(os.path.join(run, f)) for f in ("checkpoint.bin", "realizations.txt")):
         check_made_as_asked(run, scene, pairs)
         return "done" if done else "resume"
     if os.path.lexists(run):

@@ -1,0 +1,310 @@
+#include "evacuation/realizations.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "common/error.hpp"
+#include "common/number_text.hpp"
+#include "common/output_file.hpp"
+#include "evacuation/evacuation_setup.hpp"
+#include "evacuation/progress_bar.hpp"
+#include "evacuation/retention_band.hpp"
+
+namespace tpms::evacuation {
+namespace fs = std::filesystem;
+namespace {
+
+// realizations.txt: what the ensemble's realizations share besides config.toml.
+struct EnsembleInfo {
+  int realizations = 0;
+  double c2 = 0.0, c3 = 0.0;  // the scene's level-set levels, for the walls
+};
+
+void write_info(const fs::path& dir, const EnsembleInfo& info) {
+  write_text_atomically(dir / "realizations.txt", "realizations " + std::to_string(info.realizations) + "\nlevels " +
+                                                      exact(info.c2) + " " + exact(info.c3) +
+                                                      "\nperturbation time_step " + exact(kRealizationStep) + "\n");
+}
+
+EnsembleInfo read_info(const fs::path& dir) {
+  EnsembleInfo info;
+  std::ifstream in(dir / "realizations.txt");
+  std::string key;
+  in >> key >> info.realizations >> key >> info.c2 >> info.c3;
+  if (!in || info.realizations < 2)
+    throw Error("cannot resume: '" + (dir / "realizations.txt").string() + "' is missing or damaged");
+  return info;
+}
+
+// The config.toml text with the line naming the scene kept first.
+std::string config_text(const fs::path& scene_path, const config::SceneConfig& c) {
+  return "# scene: " + fs::absolute(scene_path).string() + "\n" + config::to_toml(c);
+}
+
+fs::path scene_of(const fs::path& dir) {
+  std::ifstream in(dir / "config.toml");
+  std::string first;
+  std::getline(in, first);
+  const std::string mark = "# scene: ";
+  if (first.rfind(mark, 0) != 0)
+    throw Error("cannot resume: '" + (dir / "config.toml").string() + "' does not name its scene");
+  return first.substr(mark.size());
+}
+
+// What to do with each realization of an ensemble.
+enum class Todo { Done, Resume, Extend, Start };
+
+// Runs the realizations' todos, at most min(count, threads) at once, one progress bar for all.
+class Ensemble {
+ public:
+  Ensemble(fs::path dir, const config::SceneConfig& config, int threads, RunShare share)
+      : dir_(std::move(dir)), config_(config), share_(std::move(share)) {
+    const int n = static_cast<int>(config.run.realizations);
+    total_threads_ = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    fraction_.assign(static_cast<std::size_t>(n), 0.0);
+    results_.resize(static_cast<std::size_t>(n));
+  }
+
+  // todo[i] for realization i + 1; scene: for those to start (nullptr when none is).
+  RunResult run(const std::vector<Todo>& todo, const packing::Scene* scene) {
+    std::vector<int> work;
+    for (int i = 0; i < static_cast<int>(todo.size()); ++i) {
+      if (todo[i] == Todo::Done) fraction_[i] = 1.0, ++done_;
+      else work.push_back(i);
+    }
+    const int at_once = std::max(1, std::min(static_cast<int>(work.size()), total_threads_));
+    const int each = std::max(1, total_threads_ / at_once);
+    std::fprintf(stderr, "tpms_dem: %d realizations (%zu to run), %d at once on %d thread(s) each\n",
+                 static_cast<int>(todo.size()), work.size(), at_once, each);
+    StopSignals signals;
+    bar_.emplace("evacuate", mean_fraction());
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr error;
+    std::mutex error_mutex;
+    std::vector<std::thread> workers;
+    for (int w = 0; w < at_once; ++w)
+      workers.emplace_back([&] {
+        for (;;) {
+          if (StopSignals::caught() != 0) return;
+          {
+            std::lock_guard<std::mutex> lock(error_mutex);
+            if (error) return;
+          }
+          const std::size_t k = next++;
+          if (k >= work.size()) return;
+          const int i = work[k];
+          try {
+            results_[i] = run_one(i, todo[i], scene, each);
+          } catch (...) {
+            std::lock_guard<std::mutex> lock(error_mutex);
+            if (!error) error = std::current_exception();
+            return;
+          }
+        }
+      });
+    for (std::thread& t : workers) t.join();
+    bar_->finish();
+    if (error) std::rethrow_exception(error);
+    RunResult result;
+    result.run_dir = dir_;
+    result.realizations = static_cast<int>(todo.size());
+    for (int i : work)
+      if (!results_[i].complete) {
+        std::fprintf(stderr,
+                     "tpms_dem: stopped by signal %d; checkpoints saved, continue with 'tpms_dem evacuate --resume "
+                     "%s'\n",
+                     StopSignals::caught(), dir_.c_str());
+        return result;
+      }
+    finish(result);
+    return result;
+  }
+
+ private:
+  RunResult run_one(int i, Todo todo, const packing::Scene* scene, int threads) {
+    const fs::path dir = realization_dir(dir_, i + 1);
+    RunShare share = share_;
+    share.progress = [this, i](double fraction, const std::string& text) { report(i, fraction, text); };
+    RunResult r;
+    if (todo == Todo::Start) {
+      std::error_code ec;
+      fs::remove_all(dir, ec);  // a realization stopped before its first checkpoint starts again
+      r = run_evacuation(*scene, realization_config(config_, i + 1), scene_of(dir_), dir, threads, share);
+    } else {
+      r = resume_evacuation(dir, threads, todo == Todo::Extend ? std::optional(config_.run.steps) : std::nullopt,
+                            share);
+    }
+    if (r.complete) report(i, 1.0, "finished");
+    return r;
+  }
+
+  double mean_fraction() const {
+    double sum = 0.0;
+    for (double f : fraction_) sum += f;
+    return sum / static_cast<double>(fraction_.size());
+  }
+
+  void report(int i, double fraction, const std::string& text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    fraction_[i] = fraction;
+    if (fraction >= 1.0 && text == "finished") ++done_;
+    bar_->update(mean_fraction(), std::to_string(done_) + "/" + std::to_string(fraction_.size()) +
+                                      " done; realization " + std::to_string(i + 1) + ": " + text);
+  }
+
+  // retention_band.csv and summary.json of the finished ensemble.
+  void finish(RunResult& result) const {
+    const int n = static_cast<int>(results_.size());
+    std::vector<std::vector<RetentionRow>> curves;
+    std::vector<double> finals;
+    double wall_seconds = 0.0, particle_steps = 0.0;
+    bool all_at_rest = true;
+    nlohmann::ordered_json first;
+    for (int i = 1; i <= n; ++i) {
+      const fs::path dir = realization_dir(dir_, i);
+      curves.push_back(read_retention(dir / "retention.csv"));
+      std::ifstream in(dir / "summary.json");
+      const nlohmann::ordered_json s = nlohmann::ordered_json::parse(in, nullptr, false);
+      if (s.is_discarded() || !s.contains("final_retention_percent"))
+        throw Error("'" + (dir / "summary.json").string() + "' is missing or damaged");
+      finals.push_back(s["final_retention_percent"].get<double>());
+      const double seconds = s["wall_time_s"].get<double>();
+      wall_seconds += seconds;
+      particle_steps += s["particle_steps_per_s"].get<double>() * seconds;
+      all_at_rest = all_at_rest && s["stopped_at_rest"].get<bool>();
+      if (i == 1) first = s;
+    }
+    const std::vector<BandRow> band = retention_band(curves);
+    write_retention_band(dir_ / "retention_band.csv", band);
+    std::vector<double> sorted = finals;
+    std::sort(sorted.begin(), sorted.end());
+    nlohmann::ordered_json j = first;
+    j["realizations"] = n;
+    j["realization_perturbation"] =
+        "time step (1 + (i - 1) " + exact(kRealizationStep) + "), i = 1.." + std::to_string(n);
+    j["final_retention_percent"] = quantile(sorted, 0.5);
+    j["final_retention_band_percent"] = {{"median", quantile(sorted, 0.5)},
+                                         {"q1", quantile(sorted, 0.25)},
+                                         {"q3", quantile(sorted, 0.75)},
+                                         {"min", sorted.front()},
+                                         {"max", sorted.back()}};
+    j["realization_final_retention_percent"] = finals;
+    double t_end = 0.0;
+    for (const std::vector<RetentionRow>& c : curves) t_end = std::max(t_end, c.back().t_norm);
+    j["t_norm_end"] = t_end;
+    j["stopped_at_rest"] = all_at_rest;
+    // One realization's counts are not the ensemble's: its per-cell and final counts are left to
+    // the realizations' own summaries.
+    j.erase("trapped_final");
+    j.erase("cell_retention");
+    j["wall_time_s"] = wall_seconds;  // the realizations' together (they may run at once)
+    j["particle_steps_per_s"] = particle_steps / std::max(1e-9, wall_seconds);
+    write_text_atomically(dir_ / "summary.json", j.dump(2) + "\n");
+    result.complete = true;
+    result.final_retention = quantile(sorted, 0.5);
+    result.final_min = sorted.front();
+    result.final_max = sorted.back();
+  }
+
+  fs::path dir_;
+  config::SceneConfig config_;
+  RunShare share_;
+  int total_threads_ = 1;
+  std::mutex mutex_;
+  std::vector<double> fraction_;
+  int done_ = 0;
+  std::optional<ProgressBar> bar_;
+  std::vector<RunResult> results_;
+};
+
+}  // namespace
+
+config::SceneConfig realization_config(const config::SceneConfig& config, int i) {
+  config::SceneConfig c = config;
+  c.run.realizations = 1;
+  c.run.time_step = config.run.time_step * (1.0 + static_cast<double>(i - 1) * kRealizationStep);
+  return c;
+}
+
+fs::path realization_dir(const fs::path& run_dir, int i) { return run_dir / ("realization_" + std::to_string(i)); }
+
+bool is_ensemble(const fs::path& run_dir) { return fs::exists(run_dir / "realizations.txt"); }
+
+bool resumable(const fs::path& run_dir) {
+  return !fs::exists(run_dir / "summary.json") && (fs::exists(run_dir / "checkpoint.bin") || is_ensemble(run_dir));
+}
+
+RunResult run_realizations(const packing::Scene& scene, const config::SceneConfig& config, const fs::path& scene_path,
+                           const fs::path& run_dir, int threads) {
+  if (config.run.realizations < 2)
+    throw Error("run.realizations = " + std::to_string(config.run.realizations) + ": one run is run_evacuation's");
+  config::validate(config);
+  prepare_run_dir(run_dir, "choose another --out, or continue it with --resume");
+  try {
+    write_text_atomically(run_dir / "config.toml", config_text(scene_path, config));
+    write_info(run_dir, {static_cast<int>(config.run.realizations), scene.c2, scene.c3});
+    std::fprintf(stderr, "tpms_dem: %lld realizations, time steps %s (1 + (i - 1) %s)\n",
+                 static_cast<long long>(config.run.realizations), exact(config.run.time_step).c_str(),
+                 exact(kRealizationStep).c_str());
+    RunShare share{make_walls(config, scene.c2, scene.c3, print_stage), {}};
+    Ensemble e(run_dir, config, threads, share);
+    return e.run(std::vector<Todo>(static_cast<std::size_t>(config.run.realizations), Todo::Start), &scene);
+  } catch (...) {
+    // An ensemble none of whose realizations reached a checkpoint leaves nothing behind.
+    std::error_code ec;
+    bool any = false;
+    for (int i = 1; i <= config.run.realizations; ++i)
+      any = any || fs::exists(realization_dir(run_dir, i) / "checkpoint.bin", ec);
+    if (!any) fs::remove_all(run_dir, ec);
+    throw;
+  }
+}
+
+RunResult resume_realizations(const fs::path& run_dir, int threads, std::optional<std::int64_t> steps) {
+  const EnsembleInfo info = read_info(run_dir);
+  config::SceneConfig config = config::read_scene_config(run_dir / "config.toml");
+  if (config.run.realizations != info.realizations)
+    throw Error("cannot resume '" + run_dir.string() + "': its config.toml and realizations.txt differ in N");
+  const bool finished = fs::exists(run_dir / "summary.json");
+  if (finished && !steps)
+    throw Error("cannot resume '" + run_dir.string() +
+                "': the ensemble is complete (summary.json exists; --steps N beyond " +
+                std::to_string(config.run.steps) + " takes it further)");
+  if (steps) {
+    check_extension(run_dir, config, *steps);
+    // The ensemble's end first: a stop from here on leaves realizations to take on to it.
+    std::error_code ec;
+    fs::remove(run_dir / "summary.json", ec);
+    fs::remove(run_dir / "retention_band.csv", ec);
+    config.run.steps = *steps;
+    write_text_atomically(run_dir / "config.toml", config_text(scene_of(run_dir), config));
+  }
+  std::vector<Todo> todo;
+  bool start = false;
+  for (int i = 1; i <= info.realizations; ++i) {
+    const fs::path dir = realization_dir(run_dir, i);
+    Todo t = Todo::Start;
+    if (fs::exists(dir / "checkpoint.bin")) {
+      const std::int64_t end = config::read_scene_config(dir / "config.toml").run.steps;
+      if (end < config.run.steps)
+        t = ended_at_rest(dir) ? Todo::Done : Todo::Extend;  // at rest, it holds its retention
+      else t = fs::exists(dir / "summary.json") ? Todo::Done : Todo::Resume;
+    }
+    start = start || t == Todo::Start;
+    todo.push_back(t);
+  }
+  std::optional<packing::Scene> scene;
+  if (start) scene.emplace(packing::read_scene(scene_of(run_dir)));
+  RunShare share{make_walls(config, info.c2, info.c3, print_stage), {}};
+  std::fprintf(stderr, "tpms_dem: resuming the ensemble %s\n", run_dir.c_str());
+  return Ensemble(run_dir, config, threads, share).run(todo, scene ? &*scene : nullptr);
+}
+
+}  // namespace tpms::evacuation
