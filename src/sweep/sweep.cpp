@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "common/output_file.hpp"
 #include "common/units.hpp"
 #include "evacuation/realizations.hpp"
+#include "evacuation/retention_band.hpp"
 #include "packing/scene.hpp"
 
 namespace fs = std::filesystem;
@@ -57,41 +59,48 @@ Plan plan(const Request& r) {
   if (r.types.empty() || r.kcs.empty()) throw Error("sweep needs at least one type and one k_c");
   Plan p;
   const std::vector<double> sizes = r.sizes_dp.empty() ? std::vector<double>{0.0} : r.sizes_dp;
+  std::vector<std::optional<std::uint64_t>> seeds(r.seeds.begin(), r.seeds.end());
+  if (seeds.empty()) seeds.push_back(std::nullopt);  // the config's seed, in no name
   for (const double n : sizes) {
     for (const surface::TpmsType t : r.types) {
-      const config::SceneConfig c = sized(r, t, n, p);
-      const std::string name = std::string(surface::type_name(t)) + (n > 0.0 ? "_L" + exact(n) : "");
-      const std::string scene = (r.out / (name + ".h5")).string();
-      if (!fs::exists(scene)) p.to_pack.push_back({scene, c});
-      else if (!config::same_bed(packing::read_scene(scene).config, c))
-        throw Error("sweep: '" + scene +
-                    "' exists with another [cell] or [bed] (remove it and its runs, or "
-                    "choose another --out)");
-      for (const double kc : r.kcs) {
-        Job j{scene,
-              (r.out / (name + "_kc" + exact(kc))).string(),
-              std::string(surface::type_name(t)),
-              n > 0.0 ? n : c.shell.cell_size / c.diameter,
-              kc,
-              c};
-        j.config.material.cohesion_energy_density = joules_per_m3(kc);
-        // As the run will read it back from <run>.toml (a vibration given by its peak
-        // acceleration comes back as its amplitude), so that a second sweep compares like with like.
-        j.config = config::parse_scene_config(config::to_toml(j.config), j.run + ".toml");
-        const fs::path run(j.run);
-        j.done = fs::exists(run / "summary.json");
-        j.resume = evacuation::resumable(run);
-        if (j.done || j.resume) {
-          auto [scene_of_run, made] = run_config(run);
-          made.run.checkpoint_every = j.config.run.checkpoint_every;
-          std::error_code ec;
-          if (fs::weakly_canonical(scene_of_run, ec) != fs::weakly_canonical(scene, ec) ||
-              config::to_toml(made) != config::to_toml(j.config))
-            throw Error("sweep: '" + j.run +
-                        "' was made from another scene or with other settings than this sweep's "
-                        "(remove it, or choose another --out)");
+      for (const std::optional<std::uint64_t> seed : seeds) {
+        config::SceneConfig c = sized(r, t, n, p);
+        if (seed) c.seed = *seed;
+        const std::string name = std::string(surface::type_name(t)) + (n > 0.0 ? "_L" + exact(n) : "") +
+                                 (seed ? "_seed" + std::to_string(*seed) : "");
+        const std::string scene = (r.out / (name + ".h5")).string();
+        if (!fs::exists(scene)) p.to_pack.push_back({scene, c});
+        else if (!config::same_bed(packing::read_scene(scene).config, c))
+          throw Error("sweep: '" + scene +
+                      "' exists with another [cell] or [bed] (remove it and its runs, or "
+                      "choose another --out)");
+        for (const double kc : r.kcs) {
+          Job j{scene,
+                (r.out / (name + "_kc" + exact(kc))).string(),
+                std::string(surface::type_name(t)),
+                n > 0.0 ? n : c.shell.cell_size / c.diameter,
+                kc,
+                seed,
+                c};
+          j.config.material.cohesion_energy_density = joules_per_m3(kc);
+          // As the run will read it back from <run>.toml (a vibration given by its peak
+          // acceleration comes back as its amplitude), so that a second sweep compares like with like.
+          j.config = config::parse_scene_config(config::to_toml(j.config), j.run + ".toml");
+          const fs::path run(j.run);
+          j.done = fs::exists(run / "summary.json");
+          j.resume = evacuation::resumable(run);
+          if (j.done || j.resume) {
+            auto [scene_of_run, made] = run_config(run);
+            made.run.checkpoint_every = j.config.run.checkpoint_every;
+            std::error_code ec;
+            if (fs::weakly_canonical(scene_of_run, ec) != fs::weakly_canonical(scene, ec) ||
+                config::to_toml(made) != config::to_toml(j.config))
+              throw Error("sweep: '" + j.run +
+                          "' was made from another scene or with other settings than this sweep's "
+                          "(remove it, or choose another --out)");
+          }
+          p.jobs.push_back(std::move(j));
         }
-        p.jobs.push_back(std::move(j));
       }
     }
   }
@@ -157,32 +166,81 @@ int run(const std::vector<Job>& jobs, int at_once, const std::string& self,
   return failures;
 }
 
-void write_table(const fs::path& csv, const std::vector<Job>& jobs) {
-  write_file_atomically(csv, [&](std::FILE* f) {
+namespace {
+
+// A finished run's final retention, and its draws: an ensemble's realizations' (PHYSICS.md §11),
+// else the one run's. Empty for an unfinished run.
+struct Finals {
+  double final = NAN, lo = NAN, hi = NAN;
+  std::vector<double> draws;
+};
+
+Finals read_finals(const fs::path& run) {
+  Finals f;
+  std::ifstream summary(run / "summary.json");
+  if (!summary) return f;
+  const nlohmann::json s = nlohmann::json::parse(summary, nullptr, false);
+  if (!s.is_object() || !s.contains("final_retention_percent")) return f;
+  f.final = f.lo = f.hi = s["final_retention_percent"].get<double>();
+  f.draws = {f.final};
+  if (s.contains("realization_final_retention_percent")) {
+    f.draws = s["realization_final_retention_percent"].get<std::vector<double>>();
+    f.lo = s["final_retention_band_percent"]["min"].get<double>();
+    f.hi = s["final_retention_band_percent"]["max"].get<double>();
+  }
+  return f;
+}
+
+}  // namespace
+
+void write_tables(const fs::path& out, const std::vector<Job>& jobs) {
+  std::vector<Finals> finals;
+  for (const Job& j : jobs) finals.push_back(read_finals(j.run));
+  write_file_atomically(out / "sweep.csv", [&](std::FILE* f) {
     std::fprintf(f,
-                 "type,size_dp,kc_kJ_per_m3,run_dir,final_retention_percent,realizations,final_min_percent,"
+                 "type,size_dp,kc_kJ_per_m3,seed,run_dir,final_retention_percent,realizations,final_min_percent,"
                  "final_max_percent\n");
-    for (const Job& j : jobs) {
-      double final = NAN, lo = NAN, hi = NAN;  // an ensemble's median and range (PHYSICS.md §11)
-      std::ifstream summary(fs::path(j.run) / "summary.json");
-      if (summary) {
-        const nlohmann::json s = nlohmann::json::parse(summary, nullptr, false);
-        if (s.is_object() && s.contains("final_retention_percent"))
-          final = lo = hi = s["final_retention_percent"].get<double>();
-        if (s.is_object() && s.contains("final_retention_band_percent")) {
-          lo = s["final_retention_band_percent"]["min"].get<double>();
-          hi = s["final_retention_band_percent"]["max"].get<double>();
-        }
-      }
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      const Job& j = jobs[k];
+      const Finals& r = finals[k];
       const long long n = j.config.run.realizations;
-      std::fprintf(f, "%s,%g,%g,%s,%.6f,%lld,%.6f,%.6f\n", j.type.c_str(), j.size_dp, j.kc, j.run.c_str(), final, n, lo,
-                   hi);
-      if (n > 1)
-        std::printf("%-10s L = %4g d_p  k_c = %5g kJ/m^3  final retention %.3f %% (%lld realizations: %.3f-%.3f %%)\n",
-                    j.type.c_str(), j.size_dp, j.kc, final, n, lo, hi);
-      else
-        std::printf("%-10s L = %4g d_p  k_c = %5g kJ/m^3  final retention %.3f %%\n", j.type.c_str(), j.size_dp, j.kc,
-                    final);
+      std::fprintf(f, "%s,%g,%g,%llu,%s,%.6f,%lld,%.6f,%.6f\n", j.type.c_str(), j.size_dp, j.kc,
+                   static_cast<unsigned long long>(j.config.seed), j.run.c_str(), r.final, n, r.lo, r.hi);
+      std::printf("%-10s L = %4g d_p  k_c = %5g kJ/m^3%s  final retention %.3f %%", j.type.c_str(), j.size_dp, j.kc,
+                  j.seed ? (" seed " + std::to_string(*j.seed)).c_str() : "", r.final);
+      if (n > 1) std::printf(" (%lld realizations: %.3f-%.3f %%)", n, r.lo, r.hi);
+      std::printf("\n");
+    }
+  });
+  // One row per point (type, size, k_c), in the order of its first job; its jobs are its seeds.
+  std::vector<std::size_t> firsts;
+  std::vector<std::vector<std::size_t>> members;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    std::size_t p = 0;
+    while (p < firsts.size() && !(jobs[firsts[p]].type == jobs[k].type && jobs[firsts[p]].size_dp == jobs[k].size_dp &&
+                                  jobs[firsts[p]].kc == jobs[k].kc))
+      ++p;
+    if (p == firsts.size()) firsts.push_back(k), members.emplace_back();
+    members[p].push_back(k);
+  }
+  write_file_atomically(out / "sweep_band.csv", [&](std::FILE* f) {
+    std::fprintf(f, "type,size_dp,kc_kJ_per_m3,draws,median_percent,q1_percent,q3_percent,min_percent,max_percent\n");
+    for (std::size_t p = 0; p < firsts.size(); ++p) {
+      std::vector<double> draws;
+      bool unfinished = false;
+      for (const std::size_t k : members[p]) {
+        unfinished = unfinished || finals[k].draws.empty();
+        draws.insert(draws.end(), finals[k].draws.begin(), finals[k].draws.end());
+      }
+      std::sort(draws.begin(), draws.end());
+      if (unfinished) draws = {NAN};  // a point's band waits for all its runs
+      const auto q = [&](double x) { return evacuation::quantile(draws, x); };
+      const Job& j = jobs[firsts[p]];
+      std::fprintf(f, "%s,%g,%g,%zu,%.6f,%.6f,%.6f,%.6f,%.6f\n", j.type.c_str(), j.size_dp, j.kc,
+                   unfinished ? 0 : draws.size(), q(0.5), q(0.25), q(0.75), draws.front(), draws.back());
+      if (!unfinished && draws.size() > 1)
+        std::printf("%-10s L = %4g d_p  k_c = %5g kJ/m^3  %zu draws: median %.3f %%, range %.3f-%.3f %%\n",
+                    j.type.c_str(), j.size_dp, j.kc, draws.size(), q(0.5), draws.front(), draws.back());
     }
   });
 }

@@ -100,6 +100,16 @@ same ens short
 grep -q "\"steps\": $steps" short/summary.json || fail "summary.json of the ensemble taken further"
 echo "PASS: an ensemble taken further with --steps is the longer ensemble"
 
+# Packing realizations: pack --seeds writes one scene per seed, each the scene of --seed.
+"$bin" pack --config "$config" --seeds 2,3 --out beds.h5 >/dev/null
+"$bin" pack --config "$config" --seed 3 --out bed3.h5 >/dev/null
+/usr/bin/python3 - <<'PY' || fail "pack --seeds 2,3: beds_seed3.h5 is not the bed of --seed 3, or seed 2's is the same"
+import h5py, numpy as np
+x = {n: h5py.File(n, "r")["particles/x"][()] for n in ("bed3.h5", "beds_seed3.h5", "beds_seed2.h5")}
+assert np.array_equal(x["bed3.h5"], x["beds_seed3.h5"])
+assert x["beds_seed2.h5"].shape != x["bed3.h5"].shape or not np.array_equal(x["beds_seed2.h5"], x["bed3.h5"])
+PY
+
 set +e  # expect_error runs commands that fail
 for n in 0 -1 257; do
   expect_error "--realizations $n is not allowed (run.realizations = $n; allowed: >= 1 and <= 256)" \
@@ -107,5 +117,6 @@ for n in 0 -1 257; do
 done
 expect_error "Could not convert: --realizations = two" evacuate --scene scene.h5 --out bad --realizations two
 expect_error "the ensemble is complete" evacuate --resume ens
+expect_error "--seeds and --seed both give the bed's seed" pack --config "$config" --seeds 1,2 --seed 3 --out x.h5
 [ "$failures" -eq 0 ] || exit 1
 echo "PASS: bad N refused in one line, nothing left behind"

@@ -77,5 +77,25 @@ for L, steps, every in ((12, 520, 173), (16, 600, 200)):
     r = tomllib.load(open(f"sw2/schwarz_p_L{L}_kc0/config.toml", "rb"))["run"]
     assert (r["steps"], r["output_every"]) == (steps, every), (L, r)
 PY
+# Packing seeds and realizations combined: a scene and a run per seed, each an ensemble of two;
+# sweep_band.csv is the order statistics of every draw of a point (PHYSICS.md §11).
+"$bin" sweep --config "$good" --types p --kc 0,20 --seeds 1,2 --realizations 2 --steps 600 --out sw5 > sweep7.log 2>&1 ||
+  fail "sweep --seeds --realizations: $(tail -3 sweep7.log)"
+/usr/bin/python3 - <<'PY' || fail "sweep --seeds --realizations tables"
+import csv, json, statistics
+rows = list(csv.DictReader(open("sw5/sweep.csv")))
+assert [(r["seed"], r["kc_kJ_per_m3"]) for r in rows] == [("1", "0"), ("1", "20"), ("2", "0"), ("2", "20")], rows
+for r in rows:
+    assert r["realizations"] == "2" and r["run_dir"].endswith(f"_seed{r['seed']}_kc{r['kc_kJ_per_m3']}"), r
+for b in csv.DictReader(open("sw5/sweep_band.csv")):
+    draws = sorted(v for r in rows if r["kc_kJ_per_m3"] == b["kc_kJ_per_m3"] for v in
+                   json.load(open(f"{r['run_dir']}/summary.json"))["realization_final_retention_percent"])
+    assert b["draws"] == "4" and abs(float(b["median_percent"]) - statistics.median(draws)) < 1e-6, (b, draws)
+    assert abs(float(b["min_percent"]) - draws[0]) < 1e-6 and abs(float(b["max_percent"]) - draws[-1]) < 1e-6, b
+PY
+"$bin" sweep --config "$good" --types p --kc 0,20 --seeds 1,2 --realizations 2 --steps 600 --out sw5 > sweep8.log 2>&1 ||
+  fail "second sweep --seeds: $(tail -3 sweep8.log)"
+[ "$(grep -c '^reused .*(finished)' sweep8.log)" = 4 ] || fail "the seeds' ensembles not reused: $(cat sweep8.log)"
+expect_error "--seeds list: '1' is given twice" sweep --config "$good" --types p --kc 0 --seeds 1,1 --out sw
 [ "$failures" -eq 0 ] && echo "PASS: sweep with sizes"
 exit "$failures"

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "common/error.hpp"
+#include "common/number_list.hpp"
 #include "common/output_file.hpp"
 #include "config_options.hpp"
 #include "evacuation/progress_bar.hpp"
@@ -62,7 +63,7 @@ config::SceneConfig with_stl_part(config::SceneConfig c, const std::string& stl,
 
 Command add_pack(CLI::App& app, const Context& ctx) {
   struct Options {
-    std::string config, out, stl;
+    std::string config, out, stl, seeds;
     ConfigOptions settings;
   };
   auto o = std::make_shared<Options>();
@@ -72,13 +73,33 @@ Command add_pack(CLI::App& app, const Context& ctx) {
   cmd->add_option("--stl", o->stl,
                   "a part (binary or ASCII STL, mm) instead of the config's [cell]: its wall thickness the "
                   "config's, L its box's longest edge");
+  cmd->add_option("--seeds", o->seeds,
+                  "comma-separated bed seeds: packing realizations, one scene each, OUT's name with _seed<s> "
+                  "before its extension (scene.h5 -> scene_seed1.h5, ...)");
   o->settings.add(*cmd, [](const config::Key& k) { return k.path() == "bed.seed" || k.path() == "cell.cells"; });
   return {cmd, [o, prov = ctx.provenance] {
             config::SceneConfig c = config::read_scene_config(o->config, o->settings.settings());
             if (!o->stl.empty()) c = with_stl_part(c, o->stl, o->settings.settings());
-            check_writable(o->out);
-            packing::write_scene(o->out, pack_scene(c, prov));
-            std::printf("wrote %s\n", o->out.c_str());
+            std::vector<std::pair<std::string, config::SceneConfig>> scenes;
+            if (o->seeds.empty()) {
+              scenes.emplace_back(o->out, c);
+            } else {
+              for (const config::Setting& s : o->settings.settings())
+                if (s.key == "bed.seed") throw Error("--seeds and " + s.option + " both give the bed's seed");
+              const std::filesystem::path out(o->out);
+              for (const std::int64_t v :
+                   integer_list(o->seeds, "--seeds list", {.noun = "a seed (an integer >= 0)", .distinct = true})) {
+                c.seed = static_cast<std::uint64_t>(v);
+                const std::filesystem::path name =
+                    out.parent_path() / (out.stem().string() + "_seed" + std::to_string(v) + out.extension().string());
+                scenes.emplace_back(name.string(), c);
+              }
+            }
+            for (const auto& [path, config] : scenes) check_writable(path);  // every name before the first bed
+            for (const auto& [path, config] : scenes) {
+              packing::write_scene(path, pack_scene(config, prov));
+              std::printf("wrote %s\n", path.c_str());
+            }
             return 0;
           }};
 }

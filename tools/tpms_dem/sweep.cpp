@@ -15,7 +15,7 @@ namespace tpms::cli {
 
 Command add_sweep(CLI::App& app, const Context& ctx) {
   struct Options {
-    std::string config, out, types = "schwarz_p,gyroid", kcs = "0,35", sizes;
+    std::string config, out, types = "schwarz_p,gyroid", kcs = "0,35", sizes, seeds;
     int jobs = 0;
     bool fit_shell = false;
     ConfigOptions settings;
@@ -31,6 +31,9 @@ Command add_sweep(CLI::App& app, const Context& ctx) {
   cmd->add_option("--sizes", o->sizes,
                   "comma-separated cell edges in particle diameters, e.g. 20,30,50 (default: the "
                   "config's; steps and outputs scaled to the same t*)");
+  cmd->add_option("--seeds", o->seeds,
+                  "comma-separated bed seeds: packing realizations of every point, a scene and a run each "
+                  "(default: the config's seed; sweep_band.csv gives each point's band)");
   cmd->add_flag("--fit-shell", o->fit_shell,
                 "where a size's thickest allowed shell (L/6) is thinner than the config's, use it (default: refuse)");
   o->settings.add(*cmd, [](const config::Key& k) { return run_key_but_kc(k) || k.path() == "cell.cells"; });
@@ -46,6 +49,16 @@ Command add_sweep(CLI::App& app, const Context& ctx) {
         std::sort(r.kcs.begin(), r.kcs.end());
         if (std::adjacent_find(r.kcs.begin(), r.kcs.end()) != r.kcs.end())
           throw Error("--kc list '" + o->kcs + "' gives a k_c twice");
+        if (!o->seeds.empty()) {
+          for (const std::int64_t v :
+               integer_list(o->seeds, "--seeds list", {.noun = "a seed (an integer >= 0)", .distinct = true}))
+            r.seeds.push_back(static_cast<std::uint64_t>(v));
+          if (r.base.poured_packing && r.seeds.size() > 1)
+            throw Error("--seeds list '" + o->seeds +
+                        "' has several seeds, and a poured bed (bed.packing_fraction = \"poured\") is poured "
+                        "once per sweep (allowed: one seed with a poured bed)");
+        }
+        if (r.seeds.size() == 1) r.base.seed = r.seeds.front();  // also the seed a poured bed is poured from
         if (r.base.poured_packing) {  // poured once, at the runs' k_c, for every type and size
           if (r.kcs.size() != 1)
             throw Error("--kc list '" + o->kcs +
@@ -79,8 +92,8 @@ Command add_sweep(CLI::App& app, const Context& ctx) {
           std::printf("%s %s (k_c = %g)\n", j.resume ? "resumed" : "started", j.run.c_str(), j.kc);
           std::fflush(stdout);
         });
-        sweep::write_table(std::filesystem::path(o->out) / "sweep.csv", plan.jobs);
-        std::printf("wrote %s\n", (std::filesystem::path(o->out) / "sweep.csv").c_str());
+        sweep::write_tables(o->out, plan.jobs);
+        std::printf("wrote %s and sweep_band.csv\n", (std::filesystem::path(o->out) / "sweep.csv").c_str());
         return failures == 0 ? 0 : 1;
       }};
 }
