@@ -5,7 +5,8 @@
 # evacuate_or_resume BIN SCENE RUN THREADS LABEL [EVACUATE_OPTIONS...]: one run of the study,
 # by the rule of `tpms_dem sweep` (tools/study.py run-state, tpms_runs.run_state):
 #   - RUN has summary.json: finished, nothing to do;
-#   - RUN has checkpoint.bin: stopped, `evacuate --resume RUN` continues it (log appended to RUN.log);
+#   - RUN has checkpoint.bin (or is an ensemble of realizations, realizations.txt): stopped,
+#     `evacuate --resume RUN` continues it (log appended to RUN.log);
 #   - else `evacuate --scene SCENE --out RUN EVACUATE_OPTIONS...` starts it afresh (log RUN.log),
 #     after removing RUN where it is a run of SCENE that stopped before its first checkpoint;
 # and a finished or stopped RUN made from another scene or with other settings (other options,

@@ -5,6 +5,12 @@
 #include "common/error.hpp"
 
 namespace tpms {
+
+bool hdf5_thread_safe() {
+  hbool_t safe = 0;
+  return H5is_library_threadsafe(&safe) >= 0 && safe;
+}
+
 namespace {
 
 // The library's own error printing is off: every failure becomes one Error line.

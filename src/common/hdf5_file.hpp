@@ -11,6 +11,10 @@
 
 namespace tpms {
 
+// Whether the HDF5 library is a thread-safe build, which several threads may call at once (the
+// realizations of an ensemble write their snapshots each from its own thread).
+bool hdf5_thread_safe();
+
 class Hdf5File {
  public:
   // Creates (truncating) a file to write; throws Error naming the path on failure.

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -27,7 +28,8 @@ namespace tpms::evacuation {
 namespace fs = std::filesystem;
 namespace {
 
-volatile std::sig_atomic_t g_stop_signal = 0;
+std::atomic<int> g_stop_signal{0};  // lock-free: set by the handler, read by every realization's thread
+static_assert(std::atomic<int>::is_always_lock_free);
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 using Handler = void (*)(int);
 Handler g_old_int = nullptr, g_old_term = nullptr;
@@ -64,7 +66,7 @@ class Run {
     packing::Scene s = scene;
     s.config = config_;
     c2_ = scene.c2, c3_ = scene.c3;
-    leaks_.emplace(packing::stored_regions(config_, c2_, c3_), config_.kept_side);
+    leaks_.emplace(share_ ? share_->regions : packing::stored_regions(config_, c2_, c3_), config_.kept_side);
     EvacuationSetup setup =
         share_ ? make_evacuation(s, threads_, share_->walls) : make_evacuation(s, threads_, print_stage);
     sdf_start_contacts_ = setup.sdf_start_contacts;
@@ -90,7 +92,7 @@ class Run {
     auto walls = share_ ? share_->walls : make_walls(config_, c2_, c3_, print_stage);
     sim_.emplace(dem::Simulation::restore(dir_ / "checkpoint.bin", walls, threads_));
     totals_ = read_totals(dir_ / "checkpoint.state");
-    leaks_.emplace(packing::stored_regions(config_, c2_, c3_), config_.kept_side);
+    leaks_.emplace(share_ ? share_->regions : packing::stored_regions(config_, c2_, c3_), config_.kept_side);
     leaks_->load(dir_);
     const std::int64_t at = sim_->step_count();
     for (const RetentionRow& r : read_retention(dir_ / "retention.csv")) {
@@ -232,7 +234,7 @@ class Run {
       const double fraction = static_cast<double>(next) / static_cast<double>(total);
       if (bar) bar->update(fraction, text);
       else share_->progress(fraction, text);
-      const bool stop = StopSignals::caught() != 0;
+      const bool stop = StopSignals::caught() != 0 || (share_ && share_->cancel && share_->cancel->load());
       if (stop || std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_).count() >=
                       config_.run.checkpoint_every) {
         checkpoint();
@@ -321,7 +323,7 @@ StopSignals::~StopSignals() {
   std::signal(SIGTERM, g_old_term);
 }
 
-int StopSignals::caught() { return static_cast<int>(g_stop_signal); }
+int StopSignals::caught() { return g_stop_signal.load(); }
 
 void prepare_run_dir(const fs::path& dir, const std::string& hint) {
   std::error_code ec;

@@ -10,6 +10,7 @@
 //   summary.json       at the end
 // A run stopped in any way (even kill -9) continues with resume_evacuation from its last
 // checkpoint and writes the same retention.csv and retention_cells.csv, bit for bit, as an uninterrupted run.
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -32,11 +33,15 @@ struct RunResult {
 };
 
 // What a run shares with the other realizations of its ensemble in one process
-// (realizations.hpp): the walls, built once; its progress, told to the ensemble instead of drawn;
-// the stop signals, which the ensemble catches (StopSignals) for all of them.
+// (realizations.hpp): the walls and the shell's or part's regions (the leak watch's), built once;
+// its progress, told to the ensemble instead of drawn; the stop signals, which the ensemble
+// catches (StopSignals) for all of them; and a cancel flag: once another realization has failed,
+// the run checkpoints and returns incomplete, as on a signal.
 struct RunShare {
   std::vector<std::shared_ptr<const dem::WallField>> walls;
+  std::shared_ptr<const surface::Regions> regions;
   std::function<void(double fraction, const std::string& text)> progress;
+  std::shared_ptr<const std::atomic<bool>> cancel;
 };
 
 // SIGINT and SIGTERM caught while it lives: a run checks stop_requested() between chunks of

@@ -8,14 +8,17 @@
 #include <mutex>
 #include <thread>
 
+#include <omp.h>
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
+#include "common/hdf5_file.hpp"
 #include "common/number_text.hpp"
 #include "common/output_file.hpp"
 #include "evacuation/evacuation_setup.hpp"
 #include "evacuation/progress_bar.hpp"
 #include "evacuation/retention_band.hpp"
+#include "evacuation/scales.hpp"
 
 namespace tpms::evacuation {
 namespace fs = std::filesystem;
@@ -67,7 +70,8 @@ class Ensemble {
   Ensemble(fs::path dir, const config::SceneConfig& config, int threads, RunShare share)
       : dir_(std::move(dir)), config_(config), share_(std::move(share)) {
     const int n = static_cast<int>(config.run.realizations);
-    total_threads_ = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    total_threads_ = threads > 0 ? threads : omp_get_max_threads();  // as one run counts them
+    share_.cancel = cancel_;
     fraction_.assign(static_cast<std::size_t>(n), 0.0);
     results_.resize(static_cast<std::size_t>(n));
   }
@@ -104,14 +108,29 @@ class Ensemble {
             results_[i] = run_one(i, todo[i], scene, each);
           } catch (...) {
             std::lock_guard<std::mutex> lock(error_mutex);
-            if (!error) error = std::current_exception();
+            if (!error) {
+              try {
+                throw;
+              } catch (const Error& e) {  // named, so the user knows which one to look at
+                error = std::make_exception_ptr(Error("realization " + std::to_string(i + 1) + ": " + e.what()));
+              } catch (...) {
+                error = std::current_exception();
+              }
+            }
+            cancel_->store(true);  // the others checkpoint and stop
             return;
           }
         }
       });
     for (std::thread& t : workers) t.join();
     bar_->finish();
-    if (error) std::rethrow_exception(error);
+    if (error) {
+      std::fprintf(stderr,
+                   "tpms_dem: the other realizations were checkpointed; 'tpms_dem evacuate --resume %s' "
+                   "continues them once the cause is fixed\n",
+                   dir_.c_str());
+      std::rethrow_exception(error);
+    }
     RunResult result;
     result.run_dir = dir_;
     result.realizations = static_cast<int>(todo.size());
@@ -164,6 +183,7 @@ class Ensemble {
     const int n = static_cast<int>(results_.size());
     std::vector<std::vector<RetentionRow>> curves;
     std::vector<double> finals;
+    std::vector<std::int64_t> leaked;
     double wall_seconds = 0.0, particle_steps = 0.0;
     bool all_at_rest = true;
     nlohmann::ordered_json first;
@@ -175,6 +195,7 @@ class Ensemble {
       if (s.is_discarded() || !s.contains("final_retention_percent"))
         throw Error("'" + (dir / "summary.json").string() + "' is missing or damaged");
       finals.push_back(s["final_retention_percent"].get<double>());
+      leaked.push_back(s["leaked_through_wall"].get<std::int64_t>());
       const double seconds = s["wall_time_s"].get<double>();
       wall_seconds += seconds;
       particle_steps += s["particle_steps_per_s"].get<double>() * seconds;
@@ -200,10 +221,19 @@ class Ensemble {
     for (const std::vector<RetentionRow>& c : curves) t_end = std::max(t_end, c.back().t_norm);
     j["t_norm_end"] = t_end;
     j["stopped_at_rest"] = all_at_rest;
-    // One realization's counts are not the ensemble's: its per-cell and final counts are left to
-    // the realizations' own summaries.
-    j.erase("trapped_final");
-    j.erase("cell_retention");
+    j["steps"] = config_.run.steps;
+    j["t_norm_requested_end"] = static_cast<double>(config_.run.steps) * config_.run.time_step /
+                                Scales{config_.shell.cell_size, dem::kGravity}.time();
+    std::int64_t leaked_total = 0;
+    for (const std::int64_t n : leaked) leaked_total += n;
+    j["leaked_through_wall"] = leaked_total;
+    j["realization_leaked_through_wall"] = leaked;
+    // What is one realization's, not the ensemble's, is left to the realizations' own summaries:
+    // the final and per-cell counts, the paper-time records, how the run went.
+    for (const char* key : {"trapped_final", "cell_retention", "paper_times_t_norm", "peak_speed_norm", "segments",
+                            "seconds_in", "neighbour_rebuilds"})
+      j.erase(key);
+    j["threads"] = total_threads_;
     j["wall_time_s"] = wall_seconds;  // the realizations' together (they may run at once)
     j["particle_steps_per_s"] = particle_steps / std::max(1e-9, wall_seconds);
     write_text_atomically(dir_ / "summary.json", j.dump(2) + "\n");
@@ -217,6 +247,7 @@ class Ensemble {
   config::SceneConfig config_;
   RunShare share_;
   int total_threads_ = 1;
+  std::shared_ptr<std::atomic<bool>> cancel_ = std::make_shared<std::atomic<bool>>(false);
   std::mutex mutex_;
   std::vector<double> fraction_;
   int done_ = 0;
@@ -253,7 +284,10 @@ RunResult run_realizations(const packing::Scene& scene, const config::SceneConfi
     std::fprintf(stderr, "tpms_dem: %lld realizations, time steps %s (1 + (i - 1) %s)\n",
                  static_cast<long long>(config.run.realizations), exact(config.run.time_step).c_str(),
                  exact(kRealizationStep).c_str());
-    RunShare share{make_walls(config, scene.c2, scene.c3, print_stage), {}};
+    RunShare share{make_walls(config, scene.c2, scene.c3, print_stage),
+                   packing::stored_regions(config, scene.c2, scene.c3),
+                   {},
+                   {}};
     Ensemble e(run_dir, config, threads, share);
     return e.run(std::vector<Todo>(static_cast<std::size_t>(config.run.realizations), Todo::Start), &scene);
   } catch (...) {
@@ -293,6 +327,11 @@ RunResult resume_realizations(const fs::path& run_dir, int threads, std::optiona
     Todo t = Todo::Start;
     if (fs::exists(dir / "checkpoint.bin")) {
       const std::int64_t end = config::read_scene_config(dir / "config.toml").run.steps;
+      if (end > config.run.steps)  // taken further alone: its band would run past the others'
+        throw Error("cannot resume '" + run_dir.string() + "': realization " + std::to_string(i) + " ends at step " +
+                    std::to_string(end) + ", beyond the ensemble's " + std::to_string(config.run.steps) +
+                    " (take the ensemble itself further: --resume " + run_dir.string() + " --steps " +
+                    std::to_string(end) + ")");
       if (end < config.run.steps)
         t = ended_at_rest(dir) ? Todo::Done : Todo::Extend;  // at rest, it holds its retention
       else t = fs::exists(dir / "summary.json") ? Todo::Done : Todo::Resume;
@@ -302,7 +341,8 @@ RunResult resume_realizations(const fs::path& run_dir, int threads, std::optiona
   }
   std::optional<packing::Scene> scene;
   if (start) scene.emplace(packing::read_scene(scene_of(run_dir)));
-  RunShare share{make_walls(config, info.c2, info.c3, print_stage), {}};
+  RunShare share{
+      make_walls(config, info.c2, info.c3, print_stage), packing::stored_regions(config, info.c2, info.c3), {}, {}};
   std::fprintf(stderr, "tpms_dem: resuming the ensemble %s\n", run_dir.c_str());
   return Ensemble(run_dir, config, threads, share).run(todo, scene ? &*scene : nullptr);
 }

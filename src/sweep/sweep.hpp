@@ -34,12 +34,12 @@ struct Job {
   std::optional<std::uint64_t> seed;  // a --seeds sweep's bed seed
   config::SceneConfig config;         // as the run reads it back from <run>.toml
   bool done = false;                  // finished: reused
-  bool resume = false;                // stopped with a checkpoint: resumed
+  bool resume = false;                // stopped with a checkpoint (or an unfinished ensemble): resumed
 };
 
 struct Plan {
   std::vector<std::pair<std::string, config::SceneConfig>> to_pack;  // scene files to make
-  std::vector<Job> jobs;                                             // sizes × types × k_c, in that order
+  std::vector<Job> jobs;                                             // sizes × types × seeds × k_c, in that order
   std::vector<std::string> notes;                                    // one line each, for the user (a fitted shell)
 };
 
@@ -47,7 +47,8 @@ struct Plan {
 Plan plan(const Request& request);
 
 // Makes the run directories ready: a run of this sweep that died before its first checkpoint
-// (config.toml of this scene, no checkpoint.bin) is removed; each new run's <run>.toml written.
+// (config.toml of this scene, no checkpoint.bin, not an ensemble) is removed; each new run's <run>.toml
+// written.
 void prepare(const Plan& plan);
 
 // Runs the jobs that are not done, `at_once` at a time, each as `self evacuate --threads 1 ...`

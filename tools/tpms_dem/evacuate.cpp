@@ -109,7 +109,7 @@ Command add_evacuate(CLI::App& app, const Context&) {
               throw Error("evacuate needs --scene and --out (or --resume RUN_DIR)");
             const config::SceneConfig c =
                 run_config(packing::scene_file_config(o->scene), o->scene, o->config, settings);
-            check_steps(c);
+            check_steps(evacuation::realization_config(c, static_cast<int>(c.run.realizations)));  // the longest Δt
             const packing::Scene scene = packing::read_scene(o->scene);
             std::printf(
                 "scene %s: %zu trapped, %zu wall particles; wall %s, k_c = %g kJ/m^3 (%s Coulomb cap), %lld steps\n",
