@@ -57,6 +57,23 @@ assert s["realizations"] == 3 and "trapped_final" not in s
 print("PASS: retention_band.csv and summary.json are the order statistics of", len(band), "outputs")
 PY
 
+# The Python readers and figures take an ensemble as one run: the band's median, the band, the draws.
+/usr/bin/python3 - ens "$here/../../tools" <<'PY' || fail "tpms_runs.RunDir of an ensemble"
+import sys
+sys.path.insert(0, sys.argv[2])
+import csv, tpms_runs
+r = tpms_runs.RunDir(sys.argv[1])
+band = list(csv.DictReader(open(f"{sys.argv[1]}/retention_band.csv")))
+assert r.band is not None and r.band.realizations == 3 and len(r.t_norm) == len(band)
+assert abs(r.retention.percent[-1] - float(band[-1]["median_percent"])) < 1e-9
+assert abs(r.band.hi[-1] - float(band[-1]["max_percent"])) < 1e-9 and len(r.final_draws()) == 3
+assert r.final_retention() == sorted(r.final_draws())[1]
+PY
+for fig in retention chart; do
+  /usr/bin/python3 "$here/../../tools/figures.py" $fig ens plain --out $fig.png >/dev/null 2>&1 && [ -s $fig.png ] ||
+    fail "figures.py $fig of an ensemble"
+done
+
 # rest-check reads an ensemble realization by realization, then as a band.
 out=$("$bin" rest-check ens)
 [ "$(grep -c '^ens/realization_[123] ' <<<"$out")" = 3 ] && grep -q "^ens: " <<<"$out" || fail "rest-check of an ensemble: $out"

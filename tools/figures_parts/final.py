@@ -11,6 +11,18 @@ from .common import FigError, import_matplotlib, warn
 from .style import CURVE_MARKERS, PAPER_FINAL, TYPE_STYLE
 
 
+def point_bands(pts, floor):
+    """[(k_c, draws...)] of one line -> k_c, median, lower and upper error-bar lengths (the
+    range of the draws: the seeds' runs and the realizations of an ensemble at that k_c)."""
+    by_kc = {}
+    for kc, draws in pts:
+        by_kc.setdefault(kc, []).extend(draws)
+    kc = np.array(sorted(by_kc))
+    d = [np.maximum(np.asarray(by_kc[k]), floor) for k in kc]
+    med = np.array([np.median(x) for x in d])
+    return kc, med, med - np.array([x.min() for x in d]), np.array([x.max() for x in d]) - med
+
+
 def fig_final(runs, paper=False, title=None):
     matplotlib, plt = import_matplotlib()
     from matplotlib.lines import Line2D
@@ -21,7 +33,7 @@ def fig_final(runs, paper=False, title=None):
         elif r.type is None or r.kc is None:
             skipped.append(f"'{r.path}': summary.json lacks type or cohesion_kJ_per_m3; skipped")
         else:
-            done.append((r, r.final_retention()))
+            done.append((r, r.final_draws()))
     if not done:
         raise FigError("no finished run (with summary.json) among " +
                        ", ".join(f"'{r.path}'" for r in runs))
@@ -41,18 +53,15 @@ def fig_final(runs, paper=False, title=None):
                                                   key=lambda kv: (order.index(kv[0][0])
                                                                   if kv[0][0] in order else 99,
                                                                   str(kv[0][1])))):
-        pts.sort()
-        kc = np.array([p[0] for p in pts])
-        v = np.array([p[1] for p in pts])
-        if np.any(v <= 0):
-            clipped = True
-            v = np.maximum(v, floor)
+        clipped = clipped or any(x <= 0 for _, draws in pts for x in draws)
+        kc, v, lo, hi = point_bands(pts, floor)
         colour, marker = TYPE_STYLE.get(typ, (f"C{i % 10}", CURVE_MARKERS[i % len(CURVE_MARKERS)]))
         name = TYPE_NAMES.get(typ, typ) + (f" ({wall} wall)" if wall else "")
-        ls = "-" if len(pts) > 2 else "none"  # the paper joins only its k_c sweeps
-        ax.plot(kc, v, ls=ls, lw=1.2, color=colour, marker=marker, ms=7, mfc="none", label=name)
+        ls = "-" if len(kc) > 2 else "none"  # the paper joins only its k_c sweeps
+        ax.errorbar(kc, v, yerr=[lo, hi], ls=ls, lw=1.2, color=colour, marker=marker, ms=7, mfc="none",
+                    capsize=3, label=name)  # a band: the median of its draws, bars to their range
         xs += list(kc)
-        ys += list(v)
+        ys += list(v - lo)
     handles, labels = ax.get_legend_handles_labels()
     if paper:
         for typ, pts in PAPER_FINAL.items():
@@ -88,17 +97,15 @@ def fig_final(runs, paper=False, title=None):
 def fig_chart(runs, paper=False, title=None):
     """The design chart: one panel per type, final retention against k_c, one line per cell
     size L/d_p (and array of cells; finished runs only), the study's L = 100 d_p values
-    (Fig. 6c) marked."""
+    (Fig. 6c) marked. Runs of one point (a sweep's seeds) and an ensemble's realizations are
+    drawn as their median with bars to their range."""
     _, plt = import_matplotlib()
-    done, seen, skipped = [], {}, []
+    done, skipped = [], []
     for r in runs:
         key = (r.type, round(r.L / r.d, 3), r.array, r.kc) if r.L and r.d else None
         if not (r.finished and r.type and r.kc is not None and key):
             skipped.append(f"'{r.path}': not finished, or its type, k_c, L or d_p unknown; skipped")
-        elif key in seen:  # one point per type, size, array and k_c
-            skipped.append(f"'{r.path}': the same type, cell size, cells and k_c as '{seen[key]}'; skipped")
-        else:
-            seen[key] = r.path
+        else:  # runs of one type, size, array and k_c (its seeds) are one point, their band
             done.append(r)
     if not done:
         raise FigError("no finished run (with summary.json) among " + ", ".join(f"'{r.path}'" for r in runs))
@@ -114,12 +121,13 @@ def fig_chart(runs, paper=False, title=None):
     floor = 1e-2
     for ax, typ in zip(axes.flat, types):
         for m, (size, cells) in enumerate(sizes):
-            pts = sorted((r.kc, max(r.final_retention(), floor)) for r in done
-                         if r.type == typ and (round(r.L / r.d, 3), r.array) == (size, cells))
+            pts = [(r.kc, r.final_draws()) for r in done
+                   if r.type == typ and (round(r.L / r.d, 3), r.array) == (size, cells)]
             if pts:
                 label = f"L = {size:g} $d_p$" + (f", {cells} cells" if cells != "1x1x1" else "")
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], ls="-", lw=1.2, color=f"C{m % 10}",
-                        marker=CURVE_MARKERS[m % len(CURVE_MARKERS)], ms=6, mfc="none", label=label)
+                kc, v, lo, hi = point_bands(pts, floor)
+                ax.errorbar(kc, v, yerr=[lo, hi], ls="-", lw=1.2, color=f"C{m % 10}", capsize=2,
+                            marker=CURVE_MARKERS[m % len(CURVE_MARKERS)], ms=6, mfc="none", label=label)
         if paper and typ in PAPER_FINAL:
             pts = PAPER_FINAL[typ]
             ax.plot([p[0] for p in pts], [p[1] for p in pts], ls=":" if len(pts) > 2 else "none", lw=1, color="k",

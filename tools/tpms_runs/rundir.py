@@ -133,6 +133,14 @@ class RunDir:
             raise RunError(f"'{self.summary_json}' lacks final_retention_percent")
         return float(v)
 
+    def final_draws(self):
+        """The final retentions this run stands for: an ensemble's realizations' (PHYSICS.md §11),
+        else its own one."""
+        v = (self.summary or {}).get("realization_final_retention_percent")
+        if isinstance(v, list) and v and all(isinstance(x, (int, float)) for x in v):
+            return [float(x) for x in v]
+        return [self.final_retention()]
+
     @property
     def cells(self):
         """Cells (per-cell retention) of the run, or None when it has neither
