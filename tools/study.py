@@ -19,7 +19,7 @@ and the skip/resume rule they share (tpms_runs.run_state, the rule of `tpms_dem 
                                     apparent density per k_c (mean +- sd over the packings)
   study.py sdf-vs-mesh-table OUT    sdf_vs_mesh_study.sh: a markdown table, OUT/sdf_vs_mesh.csv
   study.py realizations ENSEMBLE... --out CSV   realizations_study.sh: the spread of the final
-                                    retention, R(1) and R(2) against the number of realizations,
+                                    retention, R(1), R(2), R(4) against the number of realizations,
                                     and the n at which the median's uncertainty is below 1 point
   study.py vs-liggghts-table WORK [MAX_PP]   vs_liggghts_evacuation.sh: the curves side by
                                     side; exit status 1 when particles and LIGGGHTS differ by
@@ -856,12 +856,12 @@ def cmd_vs_liggghts_table(a):
 
 # ----------------------------------------------------------------------------- realizations
 
-REALIZATION_TIMES = (("final", None), ("R1", 1.0), ("R2", 2.0))
+REALIZATION_TIMES = (("final", None), ("R1", 1.0), ("R2", 2.0), ("R4", 4.0))
 
 
 def realization_values(ensemble):
     """{quantity: [value of realization 1, 2, ...]} of a finished ensemble: the final retention
-    and R(1), R(2) (%, a realization at rest held at its last value)."""
+    and R(1), R(2), R(4) (%, a realization at rest held at its last value)."""
     run = RunDir(ensemble)
     n = (run.summary or {}).get("realizations")
     if run.band is None or not isinstance(n, int):
@@ -886,9 +886,12 @@ def cmd_realizations(a):
     import numpy as np
     header = ["ensemble", "kc_kJ_per_m3", "quantity", "n", "median_percent", "min_percent", "max_percent",
               "iqr_percent", "median_se_percent"]
-    rows, enough = [], []
+    rows, enough, widest = [], [], []
     for e in a.ensembles:
         run, values = realization_values(e)
+        k = int(np.argmax(run.band.hi - run.band.lo))  # where along the curve the draws differ most
+        widest.append((run.kc, float(run.band.t_norm[k]), float(run.band.lo[k]), float(run.band.hi[k]),
+                       float(run.band.q3[k] - run.band.q1[k])))
         for q, _ in REALIZATION_TIMES:
             v = values[q]
             rng = np.random.default_rng(1)
@@ -907,6 +910,9 @@ def cmd_realizations(a):
     print("|---|---|---|---|---|")
     for kc, q, n, sd, first in enough:
         print(f"| {kc:g} | {q} | {n} | {sd:.2f} | {first if first else f'> {n}'} |")
+    print("\n| k_c | widest range at t* | range % | interquartile range (points) |\n|---|---|---|---|")
+    for kc, t, lo, hi, iqr in widest:
+        print(f"| {kc:g} | {t:.2f} | {lo:.2f}-{hi:.2f} | {iqr:.2f} |")
     print(f"wrote {a.out}")
 
 

@@ -26,12 +26,11 @@ def fig_retention(runs, labels=None, logy=False, title=None, paper=False, curves
             ax.fill_between(band.t_norm, band.q1, band.q3, color=colour, alpha=0.3, lw=0)
             finals = (r.summary or {}).get("final_retention_band_percent", {})
             lab += f", median of {band.realizations} realizations"
-            if finals:
-                lab += f" (final {finals['min']:.2f}-{finals['max']:.2f}%)"
+        spread = f", range {finals['min']:.2f}-{finals['max']:.2f}%" if band is not None and finals else ""
         if hold:
-            lab += f" ({last:.2f}% retained; at rest from {T_LABEL} = {hold[0]:.2f})"
+            lab += f" ({last:.2f}% retained{spread}; at rest from {T_LABEL} = {hold[0]:.2f})"
         elif r.finished:
-            lab += f" ({last:.2f}% retained)"
+            lab += f" ({last:.2f}% retained{spread})"
         else:
             lab += f" (unfinished: {last:.2f}% at {T_LABEL} = {r.t_norm[-1]:.2f})"
         ax.plot(r.t_norm, r.retention.percent, lw=1.2, color=colour,
