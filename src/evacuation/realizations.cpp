@@ -28,21 +28,18 @@ namespace {
 struct EnsembleInfo {
   int realizations = 0;
   double c2 = 0.0, c3 = 0.0;  // the scene's level-set levels, for the walls
+  Engine engine = Engine::TpmsDem;
 };
-
-void write_info(const fs::path& dir, const EnsembleInfo& info) {
-  write_text_atomically(dir / "realizations.txt", "realizations " + std::to_string(info.realizations) + "\nlevels " +
-                                                      exact(info.c2) + " " + exact(info.c3) +
-                                                      "\nperturbation time_step " + exact(kRealizationStep) + "\n");
-}
 
 EnsembleInfo read_info(const fs::path& dir) {
   EnsembleInfo info;
   std::ifstream in(dir / "realizations.txt");
-  std::string key;
-  in >> key >> info.realizations >> key >> info.c2 >> info.c3;
-  if (!in || info.realizations < 2)
+  std::string key, perturbation, engine;
+  double step = 0.0;
+  in >> key >> info.realizations >> key >> info.c2 >> info.c3 >> key >> perturbation >> step >> key >> engine;
+  if (!in || info.realizations < 2 || (engine != "tpms_dem" && engine != "liggghts"))
     throw Error("cannot resume: '" + (dir / "realizations.txt").string() + "' is missing or damaged");
+  info.engine = engine == "liggghts" ? Engine::Liggghts : Engine::TpmsDem;
   return info;
 }
 
@@ -142,8 +139,7 @@ class Ensemble {
                      StopSignals::caught(), dir_.c_str());
         return result;
       }
-    finish(result);
-    return result;
+    return finish_realizations(dir_, config_, total_threads_);
   }
 
  private:
@@ -178,71 +174,6 @@ class Ensemble {
                                       " done; realization " + std::to_string(i + 1) + ": " + text);
   }
 
-  // retention_band.csv and summary.json of the finished ensemble.
-  void finish(RunResult& result) const {
-    const int n = static_cast<int>(results_.size());
-    std::vector<std::vector<RetentionRow>> curves;
-    std::vector<double> finals;
-    std::vector<std::int64_t> leaked;
-    double wall_seconds = 0.0, particle_steps = 0.0;
-    bool all_at_rest = true;
-    nlohmann::ordered_json first;
-    for (int i = 1; i <= n; ++i) {
-      const fs::path dir = realization_dir(dir_, i);
-      curves.push_back(read_retention(dir / "retention.csv"));
-      std::ifstream in(dir / "summary.json");
-      const nlohmann::ordered_json s = nlohmann::ordered_json::parse(in, nullptr, false);
-      if (s.is_discarded() || !s.contains("final_retention_percent"))
-        throw Error("'" + (dir / "summary.json").string() + "' is missing or damaged");
-      finals.push_back(s["final_retention_percent"].get<double>());
-      leaked.push_back(s["leaked_through_wall"].get<std::int64_t>());
-      const double seconds = s["wall_time_s"].get<double>();
-      wall_seconds += seconds;
-      particle_steps += s["particle_steps_per_s"].get<double>() * seconds;
-      all_at_rest = all_at_rest && s["stopped_at_rest"].get<bool>();
-      if (i == 1) first = s;
-    }
-    const std::vector<BandRow> band = retention_band(curves);
-    write_retention_band(dir_ / "retention_band.csv", band);
-    std::vector<double> sorted = finals;
-    std::sort(sorted.begin(), sorted.end());
-    nlohmann::ordered_json j = first;
-    j["realizations"] = n;
-    j["realization_perturbation"] =
-        "time step (1 + (i - 1) " + exact(kRealizationStep) + "), i = 1.." + std::to_string(n);
-    j["final_retention_percent"] = quantile(sorted, 0.5);
-    j["final_retention_band_percent"] = {{"median", quantile(sorted, 0.5)},
-                                         {"q1", quantile(sorted, 0.25)},
-                                         {"q3", quantile(sorted, 0.75)},
-                                         {"min", sorted.front()},
-                                         {"max", sorted.back()}};
-    j["realization_final_retention_percent"] = finals;
-    double t_end = 0.0;
-    for (const std::vector<RetentionRow>& c : curves) t_end = std::max(t_end, c.back().t_norm);
-    j["t_norm_end"] = t_end;
-    j["stopped_at_rest"] = all_at_rest;
-    j["steps"] = config_.run.steps;
-    j["t_norm_requested_end"] = static_cast<double>(config_.run.steps) * config_.run.time_step /
-                                Scales{config_.shell.cell_size, dem::kGravity}.time();
-    std::int64_t leaked_total = 0;
-    for (const std::int64_t n : leaked) leaked_total += n;
-    j["leaked_through_wall"] = leaked_total;
-    j["realization_leaked_through_wall"] = leaked;
-    // What is one realization's, not the ensemble's, is left to the realizations' own summaries:
-    // the final and per-cell counts, the paper-time records, how the run went.
-    for (const char* key : {"trapped_final", "cell_retention", "paper_times_t_norm", "peak_speed_norm", "segments",
-                            "seconds_in", "neighbour_rebuilds"})
-      j.erase(key);
-    j["threads"] = total_threads_;
-    j["wall_time_s"] = wall_seconds;  // the realizations' together (they may run at once)
-    j["particle_steps_per_s"] = particle_steps / std::max(1e-9, wall_seconds);
-    write_text_atomically(dir_ / "summary.json", j.dump(2) + "\n");
-    result.complete = true;
-    result.final_retention = quantile(sorted, 0.5);
-    result.final_min = sorted.front();
-    result.final_max = sorted.back();
-  }
-
   fs::path dir_;
   config::SceneConfig config_;
   RunShare share_;
@@ -256,6 +187,83 @@ class Ensemble {
 };
 
 }  // namespace
+
+RunResult finish_realizations(const fs::path& run_dir, const config::SceneConfig& config, int threads) {
+  const int n = static_cast<int>(config.run.realizations);
+  std::vector<std::vector<RetentionRow>> curves;
+  std::vector<double> finals;
+  std::vector<std::int64_t> leaked;
+  double wall_seconds = 0.0, particle_steps = 0.0;
+  bool all_at_rest = true;
+  nlohmann::ordered_json first;
+  for (int i = 1; i <= n; ++i) {
+    const fs::path dir = realization_dir(run_dir, i);
+    curves.push_back(read_retention(dir / "retention.csv"));
+    std::ifstream in(dir / "summary.json");
+    const nlohmann::ordered_json s = nlohmann::ordered_json::parse(in, nullptr, false);
+    if (s.is_discarded() || !s.contains("final_retention_percent"))
+      throw Error("'" + (dir / "summary.json").string() + "' is missing or damaged");
+    finals.push_back(s["final_retention_percent"].get<double>());
+    leaked.push_back(s["leaked_through_wall"].get<std::int64_t>());
+    const double seconds = s["wall_time_s"].get<double>();
+    wall_seconds += seconds;
+    particle_steps += s["particle_steps_per_s"].get<double>() * seconds;
+    all_at_rest = all_at_rest && s["stopped_at_rest"].get<bool>();
+    if (i == 1) first = s;
+  }
+  const std::vector<BandRow> band = retention_band(curves);
+  write_retention_band(run_dir / "retention_band.csv", band);
+  std::vector<double> sorted = finals;
+  std::sort(sorted.begin(), sorted.end());
+  nlohmann::ordered_json j = first;
+  j["realizations"] = n;
+  j["realization_perturbation"] =
+      "time step (1 + (i - 1) " + exact(kRealizationStep) + "), i = 1.." + std::to_string(n);
+  j["final_retention_percent"] = quantile(sorted, 0.5);
+  j["final_retention_band_percent"] = {{"median", quantile(sorted, 0.5)},
+                                       {"q1", quantile(sorted, 0.25)},
+                                       {"q3", quantile(sorted, 0.75)},
+                                       {"min", sorted.front()},
+                                       {"max", sorted.back()}};
+  j["realization_final_retention_percent"] = finals;
+  double t_end = 0.0;
+  for (const std::vector<RetentionRow>& c : curves) t_end = std::max(t_end, c.back().t_norm);
+  j["t_norm_end"] = t_end;
+  j["stopped_at_rest"] = all_at_rest;
+  j["steps"] = config.run.steps;
+  j["t_norm_requested_end"] = static_cast<double>(config.run.steps) * config.run.time_step /
+                              Scales{config.shell.cell_size, dem::kGravity}.time();
+  std::int64_t leaked_total = 0;
+  for (const std::int64_t n : leaked) leaked_total += n;
+  j["leaked_through_wall"] = leaked_total;
+  j["realization_leaked_through_wall"] = leaked;
+  // What is one realization's, not the ensemble's, is left to the realizations' own summaries:
+  // the final and per-cell counts, the paper-time records, how the run went.
+  for (const char* key : {"trapped_final", "cell_retention", "paper_times_t_norm", "peak_speed_norm", "segments",
+                          "seconds_in", "neighbour_rebuilds"})
+    j.erase(key);
+  j["threads"] = threads;
+  j["wall_time_s"] = wall_seconds;  // the realizations' together (they may run at once)
+  j["particle_steps_per_s"] = particle_steps / std::max(1e-9, wall_seconds);
+  write_text_atomically(run_dir / "summary.json", j.dump(2) + "\n");
+  RunResult result;
+  result.run_dir = run_dir;
+  result.realizations = n;
+  result.complete = true;
+  result.final_retention = quantile(sorted, 0.5);
+  result.final_min = sorted.front();
+  result.final_max = sorted.back();
+  return result;
+}
+
+void write_ensemble_files(const fs::path& run_dir, const std::string& source, const config::SceneConfig& config,
+                          double c2, double c3, Engine engine) {
+  write_text_atomically(run_dir / "config.toml", source + "\n" + config::to_toml(config));
+  write_text_atomically(run_dir / "realizations.txt",
+                        "realizations " + std::to_string(config.run.realizations) + "\nlevels " + exact(c2) + " " +
+                            exact(c3) + "\nperturbation time_step " + exact(kRealizationStep) + "\nengine " +
+                            (engine == Engine::Liggghts ? "liggghts" : "tpms_dem") + "\n");
+}
 
 config::SceneConfig realization_config(const config::SceneConfig& config, int i) {
   config::SceneConfig c = config;
@@ -279,8 +287,8 @@ RunResult run_realizations(const packing::Scene& scene, const config::SceneConfi
   config::validate(config);
   prepare_run_dir(run_dir, "choose another --out, or continue it with --resume");
   try {
-    write_text_atomically(run_dir / "config.toml", config_text(scene_path, config));
-    write_info(run_dir, {static_cast<int>(config.run.realizations), scene.c2, scene.c3});
+    write_ensemble_files(run_dir, "# scene: " + fs::absolute(scene_path).string(), config, scene.c2, scene.c3,
+                         Engine::TpmsDem);
     std::fprintf(stderr, "tpms_dem: %lld realizations, time steps %s (1 + (i - 1) %s)\n",
                  static_cast<long long>(config.run.realizations), exact(config.run.time_step).c_str(),
                  exact(kRealizationStep).c_str());
@@ -303,6 +311,10 @@ RunResult run_realizations(const packing::Scene& scene, const config::SceneConfi
 
 RunResult resume_realizations(const fs::path& run_dir, int threads, std::optional<std::int64_t> steps) {
   const EnsembleInfo info = read_info(run_dir);
+  if (info.engine == Engine::Liggghts)
+    throw Error("cannot resume '" + run_dir.string() +
+                "': its realizations are LIGGGHTS runs read back by import-run (run the case's run.sh "
+                "on, then import-run it again)");
   config::SceneConfig config = config::read_scene_config(run_dir / "config.toml");
   if (config.run.realizations != info.realizations)
     throw Error("cannot resume '" + run_dir.string() + "': its config.toml and realizations.txt differ in N");

@@ -37,6 +37,20 @@ bool resumable(const std::filesystem::path& run_dir);
 RunResult run_realizations(const packing::Scene& scene, const config::SceneConfig& config,
                            const std::filesystem::path& scene_path, const std::filesystem::path& run_dir, int threads);
 
+// What runs an ensemble's realizations: this engine, or LIGGGHTS (`import-run` of an exported
+// ensemble), whose ensemble `evacuate --resume` does not continue.
+enum class Engine { TpmsDem, Liggghts };
+
+// An ensemble's own files besides its realizations: config.toml (naming its scene, or the LIGGGHTS
+// case it was read from) and realizations.txt (N, the scene's levels c2, c3, the perturbation, the
+// engine).
+void write_ensemble_files(const std::filesystem::path& run_dir, const std::string& source,
+                          const config::SceneConfig& config, double c2, double c3, Engine engine);
+
+// retention_band.csv and summary.json of an ensemble whose realizations have all finished
+// (each its summary.json); threads: what ran them, for the summary.
+RunResult finish_realizations(const std::filesystem::path& run_dir, const config::SceneConfig& config, int threads);
+
 // steps: a later end for every realization that did not end at rest (those hold their retention,
 // as they would in the longer run).
 RunResult resume_realizations(const std::filesystem::path& run_dir, int threads,

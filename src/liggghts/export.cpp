@@ -10,6 +10,7 @@
 #include "common/output_file.hpp"
 #include "dem/simulation_config.hpp"
 #include "evacuation/evacuation_setup.hpp"
+#include "evacuation/realizations.hpp"
 #include "evacuation/scales.hpp"
 #include "liggghts/data_file.hpp"
 #include "surface/stl.hpp"
@@ -137,8 +138,10 @@ void check_exportable(const config::SceneConfig& c) {
         "--tilt): LIGGGHTS would need every wall sphere moved by fix move rotate about a moving axis");
 }
 
-void export_liggghts(const packing::Scene& scene, const config::SceneConfig& c, const std::filesystem::path& dir) {
-  check_exportable(c);
+namespace {
+
+// One case: one realization's, or the one run's.
+void export_case(const packing::Scene& scene, const config::SceneConfig& c, const std::filesystem::path& dir) {
   const surface::Box cube = surface::clip_box(c.shell);
   const dem::Vibration vib = config::resolved_vibration(c);
   liggghts::LammpsData data;
@@ -282,6 +285,45 @@ void export_liggghts(const packing::Scene& scene, const config::SceneConfig& c, 
   const std::string script = s.str();
   write_text_atomically(dir / "in.evacuate", script);
   write_case(scene, c, dir);
+}
+
+// The ensemble's run.sh: each realization's run.sh on NP processes, JOBS at once, its output in
+// its run.log.
+void write_ensemble_run_script(const std::filesystem::path& dir, std::int64_t n) {
+  write_text_atomically(
+      dir / "run.sh",
+      "#!/bin/sh\n"
+      "# Runs the " +
+          std::to_string(n) +
+          " realizations of this case (realization_<i>/, time steps 1e-7 apart, PHYSICS.md 11) in LIGGGHTS\n"
+          "# 3.8.0, each on NP MPI processes (default 1), JOBS (default 1) of them at once:  ./run.sh [NP]\n"
+          "# then reads them back as one ensemble with:  tpms_dem import-run --liggghts . --out RUN_DIR\n"
+          "set -e\ncd \"$(dirname \"$0\")\"\nnp=${1:-1}\njobs=${JOBS:-1}\n"
+          "case $jobs in ''|*[!0-9]*|0) echo \"run.sh: JOBS '$jobs' is not allowed (allowed: an integer >= 1)\" >&2; "
+          "exit 2 ;; esac\n"
+          "ls -d realization_* | xargs -P \"$jobs\" -I{} sh -c '\"$1\"/run.sh \"$2\" > \"$1\"/run.log 2>&1 || "
+          "{ echo \"run.sh: $1 failed (see $1/run.log)\" >&2; exit 1; }' sh {} \"$np\"\n");
+  std::filesystem::permissions(
+      dir / "run.sh",
+      std::filesystem::perms::owner_exec | std::filesystem::perms::group_exec | std::filesystem::perms::others_exec,
+      std::filesystem::perm_options::add);
+}
+
+}  // namespace
+
+void export_liggghts(const packing::Scene& scene, const config::SceneConfig& c, const std::filesystem::path& dir) {
+  check_exportable(c);
+  if (c.run.realizations == 1) return export_case(scene, c, dir);
+  for (int i = 1; i <= c.run.realizations; ++i) {
+    const std::filesystem::path d = evacuation::realization_dir(dir, i);
+    std::filesystem::create_directories(d);
+    export_case(scene, evacuation::realization_config(c, i), d);
+  }
+  write_text_atomically(dir / "config.toml",
+                        "# the ensemble's scene config (overrides applied), written by tpms_dem export --liggghts; "
+                        "each realization_<i>/ is a case\n" +
+                            config::to_toml(c));
+  write_ensemble_run_script(dir, c.run.realizations);
 }
 
 }  // namespace tpms::liggghts

@@ -30,6 +30,9 @@ inline constexpr const char* kPartStl = "part.stl";  // a part's scene only: its
 // protocol: the build orientation ([protocol] up: LIGGGHTS' gravity vector) and a vibration
 // (the wall spheres moved by fix move variable, the cube by a moving region, the powder that
 // leaves it deleted every few steps). A rotating part is refused.
+// A config of N > 1 realizations (PHYSICS.md §11) is written as N such cases, realization_<i>/
+// with realization i's time step, beside the ensemble's config.toml and a run.sh that runs them
+// all (JOBS at once); import-run reads them back as one ensemble.
 // Throws Error for what the export cannot write (a rotating part), before anything is written.
 void check_exportable(const config::SceneConfig& config);
 void export_liggghts(const packing::Scene& scene, const config::SceneConfig& config, const std::filesystem::path& dir);

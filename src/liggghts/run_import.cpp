@@ -1,5 +1,6 @@
 #include "liggghts/run_import.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +22,7 @@
 #include "evacuation/diagnostics.hpp"
 #include "evacuation/evacuation_run.hpp"
 #include "evacuation/leakage.hpp"
+#include "evacuation/realizations.hpp"
 #include "evacuation/retention.hpp"
 #include "evacuation/scales.hpp"
 #include "evacuation/snapshots.hpp"
@@ -398,19 +400,43 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
   evacuation::write_summary(run_dir / "summary.json", c, rows.back(), f);
 }
 
+// The realizations of an exported ensemble, each imported into its realization_<i>/.
+void import_ensemble(const fs::path& case_dir, const fs::path& run_dir, const config::SceneConfig& c,
+                     RunImport& result) {
+  result.realizations = static_cast<int>(c.run.realizations);
+  result.complete = true;
+  for (int i = 1; i <= result.realizations; ++i) {
+    RunImport r;
+    const fs::path to = evacuation::realization_dir(run_dir, i);
+    evacuation::prepare_run_dir(to, "choose another --out");
+    import_into(evacuation::realization_dir(case_dir, i), to, r);
+    result.complete = result.complete && r.complete;
+    if (i == 1) result.outputs = r.outputs, result.processes = r.processes;
+    result.last_step = i == 1 ? r.last_step : std::min(result.last_step, r.last_step);
+  }
+  const CaseInfo info = read_case_info(evacuation::realization_dir(case_dir, 1));
+  evacuation::write_ensemble_files(run_dir, "# LIGGGHTS runs: " + fs::absolute(case_dir).string(), c, info.c2, info.c3,
+                                   evacuation::Engine::Liggghts);
+  if (result.complete)
+    result.final_retention = evacuation::finish_realizations(run_dir, c, result.processes).final_retention;
+}
+
 }  // namespace
 
 RunImport import_liggghts_run(const fs::path& case_dir, const fs::path& run_dir) {
   if (!fs::is_directory(case_dir))
     throw Error("'" + case_dir.string() + "' is not a directory (a case written by tpms_dem export --liggghts)");
-  if (!fs::exists(case_dir / "config.toml") || !fs::exists(case_dir / "in.evacuate"))
+  const bool ensemble = fs::exists(evacuation::realization_dir(case_dir, 1) / "in.evacuate");
+  if (!fs::exists(case_dir / "config.toml") || !(ensemble || fs::exists(case_dir / "in.evacuate")))
     throw Error("'" + case_dir.string() +
                 "' is not a case written by tpms_dem export --liggghts (no config.toml "
                 "or in.evacuate in it)");
   evacuation::prepare_run_dir(run_dir, "choose another --out");
   RunImport result;
   try {
-    import_into(case_dir, run_dir, result);
+    const config::SceneConfig c = config::read_scene_config(case_dir / "config.toml");
+    if (ensemble && c.run.realizations > 1) import_ensemble(case_dir, run_dir, c, result);
+    else import_into(case_dir, run_dir, result);
   } catch (...) {
     std::error_code ec;
     fs::remove_all(run_dir, ec);

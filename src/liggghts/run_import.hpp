@@ -21,7 +21,9 @@
 // with a sphere no longer present, are not contacts of the powder and are left out.
 // The kinetic energy is that of the present spheres, ½mv² + ½(2/5 m R²)ω², in the part's frame.
 // A run whose dumps stop before the config's last step is read as far as it got, and has no
-// summary.json (as a stopped tpms_dem run).
+// summary.json (as a stopped tpms_dem run). An exported ensemble (realization_<i>/ cases) is
+// read as an ensemble run directory (evacuation/realizations.hpp): each realization imported,
+// the band and summary.json once all have finished; `evacuate --resume` does not take it on.
 #include <cstdint>
 #include <filesystem>
 
@@ -33,6 +35,7 @@ struct RunImport {
   bool complete = false;         // it reached the config's last step: summary.json written
   double final_retention = 0.0;  // % at the last step
   int processes = 0;             // MPI processes the log names
+  int realizations = 1;          // an ensemble's: final_retention is their median
 };
 
 // Throws Error naming the file (and line) that is missing or that it does not understand, or a

@@ -10,7 +10,8 @@
 # frame: the lab frame's is 17 % off there when vibrated; 1e-2 on the mesh wall, whose facets
 # are not the trilinear SDF), the first paper time's histogram (with the mesh wall's contacts)
 # and slice exist with tpms_dem's contact count within 2 % (20 % on the mesh wall: below), summary.json names the processes,
-# figures.py draws the run; and the bad inputs: a case not run yet, a dump cut short, a run
+# figures.py draws the run; an exported ensemble of two realizations runs and reads back as one
+# ensemble, its first realization the plain case's run; and the bad inputs: a case not run yet, a dump cut short, a run
 # directory not empty, a directory that is no case, a case without its log, run.sh with a bad
 # NP, a vibrated SDF wall.
 set -u
@@ -105,6 +106,16 @@ sys.exit(0 if ok else 1)
 PY
 /usr/bin/python3 "$figures" all --out-dir figs run_vib_2 >/dev/null 2>&1 && [ -s figs/retention.png ] ||
   fail "figures.py all does not draw the imported run"
+
+# An ensemble (PHYSICS.md §11): two cases 1e-7 apart in time step, run by the top run.sh two at
+# once, read back as one ensemble; realization 1 is the plain case's run, count for count.
+"$bin" export --liggghts --scene scene.h5 --out case_ens --realizations 2 >/dev/null || fail "export --realizations 2"
+JOBS=2 case_ens/run.sh 1 > lig_ens.log 2>&1 || fail "the ensemble's run.sh: $(tail -3 lig_ens.log)"
+"$bin" import-run --liggghts case_ens --out run_ens > import_ens.log || fail "import-run of the ensemble"
+grep -q "(the median of 2 realizations)" import_ens.log || fail "import-run of the ensemble: $(cat import_ens.log)"
+cmp -s run_rest_1/retention.csv run_ens/realization_1/retention.csv || fail "LIGGGHTS realization 1 is not the plain case"
+[ -s run_ens/retention_band.csv ] && grep -q '"realizations": 2' run_ens/summary.json || fail "no band or summary"
+expect_error "its realizations are LIGGGHTS runs read back by import-run" evacuate --resume run_ens
 
 mkdir busy && touch busy/x
 expect_error "exists and is not empty" import-run --liggghts case_rest_1 --out busy

@@ -30,6 +30,14 @@ Command add_export(CLI::App& app, const Context&) {
             if (ec) throw Error("cannot create '" + o->out + "': " + ec.message());
             liggghts::export_liggghts(scene, config, o->out);
             const char* out = o->out.c_str();
+            if (config.run.realizations > 1) {
+              std::printf(
+                  "wrote %lld cases, %s/realization_1..%lld (run them all: %s/run.sh [NP], JOBS at once; read back "
+                  "as one ensemble: tpms_dem import-run --liggghts %s --out RUN_DIR)\n",
+                  static_cast<long long>(config.run.realizations), out, static_cast<long long>(config.run.realizations),
+                  out, out);
+              return 0;
+            }
             std::printf(
                 "wrote %s/data.liggghts and %s/in.evacuate (run: %s/run.sh [NP]; read back: tpms_dem import-run "
                 "--liggghts %s --out RUN_DIR)\n",
