@@ -68,9 +68,12 @@ assert r.band is not None and r.band.realizations == 3 and len(r.t_norm) == len(
 assert abs(r.retention.percent[-1] - float(band[-1]["median_percent"])) < 1e-9
 assert abs(r.band.hi[-1] - float(band[-1]["max_percent"])) < 1e-9 and len(r.final_draws()) == 3
 assert r.final_retention() == sorted(r.final_draws())[1]
+each = [tpms_runs.RunDir(f"{sys.argv[1]}/realization_{i}").cells for i in (1, 2, 3)]
+assert abs(r.cells.percent[-1][0] - sorted(c.percent[-1][0] for c in each)[1]) < 1e-9  # the cells' median
 PY
-for fig in retention chart; do
-  /usr/bin/python3 "$here/../../tools/figures.py" $fig ens plain --out $fig.png >/dev/null 2>&1 && [ -s $fig.png ] ||
+for fig in retention chart cells; do
+  runs="ens plain"; [ $fig = cells ] && runs=ens
+  /usr/bin/python3 "$here/../../tools/figures.py" $fig $runs --out $fig.png >/dev/null 2>&1 && [ -s $fig.png ] ||
     fail "figures.py $fig of an ensemble"
 done
 

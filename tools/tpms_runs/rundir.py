@@ -144,7 +144,10 @@ class RunDir:
     @property
     def cells(self):
         """Cells (per-cell retention) of the run, or None when it has neither
-        retention_cells.csv nor summary.json's cell_retention."""
+        retention_cells.csv nor summary.json's cell_retention (an ensemble's: the median of its
+        realizations')."""
+        if self._cells is False and self.band is not None:
+            self._cells = self._ensemble_cells()
         if self._cells is False:
             p = os.path.join(self.path, "retention_cells.csv")
             t = index = pct = None
@@ -155,6 +158,27 @@ class RunDir:
                 index = [tuple(c["cell"]) for c in final]
             self._cells = None if index is None else Cells(index, t, pct, final)
         return self._cells
+
+    def _ensemble_cells(self):
+        """An ensemble's cells: at each output and in each cell the median of its realizations'
+        retention (one that ended at rest holds its last row), and per cell the median of their
+        final counts; None when its realizations have no retention_cells.csv."""
+        n = (self.summary or {}).get("realizations")
+        runs = [RunDir(os.path.join(self.path, f"realization_{i}")) for i in range(1, (n or 0) + 1)]
+        cells = [r.cells for r in runs]
+        if not cells or any(c is None or c.t_norm is None or c.final is None for c in cells):
+            return None
+        rows = max(len(c.t_norm) for c in cells)
+        held = np.stack([np.vstack([c.percent, np.repeat(c.percent[-1:], rows - len(c.t_norm), axis=0)])
+                         for c in cells])
+        t_norm = max((c.t_norm for c in cells), key=len)
+        final = []
+        for k, first in enumerate(cells[0].final):
+            end = float(np.median([c.final[k]["trapped_final"] for c in cells]))
+            final.append({"cell": first["cell"], "trapped_initial": first["trapped_initial"], "trapped_final": end,
+                          "final_retention_percent": float(np.median([c.final[k]["final_retention_percent"]
+                                                                      for c in cells]))})
+        return Cells(cells[0].index, t_norm, np.median(held, axis=0), final)
 
     def _paper_files(self, stem):
         d = os.path.join(self.path, "paper_times")
