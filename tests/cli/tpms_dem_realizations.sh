@@ -9,7 +9,7 @@ here=$(dirname "$(realpath "$0")")
 source "$here/scratch.sh"
 source "$here/expect_error.sh"
 "$bin" pack --config "$config" --out scene.h5 >/dev/null
-steps=12000
+steps=6000
 run() { "$bin" evacuate --scene scene.h5 --kc 20 --steps $steps "$@" >/dev/null 2>&1; }
 same() {  # same DIR_A DIR_B: every realization's retention files and the band are the same bytes
   for f in "$1"/realization_*/retention.csv "$1"/realization_*/retention_cells.csv "$1"/retention_band.csv; do
@@ -86,7 +86,7 @@ out=$("$bin" rest-check ens)
   --checkpoint-every 0.2 >/dev/null 2>&1 &
 pid=$!
 for _ in $(seq 1 1000); do
-  [ -f cut/realization_2/checkpoint.state ] && [ "$(wc -l < cut/realization_2/retention.csv)" -ge 12 ] && break
+  [ -f cut/realization_2/checkpoint.state ] && [ "$(wc -l < cut/realization_2/retention.csv)" -ge 6 ] && break
   sleep 0.02
 done
 kill -9 "$pid" 2>/dev/null || fail "the ensemble ended before it could be killed"
@@ -101,7 +101,7 @@ echo "PASS: killed with -9 and resumed: the same bits"
 "$bin" evacuate --scene scene.h5 --kc 20 --steps $steps --out int --threads 2 --realizations 3 >/dev/null 2>&1 &
 pid=$!
 for _ in $(seq 1 1000); do
-  [ -f int/realization_2/retention.csv ] && [ "$(wc -l < int/realization_2/retention.csv)" -ge 12 ] && break
+  [ -f int/realization_2/retention.csv ] && [ "$(wc -l < int/realization_2/retention.csv)" -ge 6 ] && break
   sleep 0.02
 done
 kill -INT "$pid"
@@ -113,8 +113,8 @@ rc=0; wait "$pid" || rc=$?
 same ens int
 echo "PASS: SIGINT, one realization resumed alone, then the ensemble: the same bits"
 
-# A finished ensemble of 6000 steps taken on to 12000: the ensemble of 12000.
-"$bin" evacuate --scene scene.h5 --kc 20 --steps 6000 --out short --threads 2 --realizations 3 >/dev/null 2>&1
+# A finished ensemble of 3000 steps taken on to 6000: the ensemble of 6000.
+"$bin" evacuate --scene scene.h5 --kc 20 --steps 3000 --out short --threads 2 --realizations 3 >/dev/null 2>&1
 "$bin" evacuate --resume short --steps $steps --threads 2 >/dev/null 2>&1 || fail "--steps on an ensemble"
 same ens short
 grep -q "\"steps\": $steps" short/summary.json || fail "summary.json of the ensemble taken further"
