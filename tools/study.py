@@ -678,8 +678,10 @@ def protocol_rows(out):
                      "rotation_rpm": r.get("rate_rpm", 0),
                      "tilt_s_deg": " ".join(f"{t:g}:{a:g}" for t, a in r.get("tilt_s_deg", [])),
                      "particle_steps_per_s": s["particle_steps_per_s"],
-                     "final_retention_percent": s["final_retention_percent"], "t_norm_end": s["t_norm_end"],
-                     "stopped_at_rest": s["stopped_at_rest"],
+                     "final_retention_percent": s["final_retention_percent"],
+                     "realizations": s.get("realizations", 1),  # an ensemble's median and range
+                     "final_min_percent": min(run.final_draws()), "final_max_percent": max(run.final_draws()),
+                     "t_norm_end": s["t_norm_end"], "stopped_at_rest": s["stopped_at_rest"],
                      "wall_s": read_number_file(os.path.join(out, run.name + ".seconds"))})
     return rows
 
@@ -715,14 +717,18 @@ def cmd_protocol_figures(a):
     fig, axes = plt.subplots(1, len(maps), figsize=(5 * len(maps), 4), squeeze=False)
     for ax, (prefix, title) in zip(axes[0], maps):
         vib = [r for r in rows if r["run"].startswith(prefix)]
-        grid = [[next((r["final_retention_percent"] for r in vib
-                       if r["frequency_hz"] == f and abs(r["peak_acceleration_g"] - g) < 1e-9), float("nan"))
+        cell = [[next((r for r in vib if r["frequency_hz"] == f and abs(r["peak_acceleration_g"] - g) < 1e-9), None)
                  for g in gs] for f in fs]
+        grid = [[c["final_retention_percent"] if c else float("nan") for c in row] for row in cell]
         im = ax.imshow(grid, origin="lower", cmap="viridis_r", vmin=0, vmax=100, aspect="auto")
         for i, f in enumerate(fs):
             for j, g in enumerate(gs):
-                if grid[i][j] == grid[i][j]:
-                    ax.text(j, i, f"{grid[i][j]:.1f}", ha="center", va="center", color="w" if grid[i][j] > 50 else "k")
+                c = cell[i][j]
+                if c:  # an ensemble's square: its median over the range of its realizations
+                    text = f"{c['final_retention_percent']:.1f}" + (
+                        f"\n{c['final_min_percent']:.1f}-{c['final_max_percent']:.1f}" if c["realizations"] > 1 else "")
+                    ax.text(j, i, text, ha="center", va="center", fontsize=8 if c["realizations"] > 1 else 10,
+                            color="w" if grid[i][j] > 50 else "k")
         ax.set_xticks(range(len(gs)), [f"{g:g}" for g in gs])
         ax.set_yticks(range(len(fs)), [f"{f:g}" for f in fs])
         ax.set_xlabel("peak acceleration (g)")

@@ -325,11 +325,12 @@ class StudyTables(Scratch):
         self.assertEqual(lines[1], "run=vib_f200_g2 type=schwarz_p cell_size_mm=1.35 kc_kJ_per_m3=35 up=0.0000 0.0000 1.0000 "
                                    "frequency_hz=200 peak_acceleration_g=2 amplitude_um=12.42 vibration_end_s=0.05 "
                                    "rotation_rpm=150 tilt_s_deg=0.1:90 particle_steps_per_s=1.5e+06 "
-                                   "final_retention_percent=40 t_norm_end=1 stopped_at_rest=True wall_s=7.5")
+                                   "final_retention_percent=40 realizations=1 final_min_percent=40 final_max_percent=40 "
+                                   "t_norm_end=1 stopped_at_rest=True wall_s=7.5")
         rows = read_csv(os.path.join(out, "protocols.csv"))
         self.assertEqual(rows[0][:3], ["run", "type", "cell_size_mm"])
         self.assertEqual(rows[1], ["up111_kc35", "schwarz_p", "1.35", "35", "0.5774 0.5774 0.5774", "0", "0", "0.0", "0",
-                                   "0", "", "1500000.0", "90.0", "8.25", "False", "123.4567"])
+                                   "0", "", "1500000.0", "90.0", "1", "90.0", "90.0", "8.25", "False", "123.4567"])
 
     def test_protocol_figures(self):
         out = self.p("protocols")

@@ -213,8 +213,9 @@ def load_runs(paths):
 
 
 def find_runs(root, pattern="*", finished=False):
-    """The run directories root/pattern (a glob), in name order: those with retention.csv,
-    or with finished=True those with summary.json."""
+    """The run directories root/pattern (a glob), in name order: those with retention.csv (or
+    an ensemble's realizations.txt), or with finished=True those with summary.json."""
     import glob
-    marker = "summary.json" if finished else "retention.csv"
-    return [RunDir(os.path.dirname(p)) for p in sorted(glob.glob(os.path.join(glob.escape(root), pattern, marker)))]
+    markers = ("summary.json",) if finished else ("retention.csv", "realizations.txt")
+    dirs = {os.path.dirname(p) for m in markers for p in glob.glob(os.path.join(glob.escape(root), pattern, m))}
+    return [RunDir(d) for d in sorted(dirs)]
