@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <thread>
 
@@ -36,9 +37,13 @@ EnsembleInfo read_info(const fs::path& dir) {
   std::ifstream in(dir / "realizations.txt");
   std::string key, perturbation, engine;
   double step = 0.0;
-  in >> key >> info.realizations >> key >> info.c2 >> info.c3 >> key >> perturbation >> step >> key >> engine;
-  if (!in || info.realizations < 2 || (engine != "tpms_dem" && engine != "liggghts"))
+  in >> key >> info.realizations >> key >> info.c2 >> info.c3 >> key >> perturbation >> step;
+  if (!in || info.realizations < 2 || perturbation != "time_step" || step != kRealizationStep)
     throw Error("cannot resume: '" + (dir / "realizations.txt").string() + "' is missing or damaged");
+  if (!(in >> key >> engine)) engine = "tpms_dem";  // written before ensembles of LIGGGHTS runs
+  if (engine != "tpms_dem" && engine != "liggghts")
+    throw Error("cannot resume: '" + (dir / "realizations.txt").string() + "' names the engine '" + engine +
+                "' (allowed: tpms_dem or liggghts)");
   info.engine = engine == "liggghts" ? Engine::Liggghts : Engine::TpmsDem;
   return info;
 }
@@ -77,10 +82,22 @@ class Ensemble {
   RunResult run(const std::vector<Todo>& todo, const packing::Scene* scene) {
     std::vector<int> work;
     for (int i = 0; i < static_cast<int>(todo.size()); ++i) {
-      if (todo[i] == Todo::Done) fraction_[i] = 1.0, ++done_;
-      else work.push_back(i);
+      if (todo[i] == Todo::Done) {
+        fraction_[i] = 1.0, ++done_;
+        continue;
+      }
+      work.push_back(i);
+      if (todo[i] != Todo::Start) {  // the part done before, for the ETA
+        const std::vector<RetentionRow> rows = read_retention(realization_dir(dir_, i + 1) / "retention.csv");
+        if (!rows.empty())
+          fraction_[i] = static_cast<double>(rows.back().step) / static_cast<double>(config_.run.steps);
+      }
     }
-    const int at_once = std::max(1, std::min(static_cast<int>(work.size()), total_threads_));
+    int at_once = std::max(1, std::min(static_cast<int>(work.size()), total_threads_));
+    if (at_once > 1 && !hdf5_thread_safe()) {
+      std::fprintf(stderr, "tpms_dem: this HDF5 library is not a thread-safe build: one realization at a time\n");
+      at_once = 1;
+    }
     const int each = std::max(1, total_threads_ / at_once);
     std::fprintf(stderr, "tpms_dem: %d realizations (%zu to run), %d at once on %d thread(s) each\n",
                  static_cast<int>(todo.size()), work.size(), at_once, each);
@@ -122,11 +139,16 @@ class Ensemble {
     for (std::thread& t : workers) t.join();
     bar_->finish();
     if (error) {
-      std::fprintf(stderr,
-                   "tpms_dem: the other realizations were checkpointed; 'tpms_dem evacuate --resume %s' "
-                   "continues them once the cause is fixed\n",
-                   dir_.c_str());
-      std::rethrow_exception(error);
+      bool checkpointed = false;
+      for (int i = 1; i <= static_cast<int>(todo.size()); ++i)
+        checkpointed = checkpointed || fs::exists(realization_dir(dir_, i) / "checkpoint.bin");
+      try {
+        std::rethrow_exception(error);
+      } catch (const Error& e) {  // one line, with how to go on where there is something to go on from
+        if (!checkpointed) throw;
+        throw Error(std::string(e.what()) + "; the others are checkpointed: 'tpms_dem evacuate --resume " +
+                    dir_.string() + "' continues once the cause is fixed");
+      }
     }
     RunResult result;
     result.run_dir = dir_;
@@ -201,14 +223,16 @@ RunResult finish_realizations(const fs::path& run_dir, const config::SceneConfig
     curves.push_back(read_retention(dir / "retention.csv"));
     std::ifstream in(dir / "summary.json");
     const nlohmann::ordered_json s = nlohmann::ordered_json::parse(in, nullptr, false);
-    if (s.is_discarded() || !s.contains("final_retention_percent"))
+    try {
+      finals.push_back(s.at("final_retention_percent").get<double>());
+      leaked.push_back(s.at("leaked_through_wall").get<std::int64_t>());
+      const double seconds = s.at("wall_time_s").get<double>();
+      wall_seconds += seconds;
+      particle_steps += s.at("particle_steps_per_s").get<double>() * seconds;
+      all_at_rest = all_at_rest && s.at("stopped_at_rest").get<bool>();
+    } catch (const nlohmann::json::exception&) {
       throw Error("'" + (dir / "summary.json").string() + "' is missing or damaged");
-    finals.push_back(s["final_retention_percent"].get<double>());
-    leaked.push_back(s["leaked_through_wall"].get<std::int64_t>());
-    const double seconds = s["wall_time_s"].get<double>();
-    wall_seconds += seconds;
-    particle_steps += s["particle_steps_per_s"].get<double>() * seconds;
-    all_at_rest = all_at_rest && s["stopped_at_rest"].get<bool>();
+    }
     if (i == 1) first = s;
   }
   const std::vector<BandRow> band = retention_band(curves);
@@ -277,7 +301,11 @@ fs::path realization_dir(const fs::path& run_dir, int i) { return run_dir / ("re
 bool is_ensemble(const fs::path& run_dir) { return fs::exists(run_dir / "realizations.txt"); }
 
 bool resumable(const fs::path& run_dir) {
-  return !fs::exists(run_dir / "summary.json") && (fs::exists(run_dir / "checkpoint.bin") || is_ensemble(run_dir));
+  if (fs::exists(run_dir / "summary.json")) return false;
+  if (!is_ensemble(run_dir)) return fs::exists(run_dir / "checkpoint.bin");
+  std::ifstream in(run_dir / "realizations.txt");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("engine liggghts") == std::string::npos;  // LIGGGHTS runs go on in LIGGGHTS
 }
 
 RunResult run_realizations(const packing::Scene& scene, const config::SceneConfig& config, const fs::path& scene_path,

@@ -29,8 +29,8 @@ std::filesystem::path realization_dir(const std::filesystem::path& run_dir, int 
 // Whether run_dir is an ensemble's (it holds realizations.txt).
 bool is_ensemble(const std::filesystem::path& run_dir);
 
-// Whether `evacuate --resume run_dir` continues it: a run's checkpoint, or an ensemble, that has
-// not finished (no summary.json).
+// Whether `evacuate --resume run_dir` continues it: a run's checkpoint, or an ensemble of this
+// engine's runs, that has not finished (no summary.json).
 bool resumable(const std::filesystem::path& run_dir);
 
 // config.run.realizations >= 2. Throws Error as run_evacuation does.

@@ -290,18 +290,26 @@ void export_case(const packing::Scene& scene, const config::SceneConfig& c, cons
 // The ensemble's run.sh: each realization's run.sh on NP processes, JOBS at once, its output in
 // its run.log.
 void write_ensemble_run_script(const std::filesystem::path& dir, std::int64_t n) {
+  std::string cases;
+  for (std::int64_t i = 1; i <= n; ++i)
+    cases += " " + evacuation::realization_dir(".", static_cast<int>(i)).filename().string();
   write_text_atomically(
       dir / "run.sh",
       "#!/bin/sh\n"
       "# Runs the " +
           std::to_string(n) +
           " realizations of this case (realization_<i>/, time steps 1e-7 apart, PHYSICS.md 11) in LIGGGHTS\n"
-          "# 3.8.0, each on NP MPI processes (default 1), JOBS (default 1) of them at once:  ./run.sh [NP]\n"
+          "# 3.8.0, each on NP MPI processes (default 1), JOBS (default 1) of them at once, each one's output\n"
+          "# in its run.log:  ./run.sh [NP]\n"
           "# then reads them back as one ensemble with:  tpms_dem import-run --liggghts . --out RUN_DIR\n"
           "set -e\ncd \"$(dirname \"$0\")\"\nnp=${1:-1}\njobs=${JOBS:-1}\n"
-          "case $jobs in ''|*[!0-9]*|0) echo \"run.sh: JOBS '$jobs' is not allowed (allowed: an integer >= 1)\" >&2; "
+          "case $np in ''|*[!0-9]*|0*) echo \"run.sh: NP '$np' is not allowed (allowed: an integer >= 1)\" >&2; "
           "exit 2 ;; esac\n"
-          "ls -d realization_* | xargs -P \"$jobs\" -I{} sh -c '\"$1\"/run.sh \"$2\" > \"$1\"/run.log 2>&1 || "
+          "case $jobs in ''|*[!0-9]*|0*) echo \"run.sh: JOBS '$jobs' is not allowed (allowed: an integer >= 1)\" >&2; "
+          "exit 2 ;; esac\n"
+          "printf '%s\\n'" +
+          cases +
+          " | xargs -P \"$jobs\" -I{} sh -c '\"$1\"/run.sh \"$2\" > \"$1\"/run.log 2>&1 || "
           "{ echo \"run.sh: $1 failed (see $1/run.log)\" >&2; exit 1; }' sh {} \"$np\"\n");
   std::filesystem::permissions(
       dir / "run.sh",

@@ -180,13 +180,16 @@ Finals read_finals(const fs::path& run) {
   std::ifstream summary(run / "summary.json");
   if (!summary) return f;
   const nlohmann::json s = nlohmann::json::parse(summary, nullptr, false);
-  if (!s.is_object() || !s.contains("final_retention_percent")) return f;
-  f.final = f.lo = f.hi = s["final_retention_percent"].get<double>();
-  f.draws = {f.final};
-  if (s.contains("realization_final_retention_percent")) {
-    f.draws = s["realization_final_retention_percent"].get<std::vector<double>>();
-    f.lo = s["final_retention_band_percent"]["min"].get<double>();
-    f.hi = s["final_retention_band_percent"]["max"].get<double>();
+  try {
+    f.final = f.lo = f.hi = s.at("final_retention_percent").get<double>();
+    f.draws = {f.final};
+    if (s.contains("realization_final_retention_percent")) {
+      f.draws = s.at("realization_final_retention_percent").get<std::vector<double>>();
+      f.lo = s.at("final_retention_band_percent").at("min").get<double>();
+      f.hi = s.at("final_retention_band_percent").at("max").get<double>();
+    }
+  } catch (const nlohmann::json::exception&) {
+    throw Error("'" + (run / "summary.json").string() + "' is damaged (no final retention, or a broken band)");
   }
   return f;
 }

@@ -40,23 +40,27 @@ def fig_final(runs, paper=False, title=None):
     for msg in skipped:
         warn(msg)
     walls = {r.wall for r, _ in done}
+    sizes = {(round(r.L / r.d, 3) if r.L and r.d else None, r.array) for r, _ in done}
     groups = {}
-    for r, v in done:
-        key = (r.type, r.wall if len(walls) > 1 else None)
+    for r, v in done:  # one line per type (and wall, and size, where the runs have several)
+        size = (round(r.L / r.d, 3) if r.L and r.d else None, r.array)
+        key = (r.type, r.wall if len(walls) > 1 else None, size if len(sizes) > 1 else None)
         groups.setdefault(key, []).append((r.kc, v))
     order = list(TYPE_STYLE)
     fig, ax = plt.subplots(figsize=(6.4, 4.8), dpi=150)
     floor = 1e-3
     clipped = False
     xs, ys = [], []  # everything plotted, for the axis limits
-    for i, ((typ, wall), pts) in enumerate(sorted(groups.items(),
-                                                  key=lambda kv: (order.index(kv[0][0])
-                                                                  if kv[0][0] in order else 99,
-                                                                  str(kv[0][1])))):
+    for i, ((typ, wall, size), pts) in enumerate(sorted(groups.items(),
+                                                        key=lambda kv: (order.index(kv[0][0])
+                                                                        if kv[0][0] in order else 99,
+                                                                        str(kv[0][1]), str(kv[0][2])))):
         clipped = clipped or any(x <= 0 for _, draws in pts for x in draws)
         kc, v, lo, hi = point_bands(pts, floor)
         colour, marker = TYPE_STYLE.get(typ, (f"C{i % 10}", CURVE_MARKERS[i % len(CURVE_MARKERS)]))
         name = TYPE_NAMES.get(typ, typ) + (f" ({wall} wall)" if wall else "")
+        if size:
+            name += (f", L = {size[0]:g} $d_p$" if size[0] else "") + (f", {size[1]} cells" if size[1] != "1x1x1" else "")
         ls = "-" if len(kc) > 2 else "none"  # the paper joins only its k_c sweeps
         ax.errorbar(kc, v, yerr=[lo, hi], ls=ls, lw=1.2, color=colour, marker=marker, ms=7, mfc="none",
                     capsize=3, label=name)  # a band: the median of its draws, bars to their range
@@ -113,18 +117,20 @@ def fig_chart(runs, paper=False, title=None):
         warn(msg)
     order = list(TYPE_STYLE)
     types = sorted({r.type for r in done}, key=lambda t: order.index(t) if t in order else 99)
-    # One line per cell size and array of cells.
-    sizes = sorted({(round(r.L / r.d, 3), r.array) for r in done})
+    # One line per cell size and array of cells (and wall kind, where the runs have several).
+    several_walls = len({r.wall for r in done}) > 1
+    line = {r.path: (round(r.L / r.d, 3), r.array, r.wall if several_walls else "") for r in done}
+    sizes = sorted(set(line.values()))
     cols = min(3, len(types))
     rows = (len(types) + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(4.0 * cols, 3.4 * rows), dpi=150, squeeze=False)
     floor = 1e-2
     for ax, typ in zip(axes.flat, types):
-        for m, (size, cells) in enumerate(sizes):
-            pts = [(r.kc, r.final_draws()) for r in done
-                   if r.type == typ and (round(r.L / r.d, 3), r.array) == (size, cells)]
+        for m, (size, cells, wall) in enumerate(sizes):
+            pts = [(r.kc, r.final_draws()) for r in done if r.type == typ and line[r.path] == (size, cells, wall)]
             if pts:
-                label = f"L = {size:g} $d_p$" + (f", {cells} cells" if cells != "1x1x1" else "")
+                label = (f"L = {size:g} $d_p$" + (f", {cells} cells" if cells != "1x1x1" else "") +
+                         (f", {wall} wall" if wall else ""))
                 kc, v, lo, hi = point_bands(pts, floor)
                 ax.errorbar(kc, v, yerr=[lo, hi], ls="-", lw=1.2, color=f"C{m % 10}", capsize=2,
                             marker=CURVE_MARKERS[m % len(CURVE_MARKERS)], ms=6, mfc="none", label=label)

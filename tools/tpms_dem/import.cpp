@@ -95,19 +95,25 @@ Command add_import_run(CLI::App& app, const Context&) {
   CLI::App* cmd = app.add_subcommand("import-run", "read a LIGGGHTS run of an exported case as a run directory");
   cmd->add_option("--liggghts", o->case_dir, "the case directory (export --liggghts), after ./run.sh")->required();
   cmd->add_option("--out", o->out, "run directory to create")->required();
-  return {
-      cmd, [o] {
-        const liggghts::RunImport r = liggghts::import_liggghts_run(o->case_dir, o->out);
-        std::printf(
-            "read %s (LIGGGHTS on %d process%s): %zu outputs to step %lld, retention %.4f%%%s\n", o->case_dir.c_str(),
-            r.processes, r.processes == 1 ? "" : "es", r.outputs, static_cast<long long>(r.last_step),
-            r.final_retention,
-            r.realizations > 1 ? (" (the median of " + std::to_string(r.realizations) + " realizations)").c_str() : "");
-        if (!r.complete)
-          std::printf("note: the run stopped before the case's last step; %s has no summary.json\n", o->out.c_str());
-        std::printf("wrote %s\n", o->out.c_str());
-        return 0;
-      }};
+  return {cmd, [o] {
+            const liggghts::RunImport r = liggghts::import_liggghts_run(o->case_dir, o->out);
+            if (r.realizations > 1 && !r.complete)
+              std::printf("read %s: %d realizations, LIGGGHTS on %d process%s, the shortest to step %lld\n",
+                          o->case_dir.c_str(), r.realizations, r.processes, r.processes == 1 ? "" : "es",
+                          static_cast<long long>(r.last_step));
+            else
+              std::printf("read %s (LIGGGHTS on %d process%s): %zu outputs to step %lld, retention %.4f%%%s\n",
+                          o->case_dir.c_str(), r.processes, r.processes == 1 ? "" : "es", r.outputs,
+                          static_cast<long long>(r.last_step), r.final_retention,
+                          r.realizations > 1
+                              ? (" (the median of " + std::to_string(r.realizations) + " realizations)").c_str()
+                              : "");
+            if (!r.complete)
+              std::printf("note: the run%s stopped before the case's last step; %s has no summary.json\n",
+                          r.realizations > 1 ? " of a realization" : "", o->out.c_str());
+            std::printf("wrote %s\n", o->out.c_str());
+            return 0;
+          }};
 }
 
 }  // namespace tpms::cli

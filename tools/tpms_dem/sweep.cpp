@@ -50,6 +50,8 @@ Command add_sweep(CLI::App& app, const Context& ctx) {
         if (std::adjacent_find(r.kcs.begin(), r.kcs.end()) != r.kcs.end())
           throw Error("--kc list '" + o->kcs + "' gives a k_c twice");
         if (!o->seeds.empty()) {
+          for (const config::Setting& s : o->settings.settings())
+            if (s.key == "bed.seed") throw Error("--seeds and " + s.option + " both give the bed's seed");
           for (const std::int64_t v :
                integer_list(o->seeds, "--seeds list", {.noun = "a seed (an integer >= 0)", .distinct = true}))
             r.seeds.push_back(static_cast<std::uint64_t>(v));

@@ -30,8 +30,11 @@ class RunDir:
         self.band = None  # an ensemble's (PHYSICS.md §11): its retention is the median
         ensemble = os.path.isfile(os.path.join(path, "realizations.txt"))
         if ensemble and not os.path.isfile(os.path.join(path, "retention_band.csv")):
-            raise RunError(f"'{path}' is an ensemble of realizations not yet finished (no retention_band.csv; "
-                           f"continue it with tpms_dem evacuate --resume {path})")
+            with open(os.path.join(path, "realizations.txt"), encoding="utf-8", errors="replace") as f:
+                liggghts = "engine liggghts" in f.read()
+            how = ("run its LIGGGHTS case on, then import-run it again" if liggghts
+                   else f"continue it with tpms_dem evacuate --resume {path}")
+            raise RunError(f"'{path}' is an ensemble of realizations not yet finished (no retention_band.csv; {how})")
         if not ensemble and not os.path.isfile(self.retention_csv):
             raise RunError(f"'{path}' is not a run directory (no retention.csv)")
         self.summary_json = os.path.join(path, "summary.json")
@@ -214,8 +217,8 @@ def load_runs(paths):
 
 def find_runs(root, pattern="*", finished=False):
     """The run directories root/pattern (a glob), in name order: those with retention.csv (or
-    an ensemble's realizations.txt), or with finished=True those with summary.json."""
+    an ensemble's retention_band.csv), or with finished=True those with summary.json."""
     import glob
-    markers = ("summary.json",) if finished else ("retention.csv", "realizations.txt")
+    markers = ("summary.json",) if finished else ("retention.csv", "retention_band.csv")
     dirs = {os.path.dirname(p) for m in markers for p in glob.glob(os.path.join(glob.escape(root), pattern, m))}
     return [RunDir(d) for d in sorted(dirs)]
