@@ -96,7 +96,7 @@ PY
 "$bin" sweep --config "$good" --types p --kc 0,20 --seeds 1,2 --realizations 2 --steps 600 --out sw5 > sweep8.log 2>&1 ||
   fail "second sweep --seeds: $(tail -3 sweep8.log)"
 [ "$(grep -c '^reused .*(finished)' sweep8.log)" = 4 ] || fail "the seeds' ensembles not reused: $(cat sweep8.log)"
-expect_error "--seeds and --seed both give the bed's seed" sweep --config "$good" --types p --kc 0 --seeds 1,2 --seed 3 --out sw
+expect_error "--seeds and --set bed.seed both give the bed's seed" sweep --config "$good" --types p --kc 0 --seeds 1,2 --set bed.seed=3 --out sw
 expect_error "--seeds list: '1' is given twice" sweep --config "$good" --types p --kc 0 --seeds 1,1 --out sw
 [ "$failures" -eq 0 ] && echo "PASS: sweep with sizes"
 exit "$failures"
