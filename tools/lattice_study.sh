@@ -11,7 +11,7 @@
 # A run made with other settings than these is refused (tools/study_run.sh).
 # Environment: OUT (default out/lattices), THREADS (default 2), CELLS (default "1 2 3"),
 # TYPES (default "schwarz_p gyroid"), KCS (default "0 20"), BIN (the tpms_dem to run, default
-# build/tools/tpms_dem).
+# build/tools/tpms_dem), REALIZATIONS (each cohesive run an ensemble of that many realizations).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/tools/study_run.sh"
@@ -28,7 +28,8 @@ for n in ${CELLS:-1 2 3}; do
     fi
     for kc in ${KCS:-0 20}; do
       run=$out/${name}_kc$kc
-      evacuate_or_resume "$bin" "$out/$name.h5" "$run" "$threads" "$name" --kc "$kc"
+      # shellcheck disable=SC2046  # realizations' options are words
+      evacuate_or_resume "$bin" "$out/$name.h5" "$run" "$threads" "$name" --kc "$kc" $(realizations "$kc")
       [ -f "$run/cells.png" ] || /usr/bin/python3 "$root/tools/figures.py" cells "$run" --out "$run/cells.png" > /dev/null || true
     done
   done

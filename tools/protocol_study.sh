@@ -24,7 +24,8 @@
 # Writes $OUT/protocols.csv (one row per run), $OUT/orientation.png (retention curves) and
 # $OUT/vibration_map.png (final retention over acceleration × frequency, one panel per cell).
 # Environment: OUT (default out/protocols), THREADS (default 2), VIB_STOP (s), ROT_STEPS, BIN
-# (the tpms_dem to run, default build/tools/tpms_dem).
+# (the tpms_dem to run, default build/tools/tpms_dem), REALIZATIONS (each cohesive run an
+# ensemble of that many realizations).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/tools/study_run.sh"
@@ -42,8 +43,10 @@ scene=$out/default.h5
 
 # run NAME ARGS...: one evacuation of $scene into $out/NAME, its wall time in NAME.seconds.
 run() {
-  local name=$1; shift
-  evacuate_or_resume "$bin" "$scene" "$out/$name" "$threads" "$name" "$@"
+  local name=$1 kc=0 prev= a; shift
+  for a in "$@"; do [ "$prev" = --kc ] && kc=$a; prev=$a; done
+  # shellcheck disable=SC2046  # realizations' options are words
+  evacuate_or_resume "$bin" "$scene" "$out/$name" "$threads" "$name" "$@" $(realizations "$kc")
 }
 
 for kc in 0 35; do

@@ -36,6 +36,13 @@ evacuate_or_resume() {
   echo "$(date +%H:%M:%S) $label failed (exit $rc, see $run.log)"; exit 1
 }
 
+# realizations KC: the evacuate options that make a cohesive run (KC not 0) an ensemble of
+# $REALIZATIONS realizations (PHYSICS.md §11; how many: docs/ACCURACY.md "How many
+# realizations"); nothing without REALIZATIONS, or at KC = 0, where one run is enough.
+realizations() {
+  if [ -n "${REALIZATIONS:-}" ] && [ "$1" != 0 ]; then echo "--realizations $REALIZATIONS"; fi
+}
+
 study_paths() {
   bin=${BIN:-$root/build/tools/tpms_dem}
   out=$(realpath -m "${OUT:-$root/out/$1}")
