@@ -61,8 +61,7 @@ class Run {
         cells_(config.shell.cell_size, config.shell.cells), rest_(rest_watch_for(config)) {}
 
   RunResult fresh(const packing::Scene& scene, const fs::path& scene_path) {
-    write_text_atomically(dir_ / "config.toml",
-                          "# scene: " + fs::absolute(scene_path).string() + "\n" + config::to_toml(config_));
+    write_text_atomically(dir_ / "config.toml", scene_line(scene_path) + "\n" + config::to_toml(config_));
     packing::Scene s = scene;
     s.config = config_;
     c2_ = scene.c2, c3_ = scene.c3;
@@ -324,6 +323,20 @@ StopSignals::~StopSignals() {
 }
 
 int StopSignals::caught() { return g_stop_signal.load(); }
+
+namespace {
+constexpr const char* kSceneMark = "# scene: ";
+}
+
+std::string scene_line(const fs::path& scene_path) { return kSceneMark + fs::absolute(scene_path).string(); }
+
+std::string scene_of_run(const fs::path& run_dir) {
+  std::ifstream in(run_dir / "config.toml");
+  std::string first;
+  std::getline(in, first);
+  const std::string mark = kSceneMark;
+  return first.rfind(mark, 0) == 0 ? first.substr(mark.size()) : "";
+}
 
 void prepare_run_dir(const fs::path& dir, const std::string& hint) {
   std::error_code ec;

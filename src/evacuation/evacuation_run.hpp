@@ -78,6 +78,12 @@ bool ended_at_rest(const std::filesystem::path& run_dir);
 // its output schedule, past any vibration that lasts to its end.
 void check_extension(const std::filesystem::path& run_dir, const config::SceneConfig& config, std::int64_t steps);
 
+// The first line of a run's config.toml: the scene it was made from, as the sweep and the study
+// scripts compare it ("# scene: <absolute path>").
+std::string scene_line(const std::filesystem::path& scene_path);
+// The scene a run directory's config.toml names; "" when it names none (a LIGGGHTS run read back).
+std::string scene_of_run(const std::filesystem::path& run_dir);
+
 // Creates run_dir, or checks that it is an empty, writable directory. Throws Error otherwise;
 // hint says what to do when it is not empty.
 void prepare_run_dir(const std::filesystem::path& run_dir, const std::string& hint);

@@ -48,19 +48,10 @@ EnsembleInfo read_info(const fs::path& dir) {
   return info;
 }
 
-// The config.toml text with the line naming the scene kept first.
-std::string config_text(const fs::path& scene_path, const config::SceneConfig& c) {
-  return "# scene: " + fs::absolute(scene_path).string() + "\n" + config::to_toml(c);
-}
-
 fs::path scene_of(const fs::path& dir) {
-  std::ifstream in(dir / "config.toml");
-  std::string first;
-  std::getline(in, first);
-  const std::string mark = "# scene: ";
-  if (first.rfind(mark, 0) != 0)
-    throw Error("cannot resume: '" + (dir / "config.toml").string() + "' does not name its scene");
-  return first.substr(mark.size());
+  const std::string scene = scene_of_run(dir);
+  if (scene.empty()) throw Error("cannot resume: '" + (dir / "config.toml").string() + "' does not name its scene");
+  return scene;
 }
 
 // What to do with each realization of an ensemble.
@@ -315,8 +306,7 @@ RunResult run_realizations(const packing::Scene& scene, const config::SceneConfi
   config::validate(config);
   prepare_run_dir(run_dir, "choose another --out, or continue it with --resume");
   try {
-    write_ensemble_files(run_dir, "# scene: " + fs::absolute(scene_path).string(), config, scene.c2, scene.c3,
-                         Engine::TpmsDem);
+    write_ensemble_files(run_dir, scene_line(scene_path), config, scene.c2, scene.c3, Engine::TpmsDem);
     std::fprintf(stderr, "tpms_dem: %lld realizations, time steps %s (1 + (i - 1) %s)\n",
                  static_cast<long long>(config.run.realizations), exact(config.run.time_step).c_str(),
                  exact(kRealizationStep).c_str());
@@ -358,7 +348,7 @@ RunResult resume_realizations(const fs::path& run_dir, int threads, std::optiona
     fs::remove(run_dir / "summary.json", ec);
     fs::remove(run_dir / "retention_band.csv", ec);
     config.run.steps = *steps;
-    write_text_atomically(run_dir / "config.toml", config_text(scene_of(run_dir), config));
+    write_text_atomically(run_dir / "config.toml", scene_line(scene_of(run_dir)) + "\n" + config::to_toml(config));
   }
   std::vector<Todo> todo;
   bool start = false;

@@ -48,11 +48,7 @@ config::SceneConfig sized(const Request& r, surface::TpmsType t, double n, Plan&
 }  // namespace
 
 std::pair<std::string, config::SceneConfig> run_config(const fs::path& run) {
-  std::ifstream in(run / "config.toml");
-  std::string first;
-  std::getline(in, first);
-  const std::string tag = "# scene: ";
-  return {first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "", config::read_scene_config(run / "config.toml")};
+  return {evacuation::scene_of_run(run), config::read_scene_config(run / "config.toml")};
 }
 
 Plan plan(const Request& r) {

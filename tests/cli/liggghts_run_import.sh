@@ -110,6 +110,11 @@ PY
 # An ensemble (PHYSICS.md §11): two cases 1e-7 apart in time step, run by the top run.sh two at
 # once, read back as one ensemble; realization 1 is the plain case's run, count for count.
 "$bin" export --liggghts --scene scene.h5 --out case_ens --realizations 2 >/dev/null || fail "export --realizations 2"
+for bad in "JOBS=0 1" "JOBS=1 0"; do  # the ensemble's run.sh refuses JOBS or NP 0, running nothing
+  out=$(env ${bad% *} case_ens/run.sh "${bad#* }" 2>&1); rc=$?
+  [ "$rc" -eq 2 ] && grep -q "is not allowed (allowed: an integer >= 1)" <<<"$out" && [ ! -e case_ens/realization_1/run.log ] ||
+    fail "case_ens/run.sh with $bad -> rc=$rc: $out"
+done
 JOBS=2 case_ens/run.sh 1 > lig_ens.log 2>&1 || fail "the ensemble's run.sh: $(tail -3 lig_ens.log)"
 "$bin" import-run --liggghts case_ens --out run_ens > import_ens.log || fail "import-run of the ensemble"
 grep -q "(the median of 2 realizations)" import_ens.log || fail "import-run of the ensemble: $(cat import_ens.log)"
