@@ -14,7 +14,7 @@
 namespace tpms::dem {
 
 namespace {
-constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '7'};
+constexpr char kMagic[12] = {'T', 'P', 'M', 'S', '-', 'D', 'E', 'M', '-', 'C', 'K', '8'};
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 static_assert(sizeof(int) == 4, "counts are stored as 32-bit integers");
 
@@ -126,6 +126,9 @@ void Simulation::checkpoint_fields(Io& io, Self& sim) {
   io.flag(has_box);
   io.value(box.lo);
   io.value(box.hi);
+  for (auto& periodic : cfg.periodic.axis) io.flag(periodic);
+  io.value(cfg.periodic.lo);
+  io.value(cfg.periodic.hi);
   io.value(cfg.max_overlap_fraction);
   io.value(cfg.reorder_every);
   for (auto* b : {&cfg.switches.cohesion, &cfg.switches.rolling, &cfg.switches.frozen_pairs}) io.flag(*b);

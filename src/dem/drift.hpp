@@ -63,7 +63,7 @@ inline void drift(EngineState& s, int i, DriftWatch& w) {
   w.probe += (p.x[i].sum() + p.v[i].sum()) * 0.0;
   w.displaced((p.x[i] - s.x_at_build[i]).squaredNorm());
   w.max_v2 = std::max(w.max_v2, p.v[i].squaredNorm());
-  if (s.config.removal_box && !s.removed[i] && !s.config.removal_box->contains(p.x[i])) {
+  if (s.removal && !s.removed[i] && !s.removal->contains(p.x[i])) {
     s.removed[i] = 1;
     ++w.newly_removed;
   }

@@ -11,6 +11,7 @@
 #include "dem/frozen_pair_list.hpp"
 #include "dem/pair_list.hpp"
 #include "dem/particles.hpp"
+#include "dem/periodic.hpp"
 #include "dem/simulation_config.hpp"
 #include "dem/wall_contact_list.hpp"
 #include "dem/wall_field.hpp"
@@ -41,6 +42,9 @@ struct EngineState {
   Vec3 body_acceleration = Vec3::Zero();
   FrameStep frame;  // the change of frame of the drift under way, when the part rotates
   int threads = 1;  // the thread count in use (config.threads, or OpenMP's default)
+  MinimumImage image;  // of config.periodic: a pair's relative position (periodic.hpp)
+  // config.removal_box open along the periodic axes: what the drift removes by
+  std::optional<RemovalBox> removal;
   Particles particles;
   PairList pairs;
   FrozenPairList frozen_pairs;  // empty unless KernelSwitches::frozen_pairs

@@ -1,6 +1,7 @@
 #pragma once
-// The compiled force kernels (docs/DESIGN.md "The engine"): one class template over the contact law
-// and the presence of walls; a scene picks one instantiation at start (kernel_selection.cpp).
+// The compiled force kernels (docs/DESIGN.md "The engine"): one class template over the contact law,
+// the presence of walls and of periodic axes; a scene picks one instantiation at start
+// (kernel_selection.cpp).
 // Pair forces go to a per-pair array and are summed per particle in a fixed order, so the
 // result is bit-identical for any thread count.
 #include <omp.h>
@@ -42,16 +43,17 @@ class ForceKernel {
 };
 
 // The fixed list: cohesion none|SJKR with either Coulomb cap × rolling none|CDT × walls
-// absent|present.
-std::unique_ptr<ForceKernel> make_force_kernel(bool cohesion, CoulombCap cap, bool rolling, bool walls);
+// absent|present × periodic axes absent|present (a pair's relative position then is its
+// minimum image, periodic.hpp).
+std::unique_ptr<ForceKernel> make_force_kernel(bool cohesion, CoulombCap cap, bool rolling, bool walls, bool periodic);
 
-template <class Law, bool kWalls>
+template <class Law, bool kWalls, bool kPeriodic>
 class ContactForces final : public ForceKernel {
  public:
   std::string name() const override {
     return std::string("hertz/history") + (Law::cohesion::active ? "/sjkr" : "") +
            (Law::cohesion::cap_sees_cohesion ? "/net-cap" : "") + (Law::rolling::active ? "/cdt" : "") +
-           (kWalls ? " + wall fields" : " (particles only)");
+           (kWalls ? " + wall fields" : " (particles only)") + (kPeriodic ? ", periodic" : "");
   }
 
   ForceOutcome compute(EngineState& s, bool update, bool record, Kick kick) override {
@@ -214,7 +216,8 @@ class ContactForces final : public ForceKernel {
       for (int p = L.row_start[i], end = L.row_start[i + 1]; p < end; ++p) {
         const int j = L.second[p];
         const Vec3& xj = P.x[j];
-        const double dx = xi.x() - xj.x(), dy = xi.y() - xj.y(), dz = xi.z() - xj.z();
+        double dx = xi.x() - xj.x(), dy = xi.y() - xj.y(), dz = xi.z() - xj.z();
+        if constexpr (kPeriodic) dx = s.image.along(0, dx), dy = s.image.along(1, dy), dz = s.image.along(2, dz);
         const double radsum = ri + P.radius[j];
         const bool t = dx * dx + dy * dy + dz * dz < radsum * radsum;
         touching[n_touching] = p;
@@ -242,7 +245,8 @@ class ContactForces final : public ForceKernel {
         ii[l] = touching_first[k];
         jj[l] = L.second[q[l]];
       }
-      const V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
+      V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
+      if constexpr (kPeriodic) delta = s.image(delta);
       const Lanes ri = gather(P.radius.data(), ii), rj = gather(P.radius.data(), jj);
       const Lanes r = sqrt_of(squared_norm(delta));
       const Lanes reff = ri * rj / (ri + rj);  // R* = R_i R_j / (R_i + R_j)
@@ -318,7 +322,9 @@ class ContactForces final : public ForceKernel {
       for (int l = 0; l < kLanes; ++l) {
         q[l] = k0 + std::min(l, valid - 1);
         ii[l] = W.particle[q[l]];
-        const WallSample ws = samplers[W.wall[q[l]]]->sample(P.x[ii[l]]);
+        // A wall of a periodic scene is sampled in the box, where its field repeats.
+        const WallSample ws =
+            samplers[W.wall[q[l]]]->sample(kPeriodic ? s.config.periodic.wrapped(P.x[ii[l]]) : P.x[ii[l]]);
         distance[l] = ws.distance;
         overlap[l] = ws.resolved ? P.radius[ii[l]] - ws.distance : -1.0;
         nx[l] = ws.normal.x();

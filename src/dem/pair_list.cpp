@@ -81,8 +81,8 @@ bool keeps_order(const std::vector<int>& old_to_new) {
 }
 }  // namespace
 
-void PairList::build(const Particles& p, const CellGrid& grid, double skin, const std::vector<int>& old_to_new,
-                     int threads) {
+void PairList::build(const Particles& p, const CellGrid& grid, double skin, const PeriodicBox& periodic,
+                     const std::vector<int>& old_to_new, int threads) {
   const int n_mobile = static_cast<int>(p.mobile_count());
   // The previous list's histories: read row by row in step with the new rows when the order
   // is kept (the common case), else bucketed by their new first particle.
@@ -105,6 +105,8 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin, cons
       if (const int m = old_to_new[o]; m >= 0 && m < n_mobile) new_to_old[m] = static_cast<int>(o);
   }
 
+  const bool wraps = periodic.any();
+  const MinimumImage image(periodic);
   // Positions and radii in the grid's cell order, so the search reads them in runs.
   const std::vector<int>& items = grid.items();
   std::vector<Vec3>& cell_x = cell_x_;
@@ -142,12 +144,19 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin, cons
       row.clear();
       const Vec3 xi = p.x[i];
       const double ri = p.radius[i];
-      grid.for_each_run_near(i, [&](int k0, int k1) {
-        for (int k = k0; k < k1; ++k) {
-          const double cut = ri + cell_r[k] + skin;
-          if ((xi - cell_x[k]).squaredNorm() < cut * cut && items[k] > i) row.push_back(items[k]);
-        }
-      });
+      // relative(d): the pair's relative position, its nearest image where an axis is periodic.
+      const auto search = [&](const auto& relative) {
+        grid.for_each_run_near(i, [&](int k0, int k1) {
+          for (int k = k0; k < k1; ++k) {
+            const double cut = ri + cell_r[k] + skin;
+            if (relative(Vec3(xi - cell_x[k])).squaredNorm() < cut * cut && items[k] > i) row.push_back(items[k]);
+          }
+        });
+      };
+      if (wraps)
+        search(image);
+      else
+        search([](const Vec3& d) { return d; });
       std::sort(row.begin(), row.end());
       if (in_order) {
         // The old row of i, its partners mapped to new indices: increasing, as row is.

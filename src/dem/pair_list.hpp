@@ -31,7 +31,9 @@ class PairList {
  public:
   // old_to_new maps the particle indices of the previous build to the current ones (−1: the
   // particle is gone); the histories of previous pairs follow it. Empty: no previous build.
-  void build(const Particles& p, const CellGrid& grid, double skin, const std::vector<int>& old_to_new, int threads);
+  // Along a periodic axis a pair is its nearest image (periodic.hpp); the grid is built with the same box.
+  void build(const Particles& p, const CellGrid& grid, double skin, const PeriodicBox& periodic,
+             const std::vector<int>& old_to_new, int threads);
 
   std::size_t size() const { return first.size(); }
   // Recomputes row_start, crossing_start and share_slot from first and second, has_history

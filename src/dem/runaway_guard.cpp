@@ -51,7 +51,7 @@ double runaway_speed(const EngineState& s) {
   const PairList& L = s.pairs;
   for (std::size_t k = 0; k < L.size(); ++k) {
     const int i = L.first[k], j = L.second[k];
-    const double overlap = p.radius[i] + p.radius[j] - (p.x[i] - p.x[j]).norm();
+    const double overlap = p.radius[i] + p.radius[j] - s.image(Vec3(p.x[i] - p.x[j])).norm();
     const double reff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
     const double e = hertz_energy(s.law.e_star, reff, overlap);
     elastic[i] += e;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <numeric>
 
 #include "common/error.hpp"
@@ -19,6 +20,7 @@
 namespace tpms::dem {
 
 namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 std::string id_text(std::int64_t id) { return "id " + std::to_string(id); }
 }  // namespace
 
@@ -36,6 +38,15 @@ Simulation::Simulation(const std::vector<ParticleInit>& particles, const Simulat
   if (particles.empty()) throw Error("a simulation needs at least one particle");
   for (const auto& w : walls)
     if (!w) throw Error("a wall of the simulation is missing (null)");
+  if (state_.config.periodic.any()) {
+    validate(state_.config.periodic);
+    if (state_.config.rotation.active())
+      throw Error("periodic axes '" + state_.config.periodic.axes() +
+                  "' and a rotating or tilting part cannot be combined: the images of a periodic scene do not turn with it");
+    if (state_.config.switches.frozen_pairs)
+      throw Error("periodic axes '" + state_.config.periodic.axes() +
+                  "' and list_frozen_pairs (the cost study's frozen pairs) cannot be combined");
+  }
   state_.particles = Particles(particles, state_.config.material.density);
   state_.walls = std::move(walls);
   start(true);
@@ -79,9 +90,14 @@ void Simulation::start(bool fresh) {
   for (auto& per_thread : s.samplers)
     for (const auto& w : s.walls) per_thread.push_back(w->sampler());
 
+  s.image = MinimumImage(s.config.periodic);
+  s.removal = s.config.removal_box;
+  if (s.removal)
+    for (int d = 0; d < 3; ++d)
+      if (s.config.periodic.axis[d]) s.removal->lo[d] = -kInfinity, s.removal->hi[d] = kInfinity;
   const KernelSwitches& on = state_.config.switches;
   kernel_ = make_force_kernel(on.cohesion || s.law.cohesion > 0.0, state_.config.material.coulomb_cap,
-                              on.rolling || s.law.rolling_friction > 0.0, !s.walls.empty());
+                              on.rolling || s.law.rolling_friction > 0.0, !s.walls.empty(), s.config.periodic.any());
   if (fresh) {
     s.removed.assign(p.mobile_count(), 0);
     rebuild();
@@ -129,11 +145,14 @@ void Simulation::rebuild() {
     s.removed.assign(p.mobile_count(), 0);
     removed_pending_ = 0;
   }
+  // Into the periodic box: between rebuilds a pair's image stays the same (periodic.hpp).
+  if (s.config.periodic.any())
+    for (Vec3& x : p.x) x = s.config.periodic.wrapped(x);
   // Every particle may have left (an SDF-walled cell that drained): nothing to bin then.
   const double r_max = p.size() > 0 ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   const double cell = 2.0 * r_max + s.config.skin;
   if (state_.config.reorder_every > 0 && rebuilds_ % state_.config.reorder_every == 0) {
-    grid_.build(p.x, p.size(), cell);
+    grid_.build(p.x, p.size(), cell, s.config.periodic);
     const SpatialOrder sorted = spatial_order(p, grid_, gravity_at(step_));
     const std::vector<int>& order = sorted.order;
     std::vector<int> position(p.size());
@@ -143,8 +162,8 @@ void Simulation::rebuild() {
     for (int& m : map)
       if (m >= 0) m = position[m];
   }
-  grid_.build(p.x, p.size(), cell);
-  s.pairs.build(p, grid_, s.config.skin, map, s.threads);
+  grid_.build(p.x, p.size(), cell, s.config.periodic);
+  s.pairs.build(p, grid_, s.config.skin, s.config.periodic, map, s.threads);
   if (state_.config.switches.frozen_pairs) s.frozen_pairs.build(p, grid_, s.config.skin);
   s.wall_contacts.build(p, s.samplers, s.config.skin, map, s.threads, step_ + 1);
   s.x_at_build.assign(p.x.begin(), p.x.begin() + p.mobile_count());
@@ -313,7 +332,7 @@ std::vector<Contact> Simulation::contacts() const {
   for (std::size_t k = 0; k < L.size(); ++k) {
     const int i = L.first[k], j = L.second[k];
     if (is_removed(i) || is_removed(j)) continue;
-    const Vec3 delta = p.x[i] - p.x[j];
+    const Vec3 delta = state_.image(Vec3(p.x[i] - p.x[j]));
     const double r = delta.norm();
     const double overlap = p.radius[i] + p.radius[j] - r;
     if (!(overlap > 0.0)) continue;

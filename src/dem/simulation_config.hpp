@@ -1,10 +1,11 @@
 #pragma once
 // What a Simulation is built with: the material, the time step, gravity and the part's
-// vibration and rotation, the neighbour skin, the removal box, the guards and the cost-study switches.
+// vibration and rotation, the neighbour skin, the removal box, the periodic axes, the guards and the cost-study switches.
 #include <optional>
 
 #include "common/vec3.hpp"
 #include "dem/material.hpp"
+#include "dem/periodic.hpp"
 #include "dem/removal_box.hpp"
 #include "dem/rotation.hpp"
 #include "dem/vibration.hpp"
@@ -29,7 +30,8 @@ struct SimulationConfig {
   Vibration vibration;                       // of the part (PHYSICS.md §7); inactive by default
   Rotation rotation;                         // of the part (PHYSICS.md §7); inactive by default
   double skin = kDefaultSkin;
-  std::optional<RemovalBox> removal_box;  // none: particles are never removed
+  std::optional<RemovalBox> removal_box;  // none: particles are never removed; along a periodic axis never
+  PeriodicBox periodic;                   // none by default (periodic.hpp)
   // An overlap beyond this fraction of the smaller radius stops the run with an Error. The
   // paper's flows stay below 0.06 (3 % of d_p) and even a 1 m/s impact on a frozen sphere
   // peaks at 0.27 (scaled-down E), so 0.5 only catches a contact that has blown up.

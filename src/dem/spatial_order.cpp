@@ -41,7 +41,7 @@ Separator find_separator(const Particles& p, const CellGrid& grid, const Vec3& g
   Separator s;
   int span = -1;
   for (int a = 0; a < 3; ++a)
-    if (a != vertical && hi[a] - lo[a] > span) span = hi[a] - lo[a], s.axis = a;
+    if (a != vertical && !grid.periodic(a) && hi[a] - lo[a] > span) span = hi[a] - lo[a], s.axis = a;
   if (span < 2) return s;
   std::vector<std::size_t> count(dims[s.axis], 0);
   for (std::size_t i = 0; i < n; ++i) ++count[grid.coords(grid.cell_of_item(static_cast<int>(i)))[s.axis]];

@@ -17,7 +17,8 @@
 // "Two sides"). The layer
 // is cut across the longest extent of the mobile particles among the two axes most
 // perpendicular to gravity (a falling sphere then stays on its side until the next re-sort), at
-// the layer that leaves both sides nearest in count. Fewer than three layers: one side.
+// the layer that leaves both sides nearest in count, never across a periodic axis (whose two
+// faces touch, so the sides would). Fewer than three layers, or no such axis: one side.
 #include <cstddef>
 #include <vector>
 

@@ -188,9 +188,9 @@ TEST(NeighborList, ARebuildIntoReusedBuffersListsAndCarriesAsAFreshBuild) {
       for (std::size_t i = 0; i < p.mobile_count(); ++i)
         p.x[i] += 3e-6 * Vec3(uniform(rng) - 0.5, uniform(rng) - 0.5, uniform(rng) - 0.5);
       grid.build(p.x, p.size(), 2 * r_max + skins[build]);
-      list.build(p, grid, skins[build], build == 0 ? std::vector<int>{} : map, threads);
+      list.build(p, grid, skins[build], {}, build == 0 ? std::vector<int>{} : map, threads);
       PairList fresh;
-      fresh.build(p, grid, skins[build], {}, threads);
+      fresh.build(p, grid, skins[build], {}, {}, threads);
       ASSERT_EQ(list.first, fresh.first) << "build " << build << ", " << threads << " threads";
       ASSERT_EQ(list.second, fresh.second);
       ASSERT_EQ(list.row_start, fresh.row_start);
