@@ -67,6 +67,7 @@ bool vibrates(const SceneConfig& c) { return c.protocol.vibrates(); }
 bool rotates(const SceneConfig& c) { return c.protocol.rotates(); }
 bool is_part(const SceneConfig& c) { return c.shell.part != nullptr; }
 bool is_tpms(const SceneConfig& c) { return c.shell.part == nullptr; }
+bool is_periodic(const SceneConfig& c) { return surface::any_periodic(c.shell.periodic); }
 std::string nothing(const SceneConfig&) { return ""; }  // written with the first key of its group
 
 const char* const kSizeGroup = "one of: diameter; d10, d50, d90 (with d_min, d_max); sizes with fractions";
@@ -76,7 +77,7 @@ const char* const kSizeGroup = "one of: diameter; d10, d50, d90 (with d_min, d_m
 std::vector<Key> make_keys() {
   const Range finite{};
   return {
-      // [cell]: a TPMS cell (type, shell, cells) or a user's part (stl, stl_fingerprint).
+      // [cell]: a TPMS cell (type, shell, cells, periodic) or a user's part (stl, stl_fingerprint).
       {.table = "cell", .name = "stl", .kind = Kind::Text,
        .help = "a part (binary or ASCII STL, mm) instead of a TPMS type: its solid is the wall",
        .written = is_part, .write = write_part_keys},
@@ -101,6 +102,13 @@ std::vector<Key> make_keys() {
          c.shell.cells = surface::parse_cells(text);
        },
        .written = is_tpms},
+      {.table = "cell", .name = "periodic", .kind = Kind::Text, .option = "periodic",
+       .help = "periodic axes of the array's box, any of x, y, z (e.g. xy): powder leaves only through the other faces",
+       .get_text = [](const SceneConfig& c) { return surface::periodic_text(c.shell.periodic); },
+       .set_text = [](SceneConfig& c, const std::string& text, const std::string&) {
+         c.shell.periodic = surface::parse_periodic(text);
+       },
+       .written = is_periodic},
 
       // [bed]: the spheres' size, one of three ways (bed.diameter writes the group).
       {.table = "bed", .name = "diameter", .kind = Kind::Length, .unit = "m", .help = kSizeGroup,

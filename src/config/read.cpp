@@ -106,7 +106,7 @@ const Key& key(const char* path) { return *find_key(path); }
 void read_cell(TomlTable& cell, SceneConfig& c, const std::filesystem::path& base_dir,
                const std::shared_ptr<const surface::Part>& known_part) {
   if (cell.has("stl")) {
-    for (const char* k : {"type", "shell", "cells"})
+    for (const char* k : {"type", "shell", "cells", "periodic"})
       if (cell.has(k))
         cell.fail(std::string("cell.") + k +
                   " does not apply to a part (cell.stl; allowed with it: size, thickness, stl_fingerprint)");

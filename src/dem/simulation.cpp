@@ -294,7 +294,7 @@ Snapshot Simulation::snapshot() const {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (is_removed(i)) continue;
     out.id.push_back(p.id[i]);
-    out.x.push_back(p.x[i]);
+    out.x.push_back(state_.config.periodic.any() ? state_.config.periodic.wrapped(p.x[i]) : p.x[i]);
     out.v.push_back(p.v[i]);
     out.omega.push_back(p.omega[i]);
     out.radius.push_back(p.radius[i]);

@@ -90,7 +90,7 @@ class Simulation {
   // next neighbour rebuild compacts them away (LIGGGHTS drops lost atoms the same way).
   const Particles& particles() const { return state_.particles; }
   bool is_removed(std::size_t i) const { return i < state_.removed.size() && state_.removed[i]; }
-  Snapshot snapshot() const;
+  Snapshot snapshot() const;  // positions in the periodic box along a periodic axis (wrapped)
   std::int64_t removed_count() const { return removed_total_; }  // ever removed by the box
   std::int64_t present_mobile_count() const;                     // mobile, not removed
   double kinetic_energy() const;  // translation + rotation of present mobile particles (J)

@@ -19,7 +19,13 @@ std::shared_ptr<const surface::SdfGrid> shell_sdf_grid(const config::SceneConfig
         surface::SdfGrid::from_mesh(c.shell.part->mesh, o.voxel, o.half_width));
   }
   const surface::Shell shell = packing::stored_shell(c, c2, c3);
-  const surface::Box clip = surface::clip_box(c.shell);
+  // Along a periodic axis the shell is meshed past the box's faces, farther than the wall's
+  // reach: sampled in the box (docs/DESIGN.md "Periodic boundaries"), the wall is then the
+  // repeating shell right up to the faces, with no cap where the mesh is clipped.
+  surface::Box clip = surface::clip_box(c.shell);
+  const double pad = o.half_width + 2.0 * c.largest_diameter();
+  for (int d = 0; d < 3; ++d)
+    if (c.shell.periodic[d]) clip.lo[d] -= pad, clip.hi[d] += pad;
   if (progress) progress("meshing the shell");
   const surface::TriangleMesh mesh = surface::mesh_shell(shell, clip, surface::default_mesh_options(c.shell.thickness));
   if (progress) progress("building the SDF grid");
@@ -48,6 +54,7 @@ dem::SimulationConfig simulation_config(const config::SceneConfig& c, int thread
   config.rotation = config::resolved_rotation(c);
   const surface::Box cube = surface::clip_box(c.shell);
   config.removal_box = dem::RemovalBox{cube.lo, cube.hi};
+  config.periodic = dem::PeriodicBox{c.shell.periodic, cube.lo, cube.hi};
   return config;
 }
 

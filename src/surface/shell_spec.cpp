@@ -26,6 +26,9 @@ void validate(const ShellSpec& spec) {
     if (!(spec.thickness > 0.0) || !std::isfinite(spec.thickness))
       throw Error("thickness " + mm(spec.thickness) + " must be positive");
     if (spec.cells != std::array<int, 3>{1, 1, 1}) throw Error("cells apply to TPMS arrays, not to a part (cell.stl)");
+    if (any_periodic(spec.periodic))
+      throw Error("periodic axes '" + periodic_text(spec.periodic) +
+                  "' apply to TPMS arrays, not to a part (cell.stl): a part does not repeat");
     if (spec.calibration) throw Error("a calibration applies to TPMS shells, not to a part (cell.stl)");
     const Vec3 size = spec.part->box.size();
     if (!(size.minCoeff() > 0.0) || size.maxCoeff() > 1.0)
@@ -102,6 +105,24 @@ std::string cells_text(const std::array<int, 3>& n) {
   return std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" + std::to_string(n[2]);
 }
 
+std::array<bool, 3> parse_periodic(const std::string& text) {
+  std::array<bool, 3> axes{false, false, false};
+  for (const char c : text) {
+    const int d = c - 'x';
+    if (d < 0 || d > 2 || axes[d])
+      throw Error("periodic axes '" + text + "' are not allowed (allowed: any of x, y, z, each once, e.g. \"xy\"; \"\" for none)");
+    axes[d] = true;
+  }
+  return axes;
+}
+
+std::string periodic_text(const std::array<bool, 3>& axes) {
+  std::string s;
+  for (int d = 0; d < 3; ++d)
+    if (axes[d]) s += static_cast<char>('x' + d);
+  return s;
+}
+
 std::string describe(const ShellSpec& spec) {
   if (spec.part) {
     const Vec3 size = spec.part->box.size();
@@ -115,6 +136,7 @@ std::string describe(const ShellSpec& spec) {
     s += " (" + std::string(calibration_name(resolved_calibration(spec))) + " levels)";
   }
   s += ", " + cells_text(spec.cells) + " cells";
+  if (any_periodic(spec.periodic)) s += ", periodic " + periodic_text(spec.periodic);
   return s;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// What a user asks for (type, cell, thickness, kind, calibration, array of cells), checked,
+// What a user asks for (type, cell, thickness, kind, calibration, array of cells, periodic axes), checked,
 // and turned into a Shell and the box it is clipped to.
 #include <array>
 #include <memory>
@@ -20,6 +20,9 @@ struct ShellSpec {
   ShellKind kind = ShellKind::LevelSet;
   std::optional<Calibration> calibration;  // level-set only; default: paper where it exists
   std::array<int, 3> cells{1, 1, 1};
+  // The box's periodic axes (x, y, z): the array repeats along them, and powder leaves only
+  // through the other faces (docs/DESIGN.md "Periodic boundaries"). TPMS arrays only.
+  std::array<bool, 3> periodic{false, false, false};
   // A user's part instead of a TPMS (PHYSICS.md §5.8): its solid is the wall, thickness the
   // wall particles' shell inside its surface, cell_size the length scale L of t/√(2L/g), and
   // the box its bounding box; type, kind, calibration and cells do not apply.
@@ -49,6 +52,13 @@ inline constexpr int kMaxCellsPerAxis = 16;
 std::array<int, 3> parse_cells(const std::string& text);
 // {N, M, K} → "NxMxK", as parse_cells reads it (an array of cells, a voxel grid's size).
 std::string cells_text(const std::array<int, 3>& n);
+
+// "xy" → {true, true, false}: any of x, y, z once each, in any order; "" none. Throws Error
+// naming the text otherwise.
+std::array<bool, 3> parse_periodic(const std::string& text);
+// {true, true, false} → "xy", as parse_periodic reads it; "" for none.
+std::string periodic_text(const std::array<bool, 3>& axes);
+inline bool any_periodic(const std::array<bool, 3>& axes) { return axes[0] || axes[1] || axes[2]; }
 
 std::string describe(const ShellSpec& spec);  // one line, units included
 

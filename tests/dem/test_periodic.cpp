@@ -47,8 +47,11 @@ TEST(Periodic, ASphereLeavingThroughAFaceComesBackThroughTheOppositeOneWithItsVe
   const Vec3 v(0.3, -0.2, 0.0);  // leaves through x = L and y = 0
   ParticleInit p{1, Vec3(length - 0.5 * kD, 0.5 * kD, 3 * kD), kRadius};
   p.v = v;
-  // A second sphere far away, so the grid has more than one occupied cell.
-  const std::vector<ParticleInit> init = {p, {2, Vec3(6 * kD, 6 * kD, 3 * kD), kRadius}};
+  // A second sphere at rest far away, a third leaving through the open z face: removed.
+  ParticleInit down{3, Vec3(3 * kD, 9 * kD, 1.5 * kD), kRadius};
+  down.v = Vec3(0.0, 0.0, -0.3);
+  const std::vector<ParticleInit> init = {p, {2, Vec3(6 * kD, 6 * kD, 3 * kD), kRadius}, down};
+  config.removal_box = RemovalBox{Vec3::Zero(), Vec3(length, length, 6 * kD)};
   Simulation sim(init, config, {});
   const int steps = 2000;  // 0.6 mm along x: out and through the box once more
   sim.step(steps);
@@ -60,12 +63,13 @@ TEST(Periodic, ASphereLeavingThroughAFaceComesBackThroughTheOppositeOneWithItsVe
     const double periods = (unwrapped[d] - after.x(1)[d]) / length;
     EXPECT_NEAR(periods, std::round(periods), 1e-9) << "axis " << d;
     EXPECT_NE(std::round(periods), 0.0) << "axis " << d << ": it never crossed";
-    // In the box, or beyond a face by no more than the skin (wrapped at the rebuilds).
-    EXPECT_GT(after.x(1)[d], -config.skin);
-    EXPECT_LT(after.x(1)[d], length + config.skin);
+    // In the box (the engine wraps at its rebuilds, a snapshot always).
+    EXPECT_GE(after.x(1)[d], 0.0);
+    EXPECT_LT(after.x(1)[d], length);
   }
   EXPECT_EQ(after.x(1).z(), unwrapped.z());
-  EXPECT_EQ(sim.removed_count(), 0);
+  EXPECT_EQ(sim.removed_count(), 1) << "only the sphere through the open face leaves";
+  EXPECT_EQ(after.at.count(3), 0u);
 }
 
 // Two cohesive spheres pressed together and sliding: once across the x face (and the y face),

@@ -51,7 +51,8 @@ packing::Scene pack_scene(const config::SceneConfig& poured_or_not, const std::s
 
 config::SceneConfig with_stl_part(config::SceneConfig c, const std::string& stl, const config::Settings& settings) {
   for (const config::Setting& s : settings)
-    if (s.key == "cell.cells") throw Error("--cells applies to TPMS arrays, not to a part (--stl)");
+    if (s.key == "cell.cells" || s.key == "cell.periodic")
+      throw Error(s.option + " applies to TPMS arrays, not to a part (--stl)");
   c.shell.part = surface::load_part(stl);
   const double length = c.shell.part->box.size().maxCoeff();
   c = config::at_size(c, length / c.diameter);  // the run keeps its end in t*
@@ -76,7 +77,9 @@ Command add_pack(CLI::App& app, const Context& ctx) {
   cmd->add_option("--seeds", o->seeds,
                   "comma-separated bed seeds: packing realizations, one scene each, OUT's name with _seed<s> "
                   "before its extension (scene.h5 -> scene_seed1.h5, ...)");
-  o->settings.add(*cmd, [](const config::Key& k) { return k.path() == "bed.seed" || k.path() == "cell.cells"; });
+  o->settings.add(*cmd, [](const config::Key& k) {
+    return k.path() == "bed.seed" || k.path() == "cell.cells" || k.path() == "cell.periodic";
+  });
   return {cmd, [o, prov = ctx.provenance] {
             config::SceneConfig c = config::read_scene_config(o->config, o->settings.settings());
             if (!o->stl.empty()) c = with_stl_part(c, o->stl, o->settings.settings());
