@@ -54,6 +54,10 @@ void validate_rotation(const SceneConfig& c) {
                   " degrees is not allowed (allowed: -3600 to 3600)");
   }
   if (!p.rotates()) return;
+  if (surface::any_periodic(c.shell.periodic))
+    throw Error("cell.periodic = \"" + surface::periodic_text(c.shell.periodic) +
+                "\" and a rotating or tilting part ([protocol] rotation or tilt) cannot be combined: the images of a "
+                "periodic lattice do not turn with it");
   try {
     dem::validate(resolved_rotation(c));
   } catch (const Error& e) {

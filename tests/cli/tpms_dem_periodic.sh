@@ -82,5 +82,7 @@ fails() {  # fails EXPECTED_TEXT COMMAND...: the command fails in one line that 
 fails "periodic axes 'xx' are not allowed (allowed: any of x, y, z, each once" "$bin" pack --config "$config" --periodic xx --out bad.h5
 fails "periodic axes 'xw' are not allowed" "$bin" pack --config "$config" --set cell.periodic=xw --out bad.h5
 fails "--periodic applies to TPMS arrays, not to a part (--stl)" "$bin" pack --config "$config" --stl part.stl --periodic z --out bad.h5
+fails "cannot be combined" "$bin" evacuate --scene column.h5 --out spun --rotation-rate 60 --steps 600
+[ ! -e spun ] || { echo "FAIL: a refused run left its directory"; exit 1; }
 ls bad*.h5 2>/dev/null && { echo "FAIL: a refused pack left a file"; exit 1; }
-echo "PASS: bad periodic axes and a periodic part are refused in one line"
+echo "PASS: bad periodic axes, a periodic part and a spinning periodic column are refused in one line"
