@@ -132,6 +132,11 @@ void check_exportable(const config::SceneConfig& c) {
     throw Error(
         "export --liggghts does not write a vibrated SDF wall (--wall sdf with a vibration): it writes the "
         "vibrated frozen-particle wall (--wall particles)");
+  if (c.run.wall == config::WallKind::Sdf && surface::any_periodic(c.shell.periodic))
+    throw Error("export --liggghts does not write a periodic SDF wall (--wall sdf with cell.periodic = \"" +
+                surface::periodic_text(c.shell.periodic) +
+                "\"): a LIGGGHTS mesh wall does not repeat across periodic faces; it writes the periodic "
+                "frozen-particle wall (--wall particles)");
   if (c.protocol.rotates())
     throw Error(
         "export --liggghts does not write a rotating part ([protocol] rotation_rate / tilt, --rotation-rate, "
@@ -148,9 +153,13 @@ void export_case(const packing::Scene& scene, const config::SceneConfig& c, cons
   data.density = c.material.density;
   // A vibrated cube moves up to 2A along ê: LIGGGHTS' box holds its whole stroke, and the
   // powder that leaves the moving cube is deleted by the script instead of by the box.
+  // Along a periodic axis the box is the period, and the cube has no faces there.
   const double margin = vib.active() ? 2.0 * vib.amplitude + c.largest_diameter() : 0.0;
-  data.box_lo = cube.lo - Vec3::Constant(margin);
-  data.box_hi = cube.hi + Vec3::Constant(margin);
+  const std::array<bool, 3>& periodic = c.shell.periodic;
+  for (int d = 0; d < 3; ++d) {
+    data.box_lo[d] = periodic[d] ? cube.lo[d] : cube.lo[d] - margin;
+    data.box_hi[d] = periodic[d] ? cube.hi[d] : cube.hi[d] + margin;
+  }
   const bool mesh_wall = c.run.wall == config::WallKind::Sdf;
   for (std::size_t i = 0; i < scene.x.size(); ++i) {
     const bool wall = scene.role[i] == packing::Role::Wall;
@@ -172,8 +181,11 @@ void export_case(const packing::Scene& scene, const config::SceneConfig& c, cons
   s << "# The paper's in.evacuate for: " << what << "\n"
     << "# Written by tpms_dem export --liggghts; run with: liggghts -in in.evacuate\n"
     << "atom_style granular\natom_modify map array\n"
-    << "# The cube's faces are open: a particle whose centre leaves it is lost for good.\n"
-    << "boundary f f f\nnewton off\ncommunicate single vel yes\n"
+    << "# The cube's faces are open: a particle whose centre leaves it is lost for good"
+    << (surface::any_periodic(periodic) ? "; along a periodic axis (p) it comes back through the opposite face" : "")
+    << ".\nboundary";
+  for (int d = 0; d < 3; ++d) s << (periodic[d] ? " p" : " f");
+  s << "\nnewton off\ncommunicate single vel yes\n"
     << "# SI units; E below 5 MPa needs soft_particles (the paper used units micro instead).\n"
     << "units si\nsoft_particles yes\n"
     << "read_data data.liggghts\n"
@@ -259,9 +271,11 @@ void export_case(const packing::Scene& scene, const config::SceneConfig& c, cons
     component("wx", "du", vib.direction.x());
     component("wy", "du", vib.direction.y());
     component("wz", "du", vib.direction.z());
-    const auto block = [&] {
-      return exact(cube.lo.x()) + " " + exact(cube.hi.x()) + " " + exact(cube.lo.y()) + " " + exact(cube.hi.y()) + " " +
-             exact(cube.lo.z()) + " " + exact(cube.hi.z());
+    const auto block = [&] {  // without bounds (INF) along a periodic axis
+      std::string b;
+      for (int d = 0; d < 3; ++d)
+        b += (d ? " " : "") + (periodic[d] ? std::string("INF INF") : exact(cube.lo[d]) + " " + exact(cube.hi[d]));
+      return b;
     };
     const std::int64_t segment = divisor_up_to(c.run.output_every, 200);
     s << "fix shake wall move variable v_ux v_uy v_uz v_wx v_wy v_wz\n"

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "common/error.hpp"
 #include "common/output_file.hpp"
 #include "config/scene_config.hpp"
+#include "dem/periodic.hpp"
 #include "dem/removal_box.hpp"
 #include "dem/simulation_config.hpp"
 #include "evacuation/cell_retention.hpp"
@@ -220,13 +222,13 @@ struct PowderState {
 };
 
 PowderState powder_state(const DumpFrame& f, const config::SceneConfig& c, const dem::Vibration& vibration,
-                         const dem::RemovalBox& cube) {
+                         const dem::RemovalBox& cube, const dem::PeriodicBox& periodic) {
   PowderState s;
   s.step = f.step;
   s.time = static_cast<double>(f.step) * c.run.time_step;
   const Vec3 u = vibration.displacement(s.time), du = vibration.velocity(s.time);
   for (std::size_t r = 0; r < f.rows; ++r) {
-    const Vec3 x = Vec3(f.at(r, 1), f.at(r, 2), f.at(r, 3)) - u;
+    const Vec3 x = periodic.wrapped(Vec3(f.at(r, 1), f.at(r, 2), f.at(r, 3)) - u);
     if (!cube.contains(x)) continue;
     const Vec3 v = Vec3(f.at(r, 4), f.at(r, 5), f.at(r, 6)) - du;
     const Vec3 omega(f.at(r, 7), f.at(r, 8), f.at(r, 9));
@@ -301,7 +303,10 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
 
   const dem::Vibration vibration = config::resolved_vibration(c);
   const surface::Box box = surface::clip_box(c.shell);
-  const dem::RemovalBox cube{box.lo, box.hi};
+  const dem::PeriodicBox periodic{c.shell.periodic, box.lo, box.hi};
+  dem::RemovalBox cube{box.lo, box.hi};  // open along a periodic axis, where a sphere never leaves
+  for (int d = 0; d < 3; ++d)
+    if (periodic.axis[d]) cube.lo[d] = -std::numeric_limits<double>::infinity(), cube.hi[d] = -cube.lo[d];
   const evacuation::Scales scales{c.shell.cell_size, dem::kGravity};
   evacuation::LeakWatch leaks(packing::stored_regions(c, info.c2, info.c3), c.kept_side);
 
@@ -330,7 +335,7 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
   for (const auto& [step, path] : outputs) {
     const DumpFrame frame = read_dump(path, "ATOMS", kAtomColumns);
     if (frame.step != step) throw Error("'" + path.string() + "' holds step " + std::to_string(frame.step));
-    const PowderState s = powder_state(frame, c, vibration, cube);
+    const PowderState s = powder_state(frame, c, vibration, cube, periodic);
     const auto count = static_cast<std::int64_t>(s.present.id.size());
     if (rows.empty()) initial = count;
     else particle_steps += static_cast<double>(rows.back().count) * static_cast<double>(step - rows.back().step);
@@ -361,7 +366,7 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
       throw Error("'" + (case_dir / "post").string() + "' lacks paper." + std::to_string(step) + ".txt or contacts." +
                   std::to_string(step) + ".txt (the paper time t* = " + std::to_string(evacuation::kPaperTimes[k]) +
                   " the run passed)");
-    const PowderState s = powder_state(read_dump(p->second, "ATOMS", kAtomColumns), c, vibration, cube);
+    const PowderState s = powder_state(read_dump(p->second, "ATOMS", kAtomColumns), c, vibration, cube, periodic);
     std::vector<dem::Contact> contacts = powder_contacts(read_dump(q->second, "ENTRIES", kPairColumns), s, wall);
     if (mesh_wall) {
       const auto w = wall_dumps.find(step);

@@ -69,6 +69,9 @@ set_tests_properties(tpms_dem_array_of_cells_runs_counts_each_cell_and_resumes P
 add_test(NAME tpms_dem_periodic_column_wraps_drains_through_open_faces_and_resumes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_dem_periodic.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
 set_tests_properties(tpms_dem_periodic_column_wraps_drains_through_open_faces_and_resumes PROPERTIES TIMEOUT 300)
+add_test(NAME liggghts_runs_an_exported_periodic_column_as_tpms_dem
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_periodic_column.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE})
+set_tests_properties(liggghts_runs_an_exported_periodic_column_as_tpms_dem PROPERTIES TIMEOUT 300)
 add_test(NAME liggghts_runs_an_exported_array_and_reads_back_its_cells
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_array_round_trip.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE}
                  ${PROJECT_SOURCE_DIR}/tools/figures.py)
