@@ -49,6 +49,14 @@ class CellGrid {
         for (int kx = 0; kx < nx; ++kx)
           visit(cell_start_[index(x_runs[kx][0], ys[ky], zs[kz])], cell_start_[index(x_runs[kx][1], ys[ky], zs[kz]) + 1]);
   }
+  // Whether item i's cell lies at a face of a periodic axis: only there do the cells around it
+  // wrap, and a neighbour may be an image.
+  bool at_periodic_face(int i) const {
+    const auto c = coords(cell_of_item(i));
+    for (int d = 0; d < 3; ++d)
+      if (periodic_[d] && (c[d] == 0 || c[d] == dims_[d] - 1)) return true;
+    return false;
+  }
   // visit(j) for every item j in item i's cell and the cells around it.
   template <class Visit>
   void for_each_near(int i, Visit&& visit) const {

@@ -213,7 +213,7 @@ Simulation Simulation::restore(const std::filesystem::path& path, std::vector<st
         c.wall[k] >= static_cast<int>(n_walls))
       r.fail();
   validate(sim.state_.config.material);
-  sim.state_.pairs.index(p, threads);
+  sim.state_.pairs.index(p, sim.state_.config.periodic, threads);
   sim.state_.wall_contacts.index(static_cast<int>(p.n_mobile));
   sim.start(false);
   return sim;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "dem/block_pipeline.hpp"
@@ -178,7 +179,8 @@ class ContactForces final : public ForceKernel {
   }
 
   // The pairs of block b, of first particles [lo, hi). Sets sums' force and torque of
-  // lo..hi−1 to the shares of the pairs within the block, in pair order. First the pairs are sorted
+  // lo..hi−1 to the shares of the pairs within the block, in pair order (with periodic axes:
+  // those within the box first, then those across a face, each in pair order). First the pairs are sorted
   // into touching and open ones (about a third of the listed pairs are open in a dense bed):
   // an open pair gets its history cleared (PHYSICS.md §2) and zero shares, and the touching ones
   // go through the law kLanes at a time, every lane a contact (a lane's result does not
@@ -205,27 +207,49 @@ class ContactForces final : public ForceKernel {
     prefetch_outside(P, L, b);
     prefetch_block(P, lo, hi);
     const int n_listed = L.row_start[hi] - L.row_start[lo];
-    thread_local std::vector<int> touching, touching_first, open;
+    // Touching pairs, their first particles, and (with periodic axes) the touching pairs across
+    // a periodic face apart, which add their image shift (PairList::image_code).
+    thread_local std::vector<int> touching, touching_first, across, across_first, open;
     touching.resize(n_listed);
     touching_first.resize(n_listed);
     open.resize(n_listed);
-    int n_touching = 0, n_open = 0;
-    for (int i = lo; i < hi; ++i) {  // the same arithmetic as the lanes' below
-      const Vec3& xi = P.x[i];
+    if constexpr (kPeriodic) across.resize(n_listed), across_first.resize(n_listed);
+    int n_touching = 0, n_across = 0, n_open = 0;
+    // Row i's pairs sorted; kImages: the row has pairs across a periodic face (only rows near
+    // the faces do, PairList::row_has_image), which add their shifts.
+    const auto classify = [&](int i, auto images) {
+      constexpr bool kImages = decltype(images)::value;
+      const Vec3& xi = P.x[i];  // the same arithmetic as the lanes' below
       const double ri = P.radius[i];
       for (int p = L.row_start[i], end = L.row_start[i + 1]; p < end; ++p) {
         const int j = L.second[p];
         const Vec3& xj = P.x[j];
         double dx = xi.x() - xj.x(), dy = xi.y() - xj.y(), dz = xi.z() - xj.z();
-        if constexpr (kPeriodic) dx = s.image.along(0, dx), dy = s.image.along(1, dy), dz = s.image.along(2, dz);
+        bool shifted = false;
+        if constexpr (kImages) {
+          const Vec3& shift = L.image_shift[L.image_code[p]];
+          dx = dx + shift.x(), dy = dy + shift.y(), dz = dz + shift.z();
+          shifted = L.image_code[p] != 0;
+          across[n_across] = p;
+          across_first[n_across] = i;
+        }
         const double radsum = ri + P.radius[j];
         const bool t = dx * dx + dy * dy + dz * dz < radsum * radsum;
         touching[n_touching] = p;
         touching_first[n_touching] = i;
         open[n_open] = p;
-        n_touching += t;
+        n_touching += t && !shifted;
+        n_across += t && shifted;
         n_open += !t;
       }
+    };
+    for (int i = lo; i < hi; ++i) {
+      if constexpr (kPeriodic)
+        if (L.row_has_image[i]) {
+          classify(i, std::true_type{});
+          continue;
+        }
+      classify(i, std::false_type{});
     }
     for (int k = 0; k < n_open; ++k) {
       const int p = open[k], j = L.second[p];
@@ -236,44 +260,55 @@ class ContactForces final : public ForceKernel {
       if (j >= hi && j < n_mobile) L.shares[L.share_slot[p]] = PairList::Share{};
       if (record) L.force[p].setZero();
     }
-    for (int t = 0; t < n_touching; t += kLanes) {
-      const int valid = std::min(kLanes, n_touching - t);
-      int q[kLanes], ii[kLanes], jj[kLanes];  // the last pair repeats in the unused lanes
-      for (int l = 0; l < kLanes; ++l) {
-        const int k = t + std::min(l, valid - 1);
-        q[l] = touching[k];
-        ii[l] = touching_first[k];
-        jj[l] = L.second[q[l]];
-      }
-      V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
-      if constexpr (kPeriodic) delta = s.image(delta);
-      const Lanes ri = gather(P.radius.data(), ii), rj = gather(P.radius.data(), jj);
-      const Lanes r = sqrt_of(squared_norm(delta));
-      const Lanes reff = ri * rj / (ri + rj);  // R* = R_i R_j / (R_i + R_j)
-      const Lanes sqrt_meff =                  // √m*, m* = m_i for a frozen j (1/m_j = 0)
-          sqrt_of(1.0 / (gather(P.inv_mass.data(), ii) + gather(P.inv_mass.data(), jj)));
-      V3<Lanes> shear = gather(L.shear.data(), q);
-      const ContactForce<Lanes> cf =
-          Law::sphere(c, dt, update, delta, r, ri, rj, reff, sqrt_meff, gather(P.v.data(), ii), gather(P.v.data(), jj),
-                      gather(P.omega.data(), ii), gather(P.omega.data(), jj), shear);
-      const LaneMask breach = (ri + rj) - r > frac * select(rj < ri, rj, ri);
-      for (int l = 0; l < valid; ++l) {
-        const int k = q[l], i = ii[l], j = jj[l];
-        const Vec3 f = lane(cf.force, l);
-        L.shear[k] = lane(shear, l);
-        L.has_history[k] = 1;
-        force[i] += f;
-        torque[i] += lane(cf.torque_i, l);
-        if (j < hi) {
-          force[j] -= f;
-          torque[j] += lane(cf.torque_j, l);
-        } else if (j < n_mobile) {  // a crossing pair; a frozen j needs no share
-          L.shares[L.share_slot[k]] = PairList::Share{-f, lane(cf.torque_j, l)};
+    // The law on pairs list[0 .. n) (first particles firsts), kLanes at a time; kShifted: each
+    // adds its image shift to its relative position.
+    const auto lanes_over = [&](const std::vector<int>& list, const std::vector<int>& firsts, int n, auto shifted) {
+      constexpr bool kShifted = decltype(shifted)::value;
+      for (int t = 0; t < n; t += kLanes) {
+        const int valid = std::min(kLanes, n - t);
+        int q[kLanes], ii[kLanes], jj[kLanes];  // the last pair repeats in the unused lanes
+        for (int l = 0; l < kLanes; ++l) {
+          const int k = t + std::min(l, valid - 1);
+          q[l] = list[k];
+          ii[l] = firsts[k];
+          jj[l] = L.second[q[l]];
         }
-        if (record) L.force[k] = f;
-        if (breach[l]) bad_pair = std::min<long long>(bad_pair, k);
+        V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
+        if constexpr (kShifted) {
+          int code[kLanes];
+          for (int l = 0; l < kLanes; ++l) code[l] = L.image_code[q[l]];
+          delta = delta + gather(L.image_shift.data(), code);
+        }
+        const Lanes ri = gather(P.radius.data(), ii), rj = gather(P.radius.data(), jj);
+        const Lanes r = sqrt_of(squared_norm(delta));
+        const Lanes reff = ri * rj / (ri + rj);  // R* = R_i R_j / (R_i + R_j)
+        const Lanes sqrt_meff =                  // √m*, m* = m_i for a frozen j (1/m_j = 0)
+            sqrt_of(1.0 / (gather(P.inv_mass.data(), ii) + gather(P.inv_mass.data(), jj)));
+        V3<Lanes> shear = gather(L.shear.data(), q);
+        const ContactForce<Lanes> cf =
+            Law::sphere(c, dt, update, delta, r, ri, rj, reff, sqrt_meff, gather(P.v.data(), ii),
+                        gather(P.v.data(), jj), gather(P.omega.data(), ii), gather(P.omega.data(), jj), shear);
+        const LaneMask breach = (ri + rj) - r > frac * select(rj < ri, rj, ri);
+        for (int l = 0; l < valid; ++l) {
+          const int k = q[l], i = ii[l], j = jj[l];
+          const Vec3 f = lane(cf.force, l);
+          L.shear[k] = lane(shear, l);
+          L.has_history[k] = 1;
+          force[i] += f;
+          torque[i] += lane(cf.torque_i, l);
+          if (j < hi) {
+            force[j] -= f;
+            torque[j] += lane(cf.torque_j, l);
+          } else if (j < n_mobile) {  // a crossing pair; a frozen j needs no share
+            L.shares[L.share_slot[k]] = PairList::Share{-f, lane(cf.torque_j, l)};
+          }
+          if (record) L.force[k] = f;
+          if (breach[l]) bad_pair = std::min<long long>(bad_pair, k);
+        }
       }
-    }
+    };
+    lanes_over(touching, touching_first, n_touching, std::false_type{});
+    if constexpr (kPeriodic) lanes_over(across, across_first, n_across, std::true_type{});
   }
 
   // Frozen pairs [lo, hi) (frozen_pair_list.hpp): the law on each, as for a touching pair,

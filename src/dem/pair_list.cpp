@@ -153,7 +153,7 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin, cons
           }
         });
       };
-      if (wraps)
+      if (wraps && grid.at_periodic_face(i))
         search(image);
       else
         search([](const Vec3& d) { return d; });
@@ -195,12 +195,36 @@ void PairList::build(const Particles& p, const CellGrid& grid, double skin, cons
     for (int i = lo; i < hi; ++i) std::fill(first.begin() + row_begin[i], first.begin() + row_begin[i + 1], i);
   }
   force.clear();
-  index(p, threads);
+  index(p, periodic, threads);
 }
 
-void PairList::index(const Particles& p, int threads) {
+void PairList::index(const Particles& p, const PeriodicBox& periodic, int threads) {
   const int n_mobile = static_cast<int>(p.mobile_count());
   const std::size_t n_pairs = first.size();
+  image_code.clear();
+  row_has_image.clear();
+  if (periodic.any()) {
+    // Whole periods s ∈ {0, 1, −1} per axis, coded 0, 1, 2 in base 3 (x first): code 0 is no shift.
+    const MinimumImage image(periodic);
+    for (int code = 0; code < 27; ++code)
+      for (int d = 0, c = code; d < 3; ++d, c /= 3) image_shift[code][d] = (c % 3 == 2 ? -1.0 : c % 3) * image.period[d];
+    image_code.resize(n_pairs);
+// clang-format off
+#pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_max_threads()) \
+    if (n_mobile >= kParallelMin) schedule(static)
+    // clang-format on
+    for (std::size_t k = 0; k < n_pairs; ++k) {
+      const Vec3 d = p.x[first[k]] - p.x[second[k]];
+      int code = 0;
+      for (int a = 2; a >= 0; --a) {
+        const double periods = -MinimumImage::nearest_integer(d[a] * image.inv_period[a]);
+        code = 3 * code + (periods > 0.5 ? 1 : periods < -0.5 ? 2 : 0);
+      }
+      image_code[k] = static_cast<std::uint8_t>(code);
+    }
+    row_has_image.assign(n_mobile, 0);
+    for (std::size_t k = 0; k < n_pairs; ++k) row_has_image[first[k]] |= image_code[k] != 0;
+  }
   has_history.resize(n_pairs);
 // clang-format off
 #pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_max_threads()) \

@@ -4,6 +4,7 @@
 // the cost study lists them apart, frozen_pair_list.hpp), sorted
 // by (first, second); the tangential history of each pair lives here and is carried across
 // rebuilds.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -37,9 +38,9 @@ class PairList {
 
   std::size_t size() const { return first.size(); }
   // Recomputes row_start, crossing_start and share_slot from first and second, has_history
-  // from shear, and sizes the force arrays (after build or a restore; force keeps its values
-  // if its size is right).
-  void index(const Particles& p, int threads);
+  // from shear, image_code from the positions, and sizes the force arrays (after build or a
+  // restore; force keeps its values if its size is right).
+  void index(const Particles& p, const PeriodicBox& periodic, int threads);
   // Pairs [row_start[i], row_start[i+1]) have first == i (i < mobile count).
   std::vector<int> first, second, row_start;
   // Block b holds the first particles [block_start[b], block_start[b+1]); the second side's
@@ -52,6 +53,14 @@ class PairList {
   // their pairs done.
   std::vector<int> feeder_start, feeders;
   std::vector<Vec3> shear;  // ξ, the tangential spring of the pair (PHYSICS.md §2)
+  // With periodic axes (periodic.hpp), pair p's relative position is x_first − x_second +
+  // image_shift[image_code[p]]: code 0, no shift, for a pair within the box; the whole periods
+  // of its nearest image otherwise. Fixed from one rebuild to the next (positions are wrapped
+  // only at rebuilds), so the kernel adds a shift instead of rounding, and only the few pairs
+  // across a face take it. Empty without periodic axes.
+  std::vector<std::uint8_t> image_code;
+  std::array<Vec3, 27> image_shift{};
+  std::vector<std::uint8_t> row_has_image;  // per first particle: a pair of its row has code ≠ 0
   // 0 only where shear is zero: an open pair's history is cleared without reading it.
   std::vector<std::uint8_t> has_history;
   // The second particle's share of a crossing pair from the last force evaluation, stored

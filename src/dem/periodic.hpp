@@ -69,11 +69,20 @@ struct MinimumImage {
   T along(int d, T v) const {
     return v - period[d] * nearest_integer(v * inv_period[d]);
   }
+  // Only the periodic axes are touched (an open one would keep its bits anyway): the pair
+  // kernel's cost is per periodic axis.
   template <class T>
-  V3<T> operator()(const V3<T>& v) const {
-    return {along(0, v.x), along(1, v.y), along(2, v.z)};
+  V3<T> operator()(V3<T> v) const {
+    if (period[0] != 0.0) v.x = along(0, v.x);
+    if (period[1] != 0.0) v.y = along(1, v.y);
+    if (period[2] != 0.0) v.z = along(2, v.z);
+    return v;
   }
-  Vec3 operator()(const Vec3& v) const { return Vec3(along(0, v.x()), along(1, v.y()), along(2, v.z())); }
+  Vec3 operator()(Vec3 v) const {
+    for (int d = 0; d < 3; ++d)
+      if (period[d] != 0.0) v[d] = along(d, v[d]);
+    return v;
+  }
 };
 
 }  // namespace tpms::dem

@@ -42,6 +42,8 @@ Separator find_separator(const Particles& p, const CellGrid& grid, const Vec3& g
   int span = -1;
   for (int a = 0; a < 3; ++a)
     if (a != vertical && !grid.periodic(a) && hi[a] - lo[a] > span) span = hi[a] - lo[a], s.axis = a;
+  // Both axes across gravity periodic (a lattice's column): across gravity, if that is open.
+  if (span < 0 && vertical >= 0 && !grid.periodic(vertical)) span = hi[vertical] - lo[vertical], s.axis = vertical;
   if (span < 2) return s;
   std::vector<std::size_t> count(dims[s.axis], 0);
   for (std::size_t i = 0; i < n; ++i) ++count[grid.coords(grid.cell_of_item(static_cast<int>(i)))[s.axis]];

@@ -18,7 +18,9 @@
 // is cut across the longest extent of the mobile particles among the two axes most
 // perpendicular to gravity (a falling sphere then stays on its side until the next re-sort), at
 // the layer that leaves both sides nearest in count, never across a periodic axis (whose two
-// faces touch, so the sides would). Fewer than three layers, or no such axis: one side.
+// faces touch, so the sides would): where both axes across gravity are periodic (a column of a
+// lattice), across gravity's axis if it is open. Fewer than three layers, or no such axis: one
+// side.
 #include <cstddef>
 #include <vector>
 
