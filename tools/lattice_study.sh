@@ -9,20 +9,27 @@
 # retention, R(1), wall time, and the final retention of each layer of cells) and, per run,
 # the cells figure (figures.py cells).
 # A run made with other settings than these is refused (tools/study_run.sh).
-# Environment: OUT (default out/lattices), THREADS (default 2), CELLS (default "1 2 3"),
-# TYPES (default "schwarz_p gyroid"), KCS (default "0 20"), BIN (the tpms_dem to run, default
-# build/tools/tpms_dem), REALIZATIONS (each cohesive run an ensemble of that many realizations).
+# Environment: OUT (default out/lattices), THREADS (default 2), CELLS (default "1 2 3": N x N x N
+# arrays), ARRAYS (instead of CELLS, any arrays, e.g. "1x1x1 1x1x2"), PERIODIC (periodic axes of
+# every array, e.g. xy: the lattice-interior columns of docs/LATTICES.md; the names then end in
+# _p<axes>), TYPES (default "schwarz_p gyroid"), KCS (default "0 20"), BIN (the tpms_dem to run,
+# default build/tools/tpms_dem), REALIZATIONS (each cohesive run an ensemble of that many
+# realizations).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/tools/study_run.sh"
 study_paths lattices
 threads=${THREADS:-2}
-for n in ${CELLS:-1 2 3}; do
+arrays=${ARRAYS:-}
+[ -n "$arrays" ] || for n in ${CELLS:-1 2 3}; do arrays+=" ${n}x${n}x${n}"; done
+periodic=()
+[ -z "${PERIODIC:-}" ] || periodic=(--periodic "$PERIODIC")
+for array in $arrays; do
   for type in ${TYPES:-schwarz_p gyroid}; do
-    name=${type}_${n}x${n}x${n}
+    name=${type}_${array}${PERIODIC:+_p$PERIODIC}
     if [ ! -f "$out/$name.h5" ]; then
       echo "$(date +%H:%M:%S) packing $name"
-      "$bin" pack --config "$root/data/scenes/default.toml" --set cell.type="$type" --cells "${n}x${n}x${n}" \
+      "$bin" pack --config "$root/data/scenes/default.toml" --set cell.type="$type" --cells "$array" "${periodic[@]}" \
         --out "$out/$name.tmp.h5" > "$out/pack_$name.log"
       mv "$out/$name.tmp.h5" "$out/$name.h5"
     fi

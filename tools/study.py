@@ -97,7 +97,7 @@ def lattice_rows(out):
         if cells is None or cells.final is None:
             raise RunError(f"'{run.summary_json}' has no cell_retention")
         finals = [c["final_retention_percent"] for c in cells.final]
-        rows.append({"run": run.name, "type": s["type"], "cells": s["cells"],
+        rows.append({"run": run.name, "type": s["type"], "cells": s["cells"], "periodic": s.get("periodic", ""),
                      "kc_kJ_per_m3": s["cohesion_kJ_per_m3"], "trapped_initial": s["trapped_initial"],
                      "R1_percent": f"{r1:.2f}", "final_percent": f"{s['final_retention_percent']:.3f}",
                      "t_norm_end": f"{s['t_norm_end']:.3f}", "stopped_at_rest": s["stopped_at_rest"],
