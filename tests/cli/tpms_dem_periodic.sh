@@ -6,6 +6,7 @@
 # resumed gives the same files, and bad axes or a periodic part are refused in one line.
 set -euo pipefail
 bin=$(realpath "$1"); config=$(realpath "$2")
+source "$(dirname "$(realpath "$0")")/kill_mid_run.sh"
 source "$(dirname "$(realpath "$0")")/scratch.sh"
 py=/usr/bin/python3
 "$bin" pack --config "$config" --cells 1x1x2 --periodic xy --out column.h5 >/dev/null
@@ -58,13 +59,7 @@ steps=9000
 "$bin" evacuate --scene column.h5 --out whole --threads 1 --steps $steps >/dev/null 2>&1
 "$bin" evacuate --scene column.h5 --out cut --threads 2 --steps $steps --checkpoint-every 0.2 >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 1 1000); do
-  [ -f cut/checkpoint.state ] && [ "$(wc -l < cut/retention.csv)" -ge 10 ] && break
-  sleep 0.02
-done
-kill -9 "$pid" 2>/dev/null || { echo "FAIL: the run ended before it could be killed"; exit 1; }
-wait "$pid" 2>/dev/null || true
-[ ! -f cut/summary.json ] || { echo "FAIL: the killed run completed"; exit 1; }
+kill_mid_run "$pid" cut 10
 echo "killed after step $(tail -n 1 cut/retention.csv | cut -d, -f1) of $steps"
 "$bin" evacuate --resume cut --threads 1 >/dev/null 2>&1
 for f in retention.csv retention_cells.csv; do
