@@ -155,5 +155,44 @@ TEST(CellRetention, TheSdfWallOfAnArrayIsTheSameInEveryCell) {
   EXPECT_LT(worst, 2.0 * c.shell.thickness / 3.0 / 40.0);
 }
 
+TEST(CellRetention, ThePeriodicSdfWallIsTheRepeatingShellUpToTheFaces) {
+  // One cell periodic in x (PHYSICS.md §5.9): its shell is meshed past the x faces, so within a
+  // tenth of a cell of them its grid gives the distances of the centre cell of a 3 x 1 x 1
+  // array, whose mesh is clipped a cell away. Within 0.03 L of a cell face two meshes differ
+  // more than elsewhere (the array's own cells 0 and 1 there by up to 1.4 um; the periodic
+  // cell's 1.9 um, 0.04 d_p, against 0.4 um farther in), so the bound is three facet
+  // distances, not two.
+  config::SceneConfig c;
+  c.shell.type = surface::TpmsType::SchwarzP;
+  c.shell.cell_size = 16 * 45e-6;
+  c.shell.thickness = 2 * 45e-6;
+  c.shell.periodic = {true, false, false};
+  c.diameter = 45e-6;
+  c.run.wall = config::WallKind::Sdf;
+  const surface::Shell shell = surface::make_shell(c.shell);
+  const auto periodic = shell_sdf_grid(c, shell.c2(), shell.c3());
+  config::SceneConfig wide = c;
+  wide.shell.periodic = {false, false, false};
+  wide.shell.cells = {3, 1, 1};
+  const auto reference = shell_sdf_grid(wide, shell.c2(), shell.c3());
+  surface::SdfGrid::Accessor at = periodic->accessor(), ref = reference->accessor();
+  const double L = c.shell.cell_size, a = 0.5 * L;
+  int compared = 0;
+  double worst = 0.0;
+  for (std::uint64_t k = 0; k < 40000; ++k) {
+    const Vec3 u = unit_cube_point(7, k);
+    const Vec3 x(-a + L * u.x(), -a + L * (0.1 + 0.8 * u.y()), -a + L * (0.1 + 0.8 * u.z()));
+    if (std::min(x.x() + a, a - x.x()) > 0.1 * L) continue;
+    const surface::SdfSample here = at.sample(x), there = ref.sample(x + Vec3(L, 0, 0));
+    if (!here.in_band || !there.in_band) continue;
+    ++compared;
+    worst = std::max(worst, std::abs(here.distance - there.distance));
+  }
+  std::printf("%d points in the band within L/10 of the periodic faces: %.3f um at most from the array's centre cell\n",
+              compared, worst * 1e6);
+  EXPECT_GT(compared, 1000);
+  EXPECT_LT(worst, 3.0 * c.shell.thickness / 3.0 / 40.0);
+}
+
 }  // namespace
 }  // namespace tpms::evacuation
