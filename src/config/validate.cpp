@@ -88,6 +88,12 @@ void validate(const SceneConfig& c) {
     throw Error("run.skin = " + exact(c.run.skin) + " m is not allowed (allowed: 0 < skin <= d_p)");
   const Protocol& p = c.protocol;
   if (!p.up.allFinite() || std::abs(p.up.norm() - 1.0) > 1e-12) throw Error("protocol.up must be a unit direction");
+  for (int d = 0; d < 3; ++d)
+    if (c.shell.periodic[d] && p.up[d] != 0.0)
+      throw Error("cell.periodic = \"" + surface::periodic_text(c.shell.periodic) + "\" with protocol.up = " +
+                  direction_text(p.up) + " is not allowed: gravity has a part along the periodic axis " +
+                  static_cast<char>('x' + d) +
+                  ", down which the powder would fall for ever (allowed: periodic axes across gravity)");
   validate_vibration(c);
   validate_rotation(c);
 }

@@ -22,9 +22,11 @@ void CellGrid::build(const std::vector<Vec3>& x, std::size_t count, double min_c
     if (periodic_[d]) lo[d] = periodic.lo[d], hi[d] = periodic.hi[d];
   const Vec3 extent = hi - lo;
   // Cells along axis d for cells at least `cell` wide: a whole number spanning a periodic
-  // box, one more than fit in an open extent.
+  // box, never fewer than three (a few spheres left in a tall column widen the cells of the
+  // open axes, not these), one more than fit in an open extent.
   const auto cells_along = [&](int d, double cell) {
-    return periodic_[d] ? std::floor(extent[d] / cell) : std::floor(extent[d] / cell) + 1.0;
+    return periodic_[d] ? std::max(std::floor(extent[d] / cell), std::min(3.0, std::floor(extent[d] / min_cell)))
+                        : std::floor(extent[d] / cell) + 1.0;
   };
   const double max_cells = 2.0 * static_cast<double>(count) + 64.0;
   double cell = min_cell;
@@ -40,7 +42,7 @@ void CellGrid::build(const std::vector<Vec3>& x, std::size_t count, double min_c
     if (periodic_[d] && dims_[d] < 3)
       throw Error(std::string("periodic axis ") + static_cast<char>('x' + d) + ": the box is " +
                   std::to_string(extent[d] * 1e6) + " um long, less than three neighbour cells of " +
-                  std::to_string(cell * 1e6) + " um (the largest diameter plus the skin)");
+                  std::to_string(min_cell * 1e6) + " um (the largest diameter plus the skin)");
     inv_cell_[d] = periodic_[d] ? dims_[d] / extent[d] : 1.0 / cell;
   }
   const int n_cells = dims_[0] * dims_[1] * dims_[2];

@@ -194,7 +194,7 @@ DriftWatch Simulation::compute_forces(bool update_history, bool record, Kick kic
   double ratio;
   if (breach.pair >= 0) {
     const int i = state_.pairs.first[breach.pair], j = state_.pairs.second[breach.pair];
-    const double overlap = p.radius[i] + p.radius[j] - (p.x[i] - p.x[j]).norm();
+    const double overlap = p.radius[i] + p.radius[j] - state_.image(Vec3(p.x[i] - p.x[j])).norm();
     ratio = overlap / std::min(p.radius[i], p.radius[j]);
     who = "particles " + id_text(p.id[i]) + " and " + id_text(p.id[j]) + " overlap";
   } else {

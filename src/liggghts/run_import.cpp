@@ -249,7 +249,8 @@ PowderState powder_state(const DumpFrame& f, const config::SceneConfig& c, const
 // The touching pairs of a contact dump that involve a present powder sphere, each with the
 // powder sphere first (the force on it), as dem::Simulation::contacts gives them.
 std::vector<dem::Contact> powder_contacts(const DumpFrame& f, const PowderState& powder,
-                                          const std::unordered_map<std::int64_t, Vec3>& wall) {
+                                          const std::unordered_map<std::int64_t, Vec3>& wall,
+                                          const dem::MinimumImage& image) {
   const std::unordered_map<std::int64_t, std::size_t>& index = powder.index;
   const auto position = [&](std::int64_t id) -> std::optional<Vec3> {
     if (const auto it = index.find(id); it != index.end()) return powder.present.x[it->second];
@@ -266,7 +267,7 @@ std::vector<dem::Contact> powder_contacts(const DumpFrame& f, const PowderState&
     if (!index.count(a)) continue;  // two wall spheres, or no powder sphere present
     const std::optional<Vec3> xb = position(b);
     if (!xb) continue;
-    const Vec3 n = (powder.present.x[index.at(a)] - *xb).normalized();
+    const Vec3 n = image(Vec3(powder.present.x[index.at(a)] - *xb)).normalized();
     out.push_back({a, b, wall.count(b) > 0, overlap, n, force, force.dot(n)});
   }
   return out;
@@ -367,7 +368,7 @@ void import_into(const fs::path& case_dir, const fs::path& run_dir, RunImport& r
                   std::to_string(step) + ".txt (the paper time t* = " + std::to_string(evacuation::kPaperTimes[k]) +
                   " the run passed)");
     const PowderState s = powder_state(read_dump(p->second, "ATOMS", kAtomColumns), c, vibration, cube, periodic);
-    std::vector<dem::Contact> contacts = powder_contacts(read_dump(q->second, "ENTRIES", kPairColumns), s, wall);
+    std::vector<dem::Contact> contacts = powder_contacts(read_dump(q->second, "ENTRIES", kPairColumns), s, wall, dem::MinimumImage(periodic));
     if (mesh_wall) {
       const auto w = wall_dumps.find(step);
       if (w == wall_dumps.end())

@@ -76,11 +76,13 @@ fails() {  # fails EXPECTED_TEXT COMMAND...: the command fails in one line that 
 }
 fails "periodic axes 'xx' are not allowed (allowed: any of x, y, z, each once" "$bin" pack --config "$config" --periodic xx --out bad.h5
 fails "periodic axes 'xw' are not allowed" "$bin" pack --config "$config" --set cell.periodic=xw --out bad.h5
-fails "--periodic applies to TPMS arrays, not to a part (--stl)" "$bin" pack --config "$config" --stl part.stl --periodic z --out bad.h5
+fails "--periodic applies to TPMS arrays, not to a part (--stl)" "$bin" pack --config "$config" --stl part.stl --periodic x --out bad.h5
 fails "cannot be combined" "$bin" evacuate --scene column.h5 --out spun --rotation-rate 60 --steps 600
+fails "gravity has a part along the periodic axis x" "$bin" evacuate --scene column.h5 --out tilted --up "[101]" --steps 600
+[ ! -e tilted ] || { echo "FAIL: a refused run left its directory"; exit 1; }
 [ ! -e spun ] || { echo "FAIL: a refused run left its directory"; exit 1; }
 fails "openings does not take a periodic scene" "$bin" openings --scene column.h5 --out bad_openings.csv
 fails "drain-map does not take cell.periodic" "$bin" drain-map --config "$config" --set cell.periodic=xy --out bad_map
 [ ! -e bad_openings.csv ] && [ ! -e bad_map ] || { echo "FAIL: a refused openings or drain-map left output"; exit 1; }
 ls bad*.h5 2>/dev/null && { echo "FAIL: a refused pack left a file"; exit 1; }
-echo "PASS: bad periodic axes, a periodic part, a spinning periodic column, openings and drain-map of a periodic scene are refused in one line"
+echo "PASS: bad periodic axes, a periodic part, a spinning or tilted periodic column, openings and drain-map of a periodic scene are refused in one line"

@@ -281,7 +281,11 @@ TEST(Periodic, ABoxTooShortARotatingPartOrABadLengthIsRefusedInOneLine) {
   config.periodic.hi.y() = -1.0;
   e = error_of([&] { Simulation(one, config, {}); });
   EXPECT_NE(e.find("periodic axis y"), std::string::npos) << e;
+  // A few spheres far apart in a tall column: the grid widens its open axis's cells, never the
+  // periodic ones below three.
   config.periodic = box("xy", 10 * kD);
+  const std::vector<ParticleInit> far = {{1, Vec3(kD, kD, 0), kRadius}, {2, Vec3(kD, kD, 2000 * kD), kRadius}};
+  EXPECT_EQ(error_of([&] { Simulation(far, config, {}).step(10); }), "");
   config.rotation.spin_axis = Vec3(0, 0, 1);
   config.rotation.spin_rate = 10.0;
   e = error_of([&] { Simulation(one, config, {}); });
