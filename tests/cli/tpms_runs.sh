@@ -143,13 +143,19 @@ root=$(dirname "$tools")
 if BIN=$fake OUT=$work/lat CELLS=2 TYPES=gyroid KCS=20 bash "$tools/lattice_study.sh" > lat.out 2>&1; then
   grep -q -- "^pack --config $root/data/scenes/default.toml --set cell.type=gyroid --cells 2x2x2 --out $work/lat/gyroid_2x2x2.tmp.h5$" \
     "$FAKE_LOG" || fail "lattice_study.sh packed: $(grep pack "$FAKE_LOG")"
-  [ "$(tail -1 lat.out)" = "gyroid_2x2x2_kc20,gyroid,2x2x2,20,100,40.00,20.000,2.000,False,20.00/21.00,20.00/21.00,3,1.000e+06" ] ||
+  [ "$(tail -1 lat.out)" = "gyroid_2x2x2_kc20,gyroid,2x2x2,,20,100,40.00,20.000,2.000,False,20.00/21.00,20.00/21.00,3,1.000e+06" ] ||
     fail "lattice_study.sh table: $(tail -3 lat.out)"
   [ -s lat/gyroid_2x2x2_kc20/cells.png ] || fail "lattice_study.sh drew no cells.png"
   n=$(calls)
   BIN=$fake OUT=$work/lat CELLS=2 TYPES=gyroid KCS=20 bash "$tools/lattice_study.sh" > lat2.out 2>&1 || fail "lattice_study.sh again: $(tail -3 lat2.out)"
   [ "$(calls)" = "$n" ] || fail "lattice_study.sh again ran: $(tail -1 "$FAKE_LOG")"
   [ "$(tail -1 lat2.out)" = "$(tail -1 lat.out)" ] || fail "lattice_study.sh again: $(cat lat2.out)"
+  # The periodic columns: any arrays, packed periodic, the runs named for it.
+  BIN=$fake OUT=$work/col ARRAYS=1x1x2 PERIODIC=xy TYPES=gyroid KCS=0 bash "$tools/lattice_study.sh" > col.out 2>&1 ||
+    fail "lattice_study.sh PERIODIC=xy: $(tail -3 col.out)"
+  grep -q -- "^pack --config $root/data/scenes/default.toml --set cell.type=gyroid --cells 1x1x2 --periodic xy --out $work/col/gyroid_1x1x2_pxy.tmp.h5$" \
+    "$FAKE_LOG" || fail "lattice_study.sh PERIODIC=xy packed: $(grep pack "$FAKE_LOG" | tail -1)"
+  [ -f col/gyroid_1x1x2_pxy_kc0/summary.json ] || fail "lattice_study.sh PERIODIC=xy: no run gyroid_1x1x2_pxy_kc0"
 else
   fail "lattice_study.sh: $(tail -5 lat.out)"
 fi

@@ -258,16 +258,16 @@ class StudyTables(Scratch):
         cells = [{"cell": [0, 0, k], "trapped_initial": 100, "trapped_final": f, "final_retention_percent": float(f)}
                  for k, f in ((0, 5), (1, 60))]
         make_run(os.path.join(out, "schwarz_p_1x1x2_kc20"), [0, 0.5, 1.5, 8.25], [200, 180, 100, 65],
-                 summary={"cells": "1x1x2", "cohesion_kJ_per_m3": 20, "cell_retention": cells, "wall_time_s": 99.6,
+                 summary={"cells": "1x1x2", "periodic": "xy", "cohesion_kJ_per_m3": 20, "cell_retention": cells, "wall_time_s": 99.6,
                           "particle_steps_per_s": 1234567.0})
         make_run(os.path.join(out, "unfinished_kc0"), [0, 1], [10, 5])
         status, stdout, err = run_study("lattice-table", out)
         self.assertEqual((status, err), (0, ""))
-        want = ["schwarz_p_1x1x2_kc20", "schwarz_p", "1x1x2", "20", "200", "70.00", "32.500", "8.250", "False",
+        want = ["schwarz_p_1x1x2_kc20", "schwarz_p", "1x1x2", "xy", "20", "200", "70.00", "32.500", "8.250", "False",
                 "5.00/60.00", "5.00/60.00", "100", "1.235e+06"]
         self.assertEqual(stdout, ",".join(want) + "\n")
         rows = read_csv(os.path.join(out, "lattices.csv"))
-        self.assertEqual(rows[0], ["run", "type", "cells", "kc_kJ_per_m3", "trapped_initial", "R1_percent", "final_percent",
+        self.assertEqual(rows[0], ["run", "type", "cells", "periodic", "kc_kJ_per_m3", "trapped_initial", "R1_percent", "final_percent",
                                    "t_norm_end", "stopped_at_rest", "cell_min_max_percent", "layers_bottom_up_percent",
                                    "wall_s", "p_steps_per_s"])
         self.assertEqual(rows[1:], [want])
