@@ -67,7 +67,7 @@ bool vibrates(const SceneConfig& c) { return c.protocol.vibrates(); }
 bool rotates(const SceneConfig& c) { return c.protocol.rotates(); }
 bool is_part(const SceneConfig& c) { return c.shell.part != nullptr; }
 bool is_tpms(const SceneConfig& c) { return c.shell.part == nullptr; }
-bool is_periodic(const SceneConfig& c) { return surface::any_periodic(c.shell.periodic); }
+bool is_periodic(const SceneConfig& c) { return any_periodic(c.shell.periodic); }
 std::string nothing(const SceneConfig&) { return ""; }  // written with the first key of its group
 
 const char* const kSizeGroup = "one of: diameter; d10, d50, d90 (with d_min, d_max); sizes with fractions";
@@ -104,7 +104,7 @@ std::vector<Key> make_keys() {
        .written = is_tpms},
       {.table = "cell", .name = "periodic", .kind = Kind::Text, .option = "periodic",
        .help = "periodic axes of the array's box, any of x, y, z (e.g. xy): powder leaves only through the other faces",
-       .get_text = [](const SceneConfig& c) { return surface::periodic_text(c.shell.periodic); },
+       .get_text = [](const SceneConfig& c) { return periodic_text(c.shell.periodic); },
        .set_text = [](SceneConfig& c, const std::string& text, const std::string&) {
          c.shell.periodic = surface::parse_periodic(text);
        },

@@ -54,8 +54,8 @@ void validate_rotation(const SceneConfig& c) {
                   " degrees is not allowed (allowed: -3600 to 3600)");
   }
   if (!p.rotates()) return;
-  if (surface::any_periodic(c.shell.periodic))
-    throw Error("cell.periodic = \"" + surface::periodic_text(c.shell.periodic) +
+  if (any_periodic(c.shell.periodic))
+    throw Error("cell.periodic = \"" + periodic_text(c.shell.periodic) +
                 "\" and a rotating or tilting part ([protocol] rotation or tilt) cannot be combined: the images of a "
                 "periodic lattice do not turn with it");
   try {
@@ -90,7 +90,7 @@ void validate(const SceneConfig& c) {
   if (!p.up.allFinite() || std::abs(p.up.norm() - 1.0) > 1e-12) throw Error("protocol.up must be a unit direction");
   for (int d = 0; d < 3; ++d)
     if (c.shell.periodic[d] && p.up[d] != 0.0)
-      throw Error("cell.periodic = \"" + surface::periodic_text(c.shell.periodic) + "\" with protocol.up = " +
+      throw Error("cell.periodic = \"" + periodic_text(c.shell.periodic) + "\" with protocol.up = " +
                   direction_text(p.up) + " is not allowed: gravity has a part along the periodic axis " +
                   static_cast<char>('x' + d) +
                   ", down which the powder would fall for ever (allowed: periodic axes across gravity)");

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/axes.hpp"
 #include "common/error.hpp"
 #include "common/vec3.hpp"
 #include "dem/lane_vec3.hpp"
@@ -18,14 +19,8 @@ struct PeriodicBox {
   std::array<bool, 3> axis{false, false, false};
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // the box; only its periodic axes matter
 
-  bool any() const { return axis[0] || axis[1] || axis[2]; }
-  // "xy" for periodic x and y; "" when none.
-  std::string axes() const {
-    std::string a;
-    for (int d = 0; d < 3; ++d)
-      if (axis[d]) a += static_cast<char>('x' + d);
-    return a;
-  }
+  bool any() const { return any_periodic(axis); }
+  std::string axes() const { return periodic_text(axis); }  // "xy" for periodic x and y; "" when none
   // x brought into [lo, hi) along every periodic axis.
   Vec3 wrapped(Vec3 x) const {
     for (int d = 0; d < 3; ++d) {

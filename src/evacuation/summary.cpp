@@ -65,7 +65,7 @@ void write_summary(const std::filesystem::path& path, const config::SceneConfig&
   j["final_retention_percent"] = last.percent;
   const std::array<int, 3>& n = config.shell.cells;
   j["cells"] = surface::cells_text(n);
-  if (surface::any_periodic(config.shell.periodic)) j["periodic"] = surface::periodic_text(config.shell.periodic);
+  if (any_periodic(config.shell.periodic)) j["periodic"] = periodic_text(config.shell.periodic);
   const ArrayCells cells(config.shell.cell_size, n);
   nlohmann::ordered_json per_cell = nlohmann::ordered_json::array();
   for (std::size_t c = 0; c < facts.cells_initial.size(); ++c) {

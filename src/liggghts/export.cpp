@@ -132,9 +132,9 @@ void check_exportable(const config::SceneConfig& c) {
     throw Error(
         "export --liggghts does not write a vibrated SDF wall (--wall sdf with a vibration): it writes the "
         "vibrated frozen-particle wall (--wall particles)");
-  if (c.run.wall == config::WallKind::Sdf && surface::any_periodic(c.shell.periodic))
+  if (c.run.wall == config::WallKind::Sdf && any_periodic(c.shell.periodic))
     throw Error("export --liggghts does not write a periodic SDF wall (--wall sdf with cell.periodic = \"" +
-                surface::periodic_text(c.shell.periodic) +
+                periodic_text(c.shell.periodic) +
                 "\"): a LIGGGHTS mesh wall does not repeat across periodic faces; it writes the periodic "
                 "frozen-particle wall (--wall particles)");
   if (c.protocol.rotates())
@@ -182,7 +182,7 @@ void export_case(const packing::Scene& scene, const config::SceneConfig& c, cons
     << "# Written by tpms_dem export --liggghts; run with: liggghts -in in.evacuate\n"
     << "atom_style granular\natom_modify map array\n"
     << "# The cube's faces are open: a particle whose centre leaves it is lost for good"
-    << (surface::any_periodic(periodic) ? "; along a periodic axis (p) it comes back through the opposite face" : "")
+    << (any_periodic(periodic) ? "; along a periodic axis (p) it comes back through the opposite face" : "")
     << ".\nboundary";
   for (int d = 0; d < 3; ++d) s << (periodic[d] ? " p" : " f");
   s << "\nnewton off\ncommunicate single vel yes\n"

@@ -116,13 +116,6 @@ std::array<bool, 3> parse_periodic(const std::string& text) {
   return axes;
 }
 
-std::string periodic_text(const std::array<bool, 3>& axes) {
-  std::string s;
-  for (int d = 0; d < 3; ++d)
-    if (axes[d]) s += static_cast<char>('x' + d);
-  return s;
-}
-
 std::string describe(const ShellSpec& spec) {
   if (spec.part) {
     const Vec3 size = spec.part->box.size();

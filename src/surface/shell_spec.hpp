@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "common/axes.hpp"
 #include "surface/box.hpp"
 #include "surface/level_set_calibration.hpp"
 #include "surface/part.hpp"
@@ -56,9 +57,7 @@ std::string cells_text(const std::array<int, 3>& n);
 // "xy" → {true, true, false}: any of x, y, z once each, in any order; "" none. Throws Error
 // naming the text otherwise.
 std::array<bool, 3> parse_periodic(const std::string& text);
-// {true, true, false} → "xy", as parse_periodic reads it; "" for none.
-std::string periodic_text(const std::array<bool, 3>& axes);
-inline bool any_periodic(const std::array<bool, 3>& axes) { return axes[0] || axes[1] || axes[2]; }
+// The text back: periodic_text (common/axes.hpp).
 
 std::string describe(const ShellSpec& spec);  // one line, units included
 

@@ -102,8 +102,8 @@ int drain_map(const Options& o, const std::string& provenance) {
   const auto started = clock::now();
   config::SceneConfig c = config::read_scene_config(o.config, o.settings.settings());
   if (!o.stl.empty()) c = with_stl_part(c, o.stl, o.settings.settings());
-  if (surface::any_periodic(c.shell.periodic))
-    throw Error("drain-map does not take cell.periodic = \"" + surface::periodic_text(c.shell.periodic) +
+  if (any_periodic(c.shell.periodic))
+    throw Error("drain-map does not take cell.periodic = \"" + periodic_text(c.shell.periodic) +
                 "\": its exits are the box's faces (map a block of cells as wide as the part instead)");
   if (!o.extract.empty()) return extract(o, c, provenance);
   const double d = c.diameter;

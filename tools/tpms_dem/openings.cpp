@@ -23,9 +23,9 @@ int openings(const std::string& scene_path, double voxel, const std::string& wid
   if (!(voxel > 0.0 && voxel <= 0.5))
     throw Error("--voxel " + exact(voxel) + " is not allowed (allowed: 0 < voxel <= 0.5 d_p)");
   const packing::Scene scene = packing::read_scene(scene_path);
-  if (surface::any_periodic(scene.config.shell.periodic))
+  if (any_periodic(scene.config.shell.periodic))
     throw Error("openings does not take a periodic scene (cell.periodic = \"" +
-                surface::periodic_text(scene.config.shell.periodic) + "\"): its exits are the box's faces");
+                periodic_text(scene.config.shell.periodic) + "\"): its exits are the box's faces");
   const double d = scene.config.diameter;
   packing::OpeningsGrid grid;
   const auto started = std::chrono::steady_clock::now();
