@@ -528,22 +528,40 @@ def cmd_poured_table(a):
 # ----------------------------------------------------------------------------- drain_map_study.sh
 
 DRAIN_HEADER = ["type", "L_dp", "kc", "map_percent", "pocket_percent", "throat_percent", "enclosed_percent",
-                "dem_percent", "dem_at_rest"]
+                "map_at_clog_width_percent", "map_at_flow_width_percent", "map_expected_percent", "dem_percent",
+                "dem_min_percent", "dem_max_percent", "dem_realizations", "dem_at_rest"]
+
+# The chart's band table names the types as the docs do.
+CHART_TYPE_KEYS = {"Schwarz-P": "schwarz_p", "Gyroid": "gyroid", "Diamond": "diamond", "I-WP": "iwp", "F-RD": "frd",
+                   "I2-Y**": "i2y"}
 
 
 def chart_rows(path):
-    """The design chart's DEM rows (docs/DESIGN_CHART.md's table): (type, L, k_c) -> (final %, at rest)."""
-    rows = {}
+    """The design chart's DEM rows (docs/DESIGN_CHART.md): (type, L, k_c) -> (final %, at rest, min %,
+    max %, realizations). From its table of single runs, and where its table of bands has the
+    point, the median of the realizations with their range."""
+    rows, bands, realizations = {}, {}, 0
     try:
         with open(path) as f:
             for line in f:
                 cells = [c.strip() for c in line.strip().strip("|").split("|")]
+                if len(cells) == 8 and cells[3].startswith("median of "):  # the band table's header
+                    realizations = int(cells[3].split()[2].rstrip(","))
                 if len(cells) == 10 and cells[2] == "1x1x1":
-                    rows[(cells[0], int(cells[1]), float(cells[3]))] = (float(cells[6]), "at rest" in cells[7])
+                    final = float(cells[6])
+                    rows[(cells[0], int(cells[1]), float(cells[3]))] = [final, "at rest" in cells[7], final, final, 1]
+                elif len(cells) == 8 and realizations and cells[0] in CHART_TYPE_KEYS and cells[1].isdigit():
+                    key = (CHART_TYPE_KEYS[cells[0]], int(cells[1]), float(cells[2]))
+                    words = cells[5].split()
+                    lo, hi = (words[-1], words[-1]) if words[0] == "all" else cells[5].split("–")
+                    bands[key] = (float(cells[3]), float(lo), float(hi), realizations)
     except OSError as e:
         raise RunError(f"cannot read the chart '{path}': {e.strerror}")
     if not rows:
         raise RunError(f"'{path}' has no design-chart table")
+    for key, (median, lo, hi, n) in bands.items():
+        if key in rows:
+            rows[key] = [median, rows[key][1], lo, hi, n]
     return rows
 
 
@@ -572,6 +590,8 @@ def spearman(a, b):
 
 
 def drain_map_rows(out, chart):
+    """One dict per map in OUT that the chart has (its band, where mapped with --band; else the
+    map's value at both ends)."""
     dem = chart_rows(chart)
     rows = []
     for name in sorted(os.listdir(out)):
@@ -583,9 +603,14 @@ def drain_map_rows(out, chart):
         key = (s["type"], round(s["cell_size_m"] / s["d_p_m"]), float(s["kc_kJ_per_m3"]))
         if key not in dem:
             continue
-        c = s["classes"]
-        rows.append([key[0], key[1], key[2], s["retained_percent"], c["pocket"]["percent_of_void"],
-                     c["throat"]["percent_of_void"], c["enclosed"]["percent_of_void"], dem[key][0], dem[key][1]])
+        c, m = s["classes"], s["retained_percent"]
+        b = s.get("band", {})
+        final, at_rest, lo, hi, n = dem[key]
+        rows.append(dict(zip(DRAIN_HEADER, [
+            key[0], key[1], key[2], m, c["pocket"]["percent_of_void"], c["throat"]["percent_of_void"],
+            c["enclosed"]["percent_of_void"], b.get("retained_percent_at_clog_width", m),
+            b.get("retained_percent_at_flow_width", m), b.get("expected_retained_percent", m), final, lo, hi, n,
+            at_rest])))
     if not rows:
         raise RunError(f"no drain map in '{out}' matches a row of the chart '{chart}'")
     return rows
@@ -593,40 +618,60 @@ def drain_map_rows(out, chart):
 
 def cmd_drain_map_table(a):
     rows = drain_map_rows(a.out, a.chart)
-    print("| type | L (d_p) | k_c | map % | pocket | throat | enclosed | DEM final % |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| type | L (d_p) | k_c | map % | pocket | throat | enclosed | band: clog–flow width % | expected % "
+          "| DEM final % (range, realizations) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        rest = " (at rest)" if r[8] else ""
-        print(f"| {r[0]} | {r[1]} | {r[2]:g} | {r[3]:.1f} | {r[4]:.1f} | {r[5]:.1f} | {r[6]:.1f} | {r[7]:.1f}{rest} |")
-    write_csv(os.path.join(a.out, "drain_map_vs_dem.csv"), DRAIN_HEADER, rows)
+        rest = ", at rest" if r["dem_at_rest"] else ""
+        spread = (f"{r['dem_min_percent']:.1f}–{r['dem_max_percent']:.1f} of {r['dem_realizations']}"
+                  if r["dem_realizations"] > 1 else "1 run")
+        print(f"| {r['type']} | {r['L_dp']} | {r['kc']:g} | {r['map_percent']:.1f} | {r['pocket_percent']:.1f} "
+              f"| {r['throat_percent']:.1f} | {r['enclosed_percent']:.1f} "
+              f"| {r['map_at_clog_width_percent']:.1f}–{r['map_at_flow_width_percent']:.1f} "
+              f"| {r['map_expected_percent']:.1f} | {r['dem_percent']:.1f} ({spread}{rest}) |")
+    write_csv(os.path.join(a.out, "drain_map_vs_dem.csv"), DRAIN_HEADER, [list(r.values()) for r in rows])
     print()
-    print("| k_c | cases | Spearman | mean abs. error (points) | jammed right | jammed in DEM |")
-    print("|---|---|---|---|---|---|")
-    for kc in sorted({r[2] for r in rows}) + [None]:
-        sel = [r for r in rows if kc is None or r[2] == kc]
-        mae = sum(abs(r[3] - r[7]) for r in sel) / len(sel)
-        right = sum((r[3] >= 50.0) == (r[7] >= 50.0) for r in sel)
-        jammed = sum(r[7] >= 50.0 for r in sel)
+    print("| k_c | cases | Spearman: map, expected | mean abs. error (points): map, expected "
+          "| jammed (≥ 50 %) right: map, expected | jammed in DEM | coin tosses (the band spans 50 %) |")
+    print("|---|---|---|---|---|---|---|")
+    for kc in sorted({r["kc"] for r in rows}) + [None]:
+        sel = [r for r in rows if kc is None or r["kc"] == kc]
+        dem = [r["dem_percent"] for r in sel]
+        cols = []
+        for field in ("map_percent", "map_expected_percent"):
+            x = [r[field] for r in sel]
+            cols.append((spearman(x, dem), sum(abs(p - q) for p, q in zip(x, dem)) / len(sel),
+                         sum((p >= 50.0) == (q >= 50.0) for p, q in zip(x, dem))))
+        jammed = sum(q >= 50.0 for q in dem)
+        tosses = sum(min(r["map_at_clog_width_percent"], r["map_at_flow_width_percent"]) < 50.0 <=
+                     max(r["map_at_clog_width_percent"], r["map_at_flow_width_percent"]) for r in sel)
         label = "all" if kc is None else f"{kc:g}"
-        print(f"| {label} | {len(sel)} | {spearman([r[3] for r in sel], [r[7] for r in sel]):.3f} | {mae:.1f} "
-              f"| {right} of {len(sel)} | {jammed} |")
+        print(f"| {label} | {len(sel)} | {cols[0][0]:.3f}, {cols[1][0]:.3f} | {cols[0][1]:.1f}, {cols[1][1]:.1f} "
+              f"| {cols[0][2]}, {cols[1][2]} of {len(sel)} | {jammed} | {tosses} |")
     if a.figure:
         plt = pyplot()
         fig, ax = plt.subplots(figsize=(5.2, 5.0))
-        for kc, marker in zip(sorted({r[2] for r in rows}), "osD^v"):
-            sel = [r for r in rows if r[2] == kc]
-            ax.scatter([r[7] for r in sel], [r[3] for r in sel], marker=marker, label=f"k_c = {kc:g} kJ/m³")
-        rest = [r for r in rows if r[8]]
-        ax.scatter([r[7] for r in rest], [r[3] for r in rest], s=90, facecolors="none", edgecolors="black",
-                   linewidths=0.7, label="DEM at rest")
+        for kc, marker in zip(sorted({r["kc"] for r in rows}), "osD^v"):
+            sel = [r for r in rows if r["kc"] == kc]
+            x = [r["dem_percent"] for r in sel]
+            y = [r["map_expected_percent"] for r in sel]
+            err_x = [[q - r["dem_min_percent"] for q, r in zip(x, sel)], [r["dem_max_percent"] - q for q, r in zip(x, sel)]]
+            lo = [min(r["map_at_clog_width_percent"], r["map_at_flow_width_percent"]) for r in sel]
+            hi = [max(r["map_at_clog_width_percent"], r["map_at_flow_width_percent"]) for r in sel]
+            err_y = [[max(0.0, p - q) for p, q in zip(y, lo)], [max(0.0, q - p) for p, q in zip(y, hi)]]
+            ax.errorbar(x, y, xerr=err_x, yerr=err_y, fmt=marker, ms=5, elinewidth=0.6, capsize=1.5,
+                        label=f"k_c = {kc:g} kJ/m³")
+        rest = [r for r in rows if r["dem_at_rest"]]
+        ax.scatter([r["dem_percent"] for r in rest], [r["map_expected_percent"] for r in rest], s=90,
+                   facecolors="none", edgecolors="black", linewidths=0.7, label="DEM at rest")
         ax.plot([0, 100], [0, 100], color="grey", lw=0.8)
         ax.axhline(50, color="grey", lw=0.5, ls=":")
         ax.axvline(50, color="grey", lw=0.5, ls=":")
-        ax.set_xlabel("DEM final retention % (design chart)")
-        ax.set_ylabel("drain map: retained %")
+        ax.set_xlabel("DEM final retention % (design chart; bars: its realizations)")
+        ax.set_ylabel("drain map: expected retained % (bars: the band)")
         ax.set_xlim(-2, 102)
         ax.set_ylim(-2, 102)
-        ax.legend(loc="lower right")
+        ax.legend(loc="lower right", fontsize=8)
         ax.set_title("drain map against DEM, 18 cells × 3 k_c")
         save_figure(fig, a.figure)
 

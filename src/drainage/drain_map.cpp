@@ -1,5 +1,6 @@
 #include "drainage/drain_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -16,6 +17,21 @@ Retained count_classes(const std::vector<VoxelClass>& classes, const Vec3& up, c
   Retained r{up, label, {}};
   for (const VoxelClass c : classes) ++r.voxels[static_cast<int>(c)];
   return r;
+}
+
+std::size_t Band::uncertain_voxels() const {
+  return static_cast<std::size_t>(std::count(stays.begin(), stays.end(), std::uint8_t{1}));
+}
+
+Band band_of(const Rule& rule, const std::vector<VoxelClass>& at_clog, const std::vector<VoxelClass>& at_flow,
+             const Retained& direction) {
+  if (at_clog.size() != at_flow.size()) throw Error("the band's two maps are not of one grid");
+  Band b{rule.clog_width_dp, rule.flow_width_dp, count_classes(at_clog, direction.up, direction.label),
+         count_classes(at_flow, direction.up, direction.label), std::vector<std::uint8_t>(at_clog.size())};
+  const auto stays = [](VoxelClass c) { return c != VoxelClass::Solid && c != VoxelClass::Drains; };
+  for (std::size_t v = 0; v < at_clog.size(); ++v)
+    b.stays[v] = static_cast<std::uint8_t>(stays(at_clog[v]) + stays(at_flow[v]));
+  return b;
 }
 
 double powder_mass(const config::SceneConfig& config, double volume) {
@@ -43,7 +59,7 @@ nlohmann::ordered_json vec(const Vec3& x) { return nlohmann::ordered_json::array
 
 void write_summary(const std::filesystem::path& path, const config::SceneConfig& config, const Rule& rule,
                    const voxel::VoxelGrid& grid, const Retained& map, const std::vector<Region>& regions,
-                   const std::vector<Retained>& ranking, double seconds) {
+                   const std::vector<Retained>& ranking, const Band* band, double seconds) {
   const double cell = std::pow(grid.voxel(), 3);
   nlohmann::ordered_json j;
   j["type"] = config.shell.part ? std::string("part") : std::string(surface::type_name(config.shell.type));
@@ -53,6 +69,8 @@ void write_summary(const std::filesystem::path& path, const config::SceneConfig&
   j["d_p_m"] = config.diameter;
   j["kc_kJ_per_m3"] = rule.kc;
   j["critical_width_dp"] = rule.critical_width_dp;
+  j["clog_width_dp"] = rule.clog_width_dp;
+  j["flow_width_dp"] = rule.flow_width_dp;
   j["repose_deg"] = rule.repose_deg;
   j["rule"] = rule.explanation;
   j["voxel_m"] = grid.voxel();
@@ -89,6 +107,16 @@ void write_summary(const std::filesystem::path& path, const config::SceneConfig&
     j["best_label"] = ranking.front().label;
     j["best_retained_percent"] = ranking.front().retained_percent();
   }
+  if (band) {
+    const double n = static_cast<double>(std::max<std::size_t>(1, map.void_voxels()));
+    j["band"] = {{"up", vec(map.up)},
+                 {"clog_width_dp", band->clog_width_dp},
+                 {"flow_width_dp", band->flow_width_dp},
+                 {"retained_percent_at_clog_width", band->at_clog.retained_percent()},
+                 {"retained_percent_at_flow_width", band->at_flow.retained_percent()},
+                 {"expected_retained_percent", band->expected_percent(map)},
+                 {"uncertain_percent_of_void", 100.0 * static_cast<double>(band->uncertain_voxels()) / n}};
+  }
   j["wall_time_s"] = seconds;
   write_text_atomically(path, j.dump(2) + "\n");
 }
@@ -109,24 +137,32 @@ void write_ranking(const std::filesystem::path& path, const config::SceneConfig&
   });
 }
 
-void write_vti(const std::filesystem::path& path, const voxel::VoxelGrid& grid,
-               const std::vector<VoxelClass>& classes) {
+void write_vti(const std::filesystem::path& path, const voxel::VoxelGrid& grid, const std::vector<VoxelClass>& classes,
+               const Band* band) {
+  if (band && band->stays.size() != classes.size()) throw Error("the band's map is not of the map's grid");
   write_file_atomically(path, [&](std::FILE* f) {
     const std::array<int, 3>& n = grid.n();
     const Vec3& o = grid.lo();
     const double h = grid.voxel();
+    const std::uint64_t bytes = classes.size();
     std::fprintf(f,
                  "<?xml version=\"1.0\"?>\n"
                  "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
                  "<ImageData WholeExtent=\"0 %d 0 %d 0 %d\" Origin=\"%.9g %.9g %.9g\" Spacing=\"%.9g %.9g %.9g\">\n"
                  "<Piece Extent=\"0 %d 0 %d 0 %d\">\n<CellData Scalars=\"class\">\n"
-                 "<DataArray type=\"UInt8\" Name=\"class\" format=\"appended\" offset=\"0\"/>\n"
-                 "</CellData>\n</Piece>\n</ImageData>\n<AppendedData encoding=\"raw\">\n_",
+                 "<DataArray type=\"UInt8\" Name=\"class\" format=\"appended\" offset=\"0\"/>\n",
                  n[0], n[1], n[2], o[0], o[1], o[2], h, h, h, n[0], n[1], n[2]);
-    const std::uint64_t bytes = classes.size();
-    std::fwrite(&bytes, sizeof bytes, 1, f);
+    if (band)
+      std::fprintf(f, "<DataArray type=\"UInt8\" Name=\"stays\" format=\"appended\" offset=\"%llu\"/>\n",
+                   static_cast<unsigned long long>(sizeof bytes + bytes));
+    std::fprintf(f, "</CellData>\n</Piece>\n</ImageData>\n<AppendedData encoding=\"raw\">\n_");
     static_assert(sizeof(VoxelClass) == 1);
+    std::fwrite(&bytes, sizeof bytes, 1, f);
     std::fwrite(classes.data(), 1, classes.size(), f);
+    if (band) {
+      std::fwrite(&bytes, sizeof bytes, 1, f);
+      std::fwrite(band->stays.data(), 1, band->stays.size(), f);
+    }
     std::fprintf(f, "\n</AppendedData>\n</VTKFile>\n");
   });
 }

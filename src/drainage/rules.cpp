@@ -9,7 +9,8 @@
 namespace tpms::drainage {
 namespace {
 
-constexpr const char* kHeader = "kc_kJ_per_m3,critical_width_dp,repose_deg,width_source,repose_source";
+constexpr const char* kHeader =
+    "kc_kJ_per_m3,clog_width_dp,critical_width_dp,flow_width_dp,repose_deg,width_source,repose_source";
 
 std::string fmt(double x) {
   char b[32];
@@ -35,13 +36,20 @@ RuleTable RuleTable::read(const std::filesystem::path& path) {
   for (const std::string& line : csv.comments())
     if (line.rfind("# material:", 0) == 0) t.material_ = line.substr(std::string("# material:").size() + 1);
   for (std::size_t row = 0; row < csv.rows(); ++row) {
-    RuleRow r{csv.number(row, "kc_kJ_per_m3"), csv.number(row, "critical_width_dp"), csv.number(row, "repose_deg"),
-              csv.text(row, "width_source"), csv.text(row, "repose_source")};
+    RuleRow r{csv.number(row, "kc_kJ_per_m3"),  csv.number(row, "clog_width_dp"), csv.number(row, "critical_width_dp"),
+              csv.number(row, "flow_width_dp"), csv.number(row, "repose_deg"),    csv.text(row, "width_source"),
+              csv.text(row, "repose_source")};
     const std::string where = csv.where(row);
     if (!t.rows_.empty() && !(r.kc > t.rows_.back().kc))
       throw Error(where + ": k_c " + fmt(r.kc) + " does not increase (allowed: rows in increasing k_c)");
     if (!(r.critical_width_dp > 0.0))
       throw Error(where + ": critical width " + fmt(r.critical_width_dp) + " d_p is not allowed (allowed: > 0)");
+    if (!(r.clog_width_dp > 0.0 && r.clog_width_dp <= r.critical_width_dp))
+      throw Error(where + ": clog width " + fmt(r.clog_width_dp) + " d_p is not allowed (allowed: > 0 and at most " +
+                  "the critical width " + fmt(r.critical_width_dp) + ")");
+    if (!(r.flow_width_dp >= r.critical_width_dp && r.flow_width_dp < 1e300))
+      throw Error(where + ": flow width " + fmt(r.flow_width_dp) + " d_p is not allowed (allowed: finite and at " +
+                  "least the critical width " + fmt(r.critical_width_dp) + ")");
     if (!(r.repose_deg >= 0.0 && r.repose_deg <= 90.0))
       throw Error(where + ": angle of repose " + fmt(r.repose_deg) + " deg is not allowed (allowed: 0 to 90)");
     t.rows_.push_back(r);
@@ -60,16 +68,26 @@ Rule RuleTable::at(double kc) const {
   while (i + 1 < rows_.size() && rows_[i + 1].kc <= kc) ++i;
   const RuleRow& a = rows_[i];
   const auto row_text = [](const RuleRow& r) {
-    return "k_c " + fmt(r.kc) + ": w_c " + fmt(r.critical_width_dp) + " d_p (" + r.width_source + "), angle " +
+    return "k_c " + fmt(r.kc) + ": w_c " + fmt(r.critical_width_dp) + " d_p, every packing clogs at " +
+           fmt(r.clog_width_dp) + " and flows from " + fmt(r.flow_width_dp) + " (" + r.width_source + "), angle " +
            fmt(r.repose_deg) + " deg (" + r.repose_source + ")";
   };
   if (a.kc == kc || i + 1 == rows_.size())
-    return {kc, a.critical_width_dp, a.repose_deg, "the row " + row_text(a) + " of " + path_.string()};
+    return {kc,
+            a.clog_width_dp,
+            a.critical_width_dp,
+            a.flow_width_dp,
+            a.repose_deg,
+            "the row " + row_text(a) + " of " + path_.string()};
   const RuleRow& b = rows_[i + 1];
   const double f = (kc - a.kc) / (b.kc - a.kc);
+  const auto lerp = [f](double x, double y) { return x + f * (y - x); };
   return {
-      kc, a.critical_width_dp + f * (b.critical_width_dp - a.critical_width_dp),
-      a.repose_deg + f * (b.repose_deg - a.repose_deg),
+      kc,
+      lerp(a.clog_width_dp, b.clog_width_dp),
+      lerp(a.critical_width_dp, b.critical_width_dp),
+      lerp(a.flow_width_dp, b.flow_width_dp),
+      lerp(a.repose_deg, b.repose_deg),
       "interpolated linearly in k_c between the rows " + row_text(a) + " and " + row_text(b) + " of " + path_.string()};
 }
 

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # tpms_dem drain-map end to end (docs/DRAIN_MAP.md): a block with a straight vertical channel 8
 # d_p wide drains whole at k_c = 0 (w_c 3.75 d_p) and one 2 d_p wide holds all behind its
-# throat; the ASCII and binary STL of one part give the same map; 1 and 2 threads the same map;
+# throat; with --band and a rule whose band spans 8 d_p, the wide channel is all a coin toss
+# (0 % where every packing clogs, 100 % where every one flows, 25 % expected); the ASCII and
+# binary STL of one part give the same map; 1 and 2 threads the same map;
 # an orientation search ranks and writes its CSV; the default scene's map names its files; bad
 # input is one line, exit != 0 and nothing written; a lattice too large for a DEM bed is mapped; --extract
 # writes a region that reads back as a part.
@@ -18,6 +20,15 @@ retained() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv
 [ "$(retained wide)" = "0.0" ] || fail "the 8 d_p channel keeps $(retained wide) %, expected 0"
 [ "$(retained narrow)" = "100.0" ] || fail "the 2 d_p channel keeps $(retained narrow) %, expected 100"
 grep -q '"throat"' narrow/summary.json || fail "no throat class in narrow/summary.json"
+printf '%s\n' "kc_kJ_per_m3,clog_width_dp,critical_width_dp,flow_width_dp,repose_deg,width_source,repose_source" \
+  "0,4,6,12,30,a made-up band,a made-up angle" > band_rules.csv
+"$bin" drain-map --stl wide.stl --band --rules band_rules.csv --out band > band.txt 2>&1 || fail "--band failed: $(cat band.txt)"
+band=$(/usr/bin/python3 -c "import json; b = json.load(open('band/summary.json'))['band']
+print(b['retained_percent_at_clog_width'], b['retained_percent_at_flow_width'], b['expected_retained_percent'],
+      b['uncertain_percent_of_void'])")
+[ "$band" = "0.0 100.0 25.0 100.0" ] || fail "the band of the 8 d_p channel is '$band', expected '0.0 100.0 25.0 100.0'"
+grep -q 'Name="stays"' band/drain_map.vti || fail "band/drain_map.vti has no 'stays' array"
+grep -q "of the powder is a coin toss" band.txt || fail "--band does not print the band: $(cat band.txt)"
 "$bin" drain-map --stl wide_ascii.stl --out wide_ascii >/dev/null 2>&1 || fail "drain-map on the ASCII STL failed"
 cmp -s wide/drain_map.vti wide_ascii/drain_map.vti || fail "the ASCII and binary STL give different maps"
 "$bin" drain-map --out one --threads 1 --kc 15 --explain > one.txt 2>&1 || fail "drain-map on the default scene failed"

@@ -1,5 +1,5 @@
 include(GoogleTest)
-add_executable(test_drainage test_drain_classes.cpp test_rules.cpp)
+add_executable(test_drainage test_band.cpp test_drain_classes.cpp test_rules.cpp)
 target_link_libraries(test_drainage PRIVATE tpms_drainage GTest::gtest_main)
 target_compile_definitions(test_drainage PRIVATE TPMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_drainage DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

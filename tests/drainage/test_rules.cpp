@@ -13,7 +13,8 @@ namespace tpms::drainage {
 namespace {
 
 namespace fs = std::filesystem;
-const char* kHeader = "kc_kJ_per_m3,critical_width_dp,repose_deg,width_source,repose_source\n";
+const char* kHeader =
+    "kc_kJ_per_m3,clog_width_dp,critical_width_dp,flow_width_dp,repose_deg,width_source,repose_source\n";
 
 fs::path table(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / ("tpms_rules_" + std::to_string(::getpid()));
@@ -32,7 +33,7 @@ std::string refusal(const fs::path& p) {
 
 TEST(DrainRules, RowsAreInterpolatedLinearlyInKcAndRefusedOutsideThem) {
   const fs::path p = table("ok.csv", std::string("# material: test powder\n") + kHeader +
-                                         "0,4,26,hoppers A,heaps A\n20,10,34,hoppers B,heaps B\n");
+                                         "0,3,4,5,26,hoppers A,heaps A\n20,8,10,12,34,hoppers B,heaps B\n");
   const RuleTable t = RuleTable::read(p);
   EXPECT_EQ(t.material(), "test powder");
   const Rule at0 = t.at(0.0);
@@ -40,6 +41,8 @@ TEST(DrainRules, RowsAreInterpolatedLinearlyInKcAndRefusedOutsideThem) {
   EXPECT_NE(at0.explanation.find("hoppers A"), std::string::npos);
   const Rule mid = t.at(5.0);
   EXPECT_DOUBLE_EQ(mid.critical_width_dp, 5.5);
+  EXPECT_DOUBLE_EQ(mid.clog_width_dp, 4.25);
+  EXPECT_DOUBLE_EQ(mid.flow_width_dp, 6.75);
   EXPECT_DOUBLE_EQ(mid.repose_deg, 28.0);
   EXPECT_NE(mid.explanation.find("interpolated"), std::string::npos);
   EXPECT_EQ(t.at(20.0).repose_deg, 34.0);
@@ -53,16 +56,26 @@ TEST(DrainRules, RowsAreInterpolatedLinearlyInKcAndRefusedOutsideThem) {
 
 TEST(DrainRules, AMalformedTableIsRefusedNamingItsLine) {
   EXPECT_NE(refusal(table("h.csv", "kc,w\n0,1\n")).find("the header must be"), std::string::npos);
-  EXPECT_NE(refusal(table("n.csv", std::string(kHeader) + "0,four,26,a,b\n"))
+  EXPECT_NE(refusal(table("n.csv", std::string(kHeader) + "0,3,four,5,26,a,b\n"))
                 .find("line 2: critical_width_dp 'four' is not a number"),
             std::string::npos);
-  EXPECT_NE(refusal(table("o.csv", std::string(kHeader) + "10,4,26,a,b\n5,4,26,a,b\n")).find("does not increase"),
+  EXPECT_NE(
+      refusal(table("o.csv", std::string(kHeader) + "10,3,4,5,26,a,b\n5,3,4,5,26,a,b\n")).find("does not increase"),
+      std::string::npos);
+  EXPECT_NE(refusal(table("w.csv", std::string(kHeader) + "0,0,0,5,26,a,b\n")).find("critical width 0 d_p"),
             std::string::npos);
-  EXPECT_NE(refusal(table("w.csv", std::string(kHeader) + "0,0,26,a,b\n")).find("critical width 0 d_p"),
+  EXPECT_NE(refusal(table("c.csv", std::string(kHeader) + "0,5,4,6,26,a,b\n"))
+                .find("clog width 5 d_p is not allowed (allowed: > 0 and at most the critical width 4)"),
             std::string::npos);
-  EXPECT_NE(refusal(table("a.csv", std::string(kHeader) + "0,4,95,a,b\n")).find("angle of repose 95"),
+  EXPECT_NE(refusal(table("l.csv", std::string(kHeader) + "0,3,4,3.5,26,a,b\n"))
+                .find("flow width 3.5 d_p is not allowed (allowed: finite and at least the critical width 4)"),
             std::string::npos);
-  EXPECT_NE(refusal(table("f.csv", std::string(kHeader) + "0,4,26,a,b,c\n")).find("6 fields"), std::string::npos);
+  EXPECT_NE(
+      refusal(table("i.csv", std::string(kHeader) + "0,3,4,inf,26,a,b\n")).find("flow_width_dp 'inf' is not a number"),
+      std::string::npos);
+  EXPECT_NE(refusal(table("a.csv", std::string(kHeader) + "0,3,4,5,95,a,b\n")).find("angle of repose 95"),
+            std::string::npos);
+  EXPECT_NE(refusal(table("f.csv", std::string(kHeader) + "0,3,4,5,26,a,b,c\n")).find("8 fields"), std::string::npos);
   EXPECT_NE(refusal(table("e.csv", kHeader)).find("no rows"), std::string::npos);
   EXPECT_NE(refusal("/nonexistent/rules.csv").find("cannot be read"), std::string::npos);
 }
@@ -70,6 +83,7 @@ TEST(DrainRules, AMalformedTableIsRefusedNamingItsLine) {
 TEST(DrainRules, TheBundledTableReads) {
   const RuleTable t = RuleTable::read(fs::path(TPMS_SOURCE_DIR) / "data/drain_rules.csv");
   EXPECT_EQ(t.rows().front().kc, 0.0);
+  for (const RuleRow& r : t.rows()) EXPECT_LT(r.clog_width_dp, r.flow_width_dp) << "k_c " << r.kc;
   EXPECT_FALSE(t.material().empty());
 }
 

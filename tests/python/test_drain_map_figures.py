@@ -49,17 +49,22 @@ def make_classes():
     return c
 
 
-def vti_bytes(c):
-    """drain_map.vti as tpms_dem writes it (drainage::write_vti)."""
+def vti_bytes(c, stays=None):
+    """drain_map.vti as tpms_dem writes it (drainage::write_vti; with --band a second array)."""
     head = ('<?xml version="1.0"?>\n'
             '<VTKFile type="ImageData" version="1.0" byte_order="LittleEndian" header_type="UInt64">\n'
             f'<ImageData WholeExtent="0 {N[0]} 0 {N[1]} 0 {N[2]}" Origin="{ORIGIN[0]:.9g} {ORIGIN[1]:.9g} '
             f'{ORIGIN[2]:.9g}" Spacing="{H:.9g} {H:.9g} {H:.9g}">\n'
             f'<Piece Extent="0 {N[0]} 0 {N[1]} 0 {N[2]}">\n<CellData Scalars="class">\n'
-            '<DataArray type="UInt8" Name="class" format="appended" offset="0"/>\n'
-            '</CellData>\n</Piece>\n</ImageData>\n<AppendedData encoding="raw">\n_')
+            '<DataArray type="UInt8" Name="class" format="appended" offset="0"/>\n')
     data = bytes(c[i][j][k] for k in range(N[2]) for j in range(N[1]) for i in range(N[0]))  # x fastest
-    return head.encode() + struct.pack("<Q", len(data)) + data + b"\n</AppendedData>\n</VTKFile>\n"
+    if stays is not None:
+        head += f'<DataArray type="UInt8" Name="stays" format="appended" offset="{8 + len(data)}"/>\n'
+    head += '</CellData>\n</Piece>\n</ImageData>\n<AppendedData encoding="raw">\n_'
+    arrays = struct.pack("<Q", len(data)) + data
+    if stays is not None:
+        arrays += struct.pack("<Q", len(data)) + bytes(stays for _ in data)
+    return head.encode() + arrays + b"\n</AppendedData>\n</VTKFile>\n"
 
 
 def make_map(d, orientations=True):
@@ -141,6 +146,18 @@ class DrainMapFigures(unittest.TestCase):
         (i, j, k), at_region = dm.cut()  # through the largest retained region: the pocket
         self.assertTrue(at_region)
         self.assertEqual((i, j, k), (1, 1, 1))
+
+    def test_reads_the_vti_with_the_band(self):
+        vti = os.path.join(self.map, "drain_map.vti")
+        with open(vti, "wb") as f:
+            f.write(vti_bytes(make_classes(), stays=1))
+        classes, _, _ = drain_map.read_vti(vti)
+        self.assertEqual([int((classes == v).sum()) for v in (2, 3, 4)], [3, 2, 1])
+        with open(vti, "wb") as f:
+            f.write(vti_bytes(make_classes(), stays=1)[:-40])  # cut in the band's array
+        with self.assertRaises(RunError) as cm:
+            drain_map.read_vti(vti)
+        self.assertIn("the 'stays' array is not 120 bytes", str(cm.exception))
 
     def test_drain_map_and_its_slices(self):
         out = self.p("out", "map.png")

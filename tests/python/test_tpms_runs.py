@@ -275,6 +275,36 @@ class StudyTables(Scratch):
         self.assertEqual(status, 1)
         self.assertIn("no finished run", err)
 
+    def test_drain_map_table_reads_the_chart_bands_and_the_map_band(self):
+        chart = self.p("chart.md")
+        write(chart, "| type | L | cells | k_c | a | b | final % | c | d | e |\n|---|\n"
+                     "| gyroid | 30 | 1x1x1 | 20 | - | - | 20.8 | at rest | - | - |\n"
+                     "| gyroid | 30 | 1x1x1 | 0 | - | - | 3.0 | - | - | - |\n"
+                     "| diamond | 30 | 1x1x1 | 20 | - | - | 75.9 | at rest | - | - |\n\n"
+                     "| type | L (d_p) | k_c (kJ/m³) | median of 4, % | quartiles | range | single | inside |\n"
+                     "|---|\n| Gyroid | 30 | 20 | 10.44 | 9.43–13.41 | 7.13–21.55 | 20.82 | yes |\n"
+                     "| Diamond | 30 | 20 | 75.10 | 75.1–75.1 | all four 75.10 | 75.96 | no |\n")
+        out = self.p("maps")
+        classes = {k: {"percent_of_void": v} for k, v in (("pocket", 1.0), ("throat", 2.0), ("enclosed", 0.0))}
+        for name, kc, m, band in (("gyroid_L30_kc20", 20, 100.0, (2.0, 100.0, 75.5)),
+                                  ("gyroid_L30_kc0", 0, 1.0, None), ("diamond_L30_kc20", 20, 100.0, (90.0, 100.0, 97.5))):
+            s = {"type": name.split("_")[0], "cell_size_m": 30 * 4.5e-5, "d_p_m": 4.5e-5, "kc_kJ_per_m3": kc,
+                 "retained_percent": m, "classes": classes}
+            if band:
+                s["band"] = {"retained_percent_at_clog_width": band[0], "retained_percent_at_flow_width": band[1],
+                             "expected_retained_percent": band[2]}
+            write(os.path.join(out, name, "summary.json"), json.dumps(s))
+        status, stdout, err = run_study("drain-map-table", out, "--chart", chart)
+        self.assertEqual((status, err), (0, ""))
+        rows = {r[0] + r[2]: r for r in read_csv(os.path.join(out, "drain_map_vs_dem.csv"))[1:]}
+        # the chart's median and range where its band table has the point, the single run where not
+        self.assertEqual(rows["gyroid20.0"][7:], ["2.0", "100.0", "75.5", "10.44", "7.13", "21.55", "4", "True"])
+        self.assertEqual(rows["diamond20.0"][10:13], ["75.1", "75.1", "75.1"])
+        self.assertEqual(rows["gyroid0.0"][7:], ["1.0", "1.0", "1.0", "3.0", "3.0", "3.0", "1", "False"])
+        # at k_c 20 the map ties (no rank), the expected value ranks both as DEM does; the gyroid's
+        # band spans 50 %: a coin toss
+        self.assertIn("| 20 | 2 | nan, 1.000 | 57.2, 43.7 | 1, 1 of 2 | 1 | 1 |", stdout)
+
     def test_part_table(self):
         out = self.p("part")
         t = [0, 1, 2, 3]

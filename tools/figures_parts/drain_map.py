@@ -19,8 +19,9 @@ _APPENDED = b'<AppendedData encoding="raw">'
 
 
 def read_vti(path):
-    """drain_map.vti (ImageData, a UInt8 cell array 'class', appended raw, UInt64 byte count) ->
-    (classes as a (nz, ny, nx) array: x fastest in the file, origin (m), spacing (m))."""
+    """drain_map.vti (ImageData, a UInt8 cell array 'class', appended raw, UInt64 byte count, and
+    with --band a second one 'stays' after it) -> (classes as a (nz, ny, nx) array: x fastest in
+    the file, origin (m), spacing (m))."""
     try:
         with open(path, "rb") as f:
             data = f.read()
@@ -66,8 +67,13 @@ def read_vti(path):
         raise FigError(f"'{path}': the class array's byte count is {stored}, the grid {nx}x{ny}x{nz} has {count} cells")
     if len(data) - p < count:
         raise FigError(f"'{path}' is truncated: {len(data) - p} of the class array's {count} bytes")
-    if not data[p + count:].lstrip().startswith(b"</AppendedData>"):
-        raise FigError(f"'{path}' is damaged: no </AppendedData> after the class array's {count} bytes")
+    end = p + count
+    if 'Name="stays"' in head:  # drain-map --band: its array follows the classes, of the same length
+        if len(data) < end + 8 + count or int.from_bytes(data[end:end + 8], "little") != count:
+            raise FigError(f"'{path}' is truncated or damaged: the 'stays' array is not {count} bytes")
+        end += 8 + count
+    if not data[end:].lstrip().startswith(b"</AppendedData>"):
+        raise FigError(f"'{path}' is damaged: no </AppendedData> after the arrays' {count} bytes each")
     classes = np.frombuffer(data, dtype=np.uint8, count=count, offset=p).reshape(nz, ny, nx)
     top = int(classes.max())
     if top >= len(CLASS_KEYS):
@@ -135,9 +141,12 @@ class DrainMap:
         s = self.summary
         what = s.get("cells") if isinstance(s.get("cells"), str) else \
             os.path.basename(str(s.get("part_stl", ""))) or None
+        b = s.get("band")  # drain-map --band: the range over the powder's clogging band
+        band = (f" (band {b['retained_percent_at_clog_width']:.1f}–{b['retained_percent_at_flow_width']:.1f} %, "
+                f"expected {b['expected_retained_percent']:.1f} %)") if b else ""
         return (f"{TYPE_NAMES.get(s['type'], s['type'])}{f' ({what})' if what else ''}: "
                 f"$k_c$ = {s['kc_kJ_per_m3']:g} kJ/m$^3$, $w_c$ = {s['critical_width_dp']:g} $d_p$, "
-                f"repose {s['repose_deg']:g}°: {s['retained_percent']:.2f} % of the powder stays")
+                f"repose {s['repose_deg']:g}°: {s['retained_percent']:.2f} % of the powder stays{band}")
 
 
 def slice_layers(dm, count):

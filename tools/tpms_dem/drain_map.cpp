@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "common/error.hpp"
@@ -30,7 +31,7 @@ struct Options {
   std::string config = default_scene(), stl, out, orientations, rules = installed_data("drain_rules.csv"), extract;
   double voxel = 0.5;
   int threads = 0;
-  bool explain = false;
+  bool explain = false, band = false;
   ConfigOptions settings;
 };
 
@@ -118,7 +119,9 @@ int drain_map(const Options& o, const std::string& provenance) {
   const drainage::Rule rule = table.at(c.material.cohesion_energy_density / 1e3);
   const voxel::VoxelGrid probe = voxel::VoxelGrid::centred(surface::clip_box(c.shell), o.voxel * d, "drain-map");
   // The peak measured, 8.6-9.6 bytes a voxel (docs/DRAIN_MAP.md, "Speed and memory": the void
-  // mask, clearances, widest ways and pocket cores, 1 + 2 + 2 + 4 bytes), with a margin.
+  // mask, clearances, widest ways and pocket cores, 1 + 2 + 2 + 4 bytes), with a margin. The
+  // band's two maps are made after the first one's work is freed: the same peak (9.4 bytes a
+  // voxel with and without --band between 240^3 and 360^3 voxels).
   constexpr double kBytesPerVoxel = 11.0;
   const double need = kBytesPerVoxel * static_cast<double>(probe.count());
   const double have = static_cast<double>(available_memory());
@@ -140,8 +143,11 @@ int drain_map(const Options& o, const std::string& provenance) {
       "drain-map: %s; %dx%dx%d voxels of %g d_p (%.3g um), about %.2g GB\n",
       c.shell.part ? ("part " + c.shell.part->source.filename().string()).c_str() : surface::describe(c.shell).c_str(),
       probe.n()[0], probe.n()[1], probe.n()[2], o.voxel, 1e6 * o.voxel * d, need / 1e9);
-  std::printf("rule: k_c %g kJ/m^3: w_c = %.3g d_p, angle of repose %.3g deg%s\n", rule.kc, rule.critical_width_dp,
-              rule.repose_deg, o.explain ? "" : " (--explain: where they come from)");
+  std::printf(
+      "rule: k_c %g kJ/m^3: w_c = %.3g d_p (every packing clogs at %.3g, flows from %.3g), angle of repose "
+      "%.3g deg%s\n",
+      rule.kc, rule.critical_width_dp, rule.clog_width_dp, rule.flow_width_dp, rule.repose_deg,
+      o.explain ? "" : " (--explain: where they come from)");
   if (o.explain) {
     std::printf("  %s\n", rule.explanation.c_str());
     if (!table.material().empty()) std::printf("  the rules' powder: %s\n", table.material().c_str());
@@ -180,15 +186,27 @@ int drain_map(const Options& o, const std::string& provenance) {
   std::stable_sort(ranking.begin(), ranking.end(), [](const drainage::Retained& a, const drainage::Retained& b) {
     return a.retained_voxels() < b.retained_voxels();
   });
-  stage("retained regions");
-  throats.reset();  // its byte a voxel is not needed for the regions and files
-  const std::vector<drainage::Region> regions = drainage::retained_regions(grid, map, 10);
+  throats.reset();  // its byte a voxel is not needed for the band, the regions and the files
   const drainage::Retained& best = ranking.front();
+  std::optional<drainage::Band> band;
+  if (o.band) {  // the best direction again at each end of the rule's band of widths
+    std::array<std::vector<drainage::VoxelClass>, 2> ends;
+    const std::array<double, 2> widths{rule.clog_width_dp, rule.flow_width_dp};
+    for (int e = 0; e < 2; ++e) {
+      stage("the band: the map at " + exact(widths[e]) + " d_p");
+      const drainage::ThroatMap at(drainage::void_space(c, o.voxel * d), widths[e] * d, stage);
+      ends[e] = at.classify(best.up, rule.repose_deg);
+    }
+    band = drainage::band_of(rule, ends[0], ends[1], best);
+  }
+  stage("retained regions");
+  const std::vector<drainage::Region> regions = drainage::retained_regions(grid, map, 10);
   const double seconds = std::chrono::duration<double>(clock::now() - started).count();
   std::filesystem::create_directories(out);
   const double cell = std::pow(grid.voxel(), 3);
-  drainage::write_summary(out / "summary.json", c, rule, grid, best, regions, ranking, seconds);
-  drainage::write_vti(out / "drain_map.vti", grid, map);
+  const drainage::Band* band_or_none = band ? &*band : nullptr;
+  drainage::write_summary(out / "summary.json", c, rule, grid, best, regions, ranking, band_or_none, seconds);
+  drainage::write_vti(out / "drain_map.vti", grid, map, band_or_none);
   drainage::write_vdb(out / "drain_map.vdb", grid, map, provenance);
   if (ranking.size() > 1) drainage::write_ranking(out / "orientations.csv", c, cell, ranking);
   const auto pct = [&](int k) { return 100.0 * best.voxels[k] / std::max<std::size_t>(1, best.void_voxels()); };
@@ -197,6 +215,13 @@ int drain_map(const Options& o, const std::string& provenance) {
       "enclosed %.2f %%\n",
       best.label.c_str(), best.retained_percent(), 1e6 * drainage::powder_mass(c, best.retained_voxels() * cell),
       1e6 * drainage::powder_mass(c, best.void_voxels() * cell), pct(2), pct(3), pct(4));
+  if (band)
+    std::printf(
+        "band: %.2f %% stays where every packing clogs (w = %.3g d_p), %.2f %% where every one flows (%.3g d_p); "
+        "expected %.2f %%; %.2f %% of the powder is a coin toss\n",
+        band->at_clog.retained_percent(), band->clog_width_dp, band->at_flow.retained_percent(), band->flow_width_dp,
+        band->expected_percent(best),
+        100.0 * static_cast<double>(band->uncertain_voxels()) / std::max<std::size_t>(1, best.void_voxels()));
   if (ranking.size() > 1)
     std::printf("best of %zu directions: up %s (worst: %s, %.2f %%); ranking in %s\n", ranking.size(),
                 best.label.c_str(), ranking.back().label.c_str(), ranking.back().retained_percent(),
@@ -223,6 +248,9 @@ Command add_drain_map(CLI::App& app, const Context& ctx) {
   cmd->add_option("--extract", o->extract,
                   "x0,y0,z0,x1,y1,z1 (mm): write the part's solid in this box as an STL (--out FILE.stl) for a DEM "
                   "run, no map");
+  cmd->add_flag("--band", o->band,
+                "map the best direction again at the rule's clog and flow widths: the range, the expected value and "
+                "the uncertain powder (three maps' time)");
   cmd->add_flag("--explain", o->explain, "say which rows of the rules were used and how they were measured");
   cmd->add_option("--threads", o->threads, "threads (default: all cores)");
   o->settings.add(*cmd, [](const config::Key& k) {
