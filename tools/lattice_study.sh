@@ -13,8 +13,8 @@
 # arrays), ARRAYS (instead of CELLS, any arrays, e.g. "1x1x1 1x1x2"), PERIODIC (periodic axes of
 # every array, e.g. xy: the lattice-interior columns of docs/LATTICES.md; the names then end in
 # _p<axes>), TYPES (default "schwarz_p gyroid"), KCS (default "0 20"), BIN (the tpms_dem to run,
-# default build/tools/tpms_dem), REALIZATIONS (each cohesive run an ensemble of that many
-# realizations).
+# default build/tools/tpms_dem), REALIZATIONS (each cohesive run an ensemble of
+# that many realizations, default 4; 1: one run; docs/ACCURACY.md "How many realizations").
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/tools/study_run.sh"

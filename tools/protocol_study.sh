@@ -24,8 +24,8 @@
 # Writes $OUT/protocols.csv (one row per run), $OUT/orientation.png (retention curves) and
 # $OUT/vibration_map.png (final retention over acceleration × frequency, one panel per cell).
 # Environment: OUT (default out/protocols), THREADS (default 2), VIB_STOP (s), ROT_STEPS, BIN
-# (the tpms_dem to run, default build/tools/tpms_dem), REALIZATIONS (each cohesive run an
-# ensemble of that many realizations).
+# (the tpms_dem to run, default build/tools/tpms_dem), REALIZATIONS (each cohesive run an ensemble of
+# that many realizations, default 4; 1: one run; docs/ACCURACY.md "How many realizations").
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/tools/study_run.sh"

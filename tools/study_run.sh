@@ -37,11 +37,16 @@ evacuate_or_resume() {
 }
 
 # realizations KC: the evacuate options that make a cohesive run (KC not 0) an ensemble of
-# $REALIZATIONS realizations (PHYSICS.md §11; how many: docs/ACCURACY.md "How many
-# realizations"); nothing without REALIZATIONS, or at KC = 0, where one run is enough.
+# $REALIZATIONS realizations, 4 unless set (PHYSICS.md §11; docs/ACCURACY.md "How many
+# realizations": 4 give a cohesive 30 d_p curve's R(2) to a point and show a cell near its
+# jamming threshold as the band it is); nothing at KC = 0, where one run is enough, or with
+# REALIZATIONS=1 (one run, as the studies took before).
 realizations() {
-  if [ -n "${REALIZATIONS:-}" ] && [ "$1" != 0 ]; then echo "--realizations $REALIZATIONS"; fi
+  if [ "${REALIZATIONS:-4}" != 1 ] && [ "$1" != 0 ]; then echo "--realizations ${REALIZATIONS:-4}"; fi
 }
+case ${REALIZATIONS:-4} in  # checked once, where a study sources this file
+  *[!0-9]* | 0*) echo "REALIZATIONS=$REALIZATIONS is not allowed (allowed: a whole number from 1)" >&2; exit 1 ;;
+esac
 
 study_paths() {
   bin=${BIN:-$root/build/tools/tpms_dem}

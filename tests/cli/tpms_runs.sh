@@ -18,7 +18,7 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 # The fake tpms_dem: pack writes a scene file with its config (the --config file with --set,
 # --cells, --seed applied); evacuate writes a run directory (config.toml: the scene's config
-# with --kc, --set, --wall, --stop-at-rest applied; retention.csv, retention_cells.csv,
+# with --kc, --set, --wall, --stop-at-rest, --realizations applied; retention.csv, retention_cells.csv,
 # summary.json), or with FAKE_STOP=1 only a checkpoint, and exits 130; --resume finishes a
 # stopped run; tpms_mesh build writes its --out. Every call is logged to $FAKE_LOG.
 mkdir bin
@@ -76,7 +76,7 @@ else:
         c = tomllib.loads(f.attrs["config_toml"])
     if opt("--kc"):
         c["material"]["cohesion_kJ_per_m3"] = value(opt("--kc"))
-    for name, key in (("--wall", "wall"), ("--stop-at-rest", "stop_at_rest")):
+    for name, key in (("--wall", "wall"), ("--stop-at-rest", "stop_at_rest"), ("--realizations", "realizations")):
         if opt(name):
             c["run"][key] = value(opt(name))
     apply_sets(c)
@@ -146,6 +146,15 @@ if BIN=$fake OUT=$work/lat CELLS=2 TYPES=gyroid KCS=20 bash "$tools/lattice_stud
   [ "$(tail -1 lat.out)" = "gyroid_2x2x2_kc20,gyroid,2x2x2,,20,100,40.00,20.000,2.000,False,20.00/21.00,20.00/21.00,3,1.000e+06" ] ||
     fail "lattice_study.sh table: $(tail -3 lat.out)"
   [ -s lat/gyroid_2x2x2_kc20/cells.png ] || fail "lattice_study.sh drew no cells.png"
+  # A cohesive run is an ensemble of 4 by default (docs/ACCURACY.md); REALIZATIONS sets it, 1 is one run.
+  grep -q -- "^evacuate --scene $work/lat/gyroid_2x2x2.h5 .*--kc 20 --realizations 4" "$FAKE_LOG" ||
+    fail "lattice_study.sh at k_c 20 did not run 4 realizations: $(grep evacuate "$FAKE_LOG" | tail -1)"
+  BIN=$fake OUT=$work/lat1 CELLS=2 TYPES=gyroid KCS=20 REALIZATIONS=1 bash "$tools/lattice_study.sh" > lat1.out 2>&1 ||
+    fail "lattice_study.sh REALIZATIONS=1: $(tail -3 lat1.out)"
+  grep evacuate "$FAKE_LOG" | tail -1 | grep -q -- "--realizations" && fail "REALIZATIONS=1 ran an ensemble"
+  (BIN=$fake OUT=$work/latx CELLS=2 TYPES=gyroid KCS=20 REALIZATIONS=x bash "$tools/lattice_study.sh" > latx.out 2>&1) &&
+    fail "REALIZATIONS=x accepted"
+  grep -q "REALIZATIONS=x is not allowed (allowed: a whole number from 1)" latx.out || fail "REALIZATIONS=x: $(cat latx.out)"
   n=$(calls)
   BIN=$fake OUT=$work/lat CELLS=2 TYPES=gyroid KCS=20 bash "$tools/lattice_study.sh" > lat2.out 2>&1 || fail "lattice_study.sh again: $(tail -3 lat2.out)"
   [ "$(calls)" = "$n" ] || fail "lattice_study.sh again ran: $(tail -1 "$FAKE_LOG")"
@@ -156,6 +165,7 @@ if BIN=$fake OUT=$work/lat CELLS=2 TYPES=gyroid KCS=20 bash "$tools/lattice_stud
   grep -q -- "^pack --config $root/data/scenes/default.toml --set cell.type=gyroid --cells 1x1x2 --periodic xy --out $work/col/gyroid_1x1x2_pxy.tmp.h5$" \
     "$FAKE_LOG" || fail "lattice_study.sh PERIODIC=xy packed: $(grep pack "$FAKE_LOG" | tail -1)"
   [ -f col/gyroid_1x1x2_pxy_kc0/summary.json ] || fail "lattice_study.sh PERIODIC=xy: no run gyroid_1x1x2_pxy_kc0"
+  grep evacuate "$FAKE_LOG" | tail -1 | grep -q -- "--realizations" && fail "a k_c = 0 run was made an ensemble"
 else
   fail "lattice_study.sh: $(tail -5 lat.out)"
 fi
