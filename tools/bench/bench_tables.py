@@ -9,6 +9,7 @@ and the tables of medians they end with.
   bench_tables.py scale-tpms RUN_DIR L THREADS STEPS     scale.sh: the line of one tpms_dem run
   bench_tables.py scale-lig DIR L STEPS SCENE NP         scale.sh: the line of one LIGGGHTS run
   bench_tables.py scale-table RESULTS SMALL LARGE        scale.sh: the table and the last lines
+  bench_tables.py roofline MACHINE FORCES                roofline.sh: the force pass against the machine
 
 A RESULTS file holds the lines the -run commands print (the scripts tee them into it).
 """
@@ -120,6 +121,86 @@ def scale_table(results, small, large):
     print(f"per_thread_large_vs_small={x:.2f} large_vs_liggghts_1thread={y:.2f} large_vs_liggghts_2={z:.2f}")
 
 
+# The force pass's work, counted from the code (src/dem/force_kernel.hpp, contact_law.hpp and the
+# slots; docs/BENCHMARKS.md "The roofline"). Floating-point operations (a ÷, a √ and a comparison
+# count one each):
+FLOPS_TOUCHING = 154   # a sticking Hertz/history contact, one lane: the pair's geometry 20, the
+#                        sphere law's kinematics 48, Hertz 13, the tangential spring and its
+#                        cap 44, the torques 17, the sums into the two particles 12
+FLOPS_SJKR = 21        # the lens area 14, the cohesive force along n 7
+FLOPS_LISTED = 11      # every listed pair's touch test (its distance against R_i + R_j)
+FLOPS_CROSSING = 6     # a crossing pair's share added at its second particle's completion
+FLOPS_PARTICLE = 69    # gravity 6, the closing and the next opening half kicks 28, the drift
+#                        and its watch 35
+# Bytes that must come from memory once per step at the study's scale, where nothing stays in
+# cache from one step to the next (a lower bound: a gather of a partner outside the block
+# costs its whole cache line):
+BYTES_LISTED = 5       # second (4), has_history (1)
+BYTES_TOUCHING = 49    # shear read and written (48), has_history written (1)
+BYTES_CROSSING = 96    # its share written, and read at completion
+BYTES_MOBILE = 209     # x, v, ω read and written (144), radius, mass, 1/m, 1/I (32), the row
+#                        and crossing starts (8), the position at the last rebuild (24), the
+#                        removed flag (1)
+BYTES_FROZEN = 88      # a wall particle read as a partner: x, v, ω, radius, 1/m
+
+
+def roofline(machine, forces):
+    """MACHINE: `dem_bench machine` lines; FORCES: `dem_bench checkpoint` output (a "touching"
+    line before each run's line). The table per thread count: the force pass's time per step
+    (median of the runs), its operations and bytes per step counted as above, what that
+    achieves against the peak (double, no fused multiply-add) and the triad bandwidth, and the
+    roofline's bound: the time the machine needs at least for that work."""
+    def fields(line):
+        w = line.split()
+        return {w[i]: w[i + 1] for i in range(0, len(w) - 1, 2)}
+    limits = {}
+    for line in open(machine):
+        f = fields(line)
+        if "threads" in f:
+            limits[int(f["threads"])] = f
+    runs = collections.defaultdict(list)
+    touching = None
+    for line in open(forces):
+        if line.startswith("touching "):
+            touching = int(line.split()[1])
+        elif line.startswith("mobile "):
+            f = fields(line)
+            f["touching"] = touching
+            f["kernel"] = re.search(r"kernel '([^']*)'", line).group(1)
+            runs[int(f["threads"])].append(f)
+    print("| threads | force pass per step | GFLOP per step | GB per step (at least) | flop / byte "
+          "| achieved GFLOP/s (of peak) | achieved GB/s (of triad) | roofline's least time (bound by) "
+          "| force pass over it |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for t in sorted(runs):
+        r = runs[t]
+        f = r[0]
+        mobile, total, pairs, crossing = int(f["mobile"]), int(f["total"]), int(f["pairs"]), int(f["crossing"])
+        touch = f["touching"]
+        sjkr = "/sjkr" in f["kernel"]
+        flops = (touch * (FLOPS_TOUCHING + (FLOPS_SJKR if sjkr else 0)) + pairs * FLOPS_LISTED +
+                 crossing * FLOPS_CROSSING + mobile * FLOPS_PARTICLE)
+        nbytes = (pairs * BYTES_LISTED + touch * BYTES_TOUCHING + crossing * BYTES_CROSSING + mobile * BYTES_MOBILE +
+                  (total - mobile) * BYTES_FROZEN)
+        per_step = statistics.median(float(x["forces_s"]) / int(x["steps"]) for x in r)
+        m = limits[t]
+        peak, bw = float(m["double_GFLOP_per_s"]) * 1e9, float(m["triad_GB_per_s"]) * 1e9
+        least = max(flops / peak, nbytes / bw)
+        bound = "memory" if nbytes / bw > flops / peak else "arithmetic"
+        print(f"| {t} | {per_step * 1e3:.2f} ms | {flops / 1e9:.3f} | {nbytes / 1e9:.3f} | {flops / nbytes:.2f} "
+              f"| {flops / per_step / 1e9:.2f} ({100 * flops / per_step / peak:.1f} %) "
+              f"| {nbytes / per_step / 1e9:.2f} ({100 * nbytes / per_step / bw:.1f} %) "
+              f"| {least * 1e3:.2f} ms ({bound}) | {per_step / least:.1f}× |")
+    for t in sorted(limits):
+        m = limits[t]
+        print(f"machine, {t} thread(s): read {m['read_GB_per_s']} GB/s, copy {m['copy_GB_per_s']}, triad "
+              f"{m['triad_GB_per_s']}; double {m['double_GFLOP_per_s']} GFLOP/s ({m['double_fma_GFLOP_per_s']} with "
+              f"FMA), single {m['float_GFLOP_per_s']} ({m['float_fma_GFLOP_per_s']})")
+    f = runs[min(runs)][0]
+    print(f"scene: {f['mobile']} mobile, {int(f['total']) - int(f['mobile'])} frozen, {f['pairs']} listed pairs, "
+          f"{f['touching']} touching, {f['crossing']} crossing; kernel {f['kernel']}")
+
+
 # name: (function, number of arguments (-n: at least n), usage)
 COMMANDS = {
     "ab-rate": (ab_rate, 1, "SUMMARY_JSON"),
@@ -129,6 +210,7 @@ COMMANDS = {
     "scale-tpms": (scale_tpms, 4, "RUN_DIR L THREADS STEPS"),
     "scale-lig": (scale_lig, 5, "DIR L STEPS SCENE NP"),
     "scale-table": (scale_table, 3, "RESULTS SMALL LARGE"),
+    "roofline": (roofline, 2, "MACHINE FORCES"),
 }
 
 

@@ -14,6 +14,12 @@
 //       each of N threads does the same fixed arithmetic (vector multiply-adds, no memory
 //       traffic) and the seconds are printed: what the machine's cores deliver together at
 //       that moment, the ceiling for any code's thread scaling there.
+//   dem_bench machine [--threads N] [--megabytes M]
+//       the machine's limits on N threads, for the roofline of docs/BENCHMARKS.md: memory
+//       bandwidth (a read sweep, a copy and a triad over arrays of M MB each, far beyond the
+//       caches; the best of 5 passes) and peak arithmetic in double and in single precision
+//       (independent chains of a multiply and a separate add, as the contact law is compiled
+//       without fused multiply-adds; and with them, the core's peak).
 #include <omp.h>
 #include <CLI/CLI.hpp>
 
@@ -158,6 +164,99 @@ int time_cores(int threads) {
   return 0;
 }
 
+
+// Peak arithmetic: 24 independent chains of 512-bit vectors (16 doubles or floats each where the
+// core has AVX-512; split into narrower ones elsewhere), each step a multiply and an add (2
+// flops a number), kPeakSteps steps. The _fma forms let the compiler fuse them, as the
+// contact law is not built to (its file has -ffp-contract=off).
+constexpr long kPeakSteps = 20'000'000;
+constexpr int kChains = 24;  // beyond what latency × throughput keeps in flight
+constexpr double kPeakFlops = 2.0 * kChains * 16 * kPeakSteps;  // single precision; double: half
+// The chains' loop, written out in each clone (a shared function would be compiled for the
+// baseline instruction set only).
+#define TPMS_PEAK_CHAINS(V, m, add)                                                  \
+  V a[kChains];                                                                      \
+  for (int k = 0; k < kChains; ++k) a[k] = V{} + (1.0f + k * 1e-7f);                 \
+  for (long i = 0; i < kPeakSteps; ++i) {                                            \
+    _Pragma("GCC unroll 24") for (int k = 0; k < kChains; ++k) a[k] = a[k] * (m) + (add); \
+  }                                                                                  \
+  double s = 0.0;                                                                    \
+  for (int k = 0; k < kChains; ++k)                                                  \
+    for (int l = 0; l < static_cast<int>(sizeof(V) / sizeof(a[0][0])); ++l) s += a[k][l]; \
+  return s
+typedef double Doubles8 __attribute__((vector_size(64)));
+typedef float Floats16 __attribute__((vector_size(64)));
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off"), noinline)) double
+peak_double() {
+  TPMS_PEAK_CHAINS(Doubles8, 0.9999999, 1e-9);
+}
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off"), noinline)) double
+peak_float() {
+  TPMS_PEAK_CHAINS(Floats16, 0.9999999f, 1e-9f);
+}
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=fast"), noinline)) double
+peak_double_fma() {
+  TPMS_PEAK_CHAINS(Doubles8, 0.9999999, 1e-9);
+}
+__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=fast"), noinline)) double
+peak_float_fma() {
+  TPMS_PEAK_CHAINS(Floats16, 0.9999999f, 1e-9f);
+}
+#undef TPMS_PEAK_CHAINS
+
+// Memory bandwidth on `threads` threads, each on its own slice of arrays of `bytes` bytes,
+// first touched by the thread that sweeps it (its pages local to it). The best of 5 passes of
+// each kernel; bytes counted as STREAM does (read + written, no write-allocate).
+int time_machine(int threads, double megabytes) {
+  const std::size_t n = static_cast<std::size_t>(megabytes * 1e6 / sizeof(double));
+  if (n < (1u << 20)) throw Error("--megabytes " + std::to_string(megabytes) + " is not allowed (allowed: at least 8)");
+  std::vector<double> a(n), b(n), c(n);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) a[i] = 1.0, b[i] = 2.0, c[i] = 0.0;
+  const auto best = [&](auto&& kernel) {
+    double fastest = 1e300;
+    for (int pass = 0; pass < 5; ++pass) {
+      const auto t0 = std::chrono::steady_clock::now();
+      kernel();
+      fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return fastest;
+  };
+  double sum = 0.0;
+  const double read_s = best([&] {
+    double s = 0.0;
+#pragma omp parallel for simd num_threads(threads) schedule(static) reduction(+ : s)
+    for (std::size_t i = 0; i < n; ++i) s += a[i];
+    sum += s;
+  });
+  const double copy_s = best([&] {
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) c[i] = a[i];
+  });
+  const double triad_s = best([&] {
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) c[i] = a[i] + 3.0 * b[i];
+  });
+  const double bytes = static_cast<double>(n * sizeof(double));
+  std::printf("threads %d array_MB %.0f read_GB_per_s %.2f copy_GB_per_s %.2f triad_GB_per_s %.2f", threads,
+              bytes / 1e6, bytes / read_s / 1e9, 2 * bytes / copy_s / 1e9, 3 * bytes / triad_s / 1e9);
+  const auto flops = [&](auto&& kernel, double per_call) {
+    double fastest = 1e300, x = 0.0;
+    for (int pass = 0; pass < 3; ++pass) {
+      const auto t0 = std::chrono::steady_clock::now();
+#pragma omp parallel num_threads(threads) reduction(+ : x)
+      x += kernel();
+      fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    sum += x;
+    return per_call * threads / fastest / 1e9;
+  };
+  std::printf(" double_GFLOP_per_s %.1f float_GFLOP_per_s %.1f double_fma_GFLOP_per_s %.1f float_fma_GFLOP_per_s %.1f",
+              flops(peak_double, kPeakFlops / 2), flops(peak_float, kPeakFlops), flops(peak_double_fma, kPeakFlops / 2),
+              flops(peak_float_fma, kPeakFlops));
+  std::printf(" checksum %.3g\n", sum);
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -183,10 +282,15 @@ int main(int argc, char** argv) {
   ck->add_option("--steps", steps, "steps to time");
   auto* cores = app.add_subcommand("cores", "time the same arithmetic on each of N threads");
   cores->add_option("--threads", threads, "OpenMP threads");
+  double megabytes = 1024;
+  auto* machine = app.add_subcommand("machine", "the machine's memory bandwidth and peak arithmetic on N threads");
+  machine->add_option("--threads", threads, "OpenMP threads");
+  machine->add_option("--megabytes", megabytes, "size of each of the three arrays (MB)");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*bed) return make_bed(out, count, bed_steps);
     if (*cores) return time_cores(threads);
+    if (*machine) return time_machine(threads, megabytes);
     if (*ck) return run_checkpoint(data, threads, steps);
     return run_bed(data, kc, threads, steps, sjkr);
   } catch (const std::exception& e) {
