@@ -1,6 +1,8 @@
 #pragma once
 // Lanes: kLanes doubles computed side by side, one contact per lane (GCC vector extension),
-// so the pair kernel runs the contact law on several pairs per instruction. The law is
+// so the pair kernel runs the contact law on several pairs per instruction. Eight: one
+// AVX-512 register (two AVX2 ones); the same bits as four, and the evacuation 1.08-1.18x
+// faster (docs/BENCHMARKS.md "Eight lanes"). The law is
 // written once over a number type T, which is double (one contact: walls, tests) or Lanes;
 // this file gives both the few functions that law needs beyond + − × ÷.
 //
@@ -12,7 +14,7 @@
 
 namespace tpms::dem {
 
-inline constexpr int kLanes = 4;
+inline constexpr int kLanes = 8;
 typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
 typedef std::int64_t LaneMask __attribute__((vector_size(kLanes * sizeof(double))));
 
