@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <ctime>
 #include <random>
+#include <type_traits>
 
 #include "common/error.hpp"
 #include "dem/plane_wall.hpp"
@@ -170,39 +171,33 @@ int time_cores(int threads) {
 // flops a number), kPeakSteps steps. The _fma forms let the compiler fuse them, as the
 // contact law is not built to (its file has -ffp-contract=off).
 constexpr long kPeakSteps = 20'000'000;
-constexpr int kChains = 24;  // beyond what latency × throughput keeps in flight
+constexpr int kChains = 24;                                     // beyond what latency × throughput keeps in flight
 constexpr double kPeakFlops = 2.0 * kChains * 16 * kPeakSteps;  // single precision; double: half
-// The chains' loop, written out in each clone (a shared function would be compiled for the
-// baseline instruction set only).
-#define TPMS_PEAK_CHAINS(V, m, add)                                                  \
-  V a[kChains];                                                                      \
-  for (int k = 0; k < kChains; ++k) a[k] = V{} + (1.0f + k * 1e-7f);                 \
-  for (long i = 0; i < kPeakSteps; ++i) {                                            \
-    _Pragma("GCC unroll 24") for (int k = 0; k < kChains; ++k) a[k] = a[k] * (m) + (add); \
-  }                                                                                  \
-  double s = 0.0;                                                                    \
-  for (int k = 0; k < kChains; ++k)                                                  \
-    for (int l = 0; l < static_cast<int>(sizeof(V) / sizeof(a[0][0])); ++l) s += a[k][l]; \
-  return s
+// One peak function: NAME over vectors V, CONTRACT the fp-contract setting, the chains' loop
+// written out in each clone (a shared function would be compiled for the baseline instruction
+// set only).
+#define TPMS_PEAK(NAME, V, CONTRACT)                                                                               \
+  __attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=" CONTRACT), noinline)) double \
+  NAME() {                                                                                                         \
+    using E = std::remove_reference_t<decltype(V{}[0])>;                                                           \
+    V a[kChains];                                                                                                  \
+    for (int k = 0; k < kChains; ++k) a[k] = V{} + static_cast<E>(1.0 + k * 1e-7);                                 \
+    for (long i = 0; i < kPeakSteps; ++i) {                                                                        \
+      _Pragma("GCC unroll 24") for (int k = 0; k < kChains; ++k) a[k] =                                            \
+          a[k] * static_cast<E>(0.9999999) + static_cast<E>(1e-9);                                                 \
+    }                                                                                                              \
+    double s = 0.0;                                                                                                \
+    for (int k = 0; k < kChains; ++k)                                                                              \
+      for (int l = 0; l < static_cast<int>(sizeof(V) / sizeof(E)); ++l) s += a[k][l];                              \
+    return s;                                                                                                      \
+  }
 typedef double Doubles8 __attribute__((vector_size(64)));
 typedef float Floats16 __attribute__((vector_size(64)));
-__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off"), noinline)) double
-peak_double() {
-  TPMS_PEAK_CHAINS(Doubles8, 0.9999999, 1e-9);
-}
-__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off"), noinline)) double
-peak_float() {
-  TPMS_PEAK_CHAINS(Floats16, 0.9999999f, 1e-9f);
-}
-__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=fast"), noinline)) double
-peak_double_fma() {
-  TPMS_PEAK_CHAINS(Doubles8, 0.9999999, 1e-9);
-}
-__attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=fast"), noinline)) double
-peak_float_fma() {
-  TPMS_PEAK_CHAINS(Floats16, 0.9999999f, 1e-9f);
-}
-#undef TPMS_PEAK_CHAINS
+TPMS_PEAK(peak_double, Doubles8, "off")
+TPMS_PEAK(peak_float, Floats16, "off")
+TPMS_PEAK(peak_double_fma, Doubles8, "fast")
+TPMS_PEAK(peak_float_fma, Floats16, "fast")
+#undef TPMS_PEAK
 
 // Memory bandwidth on `threads` threads, each on its own slice of arrays of `bytes` bytes,
 // first touched by the thread that sweeps it (its pages local to it). The best of 5 passes of
