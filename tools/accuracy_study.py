@@ -10,7 +10,7 @@ and CPU time of the run, and mobile particle-steps per second. Seeds 2 and 3 giv
 seed-to-seed spread that a gap should be read against.
 
     /usr/bin/python3 tools/accuracy_study.py --out out/accuracy [--cases schwarz_p:0,gyroid:35]
-        [--axes time_step,modulus,wall,shell,skin,cell_size,switches,seed,coulomb_cap] [--jobs 2]
+        [--axes time_step,modulus,wall,shell,skin,cell_size,switches,seed,coulomb_cap,precision] [--jobs 2]
 
 Runs already complete in --out are reused and stopped ones resumed from their checkpoint (their CPU
 time the sum of the tries), so a stopped study continues where it was; a run made with other
@@ -65,6 +65,13 @@ AXES = {
     # Not an accuracy setting but a model choice (docs/PHYSICS.md 2.5): the gap is how far the
     # two LIGGGHTS behaviours part, against the seed spread; the same at k_c = 0.
     "coulomb_cap": [("repulsive cap (default)", {}, True), ("net cap", {"coulomb_cap": "net"}, False)],
+    # [run] precision (docs/DESIGN.md "Precision") on three packings: each mixed run's gap to
+    # the double run of its own seed is the precision's cost, read against the double seeds'
+    # spread (the report's "precision against the seed spread" table).
+    "precision": [(f"{p}, seed {seed}" + (" (paper)" if p == "double" and seed == 1 else ""),
+                   ({"precision": "mixed"} if p == "mixed" else {}) | ({"seed": seed} if seed > 1 else {}),
+                   p == "double" and seed == 1)
+                  for seed in (1, 2, 3) for p in ("double", "mixed")],
 }
 # Where runs, report and figure go unless told; the report's command line names any other.
 DEFAULT_PATHS = {"out": os.path.join(ROOT, "out", "accuracy"), "doc": os.path.join(ROOT, "docs", "ACCURACY.md"),
@@ -76,7 +83,8 @@ def settings(case, cells_dp, end):
     s = {"type": case[0], "kc": case[1], "cells_dp": cells_dp, "thickness_dp": 4, "shell": "levelset",
          "seed": 1, "keep_unreachable_wall": False, "youngs_modulus": PAPER_E, "time_step": 1e-6,
          "end": end, "wall": "particles", "voxel": "15um", "skin": "5um", "always_cohesion_kernel": False,
-         "always_rolling_kernel": False, "list_frozen_pairs": False, "coulomb_cap": "repulsive"}
+         "always_rolling_kernel": False, "list_frozen_pairs": False, "coulomb_cap": "repulsive",
+         "precision": "double"}
     return s
 
 
@@ -104,6 +112,8 @@ def toml(s):
     c["run"].update(time_step=s["time_step"], steps=every * outputs, output_every=every, wall=s["wall"],
                     voxel=s["voxel"], skin=s["skin"], always_cohesion_kernel=s["always_cohesion_kernel"],
                     always_rolling_kernel=s["always_rolling_kernel"], list_frozen_pairs=s["list_frozen_pairs"])
+    if s["precision"] != "double":  # the default, which a run's config.toml does not write either
+        c["run"]["precision"] = s["precision"]
     return "".join(f"[{table}]\n" + "".join(f"{k} = {toml_value(v)}\n" for k, v in keys.items()) + "\n"
                    for table, keys in c.items())
 
@@ -241,6 +251,30 @@ def baseline(entries):
     return entries[0][0]
 
 
+def largest_gap(r, ref):
+    """The largest |difference| (points) of curve r from curve ref over the times both reach."""
+    grid = ref["t"][ref["t"] <= min(ref["t"][-1], r["t"][-1]) + 1e-9]
+    return float(np.max(np.abs(np.interp(grid, r["t"], r["p"]) - np.interp(grid, ref["t"], ref["p"]))))
+
+
+def precision_table(cases, rows):
+    """Each mixed run against the double run of its own seed, beside the double seeds' spread."""
+    lines = ["## Precision against the seed spread", "",
+             "Per case: the largest gap of each mixed run to the double run on the same packing, and the "
+             "largest gap between any two double runs of the three packings (the seed spread).", "",
+             "| case | mixed vs double, seed 1 / 2 / 3 (pp) | double seeds, largest pairwise gap (pp) | "
+             "R(end) double / mixed per seed (%) |", "|---|---|---|---|"]
+    for case in cases:
+        double = [rows[(case, "precision", f"double, seed {k}" + (" (paper)" if k == 1 else ""))] for k in (1, 2, 3)]
+        mixed = [rows[(case, "precision", f"mixed, seed {k}")] for k in (1, 2, 3)]
+        gaps = [largest_gap(m, d) for m, d in zip(mixed, double)]
+        spread = max(largest_gap(double[i], double[j]) for i in range(3) for j in range(i + 1, 3))
+        ends = ", ".join(f"{d['p'][-1]:.2f} / {m['p'][-1]:.2f}" for d, m in zip(double, mixed))
+        lines.append(f"| {case[0]}, k_c = {case[1]:g} | {' / '.join(f'{g:.2f}' for g in gaps)} | {spread:.2f} | "
+                     f"{ends} |")
+    return lines + [""]
+
+
 def write_report(a, cases, axes, table):
     rows = {}
     for case, ax, label, ref, key in table:
@@ -285,8 +319,7 @@ def write_report(a, cases, axes, table):
             refs = [r for _, r in entries if r["ref"]]
             for label, r in entries:
                 ref = refs[0]
-                grid = ref["t"][ref["t"] <= min(ref["t"][-1], r["t"][-1]) + 1e-9]
-                gap = float(np.max(np.abs(np.interp(grid, r["t"], r["p"]) - np.interp(grid, ref["t"], ref["p"]))))
+                gap = largest_gap(r, ref)
                 at = [f"{np.interp(m, r['t'], r['p']):.2f}" if m <= r["t"][-1] + 1e-9 else "–" for m in MARKS]
                 r["gap"] = gap
                 base = rows[(case, ax, baseline(entries))]["cpu"]
@@ -296,6 +329,8 @@ def write_report(a, cases, axes, table):
                 if r["leaked"]:
                     lines[-1] += f" ({r['leaked']} leaked)"
         lines.append("")
+    if "precision" in axes:
+        lines += precision_table(cases, rows)
     # Hand-written findings between the markers survive a rerun.
     findings = "<!-- findings -->\n<!-- /findings -->"
     if os.path.exists(a.doc):

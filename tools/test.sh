@@ -5,4 +5,6 @@ cd "$(dirname "$0")/.."
 tools/install_deps.sh
 tools/build.sh
 cd build
-ctest -j "$(nproc)" --output-on-failure --timeout 1200
+# ctest runs nproc tests side by side: each runs on one thread unless it names its threads (the
+# tests that compare thread counts do), so that two tests never share a core four ways.
+OMP_NUM_THREADS=1 ctest -j "$(nproc)" --output-on-failure --timeout 1200

@@ -68,6 +68,7 @@ bool rotates(const SceneConfig& c) { return c.protocol.rotates(); }
 bool is_part(const SceneConfig& c) { return c.shell.part != nullptr; }
 bool is_tpms(const SceneConfig& c) { return c.shell.part == nullptr; }
 bool is_periodic(const SceneConfig& c) { return any_periodic(c.shell.periodic); }
+bool is_mixed(const SceneConfig& c) { return c.run.precision == dem::Precision::Mixed; }
 std::string nothing(const SceneConfig&) { return ""; }  // written with the first key of its group
 
 const char* const kSizeGroup = "one of: diameter; d10, d50, d90 (with d_min, d_max); sizes with fractions";
@@ -198,6 +199,10 @@ std::vector<Key> make_keys() {
       {.table = "run", .name = "reorder_every", .kind = Kind::Integer,
        .help = "neighbour rebuilds between spatial re-sorts of the storage (0: never; results change in their last bits)",
        .has_range = true, .range = between(0.0, 1e6, false, false), INTEGER(run.reorder_every)},
+      {.table = "run", .name = "precision", .kind = Kind::Text, .option = "precision",
+       .help = "double (default) or mixed: each sphere-sphere contact's law in float on twice the lanes; its "
+               "geometry, the walls, the force sums and the integration in double (docs/DESIGN.md \"Precision\")",
+       NAMED(run.precision, dem::precision_name, dem::parse_precision), .written = is_mixed},
       {.table = "run", .name = "realizations", .kind = Kind::Integer, .option = "realizations",
        .help = "runs of the scene that differ only by a time step 1e-7 apart, for a band on every "
                "answer (PHYSICS.md §11)",

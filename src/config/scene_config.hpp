@@ -41,6 +41,7 @@ struct RunSettings {
   // The keys always_cohesion_kernel, always_rolling_kernel, list_frozen_pairs.
   dem::KernelSwitches switches;
   std::int64_t reorder_every = dem::kDefaultReorderEvery;  // rebuilds between spatial re-sorts
+  dem::Precision precision = dem::Precision::Double;       // of the pair kernel (dem/precision.hpp)
   // Runs of the one scene that differ only by round-off (evacuation/realizations.hpp).
   std::int64_t realizations = 1;
 };

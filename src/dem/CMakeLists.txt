@@ -1,7 +1,7 @@
 # The DEM engine: particles, the PHYSICS.md §2 contact law, neighbour lists, frozen and
 # SDF walls, velocity Verlet, checkpoints.
 add_library(tpms_dem STATIC
-  material.cpp vibration.cpp rotation.cpp particles.cpp cell_grid.cpp pair_list.cpp frozen_pair_list.cpp wall_contact_list.cpp
+  material.cpp precision.cpp vibration.cpp rotation.cpp particles.cpp cell_grid.cpp pair_list.cpp frozen_pair_list.cpp wall_contact_list.cpp
   plane_wall.cpp sdf_wall.cpp kernel_selection.cpp kernels_no_cohesion.cpp kernels_sjkr.cpp kernels_sjkr_net_cap.cpp
   time_step_guard.cpp runaway_guard.cpp simulation.cpp
   checkpoint.cpp spatial_order.cpp)

@@ -34,6 +34,10 @@ class Writer {
     out_.write(reinterpret_cast<const char*>(&v), sizeof v);
   }
   void flag(bool b) { value<std::uint8_t>(b); }
+  // A flag written only when set, as the file's last byte: files without it read as before.
+  void trailing_flag(bool b) {
+    if (b) flag(b);
+  }
   template <class T>
   void array(const std::vector<T>& a) {
     static_assert(kPlain<T>);
@@ -72,6 +76,11 @@ class Reader {
     return v;
   }
   void flag(bool& b) { b = value<std::uint8_t>() != 0; }
+  void trailing_flag(bool& b) {
+    b = in_.peek() != std::char_traits<char>::eof();
+    if (!b) return in_.clear();
+    if (value<std::uint8_t>() != 1 || in_.peek() != std::char_traits<char>::eof()) fail();
+  }
   template <class T>
   void array(std::vector<T>& a) {
     const auto n = value<std::uint64_t>();
@@ -174,6 +183,11 @@ void Simulation::checkpoint_fields(Io& io, Self& sim) {
   for (auto* a : {&c.shear, &c.force}) io.array(*a);
   io.array(c.overlap);
   io.array(c.normal);
+  // Last, and only when mixed: a double run's checkpoint is byte for byte what it was before
+  // the precision existed.
+  bool mixed = cfg.precision == Precision::Mixed;
+  io.trailing_flag(mixed);
+  if constexpr (Io::reading) cfg.precision = mixed ? Precision::Mixed : Precision::Double;
 }
 
 void Simulation::save_checkpoint(const std::filesystem::path& path) const {

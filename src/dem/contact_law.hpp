@@ -3,7 +3,8 @@
 // cohesion slot and a rolling slot chosen at compile time, so an absent effect costs nothing.
 // One function for a sphere–sphere contact, one for a sphere–wall contact; a frozen particle
 // is a sphere partner with zero velocity and infinite mass (LIGGGHTS `fix freeze`). Written
-// once over the number type T: double for one contact, Lanes for several side by side.
+// once over the number type T: double for one contact, Lanes or FloatLanes for several side
+// by side.
 #include "dem/cdt_rolling.hpp"
 #include "dem/contact_constants.hpp"
 #include "dem/hertz_normal.hpp"
@@ -42,7 +43,7 @@ struct ContactLaw {
     force = hn.force * n;
     T cap_force = hn.force;
     if constexpr (Cohesion::active) {
-      const T cohesive = -c.cohesion * area(Cohesion{});
+      const T cohesive = scalar_of<T>(-c.cohesion) * area(Cohesion{});
       force += cohesive * n;
       if constexpr (Cohesion::cap_sees_cohesion) cap_force = hn.force + cohesive;
     }
@@ -51,27 +52,29 @@ struct ContactLaw {
     return ft;
   }
 
-  // delta = x_i − x_j, r = |delta| < R_i + R_j; reff = R*, sqrt_meff = √m* (m* = m_i if j is
+  // delta = x_i − x_j, r = |delta| < R_i + R_j, overlap = (R_i + R_j) − r (formed by the
+  // caller in double, docs/DESIGN.md "Precision"); reff = R*, sqrt_meff = √m* (m* = m_i if j is
   // frozen).
   template <class T>
-  static ContactForce<T> sphere(const ContactConstants& c, double dt, bool update, const V3<T>& delta, T r, T ri, T rj,
-                                T reff, T sqrt_meff, const V3<T>& vi, const V3<T>& vj, const V3<T>& wi, const V3<T>& wj,
-                                V3<T>& shear) {
-    const T rinv = 1.0 / r;
+  static ContactForce<T> sphere(const ContactConstants& c, double dt, bool update, const V3<T>& delta, T r, T overlap,
+                                T ri, T rj, T reff, T sqrt_meff, const V3<T>& vi, const V3<T>& vj, const V3<T>& wi,
+                                const V3<T>& wj, V3<T>& shear) {
+    using S = scalar_of<T>;
+    const T rinv = S(1) / r;
     const V3<T> n = delta * rinv;
     const V3<T> vr = vi - vj;
     const T vn = dot(vr, n);
     const V3<T> vt = vr - vn * n;
-    const T overlap = (ri + rj) - r;
     // Lever arms to the contact point, R − δ/2 as in LIGGGHTS surface_model_default.h.
-    const T cri = ri - 0.5 * overlap;
-    const T crj = rj - 0.5 * overlap;
+    const T cri = ri - S(0.5) * overlap;
+    const T crj = rj - S(0.5) * overlap;
     const V3<T> wr = (cri * wi + crj * wj) * rinv;
     const V3<T> vtr = vt - cross(wr, delta);
     const HertzNormal<T> hn = hertz_normal(c, overlap, reff, sqrt_meff, vn);
     ContactForce<T> out;
     const V3<T> ft = normal_and_friction(
-        c, hn, [&](auto slot) { return decltype(slot)::pair_area(r, ri, rj); }, n, vtr, dt, update, shear, out.force);
+        c, hn, [&](auto slot) { return decltype(slot)::pair_area(r, ri, rj, overlap); }, n, vtr, dt, update, shear,
+        out.force);
     const V3<T> tor = cross(n, ft);
     out.torque_i = -cri * tor;
     out.torque_j = -crj * tor;
@@ -88,13 +91,14 @@ struct ContactLaw {
   template <class T>
   static ContactForce<T> wall(const ContactConstants& c, double dt, bool update, const V3<T>& n, T distance, T ri,
                               T sqrt_mi, const V3<T>& vi, const V3<T>& wi, V3<T>& shear) {
+    using S = scalar_of<T>;
     const T r = distance;
-    const T rinv = 1.0 / r;
+    const T rinv = S(1) / r;
     const V3<T> delta = n * r;
     const T vn = dot(vi, n);
     const V3<T> vt = vi - vn * n;
     const T overlap = ri - r;
-    const T cr = ri - 0.5 * overlap;
+    const T cr = ri - S(0.5) * overlap;
     const V3<T> wr = cr * wi * rinv;
     const V3<T> vtr = vt - cross(wr, delta);
     const HertzNormal<T> hn = hertz_normal(c, overlap, ri, sqrt_mi, vn);

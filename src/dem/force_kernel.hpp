@@ -1,7 +1,8 @@
 #pragma once
 // The compiled force kernels (docs/DESIGN.md "The engine"): one class template over the contact law,
-// the presence of walls and of periodic axes; a scene picks one instantiation at start
-// (kernel_selection.cpp).
+// the presence of walls and of periodic axes, and the number type of the sphere–sphere
+// contacts (Lanes, or FloatLanes for `[run] precision = "mixed"`, docs/DESIGN.md "Precision");
+// a scene picks one instantiation at start (kernel_selection.cpp).
 // Pair forces go to a per-pair array and are summed per particle in a fixed order, so the
 // result is bit-identical for any thread count.
 #include <omp.h>
@@ -45,16 +46,27 @@ class ForceKernel {
 
 // The fixed list: cohesion none|SJKR with either Coulomb cap × rolling none|CDT × walls
 // absent|present × periodic axes absent|present (a pair's relative position then is its
-// minimum image, periodic.hpp).
-std::unique_ptr<ForceKernel> make_force_kernel(bool cohesion, CoulombCap cap, bool rolling, bool walls, bool periodic);
+// minimum image, periodic.hpp) × precision double|mixed.
+std::unique_ptr<ForceKernel> make_force_kernel(bool cohesion, CoulombCap cap, bool rolling, bool walls, bool periodic,
+                                               Precision precision);
 
-template <class Law, bool kWalls, bool kPeriodic>
+// A touching pair's geometry, formed in double whatever T: delta = x_i − x_j (plus its
+// image shift), r = |delta|, overlap = (R_i + R_j) − r, and the radii, then rounded to T.
+template <class T>
+struct PairGeometry {
+  V3<T> delta;
+  T r, overlap, ri, rj;
+};
+
+// Pair: the number type of the sphere–sphere contacts, Lanes or FloatLanes.
+template <class Law, bool kWalls, bool kPeriodic, class Pair>
 class ContactForces final : public ForceKernel {
  public:
   std::string name() const override {
     return std::string("hertz/history") + (Law::cohesion::active ? "/sjkr" : "") +
            (Law::cohesion::cap_sees_cohesion ? "/net-cap" : "") + (Law::rolling::active ? "/cdt" : "") +
-           (kWalls ? " + wall fields" : " (particles only)") + (kPeriodic ? ", periodic" : "");
+           (kWalls ? " + wall fields" : " (particles only)") + (kPeriodic ? ", periodic" : "") +
+           (std::is_same_v<Pair, FloatLanes> ? ", mixed precision" : "");
   }
 
   ForceOutcome compute(EngineState& s, bool update, bool record, Kick kick) override {
@@ -183,7 +195,7 @@ class ContactForces final : public ForceKernel {
   // those within the box first, then those across a face, each in pair order). First the pairs are sorted
   // into touching and open ones (about a third of the listed pairs are open in a dense bed):
   // an open pair gets its history cleared (PHYSICS.md §2) and zero shares, and the touching ones
-  // go through the law kLanes at a time, every lane a contact (a lane's result does not
+  // go through the law a Pair's lanes at a time, every lane a contact (a lane's result does not
   // depend on which pairs share its call, so neither does any bit of the run). R* and √m*
   // are computed from the two particles, not stored per pair: at the study's scale the pair
   // arrays outgrow the caches, and reading 16 bytes per pair costs more than the arithmetic.
@@ -260,35 +272,30 @@ class ContactForces final : public ForceKernel {
       if (j >= hi && j < n_mobile) L.shares[L.share_slot[p]] = PairList::Share{};
       if (record) L.force[p].setZero();
     }
-    // The law on pairs list[0 .. n) (first particles firsts), kLanes at a time; kShifted: each
-    // adds its image shift to its relative position.
+    // The law on pairs list[0 .. n) (first particles firsts), a Pair's lanes at a time;
+    // kShifted: each adds its image shift to its relative position.
     const auto lanes_over = [&](const std::vector<int>& list, const std::vector<int>& firsts, int n, auto shifted) {
       constexpr bool kShifted = decltype(shifted)::value;
-      for (int t = 0; t < n; t += kLanes) {
-        const int valid = std::min(kLanes, n - t);
-        int q[kLanes], ii[kLanes], jj[kLanes];  // the last pair repeats in the unused lanes
-        for (int l = 0; l < kLanes; ++l) {
+      constexpr int kWidth = lanes_in<Pair>;
+      using S = scalar_of<Pair>;
+      for (int t = 0; t < n; t += kWidth) {
+        const int valid = std::min(kWidth, n - t);
+        int q[kWidth], ii[kWidth], jj[kWidth];  // the last pair repeats in the unused lanes
+        for (int l = 0; l < kWidth; ++l) {
           const int k = t + std::min(l, valid - 1);
           q[l] = list[k];
           ii[l] = firsts[k];
           jj[l] = L.second[q[l]];
         }
-        V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
-        if constexpr (kShifted) {
-          int code[kLanes];
-          for (int l = 0; l < kLanes; ++l) code[l] = L.image_code[q[l]];
-          delta = delta + gather(L.image_shift.data(), code);
-        }
-        const Lanes ri = gather(P.radius.data(), ii), rj = gather(P.radius.data(), jj);
-        const Lanes r = sqrt_of(squared_norm(delta));
-        const Lanes reff = ri * rj / (ri + rj);  // R* = R_i R_j / (R_i + R_j)
-        const Lanes sqrt_meff =                  // √m*, m* = m_i for a frozen j (1/m_j = 0)
-            sqrt_of(1.0 / (gather(P.inv_mass.data(), ii) + gather(P.inv_mass.data(), jj)));
-        V3<Lanes> shear = gather(L.shear.data(), q);
-        const ContactForce<Lanes> cf =
-            Law::sphere(c, dt, update, delta, r, ri, rj, reff, sqrt_meff, gather(P.v.data(), ii),
-                        gather(P.v.data(), jj), gather(P.omega.data(), ii), gather(P.omega.data(), jj), shear);
-        const LaneMask breach = (ri + rj) - r > frac * select(rj < ri, rj, ri);
+        const PairGeometry<Pair> g = geometry<Pair, kShifted>(P, L, q, ii, jj);
+        const Pair reff = g.ri * g.rj / (g.ri + g.rj);  // R* = R_i R_j / (R_i + R_j)
+        const Pair sqrt_meff =                          // √m*, m* = m_i for a frozen j (1/m_j = 0)
+            sqrt_of(S(1) / (gather<Pair>(P.inv_mass.data(), ii) + gather<Pair>(P.inv_mass.data(), jj)));
+        V3<Pair> shear = gather<Pair>(L.shear.data(), q);
+        const ContactForce<Pair> cf = Law::sphere(
+            c, dt, update, g.delta, g.r, g.overlap, g.ri, g.rj, reff, sqrt_meff, gather<Pair>(P.v.data(), ii),
+            gather<Pair>(P.v.data(), jj), gather<Pair>(P.omega.data(), ii), gather<Pair>(P.omega.data(), jj), shear);
+        const auto breach = g.overlap > S(frac) * select(g.rj < g.ri, g.rj, g.ri);
         for (int l = 0; l < valid; ++l) {
           const int k = q[l], i = ii[l], j = jj[l];
           const Vec3 f = lane(cf.force, l);
@@ -309,6 +316,33 @@ class ContactForces final : public ForceKernel {
     };
     lanes_over(touching, touching_first, n_touching, std::false_type{});
     if constexpr (kPeriodic) lanes_over(across, across_first, n_across, std::true_type{});
+  }
+
+  // The geometry of pairs q (first particles ii, second jj), in double, then in T: for FloatLanes
+  // two Lanes halves, rounded; for Lanes the same operations, so the same bits, as the law's
+  // scalar code. Inlined into pair_forces (flatten).
+  template <class T, bool kShifted>
+  static PairGeometry<T> geometry(const Particles& P, const PairList& L, const int* q, const int* ii, const int* jj) {
+    if constexpr (std::is_same_v<T, Lanes>) {
+      V3<Lanes> delta = gather(P.x.data(), ii) - gather(P.x.data(), jj);
+      if constexpr (kShifted) {
+        int code[kLanes];
+        for (int l = 0; l < kLanes; ++l) code[l] = L.image_code[q[l]];
+        delta = delta + gather(L.image_shift.data(), code);
+      }
+      const Lanes ri = gather(P.radius.data(), ii), rj = gather(P.radius.data(), jj);
+      const Lanes r = sqrt_of(squared_norm(delta));
+      return {delta, r, (ri + rj) - r, ri, rj};
+    } else {
+      static_assert(lanes_in<T> == 2 * kLanes);
+      const PairGeometry<Lanes> lo = geometry<Lanes, kShifted>(P, L, q, ii, jj);
+      const PairGeometry<Lanes> hi = geometry<Lanes, kShifted>(P, L, q + kLanes, ii + kLanes, jj + kLanes);
+      return {{narrow(lo.delta.x, hi.delta.x), narrow(lo.delta.y, hi.delta.y), narrow(lo.delta.z, hi.delta.z)},
+              narrow(lo.r, hi.r),
+              narrow(lo.overlap, hi.overlap),
+              narrow(lo.ri, hi.ri),
+              narrow(lo.rj, hi.rj)};
+    }
   }
 
   // Frozen pairs [lo, hi) (frozen_pair_list.hpp): the law on each, as for a touching pair,
@@ -332,7 +366,7 @@ class ContactForces final : public ForceKernel {
       const Lanes r = sqrt_of(squared_norm(delta));
       V3<Lanes> shear = zero;
       const ContactForce<Lanes> cf =
-          Law::sphere(s.law, s.config.time_step, true, delta, r, ri, rj, gather(F.reff.data(), q),
+          Law::sphere(s.law, s.config.time_step, true, delta, r, (ri + rj) - r, ri, rj, gather(F.reff.data(), q),
                       gather(F.sqrt_meff.data(), q), zero, zero, zero, zero, shear);
       const V3<Lanes> force = select(r < ri + rj, cf.force, zero);
       for (int l = 0; l < valid; ++l) F.force[q[l]] = lane(force, l);

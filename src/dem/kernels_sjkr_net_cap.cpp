@@ -1,8 +1,8 @@
-// The eight compiled kernels with SJKR cohesion, the Coulomb cap seeing the net normal force (kernel_family.hpp).
+// The sixteen compiled kernels with SJKR cohesion, the Coulomb cap seeing the net normal force (kernel_family.hpp).
 #include "dem/kernel_family.hpp"
 
 namespace tpms::dem {
 
-template std::unique_ptr<ForceKernel> make_kernel_of<SjkrNetCapCohesion>(bool, bool, bool);
+template std::unique_ptr<ForceKernel> make_kernel_of<SjkrNetCapCohesion>(bool, bool, bool, Precision);
 
 }  // namespace tpms::dem

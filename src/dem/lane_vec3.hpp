@@ -1,7 +1,9 @@
 #pragma once
-// A 3-vector over the contact law's number type T (double or Lanes, lanes.hpp): the law is
+// A 3-vector over the contact law's number type T (double, Lanes or FloatLanes, lanes.hpp): the law is
 // written once over V3<T>. Sums run left to right (x, then y, then z), as LIGGGHTS' vector
 // helpers compute them.
+#include <type_traits>
+
 #include "common/vec3.hpp"
 #include "dem/lanes.hpp"
 
@@ -63,18 +65,34 @@ V3<T> select(const M& m, const V3<T>& a, const V3<T>& b) {
 inline V3<double> to_v3(const Vec3& a) { return {a.x(), a.y(), a.z()}; }
 inline Vec3 to_vec3(const V3<double>& a) { return Vec3(a.x, a.y, a.z); }
 
-// Lane l holds a[kStride · index[l]].
-template <int kStride = 1>
-Lanes gather(const double* a, const int* index) {
-  double v[kLanes];
-  for (int l = 0; l < kLanes; ++l) v[l] = a[kStride * index[l]];
-  return lanes_of(v);
+// Two Lanes rounded to the sixteen floats of FloatLanes, lo first: two packed conversions.
+inline FloatLanes narrow(Lanes lo, Lanes hi) {
+  typedef float Half __attribute__((vector_size(kLanes * sizeof(float))));
+  const Half l = __builtin_convertvector(lo, Half), h = __builtin_convertvector(hi, Half);
+  return __builtin_shufflevector(l, h, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
 }
-inline V3<Lanes> gather(const Vec3* a, const int* index) {
+
+// Lane l holds a[kStride · index[l]], rounded to T's scalar (FloatLanes: gathered in double,
+// then rounded eight at a time).
+template <class T = Lanes, int kStride = 1>
+T gather(const double* a, const int* index) {
+  if constexpr (std::is_same_v<T, FloatLanes>) {
+    return narrow(gather<Lanes, kStride>(a, index), gather<Lanes, kStride>(a, index + kLanes));
+  } else {
+    double v[lanes_in<T>];
+    for (int l = 0; l < lanes_in<T>; ++l) v[l] = a[kStride * index[l]];
+    return lanes_of<T>(v);
+  }
+}
+template <class T = Lanes>
+V3<T> gather(const Vec3* a, const int* index) {
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three packed doubles");
   const double* d = a->data();
-  return {gather<3>(d, index), gather<3>(d + 1, index), gather<3>(d + 2, index)};
+  return {gather<T, 3>(d, index), gather<T, 3>(d + 1, index), gather<T, 3>(d + 2, index)};
 }
-inline Vec3 lane(const V3<Lanes>& a, int l) { return Vec3(a.x[l], a.y[l], a.z[l]); }
+template <class T>
+Vec3 lane(const V3<T>& a, int l) {
+  return Vec3(a.x[l], a.y[l], a.z[l]);
+}
 
 }  // namespace tpms::dem

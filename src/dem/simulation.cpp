@@ -97,7 +97,8 @@ void Simulation::start(bool fresh) {
       if (s.config.periodic.axis[d]) s.removal->lo[d] = -kInfinity, s.removal->hi[d] = kInfinity;
   const KernelSwitches& on = state_.config.switches;
   kernel_ = make_force_kernel(on.cohesion || s.law.cohesion > 0.0, state_.config.material.coulomb_cap,
-                              on.rolling || s.law.rolling_friction > 0.0, !s.walls.empty(), s.config.periodic.any());
+                              on.rolling || s.law.rolling_friction > 0.0, !s.walls.empty(), s.config.periodic.any(),
+                              s.config.precision);
   if (fresh) {
     s.removed.assign(p.mobile_count(), 0);
     rebuild();

@@ -1,11 +1,13 @@
 #pragma once
 // What a Simulation is built with: the material, the time step, gravity and the part's
-// vibration and rotation, the neighbour skin, the removal box, the periodic axes, the guards and the cost-study switches.
+// vibration and rotation, the neighbour skin, the removal box, the periodic axes, the guards, the pair kernel's
+// precision and the cost-study switches.
 #include <optional>
 
 #include "common/vec3.hpp"
 #include "dem/material.hpp"
 #include "dem/periodic.hpp"
+#include "dem/precision.hpp"
 #include "dem/removal_box.hpp"
 #include "dem/rotation.hpp"
 #include "dem/vibration.hpp"
@@ -41,6 +43,7 @@ struct SimulationConfig {
   // Work the scene does not need, done anyway, as a general code does (the cost study of
   // docs/ACCURACY.md); none of it changes a result.
   KernelSwitches switches;
+  Precision precision = Precision::Double;  // of the pair kernel (precision.hpp)
 };
 
 }  // namespace tpms::dem

@@ -48,6 +48,7 @@ dem::SimulationConfig simulation_config(const config::SceneConfig& c, int thread
   config.skin = c.run.skin;
   config.threads = threads;
   config.switches = c.run.switches;
+  config.precision = c.run.precision;
   config.reorder_every = static_cast<int>(c.run.reorder_every);
   config.gravity = Vec3::Zero() - dem::kGravity * c.protocol.up;  // 0 − 0: no −0 components
   config.vibration = config::resolved_vibration(c);

@@ -30,6 +30,7 @@ bad cap 's/^cohesion_kJ_per_m3 = .*/&\ncoulomb_cap = "gross"/'; expect_error "un
 bad cap_type 's/^cohesion_kJ_per_m3 = .*/&\ncoulomb_cap = 1/'; expect_error "material.coulomb_cap must be a string" pack --config cap_type.toml --out s.h5
 bad rest 's/^wall = .*/&\nstop_at_rest = "yes"/'; expect_error "run.stop_at_rest must be true or false" pack --config rest.toml --out s.h5
 bad switch 's/^wall = .*/&\nlist_frozen_pairs = 1/'; expect_error "run.list_frozen_pairs must be true or false" pack --config switch.toml --out s.h5
+bad precision 's/^wall = .*/&\nprecision = "half"/'; expect_error "unknown precision 'half' (valid: double" pack --config precision.toml --out s.h5
 bad dt 's/^time_step = .*/time_step = 3e-6/';   expect_error "Rayleigh time" evacuate --scene scene.h5 --config dt.toml --out run
 bad other_bed 's/^seed = 1/seed = 2/';          expect_error "different [cell] or [bed]" evacuate --scene scene.h5 --config other_bed.toml --out run
 # A [protocol] table appended to the good config: proto <name> <its lines>
@@ -92,6 +93,7 @@ expect_error "unknown wall kind 'glass'" evacuate --scene scene.h5 --out run --w
 expect_error "run.steps" evacuate --scene scene.h5 --out run --steps 0
 expect_error "cohesion" evacuate --scene scene.h5 --out run --kc -3
 expect_error "--coulomb-cap: unknown Coulomb cap 'half'" evacuate --scene scene.h5 --out run --coulomb-cap half
+expect_error "--precision: unknown precision 'single' (valid: double" evacuate --scene scene.h5 --out run --precision single
 expect_error "--coulomb-cap: unknown Coulomb cap 'half'" export --liggghts --scene scene.h5 --out lig --coulomb-cap half
 expect_error "--coulomb-cap: unknown Coulomb cap 'half'" sweep --config "$good" --kc 35 --coulomb-cap half --out sweep
 expect_error "cannot create run directory '/proc/run'" evacuate --scene scene.h5 --out /proc/run

@@ -1,6 +1,7 @@
 // Conservation: without gravity the full contact law conserves linear and
 // angular momentum to round-off; with e = 1 and no friction, energy (kinetic + Hertz elastic)
-// drifts by less than 1e-4 over 10⁴ collisions in a box of plane walls.
+// drifts by less than 1e-4 over 10⁴ collisions in a box of plane walls, and a compressed
+// elastic bed keeps it to 1e-5 over 10⁵ steps. Each in both precisions (docs/DESIGN.md "Precision").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,10 +17,14 @@ namespace {
 
 double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; }
 
-TEST(Conservation, MomentumAndAngularMomentumAreConservedToRoundOff) {
-  // A block of 1000 spheres with random velocities, every slot of the law on (friction,
-  // damping, SJKR, CDT): contacts form, stick and break; no gravity, no walls.
+// A block of 1000 spheres with random velocities, every slot of the law on (friction,
+// damping, SJKR, CDT): contacts form, stick and break; no gravity, no walls. Momentum is
+// kept to double's round-off in both precisions (each pair's force is applied as ±f);
+// angular momentum in mixed precision only to float's, the two torques and the force's
+// moment being rounded apart.
+void expect_momenta_kept(Precision precision, double angular_tolerance) {
   SimulationConfig config;
+  config.precision = precision;
   config.gravity = Vec3::Zero();
   config.material = paper_material(35000);
   config.material.rolling_friction = 0.1;
@@ -57,11 +62,16 @@ TEST(Conservation, MomentumAndAngularMomentumAreConservedToRoundOff) {
     max_contacts = std::max(max_contacts, sim.contacts().size());
   }
   totals(p1, l1, sp, sl);
-  std::printf("after 2000 steps (up to %zu contacts): |dP| / sum|p| = %.2e, |dL| / sum|x||p| = %.2e\n", max_contacts,
-              (p1 - p0).norm() / sp, (l1 - l0).norm() / sl);
+  std::printf("%s: after 2000 steps (up to %zu contacts): |dP| / sum|p| = %.2e, |dL| / sum|x||p| = %.2e\n",
+              precision_name(precision).c_str(), max_contacts, (p1 - p0).norm() / sp, (l1 - l0).norm() / sl);
   EXPECT_GT(max_contacts, 100u) << "the test needs contacts to mean anything";
   EXPECT_LT((p1 - p0).norm(), 1e-13 * sp);
-  EXPECT_LT((l1 - l0).norm(), 1e-12 * sl);
+  EXPECT_LT((l1 - l0).norm(), angular_tolerance * sl);
+}
+
+TEST(Conservation, MomentumAndAngularMomentumAreConservedToRoundOff) {
+  expect_momenta_kept(Precision::Double, 1e-12);
+  expect_momenta_kept(Precision::Mixed, 2e-9);  // measured 2.7e-10
 }
 
 // Kinetic plus elastic energy: (8/15) E* √R* δ^{5/2} per contact, the integral of k_n δ.
@@ -87,8 +97,9 @@ struct Drift {
   double drift, worst;
 };
 
-Drift elastic_gas_drift(double dt) {
+Drift elastic_gas_drift(double dt, Precision precision = Precision::Double) {
   SimulationConfig config;
+  config.precision = precision;
   config.time_step = dt;
   config.gravity = Vec3::Zero();
   config.material.restitution = 1.0;  // β = 0: no damping
@@ -143,9 +154,9 @@ Drift elastic_gas_drift(double dt) {
   const double end = window_mean();
   const double drift = end / start - 1;
   std::printf(
-      "dt = %.2g us: %lld collisions in %lld steps: energy drift %.2e (1000-step means), "
+      "%s, dt = %.2g us: %lld collisions in %lld steps: energy drift %.2e (1000-step means), "
       "largest instantaneous excursion %.2e\n",
-      dt * 1e6, collisions, steps, drift, worst);
+      precision_name(precision).c_str(), dt * 1e6, collisions, steps, drift, worst);
   return {collisions, drift, worst};
 }
 
@@ -157,6 +168,64 @@ TEST(Conservation, ElasticFrictionlessGasDriftsLessThan1e4Over10000Collisions) {
   EXPECT_GE(fine_step.collisions, 10000);
   EXPECT_LT(std::abs(fine_step.drift), 1e-4);
   EXPECT_LT(fine_step.worst, 1e-4);
+  const Drift mixed = elastic_gas_drift(0.5e-6, Precision::Mixed);
+  EXPECT_GE(mixed.collisions, 10000);
+  EXPECT_LT(std::abs(mixed.drift), 1e-4);
+  EXPECT_LT(mixed.worst, 1e-4);
+}
+
+// 216 spheres on a cubic lattice 1 % closer than touching, in a box of plane walls as tight,
+// with random velocities up to 1 cm/s; e = 1, no friction, no gravity: every one of the 756
+// contacts (540 pairs, 216 on the walls) stays closed for 10⁵ steps while kinetic and elastic
+// energy trade, so the Verlet error of contacts opening (the gas above) is absent. The total,
+// averaged over 1000 steps at the start and the end, moves by less than 1e-5 in both
+// precisions (measured: 4.8e-6 in each, the windows' own scatter).
+double elastic_bed_drift(Precision precision) {
+  SimulationConfig config;
+  config.precision = precision;
+  config.gravity = Vec3::Zero();
+  config.material.restitution = 1.0;
+  config.material.friction = 0.0;
+  config.threads = 1;
+  const double a = 0.99 * 2 * kRadius, side = 6 * a;
+  std::vector<std::shared_ptr<const WallField>> walls;
+  for (int d = 0; d < 3; ++d) {
+    Vec3 n = Vec3::Zero();
+    n[d] = 1;
+    walls.push_back(std::make_shared<PlaneWall>(Vec3::Zero(), n));
+    walls.push_back(std::make_shared<PlaneWall>(Vec3::Constant(side), -n));
+  }
+  std::mt19937_64 rng(13);
+  std::vector<ParticleInit> init;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 6; ++k) {
+        ParticleInit p{i * 36 + j * 6 + k, (Vec3(i, j, k) + Vec3::Constant(0.5)) * a, kRadius};
+        p.v = 0.02 * Vec3(uniform(rng), uniform(rng), uniform(rng));
+        init.push_back(p);
+      }
+  Simulation sim(init, config, walls);
+  const double e_star = effective_modulus(config.material);
+  auto window_mean = [&] {
+    double sum = 0;
+    for (int k = 0; k < 1000; ++k) {
+      sim.step(1);
+      sum += total_energy(sim, e_star);
+    }
+    return sum / 1000;
+  };
+  const double start = window_mean();
+  sim.step(98000);
+  const double end = window_mean();
+  std::printf("%s: elastic bed, %zu contacts, energy drift over 1e5 steps %.2e (1000-step means)\n",
+              precision_name(precision).c_str(), sim.contacts().size(), end / start - 1);
+  EXPECT_EQ(sim.contacts().size(), 756u) << "a contact opened";
+  return end / start - 1;
+}
+
+TEST(Conservation, AnElasticBedKeepsItsEnergyOver1e5StepsInBothPrecisions) {
+  EXPECT_LT(std::abs(elastic_bed_drift(Precision::Double)), 1e-5);
+  EXPECT_LT(std::abs(elastic_bed_drift(Precision::Mixed)), 1e-5);
 }
 
 }  // namespace

@@ -161,11 +161,11 @@ void expect_lanes_equal_scalar() {
     V3<Lanes> SW = SH;
     V3<double> shear_wall[kLanes];
     std::copy(shear, shear + kLanes, shear_wall);
-    const ContactForce<Lanes> all = Law::sphere(c, 1e-6, true, D, R, RI, RJ, RE, SM, VI, VJ, WI, WJ, SH);
+    const ContactForce<Lanes> all = Law::sphere(c, 1e-6, true, D, R, (RI + RJ) - R, RI, RJ, RE, SM, VI, VJ, WI, WJ, SH);
     const ContactForce<Lanes> all_wall = Law::wall(c, 1e-6, true, D * (1.0 / R), RI - 1e-7, RI, SM, VI, WI, SW);
     for (int l = 0; l < kLanes; ++l) {
-      const ContactForce<double> one = Law::sphere(c, 1e-6, true, delta[l], r[l], ri[l], rj[l], reff[l], sm[l], vi[l],
-                                                   vj[l], wi[l], wj[l], shear[l]);
+      const ContactForce<double> one = Law::sphere(c, 1e-6, true, delta[l], r[l], (ri[l] + rj[l]) - r[l], ri[l], rj[l],
+                                                   reff[l], sm[l], vi[l], vj[l], wi[l], wj[l], shear[l]);
       const ContactForce<double> one_wall =
           Law::wall(c, 1e-6, true, delta[l] * (1.0 / r[l]), ri[l] - 1e-7, ri[l], sm[l], vi[l], wi[l], shear_wall[l]);
       const std::pair<const V3<Lanes>*, const V3<double>*> pairs[] = {
@@ -190,7 +190,8 @@ TEST(Lanes, EveryLaneGivesTheBitsOfItsContactComputedAlone) {
 }
 
 // A run of 600 steps against one saved at step 300 and restored on one thread.
-void expect_restart_identical(const Vibration& vibration, const std::string& name, const Rotation& rotation = {}) {
+void expect_restart_identical(const Vibration& vibration, const std::string& name, const Rotation& rotation = {},
+                              Precision precision = Precision::Double) {
   const Scene scene = rain(true);
   SimulationConfig config;
   config.material = paper_material(35e3);
@@ -200,6 +201,7 @@ void expect_restart_identical(const Vibration& vibration, const std::string& nam
   config.threads = 2;
   config.vibration = vibration;
   config.rotation = rotation;
+  config.precision = precision;
   if (rotation.active())
     config.removal_box = RemovalBox{Vec3(0.5 * kRadius, -0.5e-3, -0.5e-3), Vec3(1.5e-3, 1.5e-3, 1.5e-3)};
   const auto path = scratch_dir(name) / "run.ckpt";
@@ -217,6 +219,7 @@ void expect_restart_identical(const Vibration& vibration, const std::string& nam
   EXPECT_GT(straight.removed_count(), 0);
   EXPECT_EQ(second.removed_count(), straight.removed_count());
   EXPECT_EQ(second.neighbor_rebuilds(), straight.neighbor_rebuilds());
+  EXPECT_EQ(second.kernel_name(), straight.kernel_name());
   expect_identical({straight.snapshot(), straight.contacts()}, {second.snapshot(), second.contacts()}, "restart");
 }
 
@@ -245,6 +248,21 @@ TEST(Checkpoint, ARestoredRunContinuesBitForBitInTheMiddleOfATiltRampOfASpinning
   expect_restart_identical(Vibration{}, "checkpoint_rotation", r);
 }
 
+// A mixed-precision run's checkpoint ends with its precision (one byte a double run's
+// checkpoint does not have), so the run resumes mixed, bit for bit.
+TEST(Checkpoint, AMixedPrecisionRunIsRestoredMixedAndContinuesBitForBit) {
+  expect_restart_identical(Vibration{}, "checkpoint_mixed", {}, Precision::Mixed);
+  const Scene scene = rain(true);
+  const auto dir = scratch_dir("checkpoint_mixed_size");
+  SimulationConfig mixed;
+  mixed.precision = Precision::Mixed;
+  Simulation(scene.init, SimulationConfig{}, scene.walls).save_checkpoint(dir / "double.ckpt");
+  Simulation(scene.init, mixed, scene.walls).save_checkpoint(dir / "mixed.ckpt");
+  EXPECT_EQ(std::filesystem::file_size(dir / "mixed.ckpt"), std::filesystem::file_size(dir / "double.ckpt") + 1);
+  EXPECT_NE(Simulation::restore(dir / "mixed.ckpt", scene.walls).kernel_name().find("mixed"), std::string::npos);
+  EXPECT_EQ(Simulation::restore(dir / "double.ckpt", scene.walls).kernel_name().find("mixed"), std::string::npos);
+}
+
 TEST(Checkpoint, ARestartWithOtherWallsOrAForeignFileIsRefused) {
   const Scene scene = rain(true);
   const auto dir = scratch_dir("checkpoint_bad");
@@ -254,6 +272,9 @@ TEST(Checkpoint, ARestartWithOtherWallsOrAForeignFileIsRefused) {
   EXPECT_THROW(Simulation::restore(dir / "a.ckpt", {sdf_plane(1e-6, 2e-3, 10e-6, 60e-6)}), Error);
   std::ofstream(dir / "junk.ckpt") << "not a checkpoint";
   EXPECT_THROW(Simulation::restore(dir / "junk.ckpt", scene.walls), Error);
+  std::filesystem::copy_file(dir / "a.ckpt", dir / "tail.ckpt");
+  std::ofstream(dir / "tail.ckpt", std::ios::app | std::ios::binary) << '\7';  // not a precision flag
+  EXPECT_THROW(Simulation::restore(dir / "tail.ckpt", scene.walls), Error);
 }
 
 }  // namespace

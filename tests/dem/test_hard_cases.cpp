@@ -74,19 +74,45 @@ TEST(HardCases, AStronglyCohesiveBedRestsForAMillionStepsWithoutEnergyGrowth) {
 }
 
 TEST(HardCases, CoincidentCentresAreRefusedNamingBothParticles) {
-  SimulationConfig config;
-  const std::string message = error_of([&] {
-    Simulation s({{7, Vec3(1e-4, 0, 0), kRadius}, {8, Vec3(1e-4, 0, 0), kRadius}}, config);
-  });
-  std::printf("%s\n", message.c_str());
-  EXPECT_NE(message.find("step 0: particles id 7 and id 8 overlap"), std::string::npos) << message;
+  for (Precision precision : {Precision::Double, Precision::Mixed}) {
+    SimulationConfig config;
+    config.precision = precision;
+    const std::string message = error_of([&] {
+      Simulation s({{7, Vec3(1e-4, 0, 0), kRadius}, {8, Vec3(1e-4, 0, 0), kRadius}}, config);
+    });
+    std::printf("%s: %s\n", precision_name(precision).c_str(), message.c_str());
+    EXPECT_NE(message.find("step 0: particles id 7 and id 8 overlap"), std::string::npos) << message;
+  }
+}
+
+// A sphere shot at 10 m/s onto a frozen one, in both precisions: with the study's soft
+// modulus the overlap passes half a radius, and the run is stopped by the overlap guard in
+// the same step, naming the pair, whichever precision its law ran in.
+TEST(HardCases, ATenMetrePerSecondImpactIsStoppedByTheOverlapGuardInBothPrecisions) {
+  std::string messages[2];
+  for (Precision precision : {Precision::Double, Precision::Mixed}) {
+    SimulationConfig config;
+    config.precision = precision;
+    config.gravity = Vec3::Zero();
+    config.threads = 1;
+    ParticleInit shot{1, Vec3(0, 0, 1.01 * kD), kRadius};
+    shot.v = Vec3(0, 0, -10);
+    messages[static_cast<int>(precision)] = error_of([&] {
+      Simulation s({shot, {2, Vec3::Zero(), kRadius, true}}, config);
+      s.step(2000);
+    });
+    std::printf("%s: %s\n", precision_name(precision).c_str(), messages[static_cast<int>(precision)].c_str());
+  }
+  EXPECT_NE(messages[0].find("particles id 1 and id 2 overlap"), std::string::npos) << messages[0];
+  EXPECT_EQ(messages[0], messages[1]);
 }
 
 // A bed made with 20 % overlaps (every neighbour of a cubic lattice at 0.8 d_p): within the
 // overlap guard, so it runs; the stored Hertz energy blows it apart, and it ends finite with
 // less kinetic energy than was stored (the law only dissipates).
-TEST(HardCases, ABedWithTwentyPercentOverlapsExpandsAndEndsFiniteWithLessEnergyThanStored) {
+void expect_overlapped_bed_expands(Precision precision) {
   SimulationConfig config;
+  config.precision = precision;
   config.gravity = Vec3::Zero();
   config.threads = 1;
   std::vector<ParticleInit> init;
@@ -106,13 +132,18 @@ TEST(HardCases, ABedWithTwentyPercentOverlapsExpandsAndEndsFiniteWithLessEnergyT
   sim.step(20000);
   const double ke = sim.kinetic_energy();
   std::printf(
-      "stored Hertz energy %.4g J in %d contacts; kinetic energy after 20000 steps %.4g J (%.1f %%), "
+      "%s: stored Hertz energy %.4g J in %d contacts; kinetic energy after 20000 steps %.4g J (%.1f %%), "
       "deepest overlap left %.3g d_p\n",
-      stored, contacts, ke, 100 * ke / stored, deepest_overlap(sim) / kD);
+      precision_name(precision).c_str(), stored, contacts, ke, 100 * ke / stored, deepest_overlap(sim) / kD);
   EXPECT_TRUE(std::isfinite(ke));
   EXPECT_GT(ke, 0.05 * stored);
   EXPECT_LT(ke, stored);
   EXPECT_LT(deepest_overlap(sim), 0.01 * kD);
+}
+
+TEST(HardCases, ABedWithTwentyPercentOverlapsExpandsAndEndsFiniteWithLessEnergyThanStored) {
+  expect_overlapped_bed_expands(Precision::Double);
+  expect_overlapped_bed_expands(Precision::Mixed);
 }
 
 // A wall that makes energy: its distance jumps by 0.4 R where a sphere would touch it (as a

@@ -86,19 +86,25 @@ const char* kDumpFormat = "\"%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g 
 
 // A loaded cohesive pair held at a fixed overlap of 0.5 µm while one sphere slides past the
 // other at 1 cm/s (neither is integrated): the tangential force saturates at the cap. The
-// engine's force after 2000 steps with the law of one cap.
-template <class Cohesion>
+// engine's force after 2000 steps with the law of one cap, in double or, T = FloatLanes,
+// in the float lanes of mixed precision (every lane the same contact, its geometry formed
+// in double as the kernel forms it).
+template <class Cohesion, class T = double>
 Vec3 sliding_cohesive_pair_force() {
   const ContactConstants c = ContactConstants::from(paper_material(45000));
   const double m = sphere_mass(kRadius);
-  const V3<double> delta{0, 0, 4.45e-5}, zero{0, 0, 0};
-  V3<double> shear = zero, f = zero;
+  const T zero = broadcast<T>(0);
+  const V3<T> delta{zero, zero, broadcast<T>(4.45e-5)}, none{zero, zero, zero};
+  V3<T> shear = none, f = none;
+  const double r = 4.45e-5;
   for (int k = 0; k < 2000; ++k)  // LIGGGHTS' set-up evaluation does not advance ξ
-    f = ContactLaw<Cohesion, NoRolling>::sphere(c, 1e-6, true, delta, std::sqrt(squared_norm(delta)), kRadius, kRadius,
-                                                kRadius / 2, std::sqrt(m / 2), V3<double>{0.01, 0, 0}, zero, zero, zero,
-                                                shear)
+    f = ContactLaw<Cohesion, NoRolling>::sphere(c, 1e-6, true, delta, broadcast<T>(r), broadcast<T>(2 * kRadius - r),
+                                                broadcast<T>(kRadius), broadcast<T>(kRadius), broadcast<T>(kRadius / 2),
+                                                broadcast<T>(std::sqrt(m / 2)), V3<T>{broadcast<T>(0.01), zero, zero},
+                                                none, none, none, shear)
             .force;
-  return to_vec3(f);
+  if constexpr (std::is_same_v<T, double>) return to_vec3(f);
+  else return lane(f, 0);
 }
 
 TEST(SjkrCoulombCapVsLiggghts, RepulsiveCapIsTheDefaultAndNetCapIsTangentialReduce) {
@@ -128,6 +134,17 @@ TEST(SjkrCoulombCapVsLiggghts, RepulsiveCapIsTheDefaultAndNetCapIsTangentialRedu
   EXPECT_NEAR(repulsive.z(), lig_default.f.z(), 1e-9 * std::abs(lig_default.f.z()));
   EXPECT_NEAR(net.x(), lig_reduce.f.x(), 1e-9 * std::abs(lig_reduce.f.x()));
   EXPECT_NEAR(net.z(), lig_reduce.f.z(), 1e-9 * std::abs(lig_reduce.f.z()));
+  // Mixed precision (docs/DESIGN.md "Precision"): the same contact in float lanes, within
+  // 1e-6 of LIGGGHTS' double (what float's 6e-8 round-off leaves after 2000 updates of ξ).
+  const Vec3 repulsive_float = sliding_cohesive_pair_force<SjkrCohesion, FloatLanes>();
+  const Vec3 net_float = sliding_cohesive_pair_force<SjkrNetCapCohesion, FloatLanes>();
+  std::printf("mixed precision: tangential %.3e and %.3e, normal %.3e relative to LIGGGHTS\n",
+              std::abs(repulsive_float.x() / lig_default.f.x() - 1), std::abs(net_float.x() / lig_reduce.f.x() - 1),
+              std::abs(repulsive_float.z() / lig_default.f.z() - 1));
+  EXPECT_NEAR(repulsive_float.x(), lig_default.f.x(), 1e-6 * std::abs(lig_default.f.x()));
+  EXPECT_NEAR(repulsive_float.z(), lig_default.f.z(), 1e-6 * std::abs(lig_default.f.z()));
+  EXPECT_NEAR(net_float.x(), lig_reduce.f.x(), 1e-6 * std::abs(lig_reduce.f.x()));
+  EXPECT_NEAR(net_float.z(), lig_reduce.f.z(), 1e-6 * std::abs(lig_reduce.f.z()));
   // The two LIGGGHTS settings differ by the cohesive force, so the comparison discriminates;
   // with the net cap the sliding force is μ times the net normal force F_z on the upper sphere.
   EXPECT_GT(std::abs(lig_default.f.x() - lig_reduce.f.x()), 0.5 * std::abs(lig_reduce.f.x()));

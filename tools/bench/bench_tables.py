@@ -6,7 +6,7 @@ and the tables of medians they end with.
   bench_tables.py ab-medians RESULTS BINARY...           ab_scale.sh: medians per binary and size
   bench_tables.py arrays-run RUN_DIR N THREADS           arrays.sh: the line of one evacuation
   bench_tables.py arrays-table RESULTS OUT N...          arrays.sh: the table and the last line
-  bench_tables.py scale-tpms RUN_DIR L THREADS STEPS     scale.sh: the line of one tpms_dem run
+  bench_tables.py scale-tpms RUN_DIR L THREADS STEPS PRECISION   scale.sh: the line of one tpms_dem run
   bench_tables.py scale-lig DIR L STEPS SCENE NP         scale.sh: the line of one LIGGGHTS run
   bench_tables.py scale-table RESULTS SMALL LARGE        scale.sh: the table and the last lines
   bench_tables.py roofline MACHINE FORCES                roofline.sh: the force pass against the machine
@@ -68,13 +68,14 @@ def arrays_table(results, out, *cells):
           f"memory_per_sphere_{int(b) ** 3}_vs_{int(a) ** 3}={med(b, '1', 4) / med(a, '1', 4):.2f}")
 
 
-def scale_tpms(d, L, t, steps):
+def scale_tpms(d, L, t, steps, precision):
     steps = int(steps)
+    code = "tpms" if precision == "double" else f"tpms-{precision}"
     s = json.load(open(f"{d}/summary.json"))
     rss_kb = int(open(f"{d}.rss").read().split()[-1])
     spheres = int(open(f"{d}/run_info.txt").read().split()[1]) + int(s["wall_description"].split()[0])
     # The set-up build before the first step is not a rebuild (LIGGGHTS does not count it either).
-    print(f"tpms {L} {t} {s['particle_steps_per_s']:.4e} {1000 * (s['neighbour_rebuilds'] - 1) / steps:.2f} "
+    print(f"{code} {L} {t} {s['particle_steps_per_s']:.4e} {1000 * (s['neighbour_rebuilds'] - 1) / steps:.2f} "
           f"{rss_kb * 1024 / spheres:.0f} trapped={s['trapped_initial']} spheres={spheres} "
           f"split_s=integration:{s['seconds_in']['integration']:.2f},rebuilds:{s['seconds_in']['neighbour_rebuilds']:.2f},"
           f"forces:{s['seconds_in']['forces']:.2f}")
@@ -107,10 +108,12 @@ def scale_table(results, small, large):
         info = next(r for r in rows if r[1] == L)
         trapped = info[6].split("=")[1]
         spheres = info[7].split("=")[1]
-        for code, t in (("tpms", "1"), ("tpms", "2"), ("lig", "1"), ("lig", "2")):
+        for code, t in (("tpms", "1"), ("tpms-mixed", "1"), ("tpms", "2"), ("tpms-mixed", "2"), ("lig", "1"),
+                        ("lig", "2")):
             if any(r[0] == code and r[1] == L and r[2] == t for r in rows):
-                name = "tpms_dem" if code == "tpms" else "LIGGGHTS 3.8.0" + (" (MPI)" if t != "1" else "")
-                memory = f"{med(code, L, t, 5):.0f}" if code == "tpms" or t == "1" else "–"
+                name = {"tpms": "tpms_dem", "tpms-mixed": "tpms_dem, mixed precision"}.get(
+                    code, "LIGGGHTS 3.8.0" + (" (MPI)" if t != "1" else ""))
+                memory = f"{med(code, L, t, 5):.0f}" if code != "lig" or t == "1" else "–"
                 print(f"| {L} | {spheres} | {trapped} | {name} | {t} | {med(code, L, t, 3):.3e} | "
                       f"{med(code, L, t, 4):.1f} | {memory} |")
     x = med("tpms", large, "1", 3) / med("tpms", small, "1", 3)
@@ -118,6 +121,11 @@ def scale_table(results, small, large):
     print(f"\ntwo threads over one: {med('tpms', small, '2', 3) / med('tpms', small, '1', 3):.2f} at {small} d_p, "
           f"{med('tpms', large, '2', 3) / med('tpms', large, '1', 3):.2f} at {large} d_p")
     z = med("tpms", large, "2", 3) / med("lig", large, "2", 3)
+    if any(r[0] == "tpms-mixed" for r in rows):
+        print(f"mixed precision at {large} d_p: over double {med('tpms-mixed', large, '1', 3) / med('tpms', large, '1', 3):.2f} "
+              f"(1 thread), {med('tpms-mixed', large, '2', 3) / med('tpms', large, '2', 3):.2f} (2 threads); "
+              f"mixed_large_vs_liggghts_1thread={med('tpms-mixed', large, '1', 3) / med('lig', large, '1', 3):.2f} "
+              f"mixed_large_vs_liggghts_2={med('tpms-mixed', large, '2', 3) / med('lig', large, '2', 3):.2f}")
     print(f"per_thread_large_vs_small={x:.2f} large_vs_liggghts_1thread={y:.2f} large_vs_liggghts_2={z:.2f}")
 
 
@@ -207,7 +215,7 @@ COMMANDS = {
     "ab-medians": (ab_medians, -2, "RESULTS BINARY..."),
     "arrays-run": (arrays_run, 3, "RUN_DIR N THREADS"),
     "arrays-table": (arrays_table, -3, "RESULTS OUT N..."),
-    "scale-tpms": (scale_tpms, 4, "RUN_DIR L THREADS STEPS"),
+    "scale-tpms": (scale_tpms, 5, "RUN_DIR L THREADS STEPS PRECISION"),
     "scale-lig": (scale_lig, 5, "DIR L STEPS SCENE NP"),
     "scale-table": (scale_table, 3, "RESULTS SMALL LARGE"),
     "roofline": (roofline, 2, "MACHINE FORCES"),

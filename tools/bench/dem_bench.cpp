@@ -4,6 +4,7 @@
 //       gravity in a 30 d_p × 30 d_p box with walls (floor and four sides, open top), written
 //       as a LIGGGHTS data file that both codes read.
 //   dem_bench run --data FILE [--kc J/m3] [--threads N] [--steps 2000] [--sjkr-kernel]
+//                 [--precision double|mixed]
 //       runs the bed with the identical contact law and prints particle-steps per second of
 //       the time loop (set-up excluded, as LIGGGHTS' "Loop time").
 //   dem_bench checkpoint --file run/checkpoint.bin [--threads N] [--steps 2000]
@@ -92,11 +93,12 @@ int make_bed(const std::string& out, int count, int steps) {
   return 0;
 }
 
-int run_bed(const std::string& path, double kc, int threads, int steps, bool sjkr_kernel) {
+int run_bed(const std::string& path, double kc, int threads, int steps, bool sjkr_kernel, Precision precision) {
   const LammpsData data = read_lammps_data(path);
   SimulationConfig config;
   config.material = paper_material(kc);
   config.threads = threads;
+  config.precision = precision;
   // k_c = 0 normally picks the cohesion-free kernel; a tiny k_c forces the SJKR kernel with a
   // force far below the last bit of any contact force (the same trajectory), to measure what
   // computing an absent effect would cost. Not smaller: subnormal numbers are slow.
@@ -271,6 +273,8 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads");
   run->add_option("--steps", steps, "steps to time");
   run->add_flag("--sjkr-kernel", sjkr, "use the SJKR kernel even at k_c = 0");
+  std::string precision = "double";
+  run->add_option("--precision", precision, "double or mixed (the pair kernel's arithmetic)");
   auto* ck = app.add_subcommand("checkpoint", "time a run continued from its checkpoint");
   ck->add_option("--file", data, "checkpoint.bin of a run")->required();
   ck->add_option("--threads", threads, "OpenMP threads");
@@ -287,7 +291,7 @@ int main(int argc, char** argv) {
     if (*cores) return time_cores(threads);
     if (*machine) return time_machine(threads, megabytes);
     if (*ck) return run_checkpoint(data, threads, steps);
-    return run_bed(data, kc, threads, steps, sjkr);
+    return run_bed(data, kc, threads, steps, sjkr, parse_precision(precision));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dem_bench: %s\n", e.what());
     return 1;

@@ -20,8 +20,12 @@
 # throughput at the largest size over that at the smallest, y tpms_dem over LIGGGHTS at the
 # largest on one thread.
 #
+# Each tpms_dem run is made in each of PRECISIONS (`[run] precision`, docs/DESIGN.md
+# "Precision"), back to back.
+#
 # Environment: BUILD (default build), STEPS (default 600), REPEATS (default 3), SIZES (default
-# "44 69 100", in d_p), LIG_PROCS (default "1 2": LIGGGHTS' MPI process counts).
+# "44 69 100", in d_p), LIG_PROCS (default "1 2": LIGGGHTS' MPI process counts), PRECISIONS
+# (default "double mixed").
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -31,6 +35,7 @@ steps=${STEPS:-600}
 repeats=${REPEATS:-3}
 sizes=(${SIZES:-44 69 100})
 lig_procs=(${LIG_PROCS:-1 2})
+precisions=(${PRECISIONS:-double mixed})
 bin=$build/tools/tpms_dem
 [ -x "$bin" ] || { echo "scale.sh: no $bin (tools/build.sh first)" >&2; exit 1; }
 command -v liggghts >/dev/null || { echo "scale.sh: liggghts not found (Debian package 'liggghts')" >&2; exit 1; }
@@ -59,13 +64,14 @@ done
 
 results=$out/results.txt
 : > "$results"
-# run_tpms L threads repeat: one evacuation; a line "tpms L threads rate rebuilds_per_1000 bytes_per_sphere".
+# run_tpms L threads precision: one evacuation; a line "tpms L threads rate rebuilds_per_1000
+# bytes_per_sphere" ("tpms-mixed" in mixed precision).
 run_tpms() {
-  local L=$1 t=$2 d=$out/run_L$1_t$2
+  local L=$1 t=$2 p=$3 d=$out/run_L$1_t$2_$3
   rm -rf "$d"
   /usr/bin/time -f "%M" -o "$d.rss" "$bin" evacuate --scene "$out/schwarz_p_L$L.h5" --out "$d" --steps "$steps" \
-    --output-every "$steps" --threads "$t" --stop-at-rest false > "$d.log" 2>&1
-  /usr/bin/python3 "$here/bench_tables.py" scale-tpms "$d" "$L" "$t" "$steps" | tee -a "$results"
+    --output-every "$steps" --threads "$t" --stop-at-rest false --set "run.precision=$p" > "$d.log" 2>&1
+  /usr/bin/python3 "$here/bench_tables.py" scale-tpms "$d" "$L" "$t" "$steps" "$p" | tee -a "$results"
 }
 # run_lig L NP: LIGGGHTS on NP processes; the same line with "lig" (bytes per sphere 0 for NP > 1).
 run_lig() {
@@ -79,8 +85,10 @@ run_lig() {
 for r in $(seq "$repeats"); do
   echo "repeat $r of $repeats"
   for L in "${sizes[@]}"; do
-    run_tpms "$L" 1
-    run_tpms "$L" 2
+    for p in "${precisions[@]}"; do
+      run_tpms "$L" 1 "$p"
+      run_tpms "$L" 2 "$p"
+    done
     if [ "$L" = "$small" ] || [ "$L" = "$large" ]; then
       for np in "${lig_procs[@]}"; do run_lig "$L" "$np"; done
     fi

@@ -15,12 +15,14 @@
 # present).
 # "engine, sjkr kernel" runs k_c = 0 through the cohesion kernel (k_c = 1e-200 J/m³: a force
 # below the last bit of any contact force, the same trajectory): its difference to the
-# k_c = 0 row is what computing an absent effect would cost.
+# k_c = 0 row is what computing an absent effect would cost. "engine, mixed" is
+# `[run] precision = "mixed"` (docs/DESIGN.md "Precision"), at both k_c.
 # Each repeat also times `dem_bench cores`, the same arithmetic on one and on two threads:
 # what two cores of the machine deliver at that time, the ceiling of any code's scaling.
 #
 # The last line: speedup_vs_liggghts_1thread=<x> speedup_2threads_vs_1=<y>, each the
-# smaller of its k_c = 0 and k_c = 35 kJ/m³ values.
+# smaller of its k_c = 0 and k_c = 35 kJ/m³ values; the line before it the same for mixed
+# precision, against LIGGGHTS and against double.
 #
 # Environment: BUILD (build directory, default build-dem), STEPS (2000), REPEATS (5).
 set -euo pipefail
@@ -86,8 +88,11 @@ EOF
 # machine with two cores any other load would otherwise stall every barrier of the 2-thread
 # runs of both codes (on an idle machine this costs neither anything measurable).
 export GOMP_SPINCOUNT=${GOMP_SPINCOUNT:-10000}
-engine() {  # kc threads [--sjkr-kernel] → loop seconds
-  "$bench" run --data "$bed" --kc "$1" --threads "$2" --steps "$steps" ${3:-} |
+engine() {  # kc threads [variant: sjkr | mixed] → loop seconds
+  local extra=()
+  [[ ${3:-} == sjkr ]] && extra=(--sjkr-kernel)
+  [[ ${3:-} == mixed ]] && extra=(--precision mixed)
+  "$bench" run --data "$bed" --kc "$1" --threads "$2" --steps "$steps" "${extra[@]}" |
     sed -E 's/.* seconds ([0-9.]+) .*/\1/'
 }
 liggghts_run() {  # kc processes → loop seconds
@@ -102,8 +107,9 @@ liggghts_run() {  # kc processes → loop seconds
 echo "bed: $bed ($n spheres, sha256 $(sha256sum "$bed" | cut -c1-16)...), $steps steps, $repeats repeats"
 echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'); GOMP_SPINCOUNT=$GOMP_SPINCOUNT; load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 declare -A times cores
-configs=("engine 0 1" "liggghts 0 1" "engine 0 1 sjkr" "engine 35000 1" "liggghts 35000 1"
-         "engine 0 2" "liggghts 0 2" "engine 0 2 sjkr" "engine 35000 2" "liggghts 35000 2")
+configs=("engine 0 1" "engine 0 1 mixed" "liggghts 0 1" "engine 0 1 sjkr" "engine 35000 1" "engine 35000 1 mixed"
+         "liggghts 35000 1" "engine 0 2" "engine 0 2 mixed" "liggghts 0 2" "engine 0 2 sjkr" "engine 35000 2"
+         "engine 35000 2 mixed" "liggghts 35000 2")
 order=()  # the run order: each 1-thread configuration, then the same on 2 threads
 for c in "${configs[@]}"; do
   read -r code kc threads kernel <<<"$c"
@@ -113,7 +119,7 @@ for ((r = 1; r <= repeats; ++r)); do
   for c in "${order[@]}"; do
     read -r code kc threads kernel <<<"$c"
     if [[ $code == engine ]]; then
-      t=$(engine "$kc" "$threads" ${kernel:+--sjkr-kernel})
+      t=$(engine "$kc" "$threads" "${kernel:-}")
     else
       t=$(liggghts_run "$kc" "$threads")
     fi
@@ -136,7 +142,8 @@ for c in "${configs[@]}"; do
   med=$(echo "${times[$c]}" | median)
   rates[$c]=$(rate "$med")
   name=$code
-  [[ -n ${kernel:-} ]] && name="engine, sjkr kernel"
+  [[ ${kernel:-} == sjkr ]] && name="engine, sjkr kernel"
+  [[ ${kernel:-} == mixed ]] && name="engine, mixed"
   [[ $code == engine ]] && rel=$(ratio "${rates[$c]}" "$(rate "$(echo "${times["liggghts $kc $threads"]}" | median)")") || rel=1
   least=$(echo "${times[$c]}" | tr ' ' '\n' | sed '/^$/d' | sort -g | head -1)
   printf "%-20s %6s %7s  %-30s %8s %8s %18s %12s\n" "$name" "$kc" "$threads" "${times[$c]# }" "$least" "$med" "${rates[$c]}" "$rel"
@@ -162,4 +169,11 @@ for kc in 0 35000; do
   x=$(awk -v a="$x" -v b="$(ratio "${rates["engine $kc 1"]}" "${rates["liggghts $kc 1"]}")" 'BEGIN {print (b < a) ? b : a}')
   y=$(awk -v a="$y" -v b="$(ratio "${rates["engine $kc 2"]}" "${rates["engine $kc 1"]}")" 'BEGIN {print (b < a) ? b : a}')
 done
+# Mixed precision: its own ratios, the smaller of the two k_c each.
+m=1e300 md=1e300
+for kc in 0 35000; do
+  m=$(awk -v a="$m" -v b="$(ratio "${rates["engine $kc 1 mixed"]}" "${rates["liggghts $kc 1"]}")" 'BEGIN {print (b < a) ? b : a}')
+  md=$(awk -v a="$md" -v b="$(ratio "${rates["engine $kc 1 mixed"]}" "${rates["engine $kc 1"]}")" 'BEGIN {print (b < a) ? b : a}')
+done
+echo "mixed precision: speedup_vs_liggghts_1thread=$m over_double_1thread=$md"
 echo "speedup_vs_liggghts_1thread=$x speedup_2threads_vs_1=$y"
