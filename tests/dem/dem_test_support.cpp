@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "common/error.hpp"
+#include "dem/plane_wall.hpp"
 #include "surface/sdf_grid.hpp"
 #include "surface/triangle_mesh.hpp"
 
@@ -140,6 +141,61 @@ std::string run_liggghts(const std::filesystem::path& dir, const std::string& in
                   << text.str().substr(text.str().size() > 2000 ? text.str().size() - 2000 : 0);
   }
   return text.str();
+}
+
+FloorScene rain(bool walls) {
+  std::mt19937_64 rng(5);
+  auto u = [&] { return uniform(rng) - 0.5; };
+  FloorScene s;
+  int id = 1;
+  const double d = 2 * kRadius;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 10; ++j) s.init.push_back({id++, Vec3(i * d, j * d, 0.5 * d), kRadius, true});
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 8; ++k) {
+        ParticleInit p{id++, Vec3((i + 0.3) * 1.05 * d, (j + 0.2) * 1.05 * d, (1.6 + k * 1.05) * d),
+                       kRadius * (1 + 0.2 * u())};
+        p.v = 0.2 * Vec3(u(), u(), u());
+        s.init.push_back(p);
+      }
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      ParticleInit p{id++, Vec3((i + 0.5) * 1.1 * d, (12 + j * 1.1) * d, kRadius - 6e-9), kRadius};
+      p.v = Vec3(0.1 * u(), 0.1 * u(), 0);
+      s.init.push_back(p);
+    }
+  if (walls) s.walls.push_back(sdf_plane(0.0, 2e-3, 10e-6, 60e-6));
+  return s;
+}
+
+RandomContact random_contact(std::mt19937_64& rng, bool sliding) {
+  auto u = [&] { return uniform(rng) - 0.5; };
+  auto vec = [&](double scale) { return V3<double>{scale * u(), scale * u(), scale * u()}; };
+  RandomContact c;
+  c.ri = kRadius * (1 + 0.2 * u());
+  c.rj = kRadius * (1 + 0.2 * u());
+  c.delta = vec(1.0);
+  const double dist = (c.ri + c.rj) * (1 - 0.02 * (u() + 0.5));
+  c.delta = std::sqrt(dist * dist / squared_norm(c.delta)) * c.delta;
+  c.r = std::sqrt(squared_norm(c.delta));
+  c.overlap = (c.ri + c.rj) - c.r;
+  c.reff = c.ri * c.rj / (c.ri + c.rj);
+  c.sqrt_meff = std::sqrt(sphere_mass(c.ri) / 2);
+  c.vi = vec(0.1), c.vj = vec(0.1), c.wi = vec(1e3), c.wj = vec(1e3);
+  c.shear = vec(sliding ? 1e-6 : 1e-9);
+  return c;
+}
+
+std::vector<std::shared_ptr<const WallField>> box_of_walls(double side) {
+  std::vector<std::shared_ptr<const WallField>> walls;
+  for (int d = 0; d < 3; ++d) {
+    Vec3 n = Vec3::Zero();
+    n[d] = 1;
+    walls.push_back(std::make_shared<PlaneWall>(Vec3::Zero(), n));
+    walls.push_back(std::make_shared<PlaneWall>(Vec3::Constant(side), -n));
+  }
+  return walls;
 }
 
 }  // namespace tpms::dem::test

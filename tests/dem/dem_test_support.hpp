@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/vec3.hpp"
+#include "dem/lane_vec3.hpp"
 #include "dem/material.hpp"
 #include "dem/particles.hpp"
 #include "dem/sdf_wall.hpp"
@@ -57,6 +58,24 @@ struct FloorScene {
 };
 FloorScene on_floor(Floor floor, const ParticleInit& sphere);
 const char* floor_name(Floor f);
+
+// A frozen floor of 20 × 10 spheres, 800 mobile spheres (radii R(1 ± 10 %), velocities up to
+// 10 cm/s) raining onto it, and 100 more beside it at the static overlap of an SDF plane
+// (given with `walls`, under part of the floor), sliding in random directions: contacts of
+// every kind, cohesive and rolling if the material asks.
+FloorScene rain(bool walls);
+
+// A random touching sphere pair for the lane tests, its geometry formed as the kernels form it:
+// radii R(1 ± 10 %), overlap up to 2 % of R_i + R_j, velocities up to 5 cm/s, spins up to
+// 500 rad/s, and a spring of about 1 µm (sliding) or 1 nm (sticking).
+struct RandomContact {
+  V3<double> delta, vi, vj, wi, wj, shear;
+  double r, overlap, ri, rj, reff, sqrt_meff;
+};
+RandomContact random_contact(std::mt19937_64& rng, bool sliding);
+
+// The six plane walls of the box [0, side]³, normals inward.
+std::vector<std::shared_ptr<const WallField>> box_of_walls(double side);
 
 // The message of the tpms::Error that f throws; empty if it throws none.
 std::string error_of(const std::function<void()>& f);

@@ -97,50 +97,50 @@ struct Drift {
   double drift, worst;
 };
 
-Drift elastic_gas_drift(double dt, Precision precision = Precision::Double) {
+// n³ spheres on a cubic lattice of the given spacing, centred in the box [0, n · spacing]³ of
+// plane walls, random velocity components up to ±speed/2; e = 1 (β = 0: no damping), no
+// friction (no sliding loss), no gravity, one thread.
+Simulation elastic_lattice(int n, double spacing, double speed, unsigned seed, double dt, Precision precision) {
   SimulationConfig config;
   config.precision = precision;
   config.time_step = dt;
   config.gravity = Vec3::Zero();
-  config.material.restitution = 1.0;  // β = 0: no damping
-  config.material.friction = 0.0;     // no tangential force, no sliding loss
+  config.material.restitution = 1.0;
+  config.material.friction = 0.0;
   config.threads = 1;
-  const double side = 12 * 2 * kRadius;
-  std::vector<std::shared_ptr<const WallField>> walls;
-  for (int d = 0; d < 3; ++d) {
-    Vec3 n = Vec3::Zero();
-    n[d] = 1;
-    walls.push_back(std::make_shared<PlaneWall>(Vec3::Zero(), n));
-    walls.push_back(std::make_shared<PlaneWall>(Vec3::Constant(side), -n));
-  }
-  std::mt19937_64 rng(11);
+  std::mt19937_64 rng(seed);
   std::vector<ParticleInit> init;
-  const double spacing = side / 7;
-  for (int i = 0; i < 7; ++i)
-    for (int j = 0; j < 7; ++j)
-      for (int k = 0; k < 7; ++k) {
-        ParticleInit p{i * 49 + j * 7 + k, (Vec3(i, j, k) + Vec3::Constant(0.5)) * spacing, kRadius};
-        p.v = 0.2 * Vec3(uniform(rng), uniform(rng), uniform(rng));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        ParticleInit p{(i * n + j) * n + k, (Vec3(i, j, k) + Vec3::Constant(0.5)) * spacing, kRadius};
+        p.v = speed * Vec3(uniform(rng), uniform(rng), uniform(rng));
         init.push_back(p);
       }
-  Simulation sim(init, config, walls);
-  const double e_star = effective_modulus(config.material);
+  return Simulation(init, config, box_of_walls(n * spacing));
+}
+
+// The total energy averaged over the next 1000 steps: during a contact the Verlet energy
+// oscillates by O((Δt/t_c)²) of the pair's energy, which is not drift.
+double window_mean(Simulation& sim) {
+  const double e_star = effective_modulus(sim.config().material);
+  double sum = 0;
+  for (int k = 0; k < 1000; ++k) {
+    sim.step(1);
+    sum += total_energy(sim, e_star);
+  }
+  return sum / 1000;
+}
+
+Drift elastic_gas_drift(double dt, Precision precision = Precision::Double) {
+  Simulation sim = elastic_lattice(7, 12 * 2 * kRadius / 7, 0.2, 11, dt, precision);
+  const double e_star = effective_modulus(sim.config().material);
   const double e0 = total_energy(sim, e_star);
   std::set<std::pair<std::int64_t, std::int64_t>> touching, now;
   long long collisions = 0, steps = 0;
   double worst = 0;
-  // The energy averaged over 1000 steps at the start and at the end: during a contact the
-  // Verlet energy oscillates by O((Δt/t_c)²) of the pair's energy, which is not drift.
-  auto window_mean = [&] {
-    double sum = 0;
-    for (int k = 0; k < 1000; ++k) {
-      sim.step(1);
-      sum += total_energy(sim, e_star);
-    }
-    steps += 1000;
-    return sum / 1000;
-  };
-  const double start = window_mean();
+  const double start = window_mean(sim);  // and at the end
+  steps += 1000;
   while (collisions < 10000 && steps < 800000) {
     sim.step(1);
     ++steps;
@@ -151,7 +151,8 @@ Drift elastic_gas_drift(double dt, Precision precision = Precision::Double) {
     touching.swap(now);
     if (steps % 100 == 0) worst = std::max(worst, std::abs(total_energy(sim, e_star) / e0 - 1));
   }
-  const double end = window_mean();
+  const double end = window_mean(sim);
+  steps += 1000;
   const double drift = end / start - 1;
   std::printf(
       "%s, dt = %.2g us: %lld collisions in %lld steps: energy drift %.2e (1000-step means), "
@@ -181,42 +182,10 @@ TEST(Conservation, ElasticFrictionlessGasDriftsLessThan1e4Over10000Collisions) {
 // averaged over 1000 steps at the start and the end, moves by less than 1e-5 in both
 // precisions (measured: 4.8e-6 in each, the windows' own scatter).
 double elastic_bed_drift(Precision precision) {
-  SimulationConfig config;
-  config.precision = precision;
-  config.gravity = Vec3::Zero();
-  config.material.restitution = 1.0;
-  config.material.friction = 0.0;
-  config.threads = 1;
-  const double a = 0.99 * 2 * kRadius, side = 6 * a;
-  std::vector<std::shared_ptr<const WallField>> walls;
-  for (int d = 0; d < 3; ++d) {
-    Vec3 n = Vec3::Zero();
-    n[d] = 1;
-    walls.push_back(std::make_shared<PlaneWall>(Vec3::Zero(), n));
-    walls.push_back(std::make_shared<PlaneWall>(Vec3::Constant(side), -n));
-  }
-  std::mt19937_64 rng(13);
-  std::vector<ParticleInit> init;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      for (int k = 0; k < 6; ++k) {
-        ParticleInit p{i * 36 + j * 6 + k, (Vec3(i, j, k) + Vec3::Constant(0.5)) * a, kRadius};
-        p.v = 0.02 * Vec3(uniform(rng), uniform(rng), uniform(rng));
-        init.push_back(p);
-      }
-  Simulation sim(init, config, walls);
-  const double e_star = effective_modulus(config.material);
-  auto window_mean = [&] {
-    double sum = 0;
-    for (int k = 0; k < 1000; ++k) {
-      sim.step(1);
-      sum += total_energy(sim, e_star);
-    }
-    return sum / 1000;
-  };
-  const double start = window_mean();
+  Simulation sim = elastic_lattice(6, 0.99 * 2 * kRadius, 0.02, 13, 1e-6, precision);
+  const double start = window_mean(sim);
   sim.step(98000);
-  const double end = window_mean();
+  const double end = window_mean(sim);
   std::printf("%s: elastic bed, %zu contacts, energy drift over 1e5 steps %.2e (1000-step means)\n",
               precision_name(precision).c_str(), sim.contacts().size(), end / start - 1);
   EXPECT_EQ(sim.contacts().size(), 756u) << "a contact opened";

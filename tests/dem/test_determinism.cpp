@@ -17,47 +17,12 @@
 namespace tpms::dem::test {
 namespace {
 
-// A frozen floor with an SDF plane under part of it and 800 mobile spheres (polydisperse,
-// random velocities) raining onto it: contacts of every kind, cohesive and rolling if asked.
-struct Scene {
-  std::vector<ParticleInit> init;
-  std::vector<std::shared_ptr<const WallField>> walls;
-};
-
-Scene rain(bool walls) {
-  std::mt19937_64 rng(5);
-  auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; };
-  Scene s;
-  int id = 1;
-  const double d = 2 * kRadius;
-  for (int i = 0; i < 20; ++i)
-    for (int j = 0; j < 10; ++j) s.init.push_back({id++, Vec3(i * d, j * d, 0.5 * d), kRadius, true});
-  for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j)
-      for (int k = 0; k < 8; ++k) {
-        ParticleInit p{id++, Vec3((i + 0.3) * 1.05 * d, (j + 0.2) * 1.05 * d, (1.6 + k * 1.05) * d),
-                       kRadius * (1 + 0.2 * u())};
-        p.v = 0.2 * Vec3(u(), u(), u());
-        s.init.push_back(p);
-      }
-  // 100 more resting on the SDF plane (at its static overlap under gravity), beside the
-  // frozen floor, sliding in random directions.
-  for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j) {
-      ParticleInit p{id++, Vec3((i + 0.5) * 1.1 * d, (12 + j * 1.1) * d, kRadius - 6e-9), kRadius};
-      p.v = Vec3(0.1 * u(), 0.1 * u(), 0);
-      s.init.push_back(p);
-    }
-  if (walls) s.walls.push_back(sdf_plane(0.0, 2e-3, 10e-6, 60e-6));
-  return s;
-}
-
 struct State {
   Snapshot snapshot;
   std::vector<Contact> contacts;
 };
 
-State run(const Scene& scene, SimulationConfig config, int threads, int steps) {
+State run(const FloorScene& scene, SimulationConfig config, int threads, int steps) {
   config.threads = threads;
   Simulation sim(scene.init, config, scene.walls);
   sim.step(steps);
@@ -90,7 +55,7 @@ class Determinism : public ::testing::TestWithParam<Kernel> {};
 
 TEST_P(Determinism, OneTwoAndThreeThreadsAndRepeatedRunsGiveTheSameBits) {
   const Kernel k = GetParam();
-  const Scene scene = rain(k.walls);
+  const FloorScene scene = rain(k.walls);
   SimulationConfig config;
   config.material = paper_material(k.kc);
   config.material.rolling_friction = k.mu_r;
@@ -132,9 +97,7 @@ INSTANTIATE_TEST_SUITE_P(EveryKernel, Determinism,
 template <class Law>
 void expect_lanes_equal_scalar() {
   std::mt19937_64 rng(11);
-  auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; };
   const ContactConstants c = ContactConstants::from(paper_material(35e3));
-  auto vec = [&](double scale) { return V3<double>{scale * u(), scale * u(), scale * u()}; };
   auto bits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
   for (int round = 0; round < 50; ++round) {
     V3<double> delta[kLanes], vi[kLanes], vj[kLanes], wi[kLanes], wj[kLanes], shear[kLanes];
@@ -142,16 +105,9 @@ void expect_lanes_equal_scalar() {
     V3<Lanes> D, VI, VJ, WI, WJ, SH;
     Lanes R, RI, RJ, RE, SM;
     for (int l = 0; l < kLanes; ++l) {
-      ri[l] = kRadius * (1 + 0.2 * u());
-      rj[l] = kRadius * (1 + 0.2 * u());
-      delta[l] = vec(1.0);
-      const double dist = (ri[l] + rj[l]) * (1 - 0.02 * (u() + 0.5));
-      delta[l] = std::sqrt(dist * dist / squared_norm(delta[l])) * delta[l];
-      r[l] = std::sqrt(squared_norm(delta[l]));
-      reff[l] = ri[l] * rj[l] / (ri[l] + rj[l]);
-      sm[l] = std::sqrt(sphere_mass(ri[l]) / 2);
-      vi[l] = vec(0.1), vj[l] = vec(0.1), wi[l] = vec(1e3), wj[l] = vec(1e3);
-      shear[l] = vec(l % 2 ? 1e-6 : 1e-9);  // sliding and sticking
+      const RandomContact k = random_contact(rng, l % 2);  // sliding and sticking
+      delta[l] = k.delta, vi[l] = k.vi, vj[l] = k.vj, wi[l] = k.wi, wj[l] = k.wj, shear[l] = k.shear;
+      r[l] = k.r, ri[l] = k.ri, rj[l] = k.rj, reff[l] = k.reff, sm[l] = k.sqrt_meff;
       for (auto [lanes, one] :
            {std::pair{&D, &delta[l]}, {&VI, &vi[l]}, {&VJ, &vj[l]}, {&WI, &wi[l]}, {&WJ, &wj[l]}, {&SH, &shear[l]}}) {
         lanes->x[l] = one->x, lanes->y[l] = one->y, lanes->z[l] = one->z;
@@ -192,7 +148,7 @@ TEST(Lanes, EveryLaneGivesTheBitsOfItsContactComputedAlone) {
 // A run of 600 steps against one saved at step 300 and restored on one thread.
 void expect_restart_identical(const Vibration& vibration, const std::string& name, const Rotation& rotation = {},
                               Precision precision = Precision::Double) {
-  const Scene scene = rain(true);
+  const FloorScene scene = rain(true);
   SimulationConfig config;
   config.material = paper_material(35e3);
   config.material.rolling_friction = 0.1;
@@ -252,7 +208,7 @@ TEST(Checkpoint, ARestoredRunContinuesBitForBitInTheMiddleOfATiltRampOfASpinning
 // checkpoint does not have), so the run resumes mixed, bit for bit.
 TEST(Checkpoint, AMixedPrecisionRunIsRestoredMixedAndContinuesBitForBit) {
   expect_restart_identical(Vibration{}, "checkpoint_mixed", {}, Precision::Mixed);
-  const Scene scene = rain(true);
+  const FloorScene scene = rain(true);
   const auto dir = scratch_dir("checkpoint_mixed_size");
   SimulationConfig mixed;
   mixed.precision = Precision::Mixed;
@@ -264,7 +220,7 @@ TEST(Checkpoint, AMixedPrecisionRunIsRestoredMixedAndContinuesBitForBit) {
 }
 
 TEST(Checkpoint, ARestartWithOtherWallsOrAForeignFileIsRefused) {
-  const Scene scene = rain(true);
+  const FloorScene scene = rain(true);
   const auto dir = scratch_dir("checkpoint_bad");
   Simulation sim(scene.init, SimulationConfig{}, scene.walls);
   sim.save_checkpoint(dir / "a.ckpt");

@@ -26,46 +26,36 @@ double relative_error(const V3<FloatLanes>& a, int l, const V3<double>& b) {
 }
 
 // The relative errors of the force, both torques and the updated history over 200 × 16
-// random contacts (overlaps up to 2 % of R_i + R_j, radii ±10 %, velocities 5 cm/s, spins
-// 500 rad/s, half of them sliding), the geometry formed in double as the kernel does; sorted.
+// random contacts (random_contact, half of them sliding), sorted.
 template <class Law>
 std::vector<double> float_lane_errors() {
   std::mt19937_64 rng(17);
-  auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; };
   const ContactConstants c = ContactConstants::from(paper_material(35e3));
-  auto vec = [&](double scale) { return V3<double>{scale * u(), scale * u(), scale * u()}; };
   std::vector<double> errors;
   for (int round = 0; round < 200; ++round) {
-    V3<double> delta[kFloatLanes], vi[kFloatLanes], vj[kFloatLanes], wi[kFloatLanes], wj[kFloatLanes],
-        shear[kFloatLanes];
-    double r[kFloatLanes], ov[kFloatLanes], ri[kFloatLanes], rj[kFloatLanes], sm[kFloatLanes];
+    RandomContact k[kFloatLanes];
     V3<FloatLanes> D, VI, VJ, WI, WJ, SH;
     FloatLanes R, OV, RI, RJ, RE, SM;
     for (int l = 0; l < kFloatLanes; ++l) {
-      ri[l] = kRadius * (1 + 0.2 * u());
-      rj[l] = kRadius * (1 + 0.2 * u());
-      delta[l] = vec(1.0);
-      const double dist = (ri[l] + rj[l]) * (1 - 0.02 * (u() + 0.5));
-      delta[l] = std::sqrt(dist * dist / squared_norm(delta[l])) * delta[l];
-      r[l] = std::sqrt(squared_norm(delta[l]));
-      ov[l] = (ri[l] + rj[l]) - r[l];
-      sm[l] = std::sqrt(sphere_mass(ri[l]) / 2);
-      vi[l] = vec(0.1), vj[l] = vec(0.1), wi[l] = vec(1e3), wj[l] = vec(1e3);
-      shear[l] = vec(l % 2 ? 1e-6 : 1e-9);  // sliding and sticking
-      for (auto [lanes, one] :
-           {std::pair{&D, &delta[l]}, {&VI, &vi[l]}, {&VJ, &vj[l]}, {&WI, &wi[l]}, {&WJ, &wj[l]}, {&SH, &shear[l]}}) {
+      k[l] = random_contact(rng, l % 2);  // sliding and sticking
+      for (auto [lanes, one] : {std::pair{&D, &k[l].delta},
+                                {&VI, &k[l].vi},
+                                {&VJ, &k[l].vj},
+                                {&WI, &k[l].wi},
+                                {&WJ, &k[l].wj},
+                                {&SH, &k[l].shear}}) {
         lanes->x[l] = one->x, lanes->y[l] = one->y, lanes->z[l] = one->z;
       }
-      R[l] = r[l], OV[l] = ov[l], RI[l] = ri[l], RJ[l] = rj[l], SM[l] = sm[l];
+      R[l] = k[l].r, OV[l] = k[l].overlap, RI[l] = k[l].ri, RJ[l] = k[l].rj, SM[l] = k[l].sqrt_meff;
     }
     RE = RI * RJ / (RI + RJ);  // as the kernel forms R*: in float
     const ContactForce<FloatLanes> all = Law::sphere(c, 1e-6, true, D, R, OV, RI, RJ, RE, SM, VI, VJ, WI, WJ, SH);
     for (int l = 0; l < kFloatLanes; ++l) {
-      const double reff = ri[l] * rj[l] / (ri[l] + rj[l]);
-      const ContactForce<double> one = Law::sphere(c, 1e-6, true, delta[l], r[l], ov[l], ri[l], rj[l], reff, sm[l],
-                                                   vi[l], vj[l], wi[l], wj[l], shear[l]);
+      const ContactForce<double> one =
+          Law::sphere(c, 1e-6, true, k[l].delta, k[l].r, k[l].overlap, k[l].ri, k[l].rj, k[l].reff, k[l].sqrt_meff,
+                      k[l].vi, k[l].vj, k[l].wi, k[l].wj, k[l].shear);
       for (double e : {relative_error(all.force, l, one.force), relative_error(all.torque_i, l, one.torque_i),
-                       relative_error(all.torque_j, l, one.torque_j), relative_error(SH, l, shear[l])})
+                       relative_error(all.torque_j, l, one.torque_j), relative_error(SH, l, k[l].shear)})
         errors.push_back(e);
     }
   }
@@ -95,24 +85,11 @@ TEST(Precision, HalfTheFloatLanesAreTheirContactInDoubleTo5e7And99PercentTo2e5) 
   }
 }
 
-// 800 spheres raining onto a frozen floor (cohesive, rolling) for 400 steps in mixed
-// precision: the same bits on 1, 2 and 3 threads; the kernel says it is mixed; the positions
-// within 1e-3 d_p of the double run's, which they do not equal.
+// The rain of dem_test_support (its SDF plane included: walls stay double) for 400 steps in
+// mixed precision, cohesive and rolling: the same bits on 1, 2 and 3 threads; the kernel says
+// it is mixed; the positions within 1e-3 d_p of the double run's, which they do not equal.
 TEST(Precision, AMixedRunIsThreadIndependentNamedAndNearTheDoubleRun) {
-  std::mt19937_64 rng(5);
-  auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5; };
-  std::vector<ParticleInit> init;
-  int id = 1;
-  for (int i = 0; i < 20; ++i)
-    for (int j = 0; j < 10; ++j) init.push_back({id++, Vec3(i * kD, j * kD, 0.5 * kD), kRadius, true});
-  for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j)
-      for (int k = 0; k < 8; ++k) {
-        ParticleInit p{id++, Vec3((i + 0.3) * 1.05 * kD, (j + 0.2) * 1.05 * kD, (1.6 + k * 1.05) * kD),
-                       kRadius * (1 + 0.2 * u())};
-        p.v = 0.2 * Vec3(u(), u(), u());
-        init.push_back(p);
-      }
+  const FloorScene scene = rain(true);
   SimulationConfig config;
   config.material = paper_material(35e3);
   config.material.rolling_friction = 0.1;
@@ -120,7 +97,7 @@ TEST(Precision, AMixedRunIsThreadIndependentNamedAndNearTheDoubleRun) {
     SimulationConfig c = config;
     c.precision = precision;
     c.threads = threads;
-    Simulation sim(init, c);
+    Simulation sim(scene.init, c, scene.walls);
     sim.step(400);
     return std::pair{sim.snapshot(), sim.kernel_name()};
   };
