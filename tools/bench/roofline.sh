@@ -12,12 +12,16 @@
 # the machine's peak and bandwidth allow for that work.
 # Environment: BUILD (default build), SIZES (default "30 100"), WARM (default 600), STEPS (default
 # 600), REPEATS (default 3),
-# KC (kJ/m^3 for the evacuation, default 0: the cohesion-free kernel; 35 the SJKR one).
+# KC (kJ/m^3 for the evacuation, default 0: the cohesion-free kernel; 35 the SJKR one),
+# PRECISION (`[run] precision` of the evacuation, default double; its checkpoint keeps it, so
+# the continued force pass runs in it too; docs/DESIGN.md "Precision").
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=$(realpath -m "${BUILD:-$root/build}")
-warm=${WARM:-600} steps=${STEPS:-600} repeats=${REPEATS:-3} kc=${KC:-0}
+warm=${WARM:-600} steps=${STEPS:-600} repeats=${REPEATS:-3} kc=${KC:-0} precision=${PRECISION:-double}
+tag=kc$kc
+[ "$precision" = double ] || tag=${tag}_$precision
 bin=$build/tools/tpms_dem bench=$build/tools/dem_bench
 for b in "$bin" "$bench"; do [ -x "$b" ] || { echo "roofline.sh: no $b (tools/build.sh first)" >&2; exit 1; }; done
 out=$build/bench/roofline
@@ -32,27 +36,27 @@ for L in "${sizes[@]}"; do
     "$bin" pack --config "$build/bench/scale/schwarz_p_L$L.toml" --out "$scene.tmp.h5" > "$build/bench/scale/pack_L$L.log"
     mv "$scene.tmp.h5" "$scene"
   fi
-  run=$out/run_L${L}_kc$kc
+  run=$out/run_L${L}_$tag
   if [ ! -f "$run/checkpoint.bin" ]; then
     rm -rf "$run"
     echo "evacuating L = $L d_p for $warm steps (the contacts formed, a checkpoint left)"
     "$bin" evacuate --scene "$scene" --out "$run" --kc "$kc" --steps "$warm" --output-every "$warm" \
-      --threads 2 --stop-at-rest false > "$run.log" 2>&1
+      --threads 2 --stop-at-rest false --set "run.precision=$precision" > "$run.log" 2>&1
   fi
 done
 : > "$out/machine.txt"
 for t in 1 2; do "$bench" machine --threads "$t" --megabytes 1024 | tee -a "$out/machine.txt"; done
 for L in "${sizes[@]}"; do
-  : > "$out/forces_L$L.txt"
+  : > "$out/forces_L${L}_$tag.txt"
   for r in $(seq "$repeats"); do
     for t in 1 2; do
-      "$bench" checkpoint --file "$out/run_L${L}_kc$kc/checkpoint.bin" --threads "$t" --steps "$steps" |
-        tee -a "$out/forces_L$L.txt"
+      "$bench" checkpoint --file "$out/run_L${L}_$tag/checkpoint.bin" --threads "$t" --steps "$steps" |
+        tee -a "$out/forces_L${L}_$tag.txt"
     done
   done
 done
 for L in "${sizes[@]}"; do
   echo
-  echo "L = $L d_p, k_c = $kc kJ/m^3:"
-  /usr/bin/python3 "$here/bench_tables.py" roofline "$out/machine.txt" "$out/forces_L$L.txt"
+  echo "L = $L d_p, k_c = $kc kJ/m^3, $precision precision:"
+  /usr/bin/python3 "$here/bench_tables.py" roofline "$out/machine.txt" "$out/forces_L${L}_$tag.txt"
 done
