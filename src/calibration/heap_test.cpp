@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "calibration/scene_powder.hpp"
-#include "calibration/settle.hpp"
 #include "common/error.hpp"
 #include "common/number_text.hpp"
+#include "dem/settle.hpp"
 #include "dem/simulation.hpp"
-#include "evacuation/rest_watch.hpp"
+#include "dem/still_energy.hpp"
 
 namespace tpms::calibration {
 
@@ -44,11 +44,11 @@ HeapTestResult run_heap_test(const config::SceneConfig& c, double kc, std::uint6
   dem::Simulation sim(particles, config);
 
   const double g = -config.gravity.z();
-  const SettleRule rule{.earliest = std::sqrt(2.0 * h / g),
-                        .check_every = o.check_every,
-                        .max_time = o.max_time,
-                        .still = evacuation::still_energy_per_sphere(c.mean_sphere_mass(), d, g)};
-  result.at_rest = settle_to_rest(sim, rule, [&](double t) {
+  const dem::SettleRule rule{.earliest = std::sqrt(2.0 * h / g),
+                             .check_every = o.check_every,
+                             .max_time = o.max_time,
+                             .still = dem::still_energy_per_sphere(c.mean_sphere_mass(), d, g)};
+  result.at_rest = dem::settle_to_rest(sim, rule, [&](double t) {
     if (progress) progress(t, o.max_time);
   });
   result.time = sim.time();

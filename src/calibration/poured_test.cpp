@@ -8,11 +8,11 @@
 
 #include "calibration/revolved_wall.hpp"
 #include "calibration/scene_powder.hpp"
-#include "calibration/settle.hpp"
 #include "common/error.hpp"
 #include "common/number_text.hpp"
+#include "dem/settle.hpp"
 #include "dem/simulation.hpp"
-#include "evacuation/rest_watch.hpp"
+#include "dem/still_energy.hpp"
 
 namespace tpms::calibration {
 
@@ -68,12 +68,12 @@ PouredTestResult run_poured_test(const config::SceneConfig& c, double kc, std::u
 
   // Three quiet checks in a row: a bed does not count as at rest on one sample that falls in a
   // trough of its settling.
-  const SettleRule rule{.earliest = fall,
-                        .check_every = o.check_every,
-                        .max_time = o.max_time,
-                        .still = evacuation::still_energy_per_sphere(c.mean_sphere_mass(), d, g),
-                        .energy_checks = 3};
-  result.at_rest = settle_to_rest(sim, rule, [&](double t) {
+  const dem::SettleRule rule{.earliest = fall,
+                             .check_every = o.check_every,
+                             .max_time = o.max_time,
+                             .still = dem::still_energy_per_sphere(c.mean_sphere_mass(), d, g),
+                             .energy_checks = 3};
+  result.at_rest = dem::settle_to_rest(sim, rule, [&](double t) {
     if (progress) progress(t / o.max_time);
   });
   result.time = sim.time();

@@ -3,7 +3,7 @@
 // random cloud of the scene's powder (its sizes, at a packing fraction φ₀, default 0.3) fills a
 // cylinder of diameter D_c to a height H₀ and is released at rest under gravity; it settles onto
 // the closed flat floor of a container, a wall of revolution (revolved_wall.hpp), each sphere
-// landing on those below it. The run ends when the bed is at rest (settle.hpp: the energy
+// landing on those below it. The run ends when the bed is at rest (dem/settle.hpp: the energy
 // rule on three checks in a row) or at the run time (at least twice the cloud's fall time). The
 // bulk packing fraction is then measured over the centres 3 d_max clear of the side, 2 d_max
 // above the floor and 3 d_max below the bed's surface (the height under which 98 % of the

@@ -3,7 +3,7 @@
 add_library(tpms_dem STATIC
   material.cpp precision.cpp vibration.cpp rotation.cpp particles.cpp cell_grid.cpp pair_list.cpp frozen_pair_list.cpp wall_contact_list.cpp
   plane_wall.cpp sdf_wall.cpp kernel_selection.cpp kernels_no_cohesion.cpp kernels_sjkr.cpp kernels_sjkr_net_cap.cpp
-  time_step_guard.cpp runaway_guard.cpp simulation.cpp
+  time_step_guard.cpp runaway_guard.cpp simulation.cpp settle.cpp
   checkpoint.cpp spatial_order.cpp)
 target_link_libraries(tpms_dem PUBLIC tpms_common tpms_surface OpenMP::OpenMP_CXX)
 # Lanes (lanes.hpp) are only ever passed between functions inlined into the kernels, so GCC's

@@ -255,7 +255,7 @@ class Run {
                    "energy stayed below %g of its peak; the run ends there, retention %.3f%% held to the "
                    "requested t*=%.3f (run.stop_at_rest)\n",
                    share_ ? (dir_.filename().string() + ": ").c_str() : "", static_cast<long long>(sim_->step_count()),
-                   rows_.back().t_norm, kRestStretch, kRestEnergyFraction, rows_.back().percent,
+                   rows_.back().t_norm, kRestStretch, dem::kRestEnergyFraction, rows_.back().percent,
                    static_cast<double>(total) * config_.run.time_step / scales_.time());
     checkpoint();
     write_summary();

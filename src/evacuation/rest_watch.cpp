@@ -8,14 +8,10 @@
 
 namespace tpms::evacuation {
 
-double still_energy_per_sphere(double mass, double diameter, double gravity) {
-  return 0.5 * mass * kRestSpeedFraction * kRestSpeedFraction * gravity * diameter;
-}
-
 bool RestWatch::observe(const RetentionRow& row) {
   peak_energy_ = std::max(peak_energy_, row.kinetic_energy);
   const bool lost = started_ && row.count != count_;
-  const bool still = row.kinetic_energy < kRestEnergyFraction * peak_energy_ ||
+  const bool still = row.kinetic_energy < dem::kRestEnergyFraction * peak_energy_ ||
                      row.kinetic_energy < still_energy_ * static_cast<double>(row.count);
   if (!started_ || lost || !still) moving_until_ = std::max(moving_until_, row.t_norm);
   started_ = true;
@@ -27,7 +23,7 @@ RestWatch rest_watch_for(const config::SceneConfig& c) {
   const Scales scales{c.shell.cell_size, dem::kGravity};
   const dem::Vibration v = config::resolved_vibration(c);
   const double shaken_until = std::max(v.active() ? v.end() : 0.0, config::resolved_rotation(c).moves_until());
-  return RestWatch(still_energy_per_sphere(c.mean_sphere_mass(), c.diameter, scales.gravity),
+  return RestWatch(dem::still_energy_per_sphere(c.mean_sphere_mass(), c.diameter, scales.gravity),
                    shaken_until / scales.time());
 }
 

@@ -3,8 +3,8 @@
 // necks) or drained as far as it will goes on at full cost for nothing. At every output the
 // watch looks at the retention row: the run is at rest once, for kRestStretch of t/√(2L/g),
 // no trapped sphere has left and the kinetic energy of those still there has stayed below
-// kRestEnergyFraction of its peak so far or below that of spheres moving at kRestSpeedFraction
-// of √(g d_p) (a bed that jams at once never has much of a peak to compare with). The decision
+// dem::kRestEnergyFraction of its peak so far or below that of spheres moving at
+// dem::kStillSpeedFraction of √(g d_p) (a bed that jams at once never has much of a peak to compare with). The decision
 // depends on the rows and the run's config alone, so a resumed run, which reads its rows back,
 // decides exactly as an uninterrupted one. While the part vibrates ([protocol], PHYSICS.md §7)
 // the powder counts as moving, so the stretch begins at the vibration's end at the earliest.
@@ -12,24 +12,17 @@
 #include <vector>
 
 #include "config/scene_config.hpp"
+#include "dem/still_energy.hpp"
 #include "evacuation/retention.hpp"
 
 namespace tpms::evacuation {
 
-inline constexpr double kRestStretch = 0.5;          // of t/√(2L/g): three outputs at the study's spacing
-inline constexpr double kRestEnergyFraction = 1e-4;  // of the run's peak kinetic energy
-// A sphere at 0.01 √(g d_p) covers 0.005 √(2L/d_p) d_p in the stretch: under a tenth of d_p
-// in cells up to L = 200 d_p.
-inline constexpr double kRestSpeedFraction = 0.01;
-
-// ½ m (kRestSpeedFraction √(g d))²: m the bed's mean sphere mass (SceneConfig::mean_sphere_mass),
-// d its d_p.
-double still_energy_per_sphere(double mass, double diameter, double gravity);
+inline constexpr double kRestStretch = 0.5;  // of t/√(2L/g): three outputs at the study's spacing
 
 class RestWatch {
  public:
   // still_energy: the kinetic energy per sphere below which the bed counts as still whatever
-  // its peak (still_energy_per_sphere; 0 compares with the peak only); shaken_until: the
+  // its peak (dem::still_energy_per_sphere; 0 compares with the peak only); shaken_until: the
   // t/√(2L/g) up to which the part moves (the end of its vibration or tilts; infinity while it
   // spins; 0: it never moves).
   explicit RestWatch(double still_energy, double shaken_until = 0.0)

@@ -61,8 +61,8 @@ TEST(RestWatch, ABedThatJammedAtOnceIsStillWithoutMuchOfAPeak) {
 TEST(RestWatch, TheStillEnergyIsThatOfASphereAtAHundredthOfSqrtGd) {
   // 316L at 45 um: m = 3.807e-10 kg; 0.5 m (0.01)^2 g d = 8.40e-18 J.
   const double m = 7980.0 * 3.14159265358979 / 6.0 * 45e-6 * 45e-6 * 45e-6;
-  EXPECT_NEAR(still_energy_per_sphere(m, 45e-6, 9.81), 0.5 * m * 1e-4 * 9.81 * 45e-6, 1e-24);
-  EXPECT_NEAR(still_energy_per_sphere(m, 45e-6, 9.81), 8.40e-18, 0.01e-18);
+  EXPECT_NEAR(dem::still_energy_per_sphere(m, 45e-6, 9.81), 0.5 * m * 1e-4 * 9.81 * 45e-6, 1e-24);
+  EXPECT_NEAR(dem::still_energy_per_sphere(m, 45e-6, 9.81), 8.40e-18, 0.01e-18);
   config::SceneConfig c;
   c.diameter = 45e-6;
   EXPECT_NEAR(c.mean_sphere_mass(), m, 1e-12 * m);

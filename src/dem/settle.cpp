@@ -1,13 +1,13 @@
-#include "calibration/settle.hpp"
+#include "dem/settle.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "evacuation/rest_watch.hpp"
+#include "dem/still_energy.hpp"
 
-namespace tpms::calibration {
+namespace tpms::dem {
 
-bool settle_to_rest(dem::Simulation& sim, const SettleRule& rule, const std::function<void(double)>& progress) {
+bool settle_to_rest(Simulation& sim, const SettleRule& rule, const std::function<void(double)>& progress) {
   const auto steps = static_cast<std::int64_t>(std::ceil(rule.check_every / sim.config().time_step));
   double peak = 0.0;
   std::int64_t removed_before = sim.removed_count();
@@ -20,11 +20,11 @@ bool settle_to_rest(dem::Simulation& sim, const SettleRule& rule, const std::fun
     quiet_checks = removed == removed_before ? quiet_checks + 1 : 0;
     removed_before = removed;
     const double n = static_cast<double>(sim.present_mobile_count());
-    still_checks = e < evacuation::kRestEnergyFraction * peak || e < n * rule.still ? still_checks + 1 : 0;
+    still_checks = e < kRestEnergyFraction * peak || e < n * rule.still ? still_checks + 1 : 0;
     if (progress) progress(sim.time());
     if (sim.time() >= rule.earliest && quiet_checks >= 2 && still_checks >= rule.energy_checks) return true;
   }
   return false;
 }
 
-}  // namespace tpms::calibration
+}  // namespace tpms::dem
