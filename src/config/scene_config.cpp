@@ -17,12 +17,17 @@ constexpr std::array<NamedValue<WallKind>, 2> kWallKinds = {
     {{WallKind::Particles, "particles"}, {WallKind::Sdf, "sdf"}}};
 constexpr std::array<NamedValue<surface::Region>, 2> kSides = {
     {{surface::Region::SideA, "A", "f < 0, below the band"}, {surface::Region::SideB, "B", "f > 0"}}};
+constexpr std::array<NamedValue<BedRelax>, 2> kBedRelaxes = {
+    {{BedRelax::Fire, "fire", "overlaps relaxed away, the bed at rest"},
+     {BedRelax::ContactLaw, "contact_law", "then run with the material's contact law, cohesion included"}}};
 }  // namespace
 
 std::string wall_kind_name(WallKind kind) { return name_of(kWallKinds, kind); }
 WallKind parse_wall_kind(const std::string& name) { return value_named(kWallKinds, name, "wall kind"); }
 std::string side_name(surface::Region side) { return name_of(kSides, side); }
 surface::Region parse_side(const std::string& name) { return value_named(kSides, name, "side"); }
+std::string bed_relax_name(BedRelax relax) { return name_of(kBedRelaxes, relax); }
+BedRelax parse_bed_relax(const std::string& name) { return value_named(kBedRelaxes, name, "bed relaxation"); }
 
 Vec3 parse_direction(const std::string& text, const std::string& what) {
   const auto bad = [&]() -> Error {

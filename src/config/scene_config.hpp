@@ -27,6 +27,11 @@ std::string wall_kind_name(WallKind kind);  // "particles" | "sdf"
 WallKind parse_wall_kind(const std::string& name);
 std::string side_name(surface::Region side);  // "A" | "B"
 surface::Region parse_side(const std::string& name);
+// How the bed is relaxed (PHYSICS.md §5.1): FIRE on a harmonic overlap energy only, or then run
+// on with the run's contact law (cohesion included), periodic and without gravity.
+enum class BedRelax { Fire, ContactLaw };
+std::string bed_relax_name(BedRelax relax);  // "fire" | "contact_law"
+BedRelax parse_bed_relax(const std::string& name);
 
 struct RunSettings {
   double time_step = dem::kDefaultTimeStep;  // Δt (s)
@@ -107,6 +112,8 @@ struct SceneConfig {
   // then sets packing_fraction and clears this.
   bool poured_packing = false;
   double max_overlap = 0.005;  // fraction of the smaller diameter of a pair
+  BedRelax relax = BedRelax::Fire;
+  double relax_time = 0.0;  // s of the contact-law relaxation, its velocities kept; 0: run to rest
   std::uint64_t seed = 1;
   bool keep_unreachable_wall = false;  // keep wall spheres no trapped sphere can reach (cost study)
   dem::Material material = dem::paper_material();

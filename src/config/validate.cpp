@@ -86,13 +86,16 @@ void validate(const SceneConfig& c) {
     throw Error("run.voxel = " + exact(c.run.voxel) + " m is not allowed (allowed: 0 < voxel <= shell thickness)");
   if (c.run.skin > c.diameter)
     throw Error("run.skin = " + exact(c.run.skin) + " m is not allowed (allowed: 0 < skin <= d_p)");
+  if (c.relax_time > 0.0 && c.relax != BedRelax::ContactLaw)
+    throw Error("bed.relax_time = " + exact(c.relax_time) + " s is not allowed with bed.relax = \"" +
+                bed_relax_name(c.relax) + "\" (allowed: with relax = \"contact_law\" only)");
   const Protocol& p = c.protocol;
   if (!p.up.allFinite() || std::abs(p.up.norm() - 1.0) > 1e-12) throw Error("protocol.up must be a unit direction");
   for (int d = 0; d < 3; ++d)
     if (c.shell.periodic[d] && p.up[d] != 0.0)
-      throw Error("cell.periodic = \"" + periodic_text(c.shell.periodic) + "\" with protocol.up = " +
-                  direction_text(p.up) + " is not allowed: gravity has a part along the periodic axis " +
-                  static_cast<char>('x' + d) +
+      throw Error("cell.periodic = \"" + periodic_text(c.shell.periodic) +
+                  "\" with protocol.up = " + direction_text(p.up) +
+                  " is not allowed: gravity has a part along the periodic axis " + static_cast<char>('x' + d) +
                   ", down which the powder would fall for ever (allowed: periodic axes across gravity)");
   validate_vibration(c);
   validate_rotation(c);

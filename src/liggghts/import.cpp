@@ -8,9 +8,9 @@
 #include <numeric>
 #include <optional>
 
-#include "common/buckets.hpp"
 #include "common/error.hpp"
 #include "common/units.hpp"
+#include "packing/bed_contacts.hpp"
 
 namespace tpms::liggghts {
 
@@ -43,46 +43,6 @@ std::string units_hint(double file_value, double expected, liggghts::LammpsUnits
                  ? " (is the file in LIGGGHTS units micro? then import it with --units micro)"
                  : " (is the file in SI units? then import it with --units si)";
   return "";
-}
-
-// Overlaps and coordination of the imported spheres (all of them), by a cell list: the
-// deepest overlap as a fraction of d_p and the mean number of neighbours closer than
-// 1.01 (R_i + R_j), the same measures pack reports for its bed.
-void measure_contacts(const std::vector<Vec3>& x, const std::vector<double>& radius, const Vec3& lo, const Vec3& size,
-                      double diameter, BedStats& stats) {
-  const std::size_t n = x.size();
-  if (n == 0) return;
-  const double reach = 1.01 * 2.0 * *std::max_element(radius.begin(), radius.end());
-  long long dims[3];
-  for (int a = 0; a < 3; ++a) dims[a] = std::clamp<long long>(static_cast<long long>(size[a] / reach), 1, 256);
-  const auto cell_of = [&](const Vec3& p, int a) {
-    return std::clamp<long long>(static_cast<long long>((p[a] - lo[a]) / size[a] * dims[a]), 0, dims[a] - 1);
-  };
-  const std::size_t cells = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
-  const Buckets by_cell = bucket_by(cells, n, [&](std::size_t i) {
-    return static_cast<int>((cell_of(x[i], 0) * dims[1] + cell_of(x[i], 1)) * dims[2] + cell_of(x[i], 2));
-  });
-  const std::vector<int>& start = by_cell.start;
-  const std::vector<int>& order = by_cell.items;
-  double deepest = 0.0;
-  std::size_t pairs = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const long long ci[3] = {cell_of(x[i], 0), cell_of(x[i], 1), cell_of(x[i], 2)};
-    for (long long u = std::max(0LL, ci[0] - 1); u <= std::min(dims[0] - 1, ci[0] + 1); ++u)
-      for (long long v = std::max(0LL, ci[1] - 1); v <= std::min(dims[1] - 1, ci[1] + 1); ++v)
-        for (long long w = std::max(0LL, ci[2] - 1); w <= std::min(dims[2] - 1, ci[2] + 1); ++w) {
-          const std::size_t c = static_cast<std::size_t>((u * dims[1] + v) * dims[2] + w);
-          for (int k = start[c]; k < start[c + 1]; ++k) {
-            const std::size_t j = order[k];
-            if (j <= i) continue;
-            const double r = (x[i] - x[j]).norm(), touch = radius[i] + radius[j];
-            if (r < 1.01 * touch) ++pairs;
-            deepest = std::max(deepest, touch - r);
-          }
-        }
-  }
-  stats.deepest_overlap = deepest / diameter;
-  stats.mean_coordination = 2.0 * static_cast<double>(pairs) / static_cast<double>(n);
 }
 
 }  // namespace
@@ -251,7 +211,7 @@ ImportedScene import_liggghts(const std::filesystem::path& file, const LiggghtsI
   for (double r : s.radius) volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   s.bed.count = s.x.size();
   s.bed.packing_fraction = volume / (size.x() * size.y() * size.z());  // of the imported spheres, in the box
-  measure_contacts(s.x, s.radius, cube.lo, cube.hi - cube.lo, c.diameter, s.bed);
+  s.bed.set(bed_contacts(s.x, s.radius, cube, {false, false, false}, c.diameter));
   s.provenance = provenance + "; imported from LIGGGHTS data file '" + std::filesystem::absolute(file).string() +
                  "' (units " + liggghts::lammps_units_name(o.units) + "): " + d.title;
   return out;

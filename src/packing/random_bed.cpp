@@ -75,21 +75,6 @@ class SoftSpheres {
     return deepest;
   }
 
-  // Neighbours closer than (1 + tolerance)(d_i + d_j)/2, per sphere on average.
-  double coordination(double tolerance) const {
-    return ordered_sum(x_.size(),
-                       [&](std::size_t i) {
-                         double c = 0.0;
-                         for (int n = start_[i]; n < start_[i + 1]; ++n) {
-                           const int j = neighbours_[n];
-                           const double reach = (1.0 + tolerance) * (0.5 * (d_[i] + d_[j]));
-                           c += separation(i, j).squaredNorm() < reach * reach;
-                         }
-                         return c;
-                       }) /
-           static_cast<double>(x_.size());
-  }
-
   void move(const std::vector<Vec3>& v, double dt) {
     double drift2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : drift2)
@@ -167,6 +152,12 @@ class SoftSpheres {
   int cells_[3];
   std::vector<int> start_, neighbours_;
 };
+
+std::vector<double> half(const std::vector<double>& d) {
+  std::vector<double> r(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) r[i] = 0.5 * d[i];
+  return r;
+}
 
 }  // namespace
 
@@ -274,8 +265,7 @@ Bed pack_random_bed(const BedOptions& o, const std::function<void(int, double)>&
   bed.stats.count = count;
   bed.stats.packing_fraction =
       sphere * ordered_sum(count, [&](std::size_t i) { return std::pow(sorted_diameter[i], 3); }) / box.prod();
-  bed.stats.deepest_overlap = deepest;
-  bed.stats.mean_coordination = spheres.coordination(0.01);
+  bed.stats.set(bed_contacts(bed.centres, half(bed.diameters), o.box, {true, true, true}, o.diameter));
   bed.stats.iterations = it;
   bed.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return bed;

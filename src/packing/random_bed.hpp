@@ -11,6 +11,7 @@
 
 #include "common/vec3.hpp"
 #include "config/size_distribution.hpp"
+#include "packing/bed_contacts.hpp"
 #include "surface/box.hpp"
 
 namespace tpms::packing {
@@ -28,10 +29,18 @@ struct BedOptions {
 struct BedStats {
   std::size_t count = 0;
   double packing_fraction = 0.0;
-  double deepest_overlap = 0.0;    // fraction of the smaller diameter of the pair
-  double mean_coordination = 0.0;  // neighbours closer than 1.01 (R_i + R_j), per sphere
-  int iterations = 0;              // FIRE steps
+  double deepest_overlap = 0.0;      // fraction of the smaller diameter of the pair
+  double mean_coordination = 0.0;    // neighbours closer than 1.01 (R_i + R_j), per sphere
+  double contacts_per_sphere = 0.0;  // touching neighbours, per sphere
+  double mean_overlap = 0.0;         // mean δ/d_p of the touching pairs
+  int iterations = 0;                // FIRE steps
+  std::int64_t relax_steps = 0;      // steps of the contact-law relaxation (bed.relax = "contact_law")
   double seconds = 0.0;
+
+  void set(const BedContacts& c) {
+    deepest_overlap = c.deepest_overlap, mean_coordination = c.mean_coordination;
+    contacts_per_sphere = c.contacts_per_sphere, mean_overlap = c.mean_overlap;
+  }
 };
 
 struct Bed {

@@ -7,6 +7,7 @@
 #include "common/error.hpp"
 #include "common/hdf5_file.hpp"
 #include "common/output_file.hpp"
+#include "packing/law_relax.hpp"
 #include "surface/part_solid.hpp"
 
 namespace tpms::packing {
@@ -42,11 +43,22 @@ Scene make_scene(const config::SceneConfig& config, const std::string& provenanc
   o.packing_fraction = config.packing_fraction;
   o.max_overlap = config.max_overlap;
   o.seed = config.seed;
-  const Bed bed = pack_random_bed(o, [&](int, double deepest) {
+  Bed bed = pack_random_bed(o, [&](int, double deepest) {
     // Overlaps fall roughly geometrically from ~0.5 d_p to the target.
     if (progress)
       progress("packing", std::clamp(std::log(0.5 / deepest) / std::log(0.5 / (0.9 * o.max_overlap)), 0.0, 1.0));
   });
+  LawRelaxed relaxed;  // the contact law's relaxation, when the config asks for it
+  if (config.relax == config::BedRelax::ContactLaw) {
+    relaxed = relax_with_contact_law(bed, o.box, config, [&](double f) {
+      if (progress) progress("relaxing with the contact law", f);
+    });
+    bed.centres = relaxed.centres;
+    std::vector<double> radius(bed.diameters.size());
+    for (std::size_t i = 0; i < radius.size(); ++i) radius[i] = 0.5 * bed.diameters[i];
+    bed.stats.set(bed_contacts(bed.centres, radius, o.box, {true, true, true}, config.diameter));
+    bed.stats.relax_steps = relaxed.steps;
+  }
   if (progress) progress("carving", 0.0);
   const std::shared_ptr<const surface::Regions> regions =
       part ? stored_regions(config, 0.0, 0.0) : std::make_shared<const surface::Shell>(*shell);
@@ -60,6 +72,12 @@ Scene make_scene(const config::SceneConfig& config, const std::string& provenanc
   s.radius.reserve(s.x.size());
   for (const std::int64_t id : s.id) s.radius.push_back(0.5 * bed.diameters[id - 1]);
   s.role = carved.roles;
+  if (config.relax_time > 0.0) {  // the relaxation's velocities, kept (PHYSICS.md §5.1)
+    for (const std::int64_t id : s.id) {
+      s.v.push_back(relaxed.v[id - 1]);
+      s.omega.push_back(relaxed.omega[id - 1]);
+    }
+  }
   s.bed = bed.stats;
   s.counts = carved.counts;
   s.provenance = provenance;
@@ -79,6 +97,9 @@ void write_scene(const std::filesystem::path& path, const Scene& s) {
     f.set("bed_packing_fraction", s.bed.packing_fraction);
     f.set("bed_deepest_overlap_over_d", s.bed.deepest_overlap);
     f.set("bed_mean_coordination", s.bed.mean_coordination);
+    f.set("bed_contacts_per_sphere", s.bed.contacts_per_sphere);
+    f.set("bed_mean_overlap_over_d", s.bed.mean_overlap);
+    f.set("bed_relax_steps", s.bed.relax_steps);
     f.set("bed_count", static_cast<std::int64_t>(s.bed.count));
     f.set("bed_iterations", static_cast<std::int64_t>(s.bed.iterations));
     f.set("bed_seconds", s.bed.seconds);
@@ -134,6 +155,11 @@ Scene read_scene(const std::filesystem::path& path) {
   s.bed.packing_fraction = f.get_double("bed_packing_fraction");
   s.bed.deepest_overlap = f.get_double("bed_deepest_overlap_over_d");
   s.bed.mean_coordination = f.get_double("bed_mean_coordination");
+  // Scenes packed before these were recorded have NaN contacts and no contact-law relaxation.
+  const auto optional = [&](const char* name) { return f.has_attribute(name) ? f.get_double(name) : std::nan(""); };
+  s.bed.contacts_per_sphere = optional("bed_contacts_per_sphere");
+  s.bed.mean_overlap = optional("bed_mean_overlap_over_d");
+  s.bed.relax_steps = f.has_attribute("bed_relax_steps") ? f.get_int("bed_relax_steps") : 0;
   s.bed.count = static_cast<std::size_t>(f.get_int("bed_count"));
   s.bed.iterations = static_cast<int>(f.get_int("bed_iterations"));
   s.bed.seconds = f.get_double("bed_seconds");

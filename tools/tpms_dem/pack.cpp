@@ -22,9 +22,14 @@ packing::Scene pack_scene(const config::SceneConfig& poured_or_not, const std::s
   std::printf("cell: %s\n", surface::describe(config.shell).c_str());
   const packing::BedStats& b = scene.bed;
   std::printf(
-      "bed: %zu spheres, phi = %.4f, mean coordination %.2f, deepest overlap %.4f%% of the smaller "
-      "diameter, %d relaxation steps, %.1f s\n",
-      b.count, b.packing_fraction, b.mean_coordination, 100.0 * b.deepest_overlap, b.iterations, b.seconds);
+      "bed: %zu spheres, phi = %.4f, mean coordination %.2f, %.3f contacts a sphere of mean overlap %.4f%% of d_p, "
+      "deepest overlap %.4f%% of the smaller diameter, %d relaxation steps, %.1f s\n",
+      b.count, b.packing_fraction, b.mean_coordination, b.contacts_per_sphere, 100.0 * b.mean_overlap,
+      100.0 * b.deepest_overlap, b.iterations, b.seconds);
+  if (config.relax == config::BedRelax::ContactLaw)
+    std::printf("relaxed with the contact law: %lld steps (%.4g s)%s\n", static_cast<long long>(b.relax_steps),
+                static_cast<double>(b.relax_steps) * config.run.time_step,
+                config.relax_time > 0.0 ? ", its velocities kept" : ", to rest");
   if (config.sizes) {
     const config::SizeDistribution& d = *config.sizes;
     std::vector<double> drawn;
