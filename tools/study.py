@@ -21,6 +21,10 @@ and the skip/resume rule they share (tpms_runs.run_state, the rule of `tpms_dem 
   study.py realizations ENSEMBLE... --out CSV   realizations_study.sh: the spread of the final
                                     retention, R(1), R(2), R(4) against the number of realizations,
                                     and the n at which the median's uncertainty is below 1 point
+  study.py packing-protocol-table OUT   packing_protocol_study.sh: the beds' contacts and the
+                                    retention per packing protocol, OUT/packing_protocols.csv
+  study.py paper-contacts RUN... --out CSV [--figure PNG]   paper_spread_study.sh: the runs'
+                                    paper-time contacts beside the study's Figs. 10 and 11
   study.py vs-liggghts-table WORK [MAX_PP]   vs_liggghts_evacuation.sh: the curves side by
                                     side; exit status 1 when particles and LIGGGHTS differ by
                                     MAX_PP points or more (default 3)
@@ -31,12 +35,14 @@ A bad or missing input gives a one-line error naming the path and exit status 1.
 import argparse
 import csv
 import json
+import math
 import os
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree or the installed share/
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from tpms_runs import RunDir, RunError, find_runs, read_number_file, run_command, run_state, scene_attribute  # noqa: E402
+from tpms_runs import (T_LABEL, TYPE_NAMES, RunDir, RunError, find_runs, read_number_file, run_command,  # noqa: E402
+                       run_state, scene_attribute)
 
 PROG = "study.py"
 TOOLS = os.path.dirname(os.path.realpath(__file__))
@@ -966,6 +972,130 @@ def cmd_realizations(a):
         print(f"| {kc:g} | {t:.2f} | {lo:.2f}-{hi:.2f} | {iqr:.2f} |")
     print(f"wrote {a.out}")
 
+# ----------------------------------------------------------------------------- packing-protocol-table
+
+PROTOCOL_RUN = r"^(?P<type>.+?)_(?P<protocol>fire|law_moving|law)_kc(?P<kc>[0-9.]+)_s(?P<seed>[0-9]+)$"
+PROTOCOL_TIMES = (0.5, 1.0, 2.0, 4.0)
+
+
+def protocol_bed(run):
+    """The contacts of the bed a run was made from (its scene's attributes): touching
+    neighbours per sphere and their mean delta/d_p, NaN for a scene without them."""
+    out = []
+    for name in ("bed_contacts_per_sphere", "bed_mean_overlap_over_d"):
+        try:
+            out.append(float(scene_attribute(run.scene, name)))
+        except RunError:
+            out.append(math.nan)
+    return out
+
+
+def cmd_packing_protocol_table(a):
+    import re
+    rows, groups = [], {}
+    for run in need(find_runs(a.out, "*_kc*_s*", finished=True), "a packing protocol's", a.out):
+        m = re.match(PROTOCOL_RUN, os.path.basename(run.path))
+        if not m:
+            continue
+        contacts, overlap = protocol_bed(run)
+        r = [run.retention_at(t, hold=True) for t in PROTOCOL_TIMES] + [run.final_retention()]
+        rows.append([m["type"], m["protocol"], m["kc"], m["seed"], f"{contacts:.4f}", f"{overlap:.6f}"] +
+                    [f"{x:.3f}" for x in r])
+        groups.setdefault((m["type"], float(m["kc"]), m["protocol"]), []).append([contacts, 1e2 * overlap] + r)
+    write_csv(os.path.join(a.out, "packing_protocols.csv"),
+              ["type", "protocol", "kc_kJ_per_m3", "seed", "bed_contacts_per_sphere", "bed_mean_overlap_over_d"] +
+              [f"R_{t:g}_percent" for t in PROTOCOL_TIMES] + ["final_percent"], rows)
+
+    def cell(values, fmt):
+        v = sorted(x for x in values if not math.isnan(x))
+        if not v:
+            return "–"
+        med = v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
+        return fmt.format(med) + ("" if len(v) == 1 else (" (" + fmt + "–" + fmt + ")").format(v[0], v[-1]))
+
+    print("| type | k_c | protocol | seeds | bed: contacts a sphere | bed: mean δ/d_p (%) | " +
+          " | ".join(f"R({t:g}) %" for t in PROTOCOL_TIMES) + " | final % |")
+    print("|---|---|---|---|---|---|" + "---|" * (len(PROTOCOL_TIMES) + 1))
+    order = {"fire": 0, "law": 1, "law_moving": 2}
+    for (typ, kc, protocol), vs in sorted(groups.items(), key=lambda g: (g[0][0], g[0][1], order[g[0][2]])):
+        cols = list(zip(*vs))
+        print(f"| {typ} | {kc:g} | {protocol} | {len(vs)} | {cell(cols[0], '{:.2f}')} | {cell(cols[1], '{:.3f}')} | " +
+              " | ".join(cell(c, "{:.2f}") for c in cols[2:]) + " |")
+    print(f"wrote {os.path.join(a.out, 'packing_protocols.csv')}")
+
+
+# ----------------------------------------------------------------------------- paper-contacts
+
+def cmd_paper_contacts(a):
+    """Each run's paper-time contacts beside the study's (tpms_runs.contacts): one CSV row per
+    run and time; a markdown table per type, k_c and cap (the range over the runs); a figure of
+    contacts per sphere present and mean delta/d_p against t*."""
+    from tpms_runs.contacts import contact_rows, read_study_contacts
+    study = read_study_contacts()
+    rows, groups = [], {}
+    for path in a.runs:
+        run = RunDir(path)
+        cap = (run.config or {}).get("material", {}).get("coulomb_cap", "repulsive")
+        got = contact_rows(run, study)
+        if not got:
+            raise RunError(f"'{path}': no paper-time histogram the study has (type {run.type}, k_c {run.kc})")
+        for r in got:
+            rows.append([path, run.type, f"{run.kc:g}", cap, r["t_norm"], r["contacts"], int(r["study_contacts"]),
+                         f"{r['per_sphere']:.4f}", f"{r['study_per_sphere']:.4f}", f"{r['mean_overlap']:.6f}",
+                         f"{r['study_mean_overlap']:.6f}", f"{r['force_tail']:.5f}", f"{r['study_force_tail']:.5f}"])
+            groups.setdefault((run.type, run.kc, cap), {}).setdefault(r["t_norm"], []).append(r)
+    write_csv(a.out, ["run", "type", "kc_kJ_per_m3", "coulomb_cap", "t_norm", "contacts", "study_contacts",
+                      "contacts_per_sphere", "study_contacts_per_sphere", "mean_overlap_over_d",
+                      "study_mean_overlap_over_d", "force_tail_share", "study_force_tail_share"], rows)
+
+    def span(rs, key, fmt):
+        v = [r[key] for r in rs]
+        return fmt.format(min(v)) if min(v) == max(v) else (fmt + "–" + fmt).format(min(v), max(v))
+
+    for (typ, kc, cap), by_t in sorted(groups.items()):
+        n = len(next(iter(by_t.values())))
+        print(f"\n{typ}, k_c = {kc:g} kJ/m³, {cap} cap ({n} run{'s' if n > 1 else ''}; ranges over the runs)\n")
+        print("| t* | contacts | study | per sphere present | study | mean δ/d_p (‰) | study "
+              "| F beyond the first bin (%) | study |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        for t, rs in sorted(by_t.items()):
+            s0 = rs[0]
+            scaled = [dict(r, mean_overlap=1e3 * r["mean_overlap"], force_tail=100 * r["force_tail"]) for r in rs]
+            print(f"| {t:g} | {span(rs, 'contacts', '{:.0f}')} | {s0['study_contacts']:.0f} | "
+                  f"{span(rs, 'per_sphere', '{:.2f}')} | {s0['study_per_sphere']:.2f} | "
+                  f"{span(scaled, 'mean_overlap', '{:.2f}')} | {1e3 * s0['study_mean_overlap']:.2f} | "
+                  f"{span(scaled, 'force_tail', '{:.2f}')} | {100 * s0['study_force_tail']:.2f} |")
+    print(f"wrote {a.out}")
+    if not a.figure:
+        return
+    plt = pyplot()
+    types = sorted({k[0] for k in groups})
+    fig, axes = plt.subplots(len(types), 2, figsize=(10, 3.6 * len(types)), squeeze=False)
+    for row, typ in zip(axes, types):
+        study_done = set()
+        for (t_, kc, cap), by_t in sorted(groups.items()):
+            if t_ != typ:
+                continue
+            ts = sorted(by_t)
+            label = f"$k_c$ = {kc:g}" + (f", {cap} cap" if kc else "")
+            for ax, key, scale in ((row[0], "per_sphere", 1.0), (row[1], "mean_overlap", 1e3)):
+                for i in range(len(by_t[ts[0]])):
+                    ax.plot(ts, [scale * by_t[t][i][key] for t in ts], "o-", ms=3, lw=1,
+                            color="C0" if not kc else ("C3" if cap == "repulsive" else "C2"),
+                            label=label if i == 0 else None)
+                if kc not in study_done:
+                    ax.plot(ts, [scale * by_t[t][0]["study_" + key] for t in ts], "k--" if kc else "k:", lw=1.5,
+                            label=f"the study, $k_c$ = {kc:g}")
+            study_done.add(kc)
+        row[0].set_ylabel("contacts per sphere present")
+        row[1].set_ylabel(r"mean $\delta/d_p$ (‰)")
+        for ax in row:
+            ax.set_xlabel(T_LABEL)
+            ax.set_title(TYPE_NAMES.get(typ, typ), fontsize=10)
+            ax.grid(alpha=0.3)
+        row[0].legend(fontsize=7)
+    save_figure(fig, a.figure)
+
 
 def main(argv=None):
     p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
@@ -1012,6 +1142,13 @@ def main(argv=None):
     s.add_argument("ensembles", nargs="+", metavar="ENSEMBLE")
     s.add_argument("--out", required=True)
     s.set_defaults(func=cmd_realizations)
+    out_command("packing-protocol-table", "packing_protocol_study.sh: OUT/packing_protocols.csv",
+                cmd_packing_protocol_table)
+    s = sub.add_parser("paper-contacts", help="the runs' paper-time contacts beside the study's Figs. 10, 11")
+    s.add_argument("runs", nargs="+", metavar="RUN")
+    s.add_argument("--out", required=True)
+    s.add_argument("--figure")
+    s.set_defaults(func=cmd_paper_contacts)
     s = sub.add_parser("vs-liggghts-table", help="vs_liggghts_evacuation.sh: the curves side by side")
     s.add_argument("work", metavar="WORK")
     s.add_argument("max_pp", metavar="MAX_PP", type=float, nargs="?", default=3.0)

@@ -4,7 +4,8 @@
 # shell side with a fake tpms_dem that writes made-up runs in a blink: tools/study_run.sh's
 # evacuate_or_resume starts, skips, refuses, stops (exit 130) and resumes a run by that rule,
 # and lattice_study.sh, powder_study.sh and part_study.sh pack with --set (no sed), run and
-# write their tables.
+# write their tables; paper_spread_study.sh packs each seed once and runs both caps;
+# packing_protocol_study.sh packs one FIRE bed a seed and a contact-law bed a k_c.
 # Usage: tpms_runs.sh [path/to/tools]   (default: tools/ of this checkout)
 set -u
 here=$(dirname "$(realpath "$0")")
@@ -18,8 +19,8 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 # The fake tpms_dem: pack writes a scene file with its config (the --config file with --set,
 # --cells, --seed applied); evacuate writes a run directory (config.toml: the scene's config
-# with --kc, --set, --wall, --stop-at-rest, --realizations applied; retention.csv, retention_cells.csv,
-# summary.json), or with FAKE_STOP=1 only a checkpoint, and exits 130; --resume finishes a
+# with --kc, --coulomb-cap, --set, --wall, --stop-at-rest, --realizations applied;
+# retention.csv, retention_cells.csv, summary.json), or with FAKE_STOP=1 only a checkpoint, and exits 130; --resume finishes a
 # stopped run; tpms_mesh build writes its --out. Every call is logged to $FAKE_LOG.
 mkdir bin
 cat > bin/fake.py <<'EOF'
@@ -79,6 +80,8 @@ else:
     for name, key in (("--wall", "wall"), ("--stop-at-rest", "stop_at_rest"), ("--realizations", "realizations")):
         if opt(name):
             c["run"][key] = value(opt(name))
+    if opt("--coulomb-cap"):
+        c["material"]["coulomb_cap"] = opt("--coulomb-cap")
     apply_sets(c)
     os.makedirs(run)
     open(os.path.join(run, "config.toml"), "w").write(f"# scene: {os.path.abspath(scene)}\n" + dump(c))
@@ -186,6 +189,45 @@ if BIN=$fake MESH=$fake OUT=$work/part TYPES=gyroid SEEDS=2 bash "$tools/part_st
 else
   fail "part_study.sh: $(tail -5 part.out)"
 fi
+
+if BIN=$fake OUT=$work/spread SEEDS=3 KC0_SEEDS=3 TYPES=gyroid bash "$tools/paper_spread_study.sh" > spread.out 2>&1; then
+  grep -q -- "^pack --config $root/data/scenes/paper_gyroid.toml --seed 3 --out $work/spread/gyroid_s3.tmp.h5$" "$FAKE_LOG" ||
+    fail "paper_spread_study.sh packed: $(grep pack "$FAKE_LOG" | tail -1)"
+  [ "$(grep -c -- "^pack --config $root/data/scenes/paper_gyroid.toml" "$FAKE_LOG")" = 1 ] ||
+    fail "paper_spread_study.sh packed the seed more than once: $(grep paper_gyroid "$FAKE_LOG")"
+  for run in gyroid_s3_kc0 gyroid_s3_kc35_repulsive gyroid_s3_kc35_net; do
+    [ -f "spread/$run/summary.json" ] || fail "paper_spread_study.sh: no run $run"
+  done
+  grep -q -- "^evacuate --scene $work/spread/gyroid_s3.h5 --out $work/spread/gyroid_s3_kc35_net --threads 2 --kc 35 --coulomb-cap net$" \
+    "$FAKE_LOG" || fail "paper_spread_study.sh net cap: $(grep evacuate "$FAKE_LOG" | tail -1)"
+  grep evacuate "$FAKE_LOG" | grep spread/ | grep -q -- "--realizations" && fail "paper_spread_study.sh ran an ensemble"
+  n=$(calls)
+  BIN=$fake OUT=$work/spread SEEDS=3 KC0_SEEDS=3 TYPES=gyroid bash "$tools/paper_spread_study.sh" > spread2.out 2>&1 ||
+    fail "paper_spread_study.sh again: $(tail -3 spread2.out)"
+  [ "$(calls)" = "$n" ] || fail "paper_spread_study.sh again ran: $(tail -1 "$FAKE_LOG")"
+else
+  fail "paper_spread_study.sh: $(tail -5 spread.out)"
+fi
+
+if BIN=$fake OUT=$work/pp PROTOCOLS="fire law_moving" TYPES=gyroid KCS="0 35" SEEDS=2 bash "$tools/packing_protocol_study.sh" > pp.out 2>&1; then
+  [ "$(grep -c -- "^pack --config $root/data/scenes/schwarz_p_L50.toml --set cell.type=gyroid --seed 2 --out $work/pp/gyroid_fire_s2.tmp.h5$" "$FAKE_LOG")" = 1 ] ||
+    fail "packing_protocol_study.sh fire bed: $(grep pp/ "$FAKE_LOG" | grep pack)"
+  grep -q -- "^pack --config $root/data/scenes/schwarz_p_L50.toml --set cell.type=gyroid --seed 2 --set bed.relax=contact_law --set material.cohesion_kJ_per_m3=35 --set bed.relax_time=0.001 --out $work/pp/gyroid_law_moving_kc35_s2.tmp.h5$" \
+    "$FAKE_LOG" || fail "packing_protocol_study.sh law bed: $(grep pp/ "$FAKE_LOG" | grep pack)"
+  for run in gyroid_fire_kc0_s2 gyroid_fire_kc35_s2 gyroid_law_moving_kc0_s2 gyroid_law_moving_kc35_s2; do
+    [ -f "pp/$run/summary.json" ] || fail "packing_protocol_study.sh: no run $run"
+  done
+  grep -q -- "^evacuate --scene $work/pp/gyroid_fire_s2.h5 --out $work/pp/gyroid_fire_kc35_s2 --threads 1 --kc 35$" "$FAKE_LOG" ||
+    fail "packing_protocol_study.sh: the fire bed at k_c 35: $(grep pp/ "$FAKE_LOG" | grep evacuate)"
+  grep -qF "| gyroid | 35 | law_moving | 1 | – | – | 70.00 | 40.00 | 20.00 | 20.00 | 20.00 |" pp.out ||
+    fail "packing_protocol_study.sh table: $(cat pp.out)"
+  [ "$(grep -c . pp/packing_protocols.csv)" = 5 ] || fail "packing_protocols.csv: $(cat pp/packing_protocols.csv)"
+else
+  fail "packing_protocol_study.sh: $(tail -5 pp.out)"
+fi
+(BIN=$fake OUT=$work/ppx PROTOCOLS="fire settled" bash "$tools/packing_protocol_study.sh" > ppx.out 2>&1) &&
+  fail "packing_protocol_study.sh took PROTOCOLS=settled"
+grep -q "PROTOCOLS: 'settled' is not allowed (allowed: fire, law, law_moving)" ppx.out || fail "PROTOCOLS=settled: $(cat ppx.out)"
 
 [ "$failures" -eq 0 ] && echo "tpms_runs: all checks passed"
 exit $((failures > 0))

@@ -405,6 +405,66 @@ class StudyTables(Scratch):
         self.assertEqual(status, 1)
 
 
+class StudyContacts(Scratch):
+    """tpms_runs.contacts and study.py paper-contacts: the study's Figs. 10, 11 and a run's
+    paper-time histograms put into its bins."""
+
+    def test_the_study_data(self):
+        from tpms_runs.contacts import read_study_contacts
+        study = read_study_contacts()
+        self.assertEqual(len(study), 2 * 2 * 2 * 6)  # types, k_c, quantities, times
+        for (typ, kc, q, t), h in study.items():
+            self.assertEqual(len(h.counts), 10)
+            other = study[(typ, kc, "force_over_weight" if q == "overlap_over_d" else "overlap_over_d", t)]
+            self.assertEqual(h.total, other.total)  # both panels count the same contacts
+        self.assertEqual(study[("schwarz_p", 0.0, "overlap_over_d", 0.165)].total, 966690)  # its README
+        bad = self.p("bad.csv")
+        write(bad, "figure,type,kc_kJ_per_m3,quantity,t_norm,bin_lo,bin_hi,contacts\n10a,schwarz_p,0,volume,0.165,0,1,5\n")
+        self.assertRunError("line 2: a bad bin (volume", read_study_contacts, bad)
+
+    def test_rebin_keeps_every_contact_and_splits_a_bin_by_its_width(self):
+        from tpms_runs.contacts import rebin
+        h = {"edges": [0.0, 1.0, 2.0, 3.0, 4.0], "counts": [10, 20, 30, 40], "under": 1, "over": 2}
+        self.assertEqual(list(rebin(h, [0.0, 1.5, 4.0], False)), [21.0, 82.0])
+        logh = {"edges": [1.0, 10.0, 100.0], "counts": [10, 10], "under": 3, "over": 0}
+        self.assertEqual([round(x, 9) for x in rebin(logh, [0.0, 10 ** 0.5, 100.0], True)], [8.0, 15.0])
+
+    def write_histogram(self, run, k, t, contacts, overlaps, forces):
+        lines = [f"# step={k * 1000} t_norm={t} contacts={contacts}", "quantity,bin_lo,bin_hi,count"]
+        for name, (edges, counts) in (("overlap_over_d", overlaps), ("force_over_weight", forces)):
+            lines.append(f"{name},-inf,{edges[0]},0")
+            lines += [f"{name},{a},{b},{n}" for a, b, n in zip(edges, edges[1:], counts)]
+            lines.append(f"{name},{edges[-1]},inf,0")
+        write(os.path.join(run, "paper_times", f"histogram_{k}.csv"), "\n".join(lines) + "\n")
+
+    def test_paper_contacts_table(self):
+        run = self.p("full")
+        make_run(run, [0, 0.165, 0.33], [1000, 1000, 900], summary={"cell_size_m": 0.0045, "d_p_m": 4.5e-5})
+        # 2 000 contacts, half of them at delta/d_p 0.5-1 per mille, half at 1-1.5; all F below 10 F_g
+        self.write_histogram(run, 1, 0.165004, 2000, ([0.0, 0.0005, 0.001, 0.0015], [0, 1000, 1000]),
+                             ([1.0, 10.0], [2000]))
+        out = self.p("contacts.csv")
+        status, stdout, err = run_study("paper-contacts", run, "--out", out)
+        self.assertEqual((status, err), (0, ""))
+        header, row = read_csv(out)
+        r = dict(zip(header, row))
+        self.assertEqual((r["t_norm"], r["contacts"], r["study_contacts"]), ("0.165", "2000", "966690"))
+        self.assertEqual(r["contacts_per_sphere"], "2.0000")  # 2 000 over the 1 000 present
+        paper = tpms_runs.paper_curve("schwarz_p", 0).at(0.165)
+        self.assertAlmostEqual(float(r["study_contacts_per_sphere"]), 966690 / (paper / 100 * 1000), places=3)
+        self.assertEqual(r["force_tail_share"], "0.00000")  # every force in the study's first bin
+        # the study's first bin is 0-1.38 per mille: 1000 + 1000 * 0.38/0.5 of the contacts, then the rest
+        first = (1000 + 1000 * (0.0013812 - 0.001) / 0.0005) / 2000
+        mid = [0.5 * (2.01764e-09 + 0.0013812), 0.5 * (0.0013812 + 0.00276239)]
+        self.assertAlmostEqual(float(r["mean_overlap_over_d"]), first * mid[0] + (1 - first) * mid[1], places=6)
+        self.assertIn("| 0.165 | 2000 | 966690 | 2.00 |", stdout)
+        other = self.p("other")
+        make_run(other, [0, 1], [10, 5], summary={"type": "diamond"})
+        status, _, err = run_study("paper-contacts", other, "--out", out)
+        self.assertEqual(status, 1)
+        self.assertIn("no paper-time histogram the study has (type diamond", err)
+
+
 class SkipResumeRule(Scratch):
     def setUp(self):
         super().setUp()
