@@ -1043,7 +1043,8 @@ def cmd_paper_contacts(a):
             rows.append([path, run.type, f"{run.kc:g}", cap, r["t_norm"], r["contacts"], int(r["study_contacts"]),
                          f"{r['per_sphere']:.4f}", f"{r['study_per_sphere']:.4f}", f"{r['mean_overlap']:.6f}",
                          f"{r['study_mean_overlap']:.6f}", f"{r['force_tail']:.5f}", f"{r['study_force_tail']:.5f}"])
-            groups.setdefault((run.type, run.kc, cap), {}).setdefault(r["t_norm"], []).append(r)
+            scale = round(run.L / run.d) if (run.L and run.d) else 0
+            groups.setdefault((run.type, run.kc, cap, scale), {}).setdefault(r["t_norm"], []).append(r)
     write_csv(a.out, ["run", "type", "kc_kJ_per_m3", "coulomb_cap", "t_norm", "contacts", "study_contacts",
                       "contacts_per_sphere", "study_contacts_per_sphere", "mean_overlap_over_d",
                       "study_mean_overlap_over_d", "force_tail_share", "study_force_tail_share"], rows)
@@ -1052,9 +1053,10 @@ def cmd_paper_contacts(a):
         v = [r[key] for r in rs]
         return fmt.format(min(v)) if min(v) == max(v) else (fmt + "–" + fmt).format(min(v), max(v))
 
-    for (typ, kc, cap), by_t in sorted(groups.items()):
+    for (typ, kc, cap, scale), by_t in sorted(groups.items()):
         n = len(next(iter(by_t.values())))
-        print(f"\n{typ}, k_c = {kc:g} kJ/m³, {cap} cap ({n} run{'s' if n > 1 else ''}; ranges over the runs)\n")
+        print(f"\n{typ}, L = {scale} d_p, k_c = {kc:g} kJ/m³, {cap} cap ({n} run{'s' if n > 1 else ''}; "
+              "ranges over the runs)\n")
         print("| t* | contacts | study | per sphere present | study | mean δ/d_p (‰) | study "
               "| F beyond the first bin (%) | study |")
         print("|---|---|---|---|---|---|---|---|---|")
@@ -1069,12 +1071,12 @@ def cmd_paper_contacts(a):
     if not a.figure:
         return
     plt = pyplot()
-    types = sorted({k[0] for k in groups})
+    types = sorted({(k[0], k[3]) for k in groups})
     fig, axes = plt.subplots(len(types), 2, figsize=(10, 3.6 * len(types)), squeeze=False)
-    for row, typ in zip(axes, types):
+    for row, (typ, scale) in zip(axes, types):
         study_done = set()
-        for (t_, kc, cap), by_t in sorted(groups.items()):
-            if t_ != typ:
+        for (t_, kc, cap, s_), by_t in sorted(groups.items()):
+            if (t_, s_) != (typ, scale):
                 continue
             ts = sorted(by_t)
             label = f"$k_c$ = {kc:g}" + (f", {cap} cap" if kc else "")
@@ -1091,7 +1093,7 @@ def cmd_paper_contacts(a):
         row[1].set_ylabel(r"mean $\delta/d_p$ (‰)")
         for ax in row:
             ax.set_xlabel(T_LABEL)
-            ax.set_title(TYPE_NAMES.get(typ, typ), fontsize=10)
+            ax.set_title(f"{TYPE_NAMES.get(typ, typ)}, L = {scale} $d_p$", fontsize=10)
             ax.grid(alpha=0.3)
         row[0].legend(fontsize=7)
     save_figure(fig, a.figure)
