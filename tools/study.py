@@ -1080,14 +1080,14 @@ def cmd_paper_contacts(a):
                 continue
             ts = sorted(by_t)
             label = f"$k_c$ = {kc:g}" + (f", {cap} cap" if kc else "")
-            for ax, key, scale in ((row[0], "per_sphere", 1.0), (row[1], "mean_overlap", 1e3)):
+            for ax, key, factor in ((row[0], "per_sphere", 1.0), (row[1], "mean_overlap", 1e3)):
                 for i in range(len(by_t[ts[0]])):
-                    ax.plot(ts, [scale * by_t[t][i][key] for t in ts], "o-", ms=3, lw=1,
+                    ax.plot(ts, [factor * by_t[t][i][key] for t in ts], "o-", ms=3, lw=1,
                             color="C0" if not kc else ("C3" if cap == "repulsive" else "C2"),
                             label=label if i == 0 else None)
                 if kc not in study_done:
-                    ax.plot(ts, [scale * by_t[t][0]["study_" + key] for t in ts], "k--" if kc else "k:", lw=1.5,
-                            label=f"the study, $k_c$ = {kc:g}")
+                    ax.plot(ts, [factor * by_t[t][0]["study_" + key] for t in ts], "k--" if kc else "k:", lw=1.5,
+                            marker="s", ms=3, label=f"the study, $k_c$ = {kc:g}")
             study_done.add(kc)
         row[0].set_ylabel("contacts per sphere present")
         row[1].set_ylabel(r"mean $\delta/d_p$ (‰)")
