@@ -1040,12 +1040,13 @@ def cmd_paper_contacts(a):
         if not got:
             raise RunError(f"'{path}': no paper-time histogram the study has (type {run.type}, k_c {run.kc})")
         for r in got:
-            rows.append([path, run.type, f"{run.kc:g}", cap, r["t_norm"], r["contacts"], int(r["study_contacts"]),
+            rows.append([path, run.type, f"{run.kc:g}", cap, r["t_norm"], r["contacts"], f"{r['wall_share']:.4f}",
+                         int(r["study_contacts"]),
                          f"{r['per_sphere']:.4f}", f"{r['study_per_sphere']:.4f}", f"{r['mean_overlap']:.6f}",
                          f"{r['study_mean_overlap']:.6f}", f"{r['force_tail']:.5f}", f"{r['study_force_tail']:.5f}"])
             scale = round(run.L / run.d) if (run.L and run.d) else 0
             groups.setdefault((run.type, run.kc, cap, scale), {}).setdefault(r["t_norm"], []).append(r)
-    write_csv(a.out, ["run", "type", "kc_kJ_per_m3", "coulomb_cap", "t_norm", "contacts", "study_contacts",
+    write_csv(a.out, ["run", "type", "kc_kJ_per_m3", "coulomb_cap", "t_norm", "contacts", "wall_share", "study_contacts",
                       "contacts_per_sphere", "study_contacts_per_sphere", "mean_overlap_over_d",
                       "study_mean_overlap_over_d", "force_tail_share", "study_force_tail_share"], rows)
 
@@ -1057,13 +1058,15 @@ def cmd_paper_contacts(a):
         n = len(next(iter(by_t.values())))
         print(f"\n{typ}, L = {scale} d_p, k_c = {kc:g} kJ/m³, {cap} cap ({n} run{'s' if n > 1 else ''}; "
               "ranges over the runs)\n")
-        print("| t* | contacts | study | per sphere present | study | mean δ/d_p (‰) | study "
+        print("| t* | contacts | with a wall (%) | study | per sphere present | study | mean δ/d_p (‰) | study "
               "| F beyond the first bin (%) | study |")
-        print("|---|---|---|---|---|---|---|---|---|")
+        print("|---|---|---|---|---|---|---|---|---|---|")
         for t, rs in sorted(by_t.items()):
             s0 = rs[0]
-            scaled = [dict(r, mean_overlap=1e3 * r["mean_overlap"], force_tail=100 * r["force_tail"]) for r in rs]
-            print(f"| {t:g} | {span(rs, 'contacts', '{:.0f}')} | {s0['study_contacts']:.0f} | "
+            scaled = [dict(r, mean_overlap=1e3 * r["mean_overlap"], force_tail=100 * r["force_tail"],
+                           wall_share=100 * r["wall_share"]) for r in rs]
+            wall = "–" if any(math.isnan(r["wall_share"]) for r in rs) else span(scaled, "wall_share", "{:.1f}")
+            print(f"| {t:g} | {span(rs, 'contacts', '{:.0f}')} | {wall} | {s0['study_contacts']:.0f} | "
                   f"{span(rs, 'per_sphere', '{:.2f}')} | {s0['study_per_sphere']:.2f} | "
                   f"{span(scaled, 'mean_overlap', '{:.2f}')} | {1e3 * s0['study_mean_overlap']:.2f} | "
                   f"{span(scaled, 'force_tail', '{:.2f}')} | {100 * s0['study_force_tail']:.2f} |")

@@ -61,13 +61,16 @@ PaperTimeRecord observe_paper_time(const ObservedState& state, int index, const 
   Histogram overlap{0.0, 0.05, false, std::vector<std::int64_t>(102, 0)};
   Histogram force{-3.0, 3.0, true, std::vector<std::int64_t>(122, 0)};
   const double weight = density * M_PI / 6.0 * diameter * diameter * diameter * scales.gravity;
+  std::size_t with_wall = 0;  // a frozen wall particle or an SDF wall as the partner
   for (const dem::Contact& c : state.contacts) {
     ++r.contacts;
+    with_wall += c.partner_frozen || c.id_j < 0;
     overlap.add(c.overlap / diameter);
     force.add(c.force.norm() / weight);
   }
   write_file_atomically(dir / ("histogram_" + std::to_string(index) + ".csv"), [&](std::FILE* f) {
-    std::fprintf(f, "# step=%lld t_norm=%.6f contacts=%zu\n", static_cast<long long>(r.step), r.t_norm, r.contacts);
+    std::fprintf(f, "# step=%lld t_norm=%.6f contacts=%zu wall_contacts=%zu\n", static_cast<long long>(r.step),
+                 r.t_norm, r.contacts, with_wall);
     std::fprintf(f, "quantity,bin_lo,bin_hi,count\n");
     write_histogram(f, "overlap_over_d", overlap);
     write_histogram(f, "force_over_weight", force);

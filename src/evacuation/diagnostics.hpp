@@ -1,7 +1,7 @@
 #pragma once
 // What the run observes at the paper's six times (PHYSICS.md §6), never changing the state: the
 // velocities in the central slice y = 0 with the peak |v|, and histograms of δ/d_p and F/F_g
-// over all touching contacts.
+// over all touching contacts, with the count of them and of those with a wall.
 #include <filesystem>
 #include <vector>
 

@@ -43,7 +43,7 @@ for case in rest vib sdf; do
 done
 
 /usr/bin/python3 - <<'PY' || fail "the imported runs"
-import csv, glob, json, os, sys
+import csv, glob, json, os, re, sys
 def rows(run):
     return list(csv.DictReader(open(f"{run}/retention.csv")))
 def in_cube(case, step, cfg):
@@ -87,7 +87,7 @@ for case in ("rest", "vib", "sdf"):
         ke_ratio = float(r[1]["kinetic_energy_J"]) / float(ours[1]["kinetic_energy_J"])
         lig = open(f"{run}/paper_times/histogram_1.csv").readline()
         mine = open(f"ours_{case}/paper_times/histogram_1.csv").readline()
-        nc = lambda h: int(h.split("contacts=")[1])
+        nc = lambda h: int(re.search(r"\bcontacts=(\d+)", h).group(1))
         print(f"{case} np={np_}: {len(r)} outputs, max |retention - tpms_dem| = {worst:.3f} pp, "
               f"kinetic energy at step {r[1]['step']} / tpms_dem = {ke_ratio:.6f}, contacts at t*=0.165 "
               f"{nc(lig)} / {nc(mine)}")

@@ -429,8 +429,9 @@ class StudyContacts(Scratch):
         logh = {"edges": [1.0, 10.0, 100.0], "counts": [10, 10], "under": 3, "over": 0}
         self.assertEqual([round(x, 9) for x in rebin(logh, [0.0, 10 ** 0.5, 100.0], True)], [8.0, 15.0])
 
-    def write_histogram(self, run, k, t, contacts, overlaps, forces):
-        lines = [f"# step={k * 1000} t_norm={t} contacts={contacts}", "quantity,bin_lo,bin_hi,count"]
+    def write_histogram(self, run, k, t, contacts, overlaps, forces, wall=None):
+        counted = "" if wall is None else f" wall_contacts={wall}"  # files before it was counted lack it
+        lines = [f"# step={k * 1000} t_norm={t} contacts={contacts}{counted}", "quantity,bin_lo,bin_hi,count"]
         for name, (edges, counts) in (("overlap_over_d", overlaps), ("force_over_weight", forces)):
             lines.append(f"{name},-inf,{edges[0]},0")
             lines += [f"{name},{a},{b},{n}" for a, b, n in zip(edges, edges[1:], counts)]
@@ -442,7 +443,7 @@ class StudyContacts(Scratch):
         make_run(run, [0, 0.165, 0.33], [1000, 1000, 900], summary={"cell_size_m": 0.0045, "d_p_m": 4.5e-5})
         # 2 000 contacts, half of them at delta/d_p 0.5-1 per mille, half at 1-1.5; all F below 10 F_g
         self.write_histogram(run, 1, 0.165004, 2000, ([0.0, 0.0005, 0.001, 0.0015], [0, 1000, 1000]),
-                             ([1.0, 10.0], [2000]))
+                             ([1.0, 10.0], [2000]), wall=500)
         out = self.p("contacts.csv")
         status, stdout, err = run_study("paper-contacts", run, "--out", out)
         self.assertEqual((status, err), (0, ""))
@@ -450,6 +451,7 @@ class StudyContacts(Scratch):
         r = dict(zip(header, row))
         self.assertEqual((r["t_norm"], r["contacts"], r["study_contacts"]), ("0.165", "2000", "966690"))
         self.assertEqual(r["contacts_per_sphere"], "2.0000")  # 2 000 over the 1 000 present
+        self.assertEqual(r["wall_share"], "0.2500")
         paper = tpms_runs.paper_curve("schwarz_p", 0).at(0.165)
         self.assertAlmostEqual(float(r["study_contacts_per_sphere"]), 966690 / (paper / 100 * 1000), places=3)
         self.assertEqual(r["force_tail_share"], "0.00000")  # every force in the study's first bin
@@ -457,7 +459,10 @@ class StudyContacts(Scratch):
         first = (1000 + 1000 * (0.0013812 - 0.001) / 0.0005) / 2000
         mid = [0.5 * (2.01764e-09 + 0.0013812), 0.5 * (0.0013812 + 0.00276239)]
         self.assertAlmostEqual(float(r["mean_overlap_over_d"]), first * mid[0] + (1 - first) * mid[1], places=6)
-        self.assertIn("| 0.165 | 2000 | 966690 | 2.00 |", stdout)
+        self.assertIn("| 0.165 | 2000 | 25.0 | 966690 | 2.00 |", stdout)
+        self.write_histogram(run, 1, 0.165004, 2000, ([0.0, 0.001], [2000]), ([1.0, 10.0], [2000]))
+        status, stdout, _ = run_study("paper-contacts", run, "--out", out)
+        self.assertIn("| 0.165 | 2000 | – | 966690 |", stdout)
         other = self.p("other")
         make_run(other, [0, 1], [10, 5], summary={"type": "diamond"})
         status, _, err = run_study("paper-contacts", other, "--out", out)

@@ -96,7 +96,8 @@ def rebin(hist, edges, logarithmic):
 
 def contact_rows(run, study):
     """For each of the run's paper-time histograms with a study panel of the same type and k_c:
-    the run's and the study's contact counts, contacts per sphere present, the mean delta/d_p and
+    the run's and the study's contact counts, the share of the run's with a wall partner (NaN
+    for files written before it was counted), contacts per sphere present, the mean delta/d_p and
     the share of contacts beyond the first F/F_g bin, in the study's bins. The study gives no
     count of its spheres: those present are its retention curve times the run's trapped count
     scaled to the study's cell of 100 d_p by volume (the same cell and phi)."""
@@ -117,6 +118,7 @@ def contact_rows(run, study):
         paper_present = curve.at(t) / 100.0 * n0_study if (curve is not None and n0_study) else math.nan
         rows.append({
             "t_norm": t, "contacts": h.contacts, "study_contacts": so.total,
+            "wall_share": h.wall_contacts / h.contacts if (h.wall_contacts is not None and h.contacts) else math.nan,
             "per_sphere": h.contacts / present if present else math.nan,
             "study_per_sphere": so.total / paper_present if paper_present else math.nan,
             "mean_overlap": StudyHistogram(so.edges, ro).mean(), "study_mean_overlap": so.mean(),

@@ -2,6 +2,7 @@
 and paper_times/histogram_<k>.csv (Histograms)."""
 
 import math
+import re
 
 import numpy as np
 
@@ -46,6 +47,8 @@ class Histograms(PaperTime):
         h = parse_header_comment(head[0], path, ["t_norm", "contacts"])
         super().__init__(k, h["t_norm"])
         self.contacts = int(h["contacts"])
+        wall = re.search(r"\bwall_contacts=(\d+)", head[0])  # None in files written before it was counted
+        self.wall_contacts = int(wall.group(1)) if wall else None
         self.q = {}
         for name in self.QUANTITIES:
             r = [row for row in rows if row[0] == name]
