@@ -94,8 +94,19 @@ class Run {
     leaks_.emplace(share_ ? share_->regions : packing::stored_regions(config_, c2_, c3_), config_.kept_side);
     leaks_->load(dir_);
     const std::int64_t at = sim_->step_count();
+    // A row off the output schedule before the run's end is the end of a run that has been
+    // taken further (--resume with --steps): a run asked for with the later end would not have
+    // it, so it is dropped here, its snapshot with it, and the watch never sees it.
+    const auto old_end = [&](std::int64_t step) {
+      return step % config_.run.output_every != 0 && step < config_.run.steps;
+    };
+    std::vector<std::int64_t> dropped;
     for (const RetentionRow& r : read_retention(dir_ / "retention.csv")) {
       if (r.step > at) break;
+      if (old_end(r.step)) {
+        dropped.push_back(r.step);
+        continue;
+      }
       rows_.push_back(r);
       at_rest_ = rest_.observe(r);
       snapshots_.push_back({r.step, r.time, static_cast<std::size_t>(r.count)});
@@ -107,10 +118,16 @@ class Run {
       for (const RetentionRow& r : rows_) cell_rows_.push_back({r.step, r.t_norm, {r.count}});
     } else {
       for (CellCountRow& r : read_cell_retention(dir_ / "retention_cells.csv", cells_, initial_cells_))
-        if (r.step <= at) cell_rows_.push_back(std::move(r));
+        if (r.step <= at && !old_end(r.step)) cell_rows_.push_back(std::move(r));
     }
     if (cell_rows_.size() != rows_.size())
       throw Error("cannot resume: '" + (dir_ / "retention_cells.csv").string() + "' and retention.csv differ in rows");
+    if (!dropped.empty()) {
+      write_retention(dir_ / "retention.csv", rows_);
+      write_cell_retention(dir_ / "retention_cells.csv", cells_, cell_rows_);
+      write_snapshot_index(dir_, snapshots_);
+      for (const std::int64_t step : dropped) remove_snapshot(dir_, step);
+    }
     initial_ = rows_.front().count;
     for (int k = 0; k < static_cast<int>(kPaperTimes.size()); ++k)
       if (paper_step(k) <= at) paper_.push_back(read_paper_time(dir_ / "paper_times", k + 1));
@@ -372,12 +389,6 @@ void check_extension(const fs::path& run_dir, const config::SceneConfig& config,
   if (steps <= config.run.steps)
     throw Error("--steps " + std::to_string(steps) + " is not beyond the run's end, step " +
                 std::to_string(config.run.steps) + " (--resume with --steps takes a run further)");
-  // A run writes an output at its end even off the output schedule; a longer run would not
-  // have it there, so such a run is not the first part of one.
-  if (config.run.steps % config.run.output_every != 0)
-    throw Error("cannot take '" + run_dir.string() + "' further: its end, step " + std::to_string(config.run.steps) +
-                ", is not a multiple of its output_every " + std::to_string(config.run.output_every) +
-                " (its last output is off the schedule a longer run keeps)");
   // A vibration that lasts to the run's end would stop at the old end, not the new one.
   if (config.protocol.vibrates() && config::resolved_vibration(config).stop >=
                                         static_cast<double>(config.run.steps) * config.run.time_step * (1.0 - 1e-12))

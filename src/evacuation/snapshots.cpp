@@ -65,6 +65,10 @@ const char* kXdmfTail = "  </Domain>\n</Xdmf>\n";
 
 }  // namespace
 
+void remove_snapshot(const std::filesystem::path& run_dir, std::int64_t step) {
+  std::filesystem::remove(run_dir / "snapshots" / snapshot_name(step));
+}
+
 SnapshotEntry write_snapshot(const std::filesystem::path& run_dir, const dem::Snapshot& s, std::int64_t step,
                              double time) {
   std::filesystem::create_directories(run_dir / "snapshots");

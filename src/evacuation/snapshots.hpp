@@ -21,6 +21,8 @@ struct SnapshotEntry {
 // step (time t), and returns its entry.
 SnapshotEntry write_snapshot(const std::filesystem::path& run_dir, const dem::Snapshot& s, std::int64_t step,
                              double time);
+// Removes snapshots/step_<step>.h5 if it is there.
+void remove_snapshot(const std::filesystem::path& run_dir, std::int64_t step);
 // Writes wall.h5 and wall.xdmf with the frozen particles of s (nothing when there are none).
 void write_wall(const std::filesystem::path& run_dir, const dem::Snapshot& s);
 // Rewrites snapshots.xdmf (atomically) for the given entries, in order.

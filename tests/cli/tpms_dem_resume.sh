@@ -37,9 +37,16 @@ err=$("$bin" evacuate --resume short --steps 6000 2>&1 >/dev/null) && { echo "FA
 grep -q "is not beyond the run's end, step 6000" <<<"$err" || { echo "FAIL: $err"; exit 1; }
 err=$("$bin" evacuate --resume short --steps 9000 --kc 3 2>&1 >/dev/null) && { echo "FAIL: --kc accepted with --resume"; exit 1; }
 grep -q "only --steps (a later end) and --threads" <<<"$err" || { echo "FAIL: $err"; exit 1; }
+# An end off the output schedule (450, outputs every 300): its last row and snapshot are of the
+# old end alone, and go, so the run taken further is again the run of $steps.
 "$bin" evacuate --scene scene.h5 --out odd --threads 2 --steps 450 >/dev/null 2>&1
-err=$("$bin" evacuate --resume odd --steps 900 2>&1 >/dev/null) && { echo "FAIL: an end off the output schedule taken further"; exit 1; }
-grep -q "is not a multiple of its output_every 300" <<<"$err" || { echo "FAIL: $err"; exit 1; }
+[ -f odd/snapshots/step_000000450.h5 ] || { echo "FAIL: no snapshot at the odd run's end"; exit 1; }
+"$bin" evacuate --resume odd --threads 1 --steps $steps >/dev/null 2>&1
+for f in retention.csv retention_cells.csv snapshots.xdmf; do
+  cmp -s whole/$f odd/$f || { echo "FAIL: $f of the run taken on from an odd end differs"; diff whole/$f odd/$f | head; exit 1; }
+done
+[ ! -e odd/snapshots/step_000000450.h5 ] || { echo "FAIL: the old end's snapshot stayed"; exit 1; }
+echo "PASS: a run that ended off its output schedule (step 450) taken on to $steps gives the run of $steps"
 "$bin" evacuate --scene scene.h5 --out vib --threads 2 --steps 600 --vibration-frequency 2000 \
   --vibration-peak-acceleration 1 >/dev/null 2>&1
 err=$("$bin" evacuate --resume vib --steps 1200 2>&1 >/dev/null) && { echo "FAIL: a vibration to the end taken further"; exit 1; }
