@@ -11,6 +11,8 @@ and the skip/resume rule they share (tpms_runs.run_state, the rule of `tpms_dem 
   study.py orifice-table OUT [--figure PNG]   orifice_study.sh: OUT/orifice.csv, OUT/critical_width.csv
   study.py drain-map-table OUT --chart DESIGN_CHART.md [--figure PNG]   drain_map_study.sh:
                                     the map beside the chart's DEM, OUT/drain_map_vs_dem.csv
+  study.py chart-rest-table OUT --chart CHART   chart_rest_study.sh: the chart's runs taken on to
+                                    rest, OUT/chart_rest.csv and the table of DESIGN_CHART.md
   study.py drain-map-parts-table OUT   drain_map_parts_study.sh: OUT/drain_map_parts.csv
   study.py discharge-figures OUT [--figures DIR] [--compare DIR=LABEL ...]   discharge_study.sh: Beverloo's fit per packing,
                                     the clogging table, the Hall times (beverloo.png, clogging.png,
@@ -34,15 +36,17 @@ A bad or missing input gives a one-line error naming the path and exit status 1.
 
 import argparse
 import csv
+import glob
 import json
 import math
 import os
+import statistics
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree or the installed share/
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from tpms_runs import (T_LABEL, TYPE_NAMES, RunDir, RunError, find_runs, read_number_file, run_command,  # noqa: E402
-                       run_state, scene_attribute)
+from tpms_runs import (T_LABEL, TYPE_NAMES, RunDir, RunError, find_runs, read_json, read_number_file,  # noqa: E402
+                       run_command, run_state, scene_attribute)
 
 PROG = "study.py"
 TOOLS = os.path.dirname(os.path.realpath(__file__))
@@ -544,31 +548,108 @@ CHART_TYPE_KEYS = {"Schwarz-P": "schwarz_p", "Gyroid": "gyroid", "Diamond": "dia
 
 def chart_rows(path):
     """The design chart's DEM rows (docs/DESIGN_CHART.md): (type, L, k_c) -> (final %, at rest, min %,
-    max %, realizations). From its table of single runs, and where its table of bands has the
-    point, the median of the realizations with their range."""
-    rows, bands, realizations = {}, {}, 0
+    max %, realizations). From its table of single runs; where its table of bands has the point,
+    the median of the realizations with their range; and where its table of the runs taken on to
+    rest has it, that row's (the drain map answers for powder at rest)."""
+    rows, bands, rest = {}, {}, {}
+    table, realizations = None, 0
     try:
         with open(path) as f:
             for line in f:
+                if not line.startswith("|"):
+                    table = None  # a markdown table is one block of lines
+                    continue
                 cells = [c.strip() for c in line.strip().strip("|").split("|")]
                 if len(cells) == 8 and cells[3].startswith("median of "):  # the band table's header
-                    realizations = int(cells[3].split()[2].rstrip(","))
-                if len(cells) == 10 and cells[2] == "1x1x1":
+                    table, realizations = "band", int(cells[3].split()[2].rstrip(","))
+                elif cells == REST_TABLE_HEADER:
+                    table = "rest"
+                elif len(cells) == 10 and cells[2] == "1x1x1":
                     final = float(cells[6])
                     rows[(cells[0], int(cells[1]), float(cells[3]))] = [final, "at rest" in cells[7], final, final, 1]
-                elif len(cells) == 8 and realizations and cells[0] in CHART_TYPE_KEYS and cells[1].isdigit():
+                elif table and cells[0] in CHART_TYPE_KEYS and cells[1].isdigit():
                     key = (CHART_TYPE_KEYS[cells[0]], int(cells[1]), float(cells[2]))
-                    words = cells[5].split()
-                    lo, hi = (words[-1], words[-1]) if words[0] == "all" else cells[5].split("–")
-                    bands[key] = (float(cells[3]), float(lo), float(hi), realizations)
+                    if table == "band":
+                        words = cells[5].split()
+                        lo, hi = (words[-1], words[-1]) if words[0] == "all" else cells[5].split("–")
+                        bands[key] = [float(cells[3]), None, float(lo), float(hi), realizations]
+                    else:
+                        median, lo, hi = parse_draws(cells[5])
+                        at_rest, n = (int(w) for w in cells[6].split(" of "))
+                        rest[key] = [median, at_rest == n, lo, hi, n]
     except OSError as e:
         raise RunError(f"cannot read the chart '{path}': {e.strerror}")
     if not rows:
         raise RunError(f"'{path}' has no design-chart table")
-    for key, (median, lo, hi, n) in bands.items():
+    for key, band in bands.items():
         if key in rows:
-            rows[key] = [median, rows[key][1], lo, hi, n]
+            rows[key] = band[:1] + rows[key][1:2] + band[2:]
+    rows.update((key, row) for key, row in rest.items() if key in rows)
     return rows
+
+
+# ----------------------------------------------------------------------------- chart_rest_study.sh
+
+REST_TABLE_HEADER = ["type", "L (d_p)", "k_c (kJ/m³)", "runs", "final at the chart's end, %",
+                     "taken on, %", "at rest", "ends at t*"]
+REST_HEADER = ["type", "L_dp", "kc", "runs", "chart_end_median_percent", "chart_end_min_percent",
+               "chart_end_max_percent", "median_percent", "min_percent", "max_percent", "at_rest", "end_t_norm"]
+
+
+def format_draws(median, lo, hi):
+    """A run's final retention: its value, or an ensemble's median with its range."""
+    return f"{median:.2f}" if lo == hi else f"{median:.2f} ({lo:.2f}–{hi:.2f})"
+
+
+def parse_draws(text):
+    """format_draws read back: (median, min, max)."""
+    words = text.replace("(", " ").replace(")", " ").split()
+    lo, hi = words[1].split("–") if len(words) > 1 else (words[0], words[0])
+    return float(words[0]), float(lo), float(hi)
+
+
+def at_rest_count(run):
+    """(how many of the run's draws ended at rest, how many draws): an ensemble's realizations,
+    else the run itself."""
+    paths = sorted(glob.glob(os.path.join(run.path, "realization_*", "summary.json"))) or [run.summary_json]
+    return sum(read_json(p).get("stopped_at_rest") is True for p in paths), len(paths)
+
+
+def chart_rest_rows(out, chart):
+    """One row per finished run of the chart CHART: its final retention there, and that of OUT's
+    copy of it taken on to rest (a run that ended at rest in CHART is its own row); the names of
+    the runs not yet taken on."""
+    rows, pending = [], []
+    for src in need(find_runs(chart, "*_L*_kc*", finished=True), "*_L*_kc*/summary.json", chart):
+        run = src
+        if at_rest_count(src)[0] < at_rest_count(src)[1]:
+            copy = os.path.join(out, src.name)
+            run = RunDir(copy) if os.path.isfile(os.path.join(copy, "summary.json")) else None
+            if run is None or run.summary.get("steps", 0) <= src.summary.get("steps", 0):
+                pending.append(src.name)
+                continue
+        before, after = src.final_draws(), run.final_draws()
+        at_rest, n = at_rest_count(run)
+        rows.append([src.type, round(src.L / src.d), src.kc, n, statistics.median(before), min(before), max(before),
+                     statistics.median(after), min(after), max(after), at_rest, float(run.summary["t_norm_end"])])
+    rows.sort(key=lambda r: (r[0], r[1], r[2]))
+    return rows, pending
+
+
+def cmd_chart_rest_table(a):
+    rows, pending = chart_rest_rows(a.out, a.chart)
+    if not rows:
+        raise RunError(f"no run of '{a.chart}' is at rest or taken on to rest in '{a.out}'")
+    write_csv(os.path.join(a.out, "chart_rest.csv"), REST_HEADER, rows)
+    names = {key: name for name, key in CHART_TYPE_KEYS.items()}
+    print("| " + " | ".join(REST_TABLE_HEADER) + " |")
+    print("|" + "---|" * len(REST_TABLE_HEADER))
+    for r in rows:
+        print(f"| {names.get(r[0], r[0])} | {r[1]} | {r[2]:g} | {r[3]} | {format_draws(*r[4:7])} "
+              f"| {format_draws(*r[7:10])} | {r[10]} of {r[3]} | {r[11]:.2f} |")
+    if pending:
+        print(f"{PROG}: {len(pending)} run(s) of '{a.chart}' not yet taken on to rest: {' '.join(pending)}",
+              file=sys.stderr)
 
 
 def ranks(xs):
@@ -1131,6 +1212,9 @@ def main(argv=None):
                     cmd_drain_map_table)
     s.add_argument("--chart", required=True)
     s.add_argument("--figure")
+    s = out_command("chart-rest-table", "chart_rest_study.sh: the chart's runs taken on to rest",
+                    cmd_chart_rest_table)
+    s.add_argument("--chart", required=True)
     out_command("drain-map-parts-table", "drain_map_parts_study.sh: the map beside DEM on the channel parts",
                 cmd_drain_map_parts_table)
     out_command("protocol-table", "protocol_study.sh: OUT/protocols.csv", cmd_protocol_table)

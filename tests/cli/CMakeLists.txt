@@ -16,6 +16,10 @@ add_test(NAME xdmf_snapshots_open_in_paraview
 add_test(NAME figures_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh ${PROJECT_SOURCE_DIR}/tools/figures.py)
 set_tests_properties(figures_cli PROPERTIES TIMEOUT 120)
+add_test(NAME chart_rest_study_takes_the_draining_runs_on
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chart_rest_study.sh $<TARGET_FILE:tpms_dem_cli> ${TEST_SCENE}
+                 ${PROJECT_SOURCE_DIR}/tools)
+set_tests_properties(chart_rest_study_takes_the_draining_runs_on PROPERTIES TIMEOUT 300)
 add_test(NAME tpms_runs_reads_run_directories_and_study_tables
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tpms_runs.sh ${PROJECT_SOURCE_DIR}/tools)
 set_tests_properties(tpms_runs_reads_run_directories_and_study_tables PROPERTIES TIMEOUT 120)

@@ -283,7 +283,9 @@ class StudyTables(Scratch):
                      "| diamond | 30 | 1x1x1 | 20 | - | - | 75.9 | at rest | - | - |\n\n"
                      "| type | L (d_p) | k_c (kJ/m³) | median of 4, % | quartiles | range | single | inside |\n"
                      "|---|\n| Gyroid | 30 | 20 | 10.44 | 9.43–13.41 | 7.13–21.55 | 20.82 | yes |\n"
-                     "| Diamond | 30 | 20 | 75.10 | 75.1–75.1 | all four 75.10 | 75.96 | no |\n")
+                     "| Diamond | 30 | 20 | 75.10 | 75.1–75.1 | all four 75.10 | 75.96 | no |\n\n"
+                     + "| " + " | ".join(study.REST_TABLE_HEADER) + " |\n|---|\n"
+                     "| Gyroid | 30 | 0 | 1 | 3.00 | 1.20 | 1 of 1 | 12.40 |\n")
         out = self.p("maps")
         classes = {k: {"percent_of_void": v} for k, v in (("pocket", 1.0), ("throat", 2.0), ("enclosed", 0.0))}
         for name, kc, m, band in (("gyroid_L30_kc20", 20, 100.0, (2.0, 100.0, 75.5)),
@@ -300,10 +302,53 @@ class StudyTables(Scratch):
         # the chart's median and range where its band table has the point, the single run where not
         self.assertEqual(rows["gyroid20.0"][7:], ["2.0", "100.0", "75.5", "10.44", "7.13", "21.55", "4", "True"])
         self.assertEqual(rows["diamond20.0"][10:13], ["75.1", "75.1", "75.1"])
-        self.assertEqual(rows["gyroid0.0"][7:], ["1.0", "1.0", "1.0", "3.0", "3.0", "3.0", "1", "False"])
+        # and the run taken on to rest where the chart's table of those has it
+        self.assertEqual(rows["gyroid0.0"][7:], ["1.0", "1.0", "1.0", "1.2", "1.2", "1.2", "1", "True"])
         # at k_c 20 the map ties (no rank), the expected value ranks both as DEM does; the gyroid's
         # band spans 50 %: a coin toss
         self.assertIn("| 20 | 2 | nan, 1.000 | 57.2, 43.7 | 1, 1 of 2 | 1 | 1 |", stdout)
+
+    def test_chart_rest_table(self):
+        chart, out = self.p("chart"), self.p("rest")
+
+        def ensemble(d, finals, at_rest, steps, t_end):
+            make_run(d, [0, 1, t_end], [100, 50, 12], summary={
+                "type": "gyroid", "cohesion_kJ_per_m3": 20, "steps": steps, "t_norm_end": t_end,
+                "final_retention_percent": sorted(finals)[1], "realization_final_retention_percent": finals})
+            for i, rest in enumerate(at_rest, 1):
+                write(os.path.join(d, f"realization_{i}", "summary.json"), json.dumps({"stopped_at_rest": rest}))
+
+        make_run(os.path.join(chart, "schwarz_p_L30_kc0"), [0, 1, 8.25], [200, 100, 10], summary={"steps": 136850})
+        ensemble(os.path.join(chart, "gyroid_L30_kc20"), [10.0, 12.0, 20.0], [True, False, False], 136850, 8.25)
+        make_run(os.path.join(chart, "diamond_L30_kc35"), [0, 1, 1.5], [100, 99, 99],
+                 summary={"type": "diamond", "cohesion_kJ_per_m3": 35, "steps": 136850, "stopped_at_rest": True})
+        make_run(os.path.join(chart, "iwp_L30_kc20"), [0, 8.25], [100, 20],
+                 summary={"type": "iwp", "cohesion_kJ_per_m3": 20, "steps": 136850})
+        # taken on: the single run to rest; the ensemble to its end, two of three at rest; the I-WP
+        # copied but not yet taken on (its summary is the chart's)
+        make_run(os.path.join(out, "schwarz_p_L30_kc0"), [0, 1, 8.25, 12.5], [200, 100, 10, 4],
+                 summary={"steps": 273700, "stopped_at_rest": True})
+        ensemble(os.path.join(out, "gyroid_L30_kc20"), [8.0, 9.0, 20.0], [True, False, True], 273700, 16.5)
+        make_run(os.path.join(out, "iwp_L30_kc20"), [0, 8.25], [100, 20],
+                 summary={"type": "iwp", "cohesion_kJ_per_m3": 20, "steps": 136850})
+        status, stdout, err = run_study("chart-rest-table", out, "--chart", chart)
+        self.assertEqual(status, 0)
+        self.assertIn("1 run(s) of", err)
+        self.assertIn("not yet taken on to rest: iwp_L30_kc20", err)
+        lines = stdout.splitlines()
+        self.assertEqual(lines[0], "| " + " | ".join(study.REST_TABLE_HEADER) + " |")
+        self.assertEqual(lines[2:], ["| Diamond | 30 | 35 | 1 | 99.00 | 99.00 | 1 of 1 | 1.50 |",
+                                     "| Gyroid | 30 | 20 | 3 | 12.00 (10.00–20.00) | 9.00 (8.00–20.00) | 2 of 3 | 16.50 |",
+                                     "| Schwarz-P | 30 | 0 | 1 | 5.00 | 2.00 | 1 of 1 | 12.50 |"])
+        rows = read_csv(os.path.join(out, "chart_rest.csv"))
+        self.assertEqual(rows[0], study.REST_HEADER)
+        self.assertEqual(rows[2], ["gyroid", "30", "20.0", "3", "12.0", "10.0", "20.0", "9.0", "8.0", "20.0", "2", "16.5"])
+        # the cells as the drain map's table reads them back (chart_rows)
+        self.assertEqual(study.parse_draws("9.00 (8.00–20.00)"), (9.0, 8.0, 20.0))
+        self.assertEqual(study.parse_draws("2.00"), (2.0, 2.0, 2.0))
+        status, _, err = run_study("chart-rest-table", out, "--chart", self.p("nothing"))
+        self.assertEqual(status, 1)
+        self.assertIn("no finished run", err)
 
     def test_part_table(self):
         out = self.p("part")
