@@ -1,5 +1,5 @@
 // A hopper for the orifice drains that measure the drain-map's critical width
-// (docs/DRAIN_MAP.md, tools/drain_rules_study.sh): a square block with a conical cavity
+// (docs/DRAIN_MAP.md, tools/orifice_study.sh): a square block with a conical cavity
 // (30 degrees from the vertical, steeper than any angle of repose, so a flowing hopper
 // empties) that ends in a round orifice of diameter D at the bottom face and opens at the top;
 // the column is 14 d_p wide, or D + 2 d_p for an orifice wider than 12 d_p.
