@@ -27,15 +27,19 @@ fs::path scratch(const std::string& name) {
 }
 
 TEST(SceneConfig, BundledConfigsParseAndRoundTrip) {
-  for (const char* name : {"default.toml", "test_small.toml", "paper_schwarz_p.toml", "paper_gyroid.toml",
-                           "schwarz_p_L50.toml", "gyroid_L50.toml", "powder_15_45.toml"}) {
-    const SceneConfig c = read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes" / name);
+  int configs = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(TPMS_SOURCE_DIR) / "data/scenes")) {
+    if (e.path().extension() != ".toml") continue;
+    ++configs;
+    const std::string name = e.path().filename().string();
+    const SceneConfig c = read_scene_config(e.path());
     const SceneConfig back = parse_scene_config(to_toml(c), "round trip");
     EXPECT_EQ(to_toml(back), to_toml(c)) << name;
     EXPECT_EQ(back.shell.cell_size, c.shell.cell_size) << name;
     EXPECT_EQ(back.material.cohesion_energy_density, c.material.cohesion_energy_density) << name;
     EXPECT_EQ(back.material.coulomb_cap, c.material.coulomb_cap) << name;
   }
+  EXPECT_GE(configs, 8);
   const SceneConfig paper = read_scene_config(fs::path(TPMS_SOURCE_DIR) / "data/scenes/paper_schwarz_p.toml");
   EXPECT_EQ(paper.shell.cell_size, 4.5e-3);  // L = 100 d_p
   EXPECT_EQ(paper.diameter, 45e-6);
