@@ -15,7 +15,7 @@ runtime=(
   python3 python3-numpy python3-matplotlib python3-h5py
 )
 # What only tests/ needs: GoogleTest; LIGGGHTS 3.8.0 and mpirun (the liggghts_* tests and
-# tests/dem/test_vs_liggghts.cpp); admesh and PrusaSlicer (the STL test); ParaView's pvpython
+# tests/liggghts/test_vs_liggghts.cpp); admesh and PrusaSlicer (the STL test); ParaView's pvpython
 # (the XDMF test); strace (the spin-wait test); xvfb and xauth (in the list from the start;
 # no test calls xvfb-run today).
 tests=(
