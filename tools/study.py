@@ -11,6 +11,8 @@ and the skip/resume rule they share (tpms_runs.run_state, the rule of `tpms_dem 
   study.py orifice-table OUT [--figure PNG]   orifice_study.sh: OUT/orifice.csv, OUT/critical_width.csv
   study.py drain-map-table OUT --chart DESIGN_CHART.md [--figure PNG]   drain_map_study.sh:
                                     the map beside the chart's DEM, OUT/drain_map_vs_dem.csv
+  study.py chart-band-table OUT --chart DESIGN_CHART.md   the chart's ensembles in OUT (the sweep's
+                                    --out): the table of DESIGN_CHART.md "The cohesive points as bands"
   study.py chart-rest-table OUT --chart CHART   chart_rest_study.sh: the chart's runs taken on to
                                     rest, OUT/chart_rest.csv and the table of DESIGN_CHART.md
   study.py drain-map-parts-table OUT   drain_map_parts_study.sh: OUT/drain_map_parts.csv
@@ -586,6 +588,40 @@ def chart_rows(path):
             rows[key] = band[:1] + rows[key][1:2] + band[2:]
     rows.update((key, row) for key, row in rest.items() if key in rows)
     return rows
+
+
+def cmd_chart_band_table(a):
+    """The table of DESIGN_CHART.md "The cohesive points as bands": per ensemble in OUT, the
+    median, quartiles and range of its realizations' final retention beside the chart's single
+    run of the point (its table of single runs in --chart)."""
+    single = {}
+    try:
+        with open(a.chart) as f:
+            for line in f:
+                cells = [c.strip() for c in line.strip().strip("|").split("|")]
+                if len(cells) == 10 and cells[2] == "1x1x1":
+                    single[(cells[0], int(cells[1]), float(cells[3]))] = float(cells[6])
+    except OSError as e:
+        raise RunError(f"cannot read the chart '{a.chart}': {e.strerror}")
+    runs = [r for r in find_runs(a.out, "*_L*_kc*", finished=True) if len(r.final_draws()) > 1]
+    if not runs:
+        raise RunError(f"no finished ensemble of realizations (*_L*_kc*) in '{a.out}'")
+    order = list(CHART_TYPE_KEYS.values())
+    runs.sort(key=lambda r: (order.index(r.type) if r.type in order else 99, round(r.L / r.d), r.kc))
+    names = {key: name for name, key in CHART_TYPE_KEYS.items()}
+    n = len(runs[0].final_draws())
+    print(f"| type | L (d_p) | k_c (kJ/m³) | median of {n}, % | quartiles | range | the single run above "
+          "| inside the range |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in runs:
+        b, L = r.summary["final_retention_band_percent"], round(r.L / r.d)
+        spread = (f"all {len(r.final_draws())} {b['min']:.2f}" if b["min"] == b["max"]
+                  else f"{b['min']:.2f}–{b['max']:.2f}")
+        one = single.get((r.type, L, r.kc))
+        inside = ("–" if one is None else "yes" if b["min"] - 0.005 <= one <= b["max"] + 0.005 else
+                  f"no, {min(abs(one - b['min']), abs(one - b['max'])):.2f} points off")
+        print(f"| {names.get(r.type, r.type)} | {L} | {r.kc:g} | {b['median']:.2f} | {b['q1']:.2f}–{b['q3']:.2f} "
+              f"| {spread} | {'–' if one is None else f'{one:.2f}'} | {inside} |")
 
 
 # ----------------------------------------------------------------------------- chart_rest_study.sh
@@ -1212,6 +1248,8 @@ def main(argv=None):
                     cmd_drain_map_table)
     s.add_argument("--chart", required=True)
     s.add_argument("--figure")
+    s = out_command("chart-band-table", "the design chart's ensembles beside its single runs", cmd_chart_band_table)
+    s.add_argument("--chart", required=True)
     s = out_command("chart-rest-table", "chart_rest_study.sh: the chart's runs taken on to rest",
                     cmd_chart_rest_table)
     s.add_argument("--chart", required=True)

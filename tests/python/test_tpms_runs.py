@@ -308,6 +308,23 @@ class StudyTables(Scratch):
         # band spans 50 %: a coin toss
         self.assertIn("| 20 | 2 | nan, 1.000 | 57.2, 43.7 | 1, 1 of 2 | 1 | 1 |", stdout)
 
+    def test_chart_band_table(self):
+        chart, out = self.p("chart.md"), self.p("bands")
+        write(chart, "| gyroid | 30 | 1x1x1 | 20 | - | - | 20.8 | - | - | - |\n"
+                     "| diamond | 30 | 1x1x1 | 35 | - | - | 99.6 | - | - | - |\n")
+        for name, typ, kc, band in (("gyroid_L30_kc20", "gyroid", 20, (10.44, 9.43, 13.41, 7.13, 21.55)),
+                                    ("diamond_L30_kc35", "diamond", 35, (99.57,) * 5)):
+            make_run(os.path.join(out, name), [0, 8.25], [100, 10], summary={
+                "type": typ, "cohesion_kJ_per_m3": kc, "realization_final_retention_percent": [band[3], band[4]],
+                "final_retention_band_percent": dict(zip(("median", "q1", "q3", "min", "max"), band))})
+        make_run(os.path.join(out, "gyroid_L30_kc0"), [0, 8.25], [100, 3], summary={"type": "gyroid"})  # one run
+        status, stdout, err = run_study("chart-band-table", out, "--chart", chart)
+        self.assertEqual((status, err), (0, ""))
+        self.assertEqual(stdout.splitlines()[2:], [
+            "| Gyroid | 30 | 20 | 10.44 | 9.43–13.41 | 7.13–21.55 | 20.80 | yes |",
+            "| Diamond | 30 | 35 | 99.57 | 99.57–99.57 | all 2 99.57 | 99.60 | no, 0.03 points off |"])
+        self.assertIn("median of 2, %", stdout.splitlines()[0])
+
     def test_chart_rest_table(self):
         chart, out = self.p("chart"), self.p("rest")
 
