@@ -4,9 +4,10 @@
 # throat; with --band and a rule whose band spans 8 d_p, the wide channel is all a coin toss
 # (0 % where every packing clogs, 100 % where every one flows, 25 % expected); the ASCII and
 # binary STL of one part give the same map; 1 and 2 threads the same map;
-# an orientation search ranks and writes its CSV; the default scene's map names its files; bad
-# input is one line, exit != 0 and nothing written; a lattice too large for a DEM bed is mapped; --extract
-# writes a region that reads back as a part.
+# an orientation search ranks and writes its CSV; the default scene's map names its files; a size
+# distribution is told the rules are of one size; bad input is one line, exit != 0 and nothing
+# written; a lattice too large for a DEM bed is mapped; --extract writes a region that reads back
+# as a part.
 set -u
 bin=$(realpath "$1")
 here=$(dirname "$(realpath "$0")")
@@ -36,6 +37,10 @@ cmp -s wide/drain_map.vti wide_ascii/drain_map.vti || fail "the ASCII and binary
 cmp -s one/drain_map.vti two/drain_map.vti || fail "1 and 2 threads give different maps"
 grep -q "interpolated linearly in k_c" one.txt || fail "--explain at k_c 15 does not say it interpolated: $(cat one.txt)"
 for f in summary.json drain_map.vti drain_map.vdb; do [ -s "one/$f" ] || fail "one/$f missing"; done
+# A powder of one size is mapped without a note; a size distribution is told its rules are of one size.
+! grep -q "^note: the rules were measured with spheres of one size" one.txt || fail "a one-size powder got the note"
+"$bin" drain-map --config "$here/../../data/scenes/powder_15_45.toml" --out sizes > sizes.txt 2>&1 || fail "drain-map on a size distribution failed: $(cat sizes.txt)"
+grep -q "^note: the rules were measured with spheres of one size; .* its volume median (29.[0-9] um)" sizes.txt || fail "no note of the rules' one size: $(cat sizes.txt)"
 "$bin" drain-map --out search --orientations "[001],[100],[00-1]" > search.txt 2>&1 || fail "--orientations failed"
 [ "$(($(wc -l < search/orientations.csv) - 1))" -eq 3 ] || fail "orientations.csv has not 3 rows"
 grep -q "^best of 3 directions" search.txt || fail "the best direction is not printed: $(cat search.txt)"

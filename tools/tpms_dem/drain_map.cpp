@@ -152,6 +152,12 @@ int drain_map(const Options& o, const std::string& provenance) {
     std::printf("  %s\n", rule.explanation.c_str());
     if (!table.material().empty()) std::printf("  the rules' powder: %s\n", table.material().c_str());
   }
+  if (c.sizes)
+    std::printf(
+        "note: the rules were measured with spheres of one size; this powder is a size distribution, its widths "
+        "in d_p are in its volume median (%.3g um), and a spread of sizes moves w_c (docs/DRAIN_MAP.md, \"The "
+        "rules against the size distribution\")\n",
+        1e6 * d);
   std::fflush(stdout);
   const auto stage = [&](const std::string& s) {
     std::fprintf(stderr, "drain-map: %s (%.1f s)\n", s.c_str(),
