@@ -7,7 +7,7 @@
 # whichever comes first, which gives the files of the run asked for with that end from the start.
 # A run at rest in CHART is left there. A copy already taken on is skipped and one that was
 # stopped is resumed, so the study continues where it was stopped. Smaller cells first, JOBS runs
-# at a time. Then `study.py chart-rest-table OUT --chart CHART` prints the table (and writes
+# at a time. Then `study.py chart-rest-table OUT --chart-runs CHART` prints the table (and writes
 # OUT/chart_rest.csv).
 # Environment: CHART (default out/chart_band), OUT (default out/chart_rest), FACTOR (a whole
 # number from 2, default 2), JOBS (default 2), THREADS (per run, default 1), BIN (default
@@ -19,16 +19,11 @@ source "$root/tools/study_run.sh"
 study_paths chart_rest
 chart=$(realpath -m "${CHART:-$root/out/chart_band}")
 factor=${FACTOR:-2} jobs=${JOBS:-2} threads=${THREADS:-1}
-case $factor in *[!0-9]* | "" | 0 | 1) echo "FACTOR=$factor is not allowed (allowed: a whole number from 2)" >&2; exit 1 ;; esac
+case $factor in *[!0-9]* | "" | 0* | 1) echo "FACTOR=$factor is not allowed (allowed: a whole number from 2)" >&2; exit 1 ;; esac
 case $jobs in *[!0-9]* | "" | 0*) echo "JOBS=$jobs is not allowed (allowed: a whole number from 1)" >&2; exit 1 ;; esac
 [ -d "$chart" ] || { echo "$(basename "$0"): no chart '$chart' (CHART: the --out of the chart's sweep)" >&2; exit 1; }
 
 steps_of() { sed -n 's/^steps = //p' "$1/config.toml"; }
-at_rest() {  # at_rest RUN: every draw of RUN (its realizations, or itself) ended at rest
-  local s
-  for s in "$1"/realization_*/summary.json; do [ -f "$s" ] || s=$1/summary.json; grep -q '"stopped_at_rest": true' "$s" || return 1; done
-}
-
 take_on() {  # take_on NAME: OUT/NAME, a copy of CHART/NAME, taken on to FACTOR times its steps
   local src=$chart/$1 run=$out/$1 target rc=0
   target=$((factor * $(steps_of "$src")))
@@ -45,23 +40,10 @@ take_on() {  # take_on NAME: OUT/NAME, a copy of CHART/NAME, taken on to FACTOR 
   return 1
 }
 
+list=$(/usr/bin/python3 "$study_py" chart-rest-table "$out" --chart-runs "$chart" --draining) || exit 1
 names=()
-for src in $(for d in "$chart"/*_L*_kc*/; do d=${d%/}; n=${d##*_L}; echo "${n%%_kc*} $d"; done | sort -n -s -k1,1 | cut -d' ' -f2-); do
-  [ -f "$src/summary.json" ] || continue
-  at_rest "$src" || names+=("$(basename "$src")")
-done
-echo "$(basename "$0"): ${#names[@]} runs of $chart to take on, $jobs at a time"
-failed=0
-reap() {  # reap: waits for the next run to end; notes a failure
-  local rc=0
-  wait -n || rc=$?
-  [ "$rc" = 127 ] && return 1  # none left
-  [ "$rc" = 0 ] || failed=1
-}
-for name in "${names[@]}"; do
-  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do reap || break; done
-  take_on "$name" &
-done
-while reap; do :; done
-[ "$failed" = 0 ] || { echo "$(basename "$0"): some runs did not finish (run this again to resume)" >&2; exit 1; }
-/usr/bin/python3 "$study_py" chart-rest-table "$out" --chart "$chart"
+[ -z "$list" ] || mapfile -t names <<< "$list"
+echo "$(basename "$0"): ${#names[@]} runs of $chart did not end at rest, $jobs at a time"
+for name in "${names[@]}"; do queue take_on "$name"; done
+drain || { echo "$(basename "$0"): some runs did not finish (run this again to resume)" >&2; exit 1; }
+/usr/bin/python3 "$study_py" chart-rest-table "$out" --chart-runs "$chart"

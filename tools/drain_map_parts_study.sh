@@ -31,11 +31,10 @@ done
 for p in $parts; do
   for kc in ${KCS:-0 20}; do
     for seed in ${SEEDS:-1}; do
-      while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || exit 1; done
-      evacuate_or_resume "$bin" "$out/${p}_s$seed.h5" "$out/${p}_kc${kc}_s$seed" 1 "${p}_kc${kc}_s$seed" --kc "$kc" \
-        --steps 400000 &
+      queue evacuate_or_resume "$bin" "$out/${p}_s$seed.h5" "$out/${p}_kc${kc}_s$seed" 1 "${p}_kc${kc}_s$seed" \
+        --kc "$kc" --steps 400000
     done
   done
 done
-while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || exit 1; done
+drain || exit $?
 /usr/bin/python3 "$root/tools/study.py" drain-map-parts-table "$out"

@@ -13,7 +13,8 @@
 # A run with summary.json is skipped, one with a checkpoint resumed (tools/study_run.sh).
 # Environment: PART, CONFIG (default data/scenes/default.toml; data/scenes/powder_d50_45.toml is
 # a size distribution of the same d_p), STEPS (default 600000), OUT (default out/orifice for the
-# hopper, out/saddle for the saddle),
+# hopper, out/saddle for the saddle, with _<CONFIG's name> where CONFIG is given; an OUT holds
+# the packings of one CONFIG),
 # ORIFICES (in d_p, default "2 3 4 5 6 8 10 12"), KCS (kJ/m^3, default "0 20 35"), SEEDS
 # (default "1 2 3"), JOBS (runs at a time, one thread each, default 2), FIGURE (a PNG of the
 # flowing share and w_c), BIN (default build/tools/tpms_dem).
@@ -22,10 +23,13 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/tools/study_run.sh"
 part=${PART:-hopper}
 case $part in
-  hopper) study_paths orifice ;;
-  saddle) study_paths saddle ;;
+  hopper) name=orifice ;;
+  saddle) name=saddle ;;
   *) echo "orifice_study.sh: PART=$part is not allowed (allowed: hopper, saddle)" >&2; exit 1 ;;
 esac
+# The packings in OUT are reused, so another CONFIG's default OUT is its own.
+[ -z "${CONFIG:-}" ] || name=${name}_$(basename "$CONFIG" .toml)
+study_paths "$name"
 command -v openscad >/dev/null || { echo "orifice_study.sh: no openscad (apt-get install openscad)" >&2; exit 1; }
 jobs=${JOBS:-2}
 config=$(realpath -m "${CONFIG:-$root/data/scenes/default.toml}")
@@ -47,10 +51,9 @@ done
 for D in ${ORIFICES:-2 3 4 5 6 8 10 12}; do
   for kc in ${KCS:-0 20 35}; do
     for seed in ${SEEDS:-1 2 3}; do
-      while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || exit 1; done
-      one "$D" "$kc" "$seed" &
+      queue one "$D" "$kc" "$seed"
     done
   done
 done
-while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || exit 1; done
+drain || exit $?
 /usr/bin/python3 "$root/tools/study.py" orifice-table "$out" ${FIGURE:+--figure "$FIGURE"}

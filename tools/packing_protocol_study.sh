@@ -44,12 +44,6 @@ pack_one() {  # pack_one TYPE SEED PROTOCOL KC: packs the scene once
   mv "$out/$name.tmp.h5" "$out/$name.h5"
 }
 
-queue() {  # queue COMMAND ARGS...: in the background, at most $jobs at a time
-  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || exit $?; done
-  "$@" &
-}
-drain() { while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || exit $?; done; }
-
 run_one() {  # run_one TYPE SEED PROTOCOL KC
   local name
   name=$(scene "$@")
@@ -67,7 +61,7 @@ for protocol in $protocols; do  # the scenes first: a fire bed serves every k_c
     done
   done
 done
-drain
+drain || exit $?
 for protocol in $protocols; do
   for type in $types; do
     for kc in $kcs; do
@@ -75,5 +69,5 @@ for protocol in $protocols; do
     done
   done
 done
-drain
+drain || exit $?
 /usr/bin/python3 "$root/tools/study.py" packing-protocol-table "$out"

@@ -13,7 +13,7 @@ and the skip/resume rule they share (tpms_runs.run_state, the rule of `tpms_dem 
                                     the map beside the chart's DEM, OUT/drain_map_vs_dem.csv
   study.py chart-band-table OUT --chart DESIGN_CHART.md   the chart's ensembles in OUT (the sweep's
                                     --out): the table of DESIGN_CHART.md "The cohesive points as bands"
-  study.py chart-rest-table OUT --chart CHART   chart_rest_study.sh: the chart's runs taken on to
+  study.py chart-rest-table OUT --chart-runs CHART [--draining]   chart_rest_study.sh: the chart's runs taken on to
                                     rest, OUT/chart_rest.csv and the table of DESIGN_CHART.md
   study.py drain-map-parts-table OUT   drain_map_parts_study.sh: OUT/drain_map_parts.csv
   study.py discharge-figures OUT [--figures DIR] [--compare DIR=LABEL ...]   discharge_study.sh: Beverloo's fit per packing,
@@ -546,6 +546,25 @@ DRAIN_HEADER = ["type", "L_dp", "kc", "map_percent", "pocket_percent", "throat_p
 # The chart's band table names the types as the docs do.
 CHART_TYPE_KEYS = {"Schwarz-P": "schwarz_p", "Gyroid": "gyroid", "Diamond": "diamond", "I-WP": "iwp", "F-RD": "frd",
                    "I2-Y**": "i2y"}
+CHART_TYPE_NAMES = {key: name for name, key in CHART_TYPE_KEYS.items()}
+
+
+def chart_single_rows(path):
+    """The design chart's table of single runs (docs/DESIGN_CHART.md): (type, L, k_c) -> (final %,
+    ended at rest), with each line's cells, the other tables' parsers' input."""
+    try:
+        with open(path) as f:
+            lines = f.readlines()
+    except OSError as e:
+        raise RunError(f"cannot read the chart '{path}': {e.strerror}")
+    rows = {}
+    for line in lines:
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if line.startswith("|") and len(cells) == 10 and cells[2] == "1x1x1":
+            rows[(cells[0], int(cells[1]), float(cells[3]))] = (float(cells[6]), "at rest" in cells[7])
+    if not rows:
+        raise RunError(f"'{path}' has no design-chart table")
+    return rows, lines
 
 
 def chart_rows(path):
@@ -553,40 +572,34 @@ def chart_rows(path):
     max %, realizations). From its table of single runs; where its table of bands has the point,
     the median of the realizations with their range; and where its table of the runs taken on to
     rest has it, that row's (the drain map answers for powder at rest)."""
-    rows, bands, rest = {}, {}, {}
+    single, lines = chart_single_rows(path)
+    rows = {key: [final, at_rest, final, final, 1] for key, (final, at_rest) in single.items()}
+    bands, rest = {}, {}
     table, realizations = None, 0
-    try:
-        with open(path) as f:
-            for line in f:
-                if not line.startswith("|"):
-                    table = None  # a markdown table is one block of lines
-                    continue
-                cells = [c.strip() for c in line.strip().strip("|").split("|")]
-                if len(cells) == 8 and cells[3].startswith("median of "):  # the band table's header
-                    table, realizations = "band", int(cells[3].split()[2].rstrip(","))
-                elif cells == REST_TABLE_HEADER:
-                    table = "rest"
-                elif len(cells) == 10 and cells[2] == "1x1x1":
-                    final = float(cells[6])
-                    rows[(cells[0], int(cells[1]), float(cells[3]))] = [final, "at rest" in cells[7], final, final, 1]
-                elif table and cells[0] in CHART_TYPE_KEYS and cells[1].isdigit():
-                    key = (CHART_TYPE_KEYS[cells[0]], int(cells[1]), float(cells[2]))
-                    if table == "band":
-                        words = cells[5].split()
-                        lo, hi = (words[-1], words[-1]) if words[0] == "all" else cells[5].split("–")
-                        bands[key] = [float(cells[3]), None, float(lo), float(hi), realizations]
-                    else:
-                        median, lo, hi = parse_draws(cells[5])
-                        at_rest, n = (int(w) for w in cells[6].split(" of "))
-                        rest[key] = [median, at_rest == n, lo, hi, n]
-    except OSError as e:
-        raise RunError(f"cannot read the chart '{path}': {e.strerror}")
-    if not rows:
-        raise RunError(f"'{path}' has no design-chart table")
+    for line in lines:
+        if not line.startswith("|"):
+            table = None  # a markdown table is one block of lines
+            continue
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 8 and cells[3].startswith("median of "):  # the band table's header
+            table, realizations = "band", int(cells[3].split()[2].rstrip(","))
+        elif cells == REST_TABLE_HEADER:
+            table = "rest"
+        elif table and cells[0] in CHART_TYPE_KEYS and cells[1].isdigit():
+            key = (CHART_TYPE_KEYS[cells[0]], int(cells[1]), float(cells[2]))
+            if table == "band":
+                words = cells[5].split()
+                lo, hi = (words[-1], words[-1]) if words[0] == "all" else cells[5].split("–")
+                bands[key] = [float(cells[3]), None, float(lo), float(hi), realizations]
+            else:
+                median, lo, hi = parse_draws(cells[5])
+                at_rest, n = (int(w) for w in cells[6].split(" of "))
+                rest[key] = [median, at_rest == n, lo, hi, n]
     for key, band in bands.items():
         if key in rows:
             rows[key] = band[:1] + rows[key][1:2] + band[2:]
-    rows.update((key, row) for key, row in rest.items() if key in rows)
+    # The runs taken on replace the chart's where they are at least as many draws.
+    rows.update((key, row) for key, row in rest.items() if key in rows and row[4] >= rows[key][4])
     return rows
 
 
@@ -594,21 +607,12 @@ def cmd_chart_band_table(a):
     """The table of DESIGN_CHART.md "The cohesive points as bands": per ensemble in OUT, the
     median, quartiles and range of its realizations' final retention beside the chart's single
     run of the point (its table of single runs in --chart)."""
-    single = {}
-    try:
-        with open(a.chart) as f:
-            for line in f:
-                cells = [c.strip() for c in line.strip().strip("|").split("|")]
-                if len(cells) == 10 and cells[2] == "1x1x1":
-                    single[(cells[0], int(cells[1]), float(cells[3]))] = float(cells[6])
-    except OSError as e:
-        raise RunError(f"cannot read the chart '{a.chart}': {e.strerror}")
+    single, _ = chart_single_rows(a.chart)
     runs = [r for r in find_runs(a.out, "*_L*_kc*", finished=True) if len(r.final_draws()) > 1]
     if not runs:
         raise RunError(f"no finished ensemble of realizations (*_L*_kc*) in '{a.out}'")
     order = list(CHART_TYPE_KEYS.values())
     runs.sort(key=lambda r: (order.index(r.type) if r.type in order else 99, round(r.L / r.d), r.kc))
-    names = {key: name for name, key in CHART_TYPE_KEYS.items()}
     n = len(runs[0].final_draws())
     print(f"| type | L (d_p) | k_c (kJ/m³) | median of {n}, % | quartiles | range | the single run above "
           "| inside the range |")
@@ -617,11 +621,11 @@ def cmd_chart_band_table(a):
         b, L = r.summary["final_retention_band_percent"], round(r.L / r.d)
         spread = (f"all {len(r.final_draws())} {b['min']:.2f}" if b["min"] == b["max"]
                   else f"{b['min']:.2f}–{b['max']:.2f}")
-        one = single.get((r.type, L, r.kc))
+        one = single.get((r.type, L, r.kc), (None,))[0]
         inside = ("–" if one is None else "yes" if b["min"] - 0.005 <= one <= b["max"] + 0.005 else
                   f"no, {min(abs(one - b['min']), abs(one - b['max'])):.2f} points off")
-        print(f"| {names.get(r.type, r.type)} | {L} | {r.kc:g} | {b['median']:.2f} | {b['q1']:.2f}–{b['q3']:.2f} "
-              f"| {spread} | {'–' if one is None else f'{one:.2f}'} | {inside} |")
+        print(f"| {CHART_TYPE_NAMES.get(r.type, r.type)} | {L} | {r.kc:g} | {b['median']:.2f} "
+              f"| {b['q1']:.2f}–{b['q3']:.2f} | {spread} | {'–' if one is None else f'{one:.2f}'} | {inside} |")
 
 
 # ----------------------------------------------------------------------------- chart_rest_study.sh
@@ -651,40 +655,52 @@ def at_rest_count(run):
     return sum(read_json(p).get("stopped_at_rest") is True for p in paths), len(paths)
 
 
+def chart_runs(chart):
+    """The finished runs of the chart CHART, smaller cells first, each with whether it ended at
+    rest (every one of its draws)."""
+    runs = need(find_runs(chart, "*_L*_kc*", finished=True), "*_L*_kc*/summary.json", chart)
+    runs.sort(key=lambda r: (r.L / r.d, r.name))
+    return [(r, at_rest_count(r)[0] == at_rest_count(r)[1]) for r in runs]
+
+
 def chart_rest_rows(out, chart):
     """One row per finished run of the chart CHART: its final retention there, and that of OUT's
     copy of it taken on to rest (a run that ended at rest in CHART is its own row); the names of
     the runs not yet taken on."""
     rows, pending = [], []
-    for src in need(find_runs(chart, "*_L*_kc*", finished=True), "*_L*_kc*/summary.json", chart):
+    for src, at_rest in chart_runs(chart):
         run = src
-        if at_rest_count(src)[0] < at_rest_count(src)[1]:
+        if not at_rest:
             copy = os.path.join(out, src.name)
             run = RunDir(copy) if os.path.isfile(os.path.join(copy, "summary.json")) else None
             if run is None or run.summary.get("steps", 0) <= src.summary.get("steps", 0):
                 pending.append(src.name)
                 continue
         before, after = src.final_draws(), run.final_draws()
-        at_rest, n = at_rest_count(run)
+        rest, n = at_rest_count(run)
         rows.append([src.type, round(src.L / src.d), src.kc, n, statistics.median(before), min(before), max(before),
-                     statistics.median(after), min(after), max(after), at_rest, float(run.summary["t_norm_end"])])
+                     statistics.median(after), min(after), max(after), rest, float(run.summary["t_norm_end"])])
     rows.sort(key=lambda r: (r[0], r[1], r[2]))
     return rows, pending
 
 
 def cmd_chart_rest_table(a):
-    rows, pending = chart_rest_rows(a.out, a.chart)
+    if a.draining:  # chart_rest_study.sh's list of the runs to take on
+        for run, at_rest in chart_runs(a.chart_runs):
+            if not at_rest:
+                print(run.name)
+        return
+    rows, pending = chart_rest_rows(a.out, a.chart_runs)
     if not rows:
-        raise RunError(f"no run of '{a.chart}' is at rest or taken on to rest in '{a.out}'")
+        raise RunError(f"no run of '{a.chart_runs}' is at rest or taken on to rest in '{a.out}'")
     write_csv(os.path.join(a.out, "chart_rest.csv"), REST_HEADER, rows)
-    names = {key: name for name, key in CHART_TYPE_KEYS.items()}
     print("| " + " | ".join(REST_TABLE_HEADER) + " |")
     print("|" + "---|" * len(REST_TABLE_HEADER))
     for r in rows:
-        print(f"| {names.get(r[0], r[0])} | {r[1]} | {r[2]:g} | {r[3]} | {format_draws(*r[4:7])} "
+        print(f"| {CHART_TYPE_NAMES.get(r[0], r[0])} | {r[1]} | {r[2]:g} | {r[3]} | {format_draws(*r[4:7])} "
               f"| {format_draws(*r[7:10])} | {r[10]} of {r[3]} | {r[11]:.2f} |")
     if pending:
-        print(f"{PROG}: {len(pending)} run(s) of '{a.chart}' not yet taken on to rest: {' '.join(pending)}",
+        print(f"{PROG}: {len(pending)} run(s) of '{a.chart_runs}' not yet taken on to rest: {' '.join(pending)}",
               file=sys.stderr)
 
 
@@ -1252,7 +1268,9 @@ def main(argv=None):
     s.add_argument("--chart", required=True)
     s = out_command("chart-rest-table", "chart_rest_study.sh: the chart's runs taken on to rest",
                     cmd_chart_rest_table)
-    s.add_argument("--chart", required=True)
+    s.add_argument("--chart-runs", required=True, metavar="CHART", help="the chart's runs (the sweep's --out)")
+    s.add_argument("--draining", action="store_true",
+                   help="only list CHART's runs that did not end at rest, smaller cells first")
     out_command("drain-map-parts-table", "drain_map_parts_study.sh: the map beside DEM on the channel parts",
                 cmd_drain_map_parts_table)
     out_command("protocol-table", "protocol_study.sh: OUT/protocols.csv", cmd_protocol_table)

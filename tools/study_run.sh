@@ -1,5 +1,5 @@
 # Sourced by the study scripts (lattice_study.sh, part_study.sh, powder_study.sh,
-# protocol_study.sh, sdf_vs_mesh_study.sh), with $root the checkout.
+# protocol_study.sh, sdf_vs_mesh_study.sh and the others), with $root the checkout.
 # study_paths NAME: sets bin (BIN, default build/tools/tpms_dem, which must be there) and out
 # (OUT, default out/NAME, made) for the study.
 # evacuate_or_resume BIN SCENE RUN THREADS LABEL [EVACUATE_OPTIONS...]: one run of the study,
@@ -53,4 +53,25 @@ study_paths() {
   out=$(realpath -m "${OUT:-$root/out/$1}")
   [ -x "$bin" ] || { echo "$(basename "$0"): no $bin (tools/build.sh first)" >&2; exit 1; }
   mkdir -p "$out"
+}
+
+# queue COMMAND ARGS...: runs it in the background once fewer than $jobs (default 1) queued
+# commands run. drain: waits for every queued command; its status is the first non-zero one
+# among theirs (0: all succeeded). Each status is kept by its pid: `wait -n` alone loses that of a
+# command that ended before it was called.
+queued=()
+queue() {
+  while [ "$(jobs -rp | wc -l)" -ge "${jobs:-1}" ]; do wait -n 2>/dev/null || true; done
+  "$@" &
+  queued+=($!)
+}
+drain() {
+  local p rc=0 s
+  for p in "${queued[@]}"; do
+    s=0
+    wait "$p" || s=$?
+    [ "$rc" != 0 ] || rc=$s
+  done
+  queued=()
+  return "$rc"
 }

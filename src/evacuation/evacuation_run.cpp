@@ -122,12 +122,6 @@ class Run {
     }
     if (cell_rows_.size() != rows_.size())
       throw Error("cannot resume: '" + (dir_ / "retention_cells.csv").string() + "' and retention.csv differ in rows");
-    if (!dropped.empty()) {
-      write_retention(dir_ / "retention.csv", rows_);
-      write_cell_retention(dir_ / "retention_cells.csv", cells_, cell_rows_);
-      write_snapshot_index(dir_, snapshots_);
-      for (const std::int64_t step : dropped) remove_snapshot(dir_, step);
-    }
     initial_ = rows_.front().count;
     for (int k = 0; k < static_cast<int>(kPaperTimes.size()); ++k)
       if (paper_step(k) <= at) paper_.push_back(read_paper_time(dir_ / "paper_times", k + 1));
@@ -140,6 +134,14 @@ class Run {
       std::getline(in, first);
       write_text_atomically(dir_ / "config.toml",
                             (first.rfind("#", 0) == 0 ? first + "\n" : "") + config::to_toml(config_));
+    }
+    // Only now that config.toml holds the later end (which makes the old end's row off the
+    // schedule before the end, so a stop from here on drops it again on the next resume).
+    if (!dropped.empty()) {
+      write_retention(dir_ / "retention.csv", rows_);
+      write_cell_retention(dir_ / "retention_cells.csv", cells_, cell_rows_);
+      write_snapshot_index(dir_, snapshots_);
+      for (const std::int64_t step : dropped) remove_snapshot(dir_, step);
     }
     std::fprintf(stderr, "tpms_dem: resuming %s at step %lld\n", dir_.c_str(), static_cast<long long>(at));
     return loop();

@@ -65,8 +65,8 @@ RunResult run_evacuation(const packing::Scene& scene, const config::SceneConfig&
                          const std::optional<RunShare>& share = std::nullopt);
 // steps: a later end than the run's (its config's [run] steps), to take a run, stopped or
 // finished, further; the result is the run that had been asked for with that end from the start
-// (retention.csv the same, bit for bit). A run that ended at rest, or whose end is off its
-// output schedule (steps not a multiple of output_every), is not taken further.
+// (retention.csv the same, bit for bit: a run whose end is off its output schedule loses the
+// row and snapshot it wrote there). A run that ended at rest is not taken further.
 RunResult resume_evacuation(const std::filesystem::path& run_dir, int threads,
                             std::optional<std::int64_t> steps = std::nullopt,
                             const std::optional<RunShare>& share = std::nullopt);
@@ -74,8 +74,8 @@ RunResult resume_evacuation(const std::filesystem::path& run_dir, int threads,
 // A finished run that ended at rest before its end (run.stop_at_rest): a longer run would add nothing.
 bool ended_at_rest(const std::filesystem::path& run_dir);
 
-// Throws Error, naming run_dir, unless a run of config can be taken on to steps: a later end, on
-// its output schedule, past any vibration that lasts to its end.
+// Throws Error, naming run_dir, unless a run of config can be taken on to steps: a later end, and
+// no vibration that lasts to its end.
 void check_extension(const std::filesystem::path& run_dir, const config::SceneConfig& config, std::int64_t steps);
 
 // The first line of a run's config.toml: the scene it was made from, as the sweep and the study

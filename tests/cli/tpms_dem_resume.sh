@@ -47,6 +47,14 @@ for f in retention.csv retention_cells.csv snapshots.xdmf; do
 done
 [ ! -e odd/snapshots/step_000000450.h5 ] || { echo "FAIL: the old end's snapshot stayed"; exit 1; }
 echo "PASS: a run that ended off its output schedule (step 450) taken on to $steps gives the run of $steps"
+# Stopped just after the later end was written to config.toml, before the old end's row went:
+# the next --resume drops it.
+"$bin" evacuate --scene scene.h5 --out odd2 --threads 2 --steps 450 >/dev/null 2>&1
+sed -i "s/^steps = 450$/steps = $steps/" odd2/config.toml
+rm odd2/summary.json
+"$bin" evacuate --resume odd2 --threads 1 >/dev/null 2>&1
+cmp -s whole/retention.csv odd2/retention.csv || { echo "FAIL: stopped at the config's rewrite, the run differs"; exit 1; }
+echo "PASS: stopped between the rewrite of its end and the drop of the old end's row, it resumes as the run of $steps"
 "$bin" evacuate --scene scene.h5 --out vib --threads 2 --steps 600 --vibration-frequency 2000 \
   --vibration-peak-acceleration 1 >/dev/null 2>&1
 err=$("$bin" evacuate --resume vib --steps 1200 2>&1 >/dev/null) && { echo "FAIL: a vibration to the end taken further"; exit 1; }

@@ -348,7 +348,7 @@ class StudyTables(Scratch):
         ensemble(os.path.join(out, "gyroid_L30_kc20"), [8.0, 9.0, 20.0], [True, False, True], 273700, 16.5)
         make_run(os.path.join(out, "iwp_L30_kc20"), [0, 8.25], [100, 20],
                  summary={"type": "iwp", "cohesion_kJ_per_m3": 20, "steps": 136850})
-        status, stdout, err = run_study("chart-rest-table", out, "--chart", chart)
+        status, stdout, err = run_study("chart-rest-table", out, "--chart-runs", chart)
         self.assertEqual(status, 0)
         self.assertIn("1 run(s) of", err)
         self.assertIn("not yet taken on to rest: iwp_L30_kc20", err)
@@ -363,7 +363,11 @@ class StudyTables(Scratch):
         # the cells as the drain map's table reads them back (chart_rows)
         self.assertEqual(study.parse_draws("9.00 (8.00–20.00)"), (9.0, 8.0, 20.0))
         self.assertEqual(study.parse_draws("2.00"), (2.0, 2.0, 2.0))
-        status, _, err = run_study("chart-rest-table", out, "--chart", self.p("nothing"))
+        # the script's list: the chart's runs that did not end at rest, smaller cells first
+        status, stdout, err = run_study("chart-rest-table", out, "--chart-runs", chart, "--draining")
+        self.assertEqual((status, err), (0, ""))
+        self.assertEqual(stdout.split(), ["gyroid_L30_kc20", "iwp_L30_kc20", "schwarz_p_L30_kc0"])
+        status, _, err = run_study("chart-rest-table", out, "--chart-runs", self.p("nothing"))
         self.assertEqual(status, 1)
         self.assertIn("no finished run", err)
 
