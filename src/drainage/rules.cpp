@@ -1,6 +1,7 @@
 #include "drainage/rules.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "common/csv_table.hpp"
 #include "common/error.hpp"
@@ -33,8 +34,19 @@ RuleTable RuleTable::read(const std::filesystem::path& path) {
   if (header != kHeader) throw Error("drain rules " + path.string() + ": the header must be " + std::string(kHeader));
   RuleTable t;
   t.path_ = path;
-  for (const std::string& line : csv.comments())
+  const std::string spread_key = "# size spread:";
+  for (const std::string& line : csv.comments()) {
     if (line.rfind("# material:", 0) == 0) t.material_ = line.substr(std::string("# material:").size() + 1);
+    if (line.rfind(spread_key, 0) == 0) {
+      std::string value = line.substr(spread_key.size());
+      value.erase(0, value.find_first_not_of(' '));
+      char* end = nullptr;
+      t.size_spread_ = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || !(t.size_spread_ >= 0.0 && t.size_spread_ < 10.0))
+        throw Error("drain rules " + path.string() + ": the size spread '" + value +
+                    "' is not allowed (allowed: sigma of ln d, a number from 0; 0 is one size)");
+    }
+  }
   for (std::size_t row = 0; row < csv.rows(); ++row) {
     RuleRow r{csv.number(row, "kc_kJ_per_m3"),  csv.number(row, "clog_width_dp"), csv.number(row, "critical_width_dp"),
               csv.number(row, "flow_width_dp"), csv.number(row, "repose_deg"),    csv.text(row, "width_source"),

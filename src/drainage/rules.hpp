@@ -28,17 +28,21 @@ struct Rule {
 
 class RuleTable {
  public:
-  // Throws Error naming the file and line: unreadable, a bad header or number, k_c not
-  // increasing, widths not 0 < clog <= w_c <= flow, an angle outside 0..90, no rows.
+  // Throws Error naming the file and line: unreadable, a bad header or number (the size spread's
+  // too), k_c not increasing, widths not 0 < clog <= w_c <= flow, an angle outside 0..90, no rows.
   static RuleTable read(const std::filesystem::path& path);
   // Throws Error naming k_c and the range the table covers.
   Rule at(double kc) const;
   const std::vector<RuleRow>& rows() const { return rows_; }
   const std::string& material() const { return material_; }  // the "# material:" line
+  // The spread of sizes the rules were measured with, σ of ln d of a log-normal by volume (the
+  // "# size spread:" line; 0, or no such line: one size).
+  double size_spread() const { return size_spread_; }
 
  private:
   std::filesystem::path path_;
   std::string material_;
+  double size_spread_ = 0.0;
   std::vector<RuleRow> rows_;
 };
 

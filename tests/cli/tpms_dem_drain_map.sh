@@ -37,10 +37,17 @@ cmp -s wide/drain_map.vti wide_ascii/drain_map.vti || fail "the ASCII and binary
 cmp -s one/drain_map.vti two/drain_map.vti || fail "1 and 2 threads give different maps"
 grep -q "interpolated linearly in k_c" one.txt || fail "--explain at k_c 15 does not say it interpolated: $(cat one.txt)"
 for f in summary.json drain_map.vti drain_map.vdb; do [ -s "one/$f" ] || fail "one/$f missing"; done
-# A powder of one size is mapped without a note; a size distribution is told its rules are of one size.
-! grep -q "^note: the rules were measured with spheres of one size" one.txt || fail "a one-size powder got the note"
-"$bin" drain-map --config "$here/../../data/scenes/powder_15_45.toml" --out sizes > sizes.txt 2>&1 || fail "drain-map on a size distribution failed: $(cat sizes.txt)"
-grep -q "^note: the rules were measured with spheres of one size; .* its volume median (29.[0-9] um)" sizes.txt || fail "no note of the rules' one size: $(cat sizes.txt)"
+# A powder of one size is mapped by the one-size rules without a note; a spread of sizes is told
+# that they are of one size and which bundled rules are of a spread, which it then takes quietly.
+! grep -q "^note:" one.txt || fail "a one-size powder got a note: $(cat one.txt)"
+data=$here/../../data
+"$bin" drain-map --config "$data/scenes/powder_15_45.toml" --out sizes > sizes.txt 2>&1 || fail "drain-map on a size distribution failed: $(cat sizes.txt)"
+grep -q "^note: the rules were measured with a powder of one size, this is a powder with a spread of sizes (sigma of ln d 0.31), its widths in d_p in its volume median (29.[0-9] um); .* --rules .*drain_rules_spread_15_45.csv$" sizes.txt ||
+  fail "no note of the rules' one size: $(cat sizes.txt)"
+"$bin" drain-map --config "$data/scenes/powder_15_45.toml" --rules "$data/drain_rules_spread_15_45.csv" --kc 20 --out spread > spread.txt 2>&1 ||
+  fail "drain-map with the rules of a spread failed: $(cat spread.txt)"
+! grep -q "^note:" spread.txt || fail "the powder of the rules' spread got a note: $(cat spread.txt)"
+grep -q "^rule: k_c 20 kJ/m^3: w_c = 7.75 d_p" spread.txt || fail "not the spread's rule: $(cat spread.txt)"
 "$bin" drain-map --out search --orientations "[001],[100],[00-1]" > search.txt 2>&1 || fail "--orientations failed"
 [ "$(($(wc -l < search/orientations.csv) - 1))" -eq 3 ] || fail "orientations.csv has not 3 rows"
 grep -q "^best of 3 directions" search.txt || fail "the best direction is not printed: $(cat search.txt)"

@@ -36,6 +36,13 @@ TEST(DrainRules, RowsAreInterpolatedLinearlyInKcAndRefusedOutsideThem) {
                                          "0,3,4,5,26,hoppers A,heaps A\n20,8,10,12,34,hoppers B,heaps B\n");
   const RuleTable t = RuleTable::read(p);
   EXPECT_EQ(t.material(), "test powder");
+  EXPECT_EQ(t.size_spread(), 0.0);  // no "# size spread:" line: one size
+  const RuleTable spread = RuleTable::read(table("spread.csv", std::string("# size spread: 0.31\n") + kHeader +
+                                                                   "0,3,4,5,26,hoppers A,heaps A\n"));
+  EXPECT_EQ(spread.size_spread(), 0.31);
+  for (const char* name : {"drain_rules.csv", "drain_rules_spread_15_45.csv"})  // the bundled tables read
+    EXPECT_NO_THROW(RuleTable::read(fs::path(TPMS_SOURCE_DIR) / "data" / name)) << name;
+  EXPECT_EQ(RuleTable::read(fs::path(TPMS_SOURCE_DIR) / "data/drain_rules_spread_15_45.csv").size_spread(), 0.31);
   const Rule at0 = t.at(0.0);
   EXPECT_EQ(at0.critical_width_dp, 4.0);
   EXPECT_NE(at0.explanation.find("hoppers A"), std::string::npos);
@@ -77,6 +84,9 @@ TEST(DrainRules, AMalformedTableIsRefusedNamingItsLine) {
             std::string::npos);
   EXPECT_NE(refusal(table("f.csv", std::string(kHeader) + "0,3,4,5,26,a,b,c\n")).find("8 fields"), std::string::npos);
   EXPECT_NE(refusal(table("e.csv", kHeader)).find("no rows"), std::string::npos);
+  EXPECT_NE(refusal(table("s.csv", std::string("# size spread: wide\n") + kHeader + "0,3,4,5,26,a,b\n"))
+                .find("the size spread 'wide' is not allowed (allowed: sigma of ln d, a number from 0; 0 is one size)"),
+            std::string::npos);
   EXPECT_NE(refusal("/nonexistent/rules.csv").find("cannot be read"), std::string::npos);
 }
 

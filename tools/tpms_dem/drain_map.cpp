@@ -152,12 +152,23 @@ int drain_map(const Options& o, const std::string& provenance) {
     std::printf("  %s\n", rule.explanation.c_str());
     if (!table.material().empty()) std::printf("  the rules' powder: %s\n", table.material().c_str());
   }
-  if (c.sizes)
+  // The rules' spread of sizes against the powder's (docs/DRAIN_MAP.md, "The rules against the
+  // size distribution": a spread moves w_c by up to a quarter).
+  const auto powder = [](double sigma) {
+    return sigma == 0.0 ? std::string("a powder of one size")
+                        : "a powder with a spread of sizes (sigma of ln d " + exact(sigma) + ")";
+  };
+  const std::optional<double> sigma = !c.sizes            ? std::optional(0.0)
+                                      : c.sizes->is_table() ? std::nullopt
+                                                            : std::optional(std::round(100.0 * c.sizes->sigma()) / 100.0);
+  if (sigma != table.size_spread())
     std::printf(
-        "note: the rules were measured with spheres of one size; this powder is a size distribution, its widths "
-        "in d_p are in its volume median (%.3g um), and a spread of sizes moves w_c (docs/DRAIN_MAP.md, \"The "
-        "rules against the size distribution\")\n",
-        1e6 * d);
+        "note: the rules were measured with %s, this is %s, its widths in d_p in its volume median (%.3g um); "
+        "a spread of sizes moves w_c (docs/DRAIN_MAP.md, \"The rules against the size distribution\"); the "
+        "bundled rules of %s: --rules %s\n",
+        powder(table.size_spread()).c_str(), sigma ? powder(*sigma).c_str() : "a powder with a table of sizes",
+        1e6 * d, c.sizes ? "a spread of sizes" : "one size",
+        installed_data(c.sizes ? "drain_rules_spread_15_45.csv" : "drain_rules.csv").c_str());
   std::fflush(stdout);
   const auto stage = [&](const std::string& s) {
     std::fprintf(stderr, "drain-map: %s (%.1f s)\n", s.c_str(),
