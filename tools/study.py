@@ -29,6 +29,9 @@ and the skip/resume rule they share (tpms_runs.run_state, the rule of `tpms_dem 
                                     retention per packing protocol, OUT/packing_protocols.csv
   study.py paper-contacts RUN... --out CSV [--figure PNG]   paper_spread_study.sh: the runs'
                                     paper-time contacts beside the study's Figs. 10 and 11
+  study.py ensembles ENSEMBLE ENSEMBLE [--labels A B] [--times T,...]   two ensembles of one case
+                                    (tpms_dem's and LIGGGHTS', say) side by side: medians, ranges,
+                                    how often each median lies in the other's range
   study.py vs-liggghts-table WORK [MAX_PP]   vs_liggghts_evacuation.sh: the curves side by
                                     side; exit status 1 when particles and LIGGGHTS differ by
                                     MAX_PP points or more (default 3)
@@ -1041,6 +1044,56 @@ def cmd_vs_liggghts_table(a):
     return status
 
 
+# ----------------------------------------------------------------------------- two ensembles
+
+
+def ensemble_of(path):
+    run = RunDir(path)
+    if run.band is None:
+        raise RunError(f"'{path}' is not an ensemble of realizations (no retention_band.csv)")
+    return run
+
+
+def cmd_ensembles(a):
+    """Two ensembles of one case side by side (tpms_dem's and LIGGGHTS', two options, two
+    engines; PHYSICS.md §11): at the --times the median and range of each, and over every output
+    of the first within both curves, where each median lies in the other's range and whether
+    the interquartile ranges overlap, and the largest difference of the medians."""
+    import numpy as np
+    runs = [ensemble_of(a.first), ensemble_of(a.second)]
+    labels = a.labels or [os.path.basename(os.path.normpath(r.path)) for r in runs]
+    if len(labels) != 2:
+        raise RunError(f"--labels gives {len(labels)} labels for 2 ensembles")
+    first, second = runs
+    end = min(first.band.t_norm[-1], second.band.t_norm[-1])
+    ts = [t for t in first.band.t_norm if t <= end + 1e-9]
+
+    def at(run, t):  # median, q1, q3, min, max at t, linear between outputs
+        b = run.band
+        return [float(np.interp(t, b.t_norm, v)) for v in (run.retention.percent, b.q1, b.q3, b.lo, b.hi)]
+
+    rows = [(t, at(first, t), at(second, t)) for t in ts]
+    times = sorted(set([float(x) for x in a.times.split(",")] + [end])) if a.times else [end]
+    print(f"| t* | {labels[0]}, {first.band.realizations}: median (range) % "
+          f"| {labels[1]}, {second.band.realizations}: median (range) % |")
+    print("|---|---|---|")
+    for t in times:
+        if t > end + 1e-9:
+            continue
+        x, y = at(first, t), at(second, t)
+        print(f"| {t:.3g} | {x[0]:.2f} ({x[3]:.2f}–{x[4]:.2f}) | {y[0]:.2f} ({y[3]:.2f}–{y[4]:.2f}) |")
+    inside_first = sum(y[3] - 1e-9 <= x[0] <= y[4] + 1e-9 for _, x, y in rows)
+    inside_second = sum(x[3] - 1e-9 <= y[0] <= x[4] + 1e-9 for _, x, y in rows)
+    overlap = sum(x[1] <= y[2] + 1e-9 and y[1] <= x[2] + 1e-9 for _, x, y in rows)
+    t_max, x_max, y_max = max(rows, key=lambda r: abs(r[1][0] - r[2][0]))
+    width = max(x_max[4] - x_max[3], y_max[4] - y_max[3])
+    print()
+    print(f"over the {len(rows)} outputs to t* = {end:.3g}: {labels[0]}'s median inside {labels[1]}'s range at "
+          f"{inside_first}, {labels[1]}'s inside {labels[0]}'s at {inside_second}, interquartile ranges overlapping "
+          f"at {overlap}; the medians differ by at most {abs(x_max[0] - y_max[0]):.2f} points (t* = {t_max:.3g}), "
+          f"where the wider range spans {width:.2f}")
+
+
 # ----------------------------------------------------------------------------- main
 
 
@@ -1294,6 +1347,12 @@ def main(argv=None):
     s.add_argument("--out", required=True)
     s.add_argument("--figure")
     s.set_defaults(func=cmd_paper_contacts)
+    s = sub.add_parser("ensembles", help="two ensembles of one case side by side")
+    s.add_argument("first", metavar="ENSEMBLE")
+    s.add_argument("second", metavar="ENSEMBLE")
+    s.add_argument("--labels", nargs=2)
+    s.add_argument("--times", help="comma-separated t* of the table (default: the common end only)")
+    s.set_defaults(func=cmd_ensembles)
     s = sub.add_parser("vs-liggghts-table", help="vs_liggghts_evacuation.sh: the curves side by side")
     s.add_argument("work", metavar="WORK")
     s.add_argument("max_pp", metavar="MAX_PP", type=float, nargs="?", default=3.0)

@@ -471,6 +471,39 @@ class StudyTables(Scratch):
         self.assertEqual(status, 1)
 
 
+class StudyEnsembles(Scratch):
+    def ensemble(self, name, n, rows):
+        d = self.p(name)
+        os.makedirs(d)
+        write(os.path.join(d, "realizations.txt"), f"realizations {n}\n")
+        write(os.path.join(d, "retention_band.csv"), "step,t_norm,median_percent,q1_percent,q3_percent,min_percent,"
+              "max_percent\n" + "".join(f"{k},{r[0]},{r[1]},{r[2]},{r[3]},{r[4]},{r[5]}\n" for k, r in enumerate(rows)))
+        write(os.path.join(d, "summary.json"), json.dumps({"realizations": n, "final_retention_percent": rows[-1][1]}))
+        return d
+
+    def test_two_ensembles_side_by_side(self):
+        a = self.ensemble("a", 4, [(0, 100, 100, 100, 100, 100), (1, 80, 78, 82, 75, 85), (2, 40, 35, 45, 30, 50)])
+        b = self.ensemble("b", 2, [(0, 100, 100, 100, 100, 100), (1, 84, 83, 85, 82, 86), (2, 60, 58, 62, 55, 65),
+                                   (3, 50, 50, 50, 50, 50)])
+        status, stdout, err = run_study("ensembles", a, b, "--labels", "one", "two", "--times", "1,1.5")
+        self.assertEqual((status, err), (0, ""))
+        lines = stdout.splitlines()
+        self.assertEqual(lines[0], "| t* | one, 4: median (range) % | two, 2: median (range) % |")
+        # 1.5: halfway between the outputs; the common end, t* = 2, is always a row
+        self.assertEqual(lines[2:5], ["| 1 | 80.00 (75.00–85.00) | 84.00 (82.00–86.00) |",
+                                      "| 1.5 | 60.00 (52.50–67.50) | 72.00 (68.50–75.50) |",
+                                      "| 2 | 40.00 (30.00–50.00) | 60.00 (55.00–65.00) |"])
+        # one's median lies in two's range at t* 0 only, two's in one's at 0 and 1 (84 in 75-85); the
+        # quartiles overlap at 0 only (78-82 against 83-85 at 1)
+        self.assertEqual(lines[-1], "over the 3 outputs to t* = 2: one's median inside two's range at 1, two's inside "
+                                    "one's at 2, interquartile ranges overlapping at 1; the medians differ by at most "
+                                    "20.00 points (t* = 2), where the wider range spans 20.00")
+        make_run(self.p("single"), [0, 1], [10, 5], summary={})
+        status, _, err = run_study("ensembles", a, self.p("single"))
+        self.assertEqual(status, 1)
+        self.assertIn("is not an ensemble of realizations", err)
+
+
 class StudyContacts(Scratch):
     """tpms_runs.contacts and study.py paper-contacts: the study's Figs. 10, 11 and a run's
     paper-time histograms put into its bins."""
