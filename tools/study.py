@@ -663,7 +663,7 @@ def chart_runs(chart):
     rest (every one of its draws)."""
     runs = need(find_runs(chart, "*_L*_kc*", finished=True), "*_L*_kc*/summary.json", chart)
     runs.sort(key=lambda r: (r.L / r.d, r.name))
-    return [(r, at_rest_count(r)[0] == at_rest_count(r)[1]) for r in runs]
+    return [(r, rest == n) for r in runs for rest, n in [at_rest_count(r)]]
 
 
 def chart_rest_rows(out, chart):
