@@ -1160,7 +1160,7 @@ def cmd_realizations(a):
 
 # ----------------------------------------------------------------------------- packing-protocol-table
 
-PROTOCOL_RUN = r"^(?P<type>.+?)_(?P<protocol>fire|law_moving|law)_kc(?P<kc>[0-9.]+)_s(?P<seed>[0-9]+)$"
+PROTOCOL_RUN = r"^(?P<type>.+?)_(?P<protocol>fire|law_moving|law|gravity)_kc(?P<kc>[0-9.]+)_s(?P<seed>[0-9]+)$"
 PROTOCOL_TIMES = (0.5, 1.0, 2.0, 4.0)
 
 
@@ -1202,7 +1202,7 @@ def cmd_packing_protocol_table(a):
     print("| type | k_c | protocol | seeds | bed: contacts a sphere | bed: mean δ/d_p (%) | " +
           " | ".join(f"R({t:g}) %" for t in PROTOCOL_TIMES) + " | final % |")
     print("|---|---|---|---|---|---|" + "---|" * (len(PROTOCOL_TIMES) + 1))
-    order = {"fire": 0, "law": 1, "law_moving": 2}
+    order = {"fire": 0, "law": 1, "law_moving": 2, "gravity": 3}
     for (typ, kc, protocol), vs in sorted(groups.items(), key=lambda g: (g[0][0], g[0][1], order[g[0][2]])):
         cols = list(zip(*vs))
         print(f"| {typ} | {kc:g} | {protocol} | {len(vs)} | {cell(cols[0], '{:.2f}')} | {cell(cols[1], '{:.3f}')} | " +

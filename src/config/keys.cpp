@@ -69,7 +69,7 @@ bool is_part(const SceneConfig& c) { return c.shell.part != nullptr; }
 bool is_tpms(const SceneConfig& c) { return c.shell.part == nullptr; }
 bool is_periodic(const SceneConfig& c) { return any_periodic(c.shell.periodic); }
 bool is_mixed(const SceneConfig& c) { return c.run.precision == dem::Precision::Mixed; }
-bool relaxes_with_law(const SceneConfig& c) { return c.relax == BedRelax::ContactLaw; }
+bool relaxes_with_law(const SceneConfig& c) { return c.relax != BedRelax::Fire; }
 bool has_relax_time(const SceneConfig& c) { return c.relax_time > 0.0; }
 std::string nothing(const SceneConfig&) { return ""; }  // written with the first key of its group
 
@@ -143,8 +143,9 @@ std::vector<Key> make_keys() {
        .help = "deepest overlap the relaxation leaves, a fraction of the smaller diameter", .has_range = true,
        .range = between(0.0, 0.5, true, true), NUMBER(max_overlap)},
       {.table = "bed", .name = "relax", .kind = Kind::Text,
-       .help = "fire (default) or contact_law: after FIRE, the bed run with [material]'s contact law, cohesion "
-               "included, periodic and without gravity, to rest (PHYSICS.md 5.1)",
+       .help = "fire (default), contact_law (after FIRE, the bed run with [material]'s contact law, cohesion "
+               "included, periodic and without gravity, to rest) or gravity (packed taller, settled under gravity "
+               "with that law on a floor, cut to the box) (PHYSICS.md 5.1)",
        NAMED(relax, bed_relax_name, parse_bed_relax), .written = relaxes_with_law},
       {.table = "bed", .name = "relax_time", .kind = Kind::Number, .unit = "s",
        .help = "with relax = contact_law: stop its run after this time and keep its velocities (default: to rest)",

@@ -17,9 +17,10 @@ constexpr std::array<NamedValue<WallKind>, 2> kWallKinds = {
     {{WallKind::Particles, "particles"}, {WallKind::Sdf, "sdf"}}};
 constexpr std::array<NamedValue<surface::Region>, 2> kSides = {
     {{surface::Region::SideA, "A", "f < 0, below the band"}, {surface::Region::SideB, "B", "f > 0"}}};
-constexpr std::array<NamedValue<BedRelax>, 2> kBedRelaxes = {
+constexpr std::array<NamedValue<BedRelax>, 3> kBedRelaxes = {
     {{BedRelax::Fire, "fire", "overlaps relaxed away, the bed at rest"},
-     {BedRelax::ContactLaw, "contact_law", "then run with the material's contact law, cohesion included"}}};
+     {BedRelax::ContactLaw, "contact_law", "then run with the material's contact law, cohesion included"},
+     {BedRelax::Gravity, "gravity", "then settled under gravity with the material's contact law, cut to the box"}}};
 }  // namespace
 
 std::string wall_kind_name(WallKind kind) { return name_of(kWallKinds, kind); }

@@ -27,10 +27,11 @@ std::string wall_kind_name(WallKind kind);  // "particles" | "sdf"
 WallKind parse_wall_kind(const std::string& name);
 std::string side_name(surface::Region side);  // "A" | "B"
 surface::Region parse_side(const std::string& name);
-// How the bed is relaxed (PHYSICS.md §5.1): FIRE on a harmonic overlap energy only, or then run
-// on with the run's contact law (cohesion included), periodic and without gravity.
-enum class BedRelax { Fire, ContactLaw };
-std::string bed_relax_name(BedRelax relax);  // "fire" | "contact_law"
+// How the bed is relaxed (PHYSICS.md §5.1): FIRE on a harmonic overlap energy only; or then run
+// on with the run's contact law (cohesion included), periodic and without gravity; or packed
+// taller, settled under gravity with that law and cut to the box.
+enum class BedRelax { Fire, ContactLaw, Gravity };
+std::string bed_relax_name(BedRelax relax);  // "fire" | "contact_law" | "gravity"
 BedRelax parse_bed_relax(const std::string& name);
 
 struct RunSettings {

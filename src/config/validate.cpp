@@ -91,6 +91,9 @@ void validate(const SceneConfig& c) {
                 bed_relax_name(c.relax) + "\" (allowed: with relax = \"contact_law\" only)");
   const Protocol& p = c.protocol;
   if (!p.up.allFinite() || std::abs(p.up.norm() - 1.0) > 1e-12) throw Error("protocol.up must be a unit direction");
+  if (c.relax == BedRelax::Gravity && (p.up.array().abs() != 1.0).all())
+    throw Error("bed.relax = \"gravity\" with protocol.up = " + direction_text(p.up) +
+                " is not allowed: the bed settles along an axis of its box (allowed: up along ±x, ±y or ±z)");
   for (int d = 0; d < 3; ++d)
     if (c.shell.periodic[d] && p.up[d] != 0.0)
       throw Error("cell.periodic = \"" + periodic_text(c.shell.periodic) +

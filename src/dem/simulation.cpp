@@ -115,6 +115,11 @@ void Simulation::set_gravity(const Vec3& g) {
   runaway_speed_ = runaway_speed(state_);
 }
 
+void Simulation::quench() {
+  std::fill(state_.particles.v.begin(), state_.particles.v.end(), Vec3::Zero());
+  std::fill(state_.particles.omega.begin(), state_.particles.omega.end(), Vec3::Zero());
+}
+
 void Simulation::turn_frame(std::int64_t from_step) {
   FrameStep& f = state_.frame;
   const Rotation& r = state_.config.rotation;

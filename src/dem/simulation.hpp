@@ -78,6 +78,9 @@ class Simulation {
   // Gravity may change between steps (a tilt, gravity switched on after packing); the
   // checkpoint records the current value.
   void set_gravity(const Vec3& g);
+  // Every particle's velocity and spin set to zero, its contacts' histories kept: a kinetic
+  // energy quench, the device that settles a bed (packing/law_relax.hpp), not a physical force.
+  void quench();
 
   std::int64_t step_count() const { return step_; }
   double time() const { return static_cast<double>(step_) * state_.config.time_step; }

@@ -36,8 +36,10 @@ Scene make_scene(const config::SceneConfig& config, const std::string& provenanc
   const bool part = config.shell.part != nullptr;
   std::optional<surface::Shell> shell;
   if (!part) shell = surface::make_shell(config.shell);
+  const surface::Box box = surface::clip_box(config.shell);
+  const bool settles = config.relax == config::BedRelax::Gravity;
   BedOptions o;
-  o.box = surface::clip_box(config.shell);
+  o.box = settles ? settling_box(box, config.protocol.up, config.largest_diameter()) : box;
   o.diameter = config.diameter;
   o.sizes = config.sizes;
   o.packing_fraction = config.packing_fraction;
@@ -50,14 +52,20 @@ Scene make_scene(const config::SceneConfig& config, const std::string& provenanc
   });
   LawRelaxed relaxed;  // the contact law's relaxation, when the config asks for it
   if (config.relax == config::BedRelax::ContactLaw) {
-    relaxed = relax_with_contact_law(bed, o.box, config, [&](double f) {
+    relaxed = relax_with_contact_law(bed, box, config, [&](double f) {
       if (progress) progress("relaxing with the contact law", f);
     });
     bed.centres = relaxed.centres;
     std::vector<double> radius(bed.diameters.size());
     for (std::size_t i = 0; i < radius.size(); ++i) radius[i] = 0.5 * bed.diameters[i];
-    bed.stats.set(bed_contacts(bed.centres, radius, o.box, {true, true, true}, config.diameter));
+    bed.stats.set(bed_contacts(bed.centres, radius, box, {true, true, true}, config.diameter));
     bed.stats.relax_steps = relaxed.steps;
+  }
+  if (settles) {
+    const Settled settled = settle_under_gravity(bed, o.box, config, [&](double f) {
+      if (progress) progress("settling under gravity", f);
+    });
+    bed = settled_bed(settled, bed, box, config.protocol.up);
   }
   if (progress) progress("carving", 0.0);
   const std::shared_ptr<const surface::Regions> regions =

@@ -31,7 +31,10 @@ bad cap_type 's/^cohesion_kJ_per_m3 = .*/&\ncoulomb_cap = 1/'; expect_error "mat
 bad rest 's/^wall = .*/&\nstop_at_rest = "yes"/'; expect_error "run.stop_at_rest must be true or false" pack --config rest.toml --out s.h5
 bad switch 's/^wall = .*/&\nlist_frozen_pairs = 1/'; expect_error "run.list_frozen_pairs must be true or false" pack --config switch.toml --out s.h5
 bad precision 's/^wall = .*/&\nprecision = "half"/'; expect_error "unknown precision 'half' (valid: double" pack --config precision.toml --out s.h5
-bad relax 's/^seed = 1/&\nrelax = "gravity"/'; expect_error "unknown bed relaxation 'gravity' (valid: fire" pack --config relax.toml --out s.h5
+bad relax 's/^seed = 1/&\nrelax = "shaken"/'; expect_error "unknown bed relaxation 'shaken' (valid: fire" pack --config relax.toml --out s.h5
+{ sed -e 's/^seed = 1/&\nrelax = "gravity"/' "$good"; printf '\n[protocol]\nup = "[1, 0, 1]"\n'; } > gtilt.toml
+expect_error 'bed.relax = "gravity" with protocol.up = ' pack --config gtilt.toml --out s.h5
+bad gtime 's/^seed = 1/&\nrelax = "gravity"\nrelax_time = 0.001/'; expect_error 'bed.relax_time = 0.001 s is not allowed with bed.relax = "gravity"' pack --config gtime.toml --out s.h5
 bad rtime 's/^seed = 1/&\nrelax = "contact_law"\nrelax_time = -1/'; expect_error "bed.relax_time = -1 s is not allowed (allowed: > 0)" pack --config rtime.toml --out s.h5
 bad rfire 's/^seed = 1/&\nrelax_time = 0.001/'; expect_error 'bed.relax_time = 0.001 s is not allowed with bed.relax = "fire"' pack --config rfire.toml --out s.h5
 bad dt 's/^time_step = .*/time_step = 3e-6/';   expect_error "Rayleigh time" evacuate --scene scene.h5 --config dt.toml --out run

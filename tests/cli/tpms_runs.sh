@@ -209,25 +209,29 @@ else
   fail "paper_spread_study.sh: $(tail -5 spread.out)"
 fi
 
-if BIN=$fake OUT=$work/pp PROTOCOLS="fire law_moving" TYPES=gyroid KCS="0 35" SEEDS=2 bash "$tools/packing_protocol_study.sh" > pp.out 2>&1; then
+if BIN=$fake OUT=$work/pp PROTOCOLS="fire law_moving gravity" TYPES=gyroid KCS="0 35" SEEDS=2 bash "$tools/packing_protocol_study.sh" > pp.out 2>&1; then
   [ "$(grep -c -- "^pack --config $root/data/scenes/schwarz_p_L50.toml --set cell.type=gyroid --seed 2 --out $work/pp/gyroid_fire_s2.tmp.h5$" "$FAKE_LOG")" = 1 ] ||
     fail "packing_protocol_study.sh fire bed: $(grep pp/ "$FAKE_LOG" | grep pack)"
   grep -q -- "^pack --config $root/data/scenes/schwarz_p_L50.toml --set cell.type=gyroid --seed 2 --set bed.relax=contact_law --set material.cohesion_kJ_per_m3=35 --set bed.relax_time=0.001 --out $work/pp/gyroid_law_moving_kc35_s2.tmp.h5$" \
     "$FAKE_LOG" || fail "packing_protocol_study.sh law bed: $(grep pp/ "$FAKE_LOG" | grep pack)"
-  for run in gyroid_fire_kc0_s2 gyroid_fire_kc35_s2 gyroid_law_moving_kc0_s2 gyroid_law_moving_kc35_s2; do
+  grep -q -- "^pack --config $root/data/scenes/schwarz_p_L50.toml --set cell.type=gyroid --seed 2 --set bed.relax=gravity --set material.cohesion_kJ_per_m3=0 --out $work/pp/gyroid_gravity_kc0_s2.tmp.h5$" \
+    "$FAKE_LOG" || fail "packing_protocol_study.sh gravity bed: $(grep pp/ "$FAKE_LOG" | grep pack)"
+  for run in gyroid_fire_kc0_s2 gyroid_fire_kc35_s2 gyroid_law_moving_kc0_s2 gyroid_law_moving_kc35_s2 gyroid_gravity_kc0_s2 \
+    gyroid_gravity_kc35_s2; do
     [ -f "pp/$run/summary.json" ] || fail "packing_protocol_study.sh: no run $run"
   done
   grep -q -- "^evacuate --scene $work/pp/gyroid_fire_s2.h5 --out $work/pp/gyroid_fire_kc35_s2 --threads 1 --kc 35$" "$FAKE_LOG" ||
     fail "packing_protocol_study.sh: the fire bed at k_c 35: $(grep pp/ "$FAKE_LOG" | grep evacuate)"
   grep -qF "| gyroid | 35 | law_moving | 1 | – | – | 70.00 | 40.00 | 20.00 | 20.00 | 20.00 |" pp.out ||
     fail "packing_protocol_study.sh table: $(cat pp.out)"
-  [ "$(grep -c . pp/packing_protocols.csv)" = 5 ] || fail "packing_protocols.csv: $(cat pp/packing_protocols.csv)"
+  grep -qF "| gyroid | 35 | gravity | 1 |" pp.out || fail "packing_protocol_study.sh table, gravity: $(cat pp.out)"
+  [ "$(grep -c . pp/packing_protocols.csv)" = 7 ] || fail "packing_protocols.csv: $(cat pp/packing_protocols.csv)"
 else
   fail "packing_protocol_study.sh: $(tail -5 pp.out)"
 fi
 (BIN=$fake OUT=$work/ppx PROTOCOLS="fire settled" bash "$tools/packing_protocol_study.sh" > ppx.out 2>&1) &&
   fail "packing_protocol_study.sh took PROTOCOLS=settled"
-grep -q "PROTOCOLS: 'settled' is not allowed (allowed: fire, law, law_moving)" ppx.out || fail "PROTOCOLS=settled: $(cat ppx.out)"
+grep -q "PROTOCOLS: 'settled' is not allowed (allowed: fire, law, law_moving, gravity)" ppx.out || fail "PROTOCOLS=settled: $(cat ppx.out)"
 
 [ "$failures" -eq 0 ] && echo "tpms_runs: all checks passed"
 exit $((failures > 0))

@@ -30,6 +30,10 @@ packing::Scene pack_scene(const config::SceneConfig& poured_or_not, const std::s
     std::printf("relaxed with the contact law: %lld steps (%.4g s)%s\n", static_cast<long long>(b.relax_steps),
                 static_cast<double>(b.relax_steps) * config.run.time_step,
                 config.relax_time > 0.0 ? ", its velocities kept" : ", to rest");
+  if (config.relax == config::BedRelax::Gravity)
+    std::printf("settled under gravity along -up = -%s: %lld steps (%.4g s) with the contact law, to rest, cut to the box\n",
+                config::direction_text(config.protocol.up).c_str(), static_cast<long long>(b.relax_steps),
+                static_cast<double>(b.relax_steps) * config.run.time_step);
   if (config.sizes) {
     const config::SizeDistribution& d = *config.sizes;
     std::vector<double> drawn;

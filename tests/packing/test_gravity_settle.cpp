@@ -1,0 +1,162 @@
+// The bed settled under gravity (bed.relax = "gravity", PHYSICS.md §5.1): at rest it is in
+// static equilibrium (the floor carries the powder's weight, and a plane through the bed carries
+// the weight above it, cohesion or not), the same bits on one and two threads, loaded more deeply
+// at its bottom than at its top, and cut to a box it fills; a tilted up and a relax_time are
+// refused.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "config/scene_config.hpp"
+#include "dem/still_energy.hpp"
+#include "packing/bed_contacts.hpp"
+#include "packing/law_relax.hpp"
+#include "packing/random_bed.hpp"
+#include "packing/scene.hpp"
+
+namespace tpms::packing {
+namespace {
+
+constexpr double kD = 45e-6;
+
+config::SceneConfig settling(double kc_kj) {
+  config::SceneConfig c;
+  c.diameter = kD;
+  c.material.cohesion_energy_density = 1e3 * kc_kj;
+  c.relax = config::BedRelax::Gravity;
+  return c;
+}
+
+surface::Box cube(double edge_in_d) {
+  const double a = 0.5 * edge_in_d * kD;
+  return {Vec3::Constant(-a), Vec3::Constant(a)};
+}
+
+struct Settling {
+  surface::Box box, tall;
+  Bed tall_bed;
+};
+
+Settling packed(double edge_in_d) {
+  Settling s;
+  s.box = cube(edge_in_d);
+  s.tall = settling_box(s.box, Vec3::UnitZ(), kD);
+  BedOptions o;
+  o.box = s.tall;
+  s.tall_bed = pack_random_bed(o);
+  return s;
+}
+
+// The z force the contacts carry across the plane z = z0 onto what lies above it, and the weight
+// of the mobile spheres whose centres lie above it (N).
+struct Balance {
+  double carried = 0.0, weight = 0.0;
+};
+
+Balance across(const dem::Simulation& sim, double z0) {
+  const dem::Snapshot s = sim.snapshot();
+  std::vector<double> z(s.id.size() + 1), mass(s.id.size() + 1);
+  std::vector<bool> frozen(s.id.size() + 1);
+  for (std::size_t k = 0; k < s.id.size(); ++k) {
+    const auto i = static_cast<std::size_t>(s.id[k]);
+    z[i] = s.x[k].z(), frozen[i] = s.frozen[k];
+    mass[i] = sim.config().material.density * 4.0 / 3.0 * std::numbers::pi * std::pow(s.radius[k], 3);
+  }
+  Balance b;
+  for (std::size_t i = 1; i < z.size(); ++i)
+    if (!frozen[i] && z[i] > z0) b.weight += mass[i] * dem::kGravity;
+  for (const dem::Contact& c : sim.contacts()) {
+    const auto i = static_cast<std::size_t>(c.id_i), j = static_cast<std::size_t>(c.id_j);
+    if (z[i] > z0 && z[j] <= z0) b.carried += c.force.z();  // the force on i, above
+    if (z[j] > z0 && z[i] <= z0) b.carried -= c.force.z();  // on j, above: the reaction
+  }
+  return b;
+}
+
+TEST(GravitySettle, AtRestTheFloorAndEveryPlaneCarryTheWeightAboveThemWithAndWithoutCohesion) {
+  const Settling s = packed(10);
+  for (const double kc : {0.0, 35.0}) {
+    const config::SceneConfig c = settling(kc);
+    const Settled settled = settle_under_gravity(s.tall_bed, s.tall, c);
+    const double n = static_cast<double>(settled.sim.present_mobile_count());
+    const double still = dem::still_energy_per_sphere(c.mean_sphere_mass(), kD, dem::kGravity);
+    EXPECT_LT(settled.sim.kinetic_energy(), n * still);
+    EXPECT_GT(settled.steps, static_cast<std::int64_t>((kGravityRamp + kQuenchAfter) / c.run.time_step));
+    const double floor = s.tall.lo.z() + kD;  // the frozen spheres lie below it
+    for (const double z0 : {floor, s.tall.lo.z() + 0.3 * s.tall.size().z(), s.tall.lo.z() + 0.6 * s.tall.size().z()}) {
+      const Balance b = across(settled.sim, z0);
+      std::printf("k_c = %g: across z = %.2f d_p above the tall box's floor, %.4g N carried of %.4g N above\n", kc,
+                  (z0 - s.tall.lo.z()) / kD, b.carried, b.weight);
+      EXPECT_NEAR(b.carried, b.weight, 0.01 * b.weight) << "k_c = " << kc << ", z0 = " << z0;
+    }
+  }
+}
+
+TEST(GravitySettle, TheSameBitsOnOneAndTwoThreadsAndABedCutToTheBoxLoadedMostAtItsBottom) {
+  const Settling s = packed(10);
+  const config::SceneConfig c = settling(0);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const Settled one = settle_under_gravity(s.tall_bed, s.tall, c);
+  omp_set_num_threads(2);
+  const Settled two = settle_under_gravity(s.tall_bed, s.tall, c);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one.steps, two.steps);
+  const dem::Snapshot a = one.sim.snapshot(), b = two.sim.snapshot();
+  ASSERT_EQ(a.id, b.id);
+  for (std::size_t k = 0; k < a.id.size(); ++k) ASSERT_EQ(a.x[k], b.x[k]) << "sphere " << a.id[k];
+
+  const Bed bed = settled_bed(one, s.tall_bed, s.box, Vec3::UnitZ());
+  ASSERT_EQ(bed.centres.size(), bed.stats.count);
+  for (const Vec3& x : bed.centres) EXPECT_TRUE(s.box.contains(x));
+  std::printf("cut: %zu spheres, phi %.4f (FIRE's %.4f), %.3f contacts a sphere, mean overlap %.5f d_p, deepest %.5f\n",
+              bed.centres.size(), bed.stats.packing_fraction, s.tall_bed.stats.packing_fraction,
+              bed.stats.contacts_per_sphere, bed.stats.mean_overlap, bed.stats.deepest_overlap);
+  EXPECT_GT(bed.stats.packing_fraction, 0.60);
+  EXPECT_LT(bed.stats.packing_fraction, 0.645);
+  EXPECT_EQ(bed.stats.relax_steps, one.steps);
+  EXPECT_GT(bed.stats.contacts_per_sphere, 3.0);
+  // Hertz under a load growing with depth: the lower half's contacts are deeper.
+  std::vector<Vec3> lower, upper;
+  std::vector<double> r_lower, r_upper;
+  for (std::size_t i = 0; i < bed.centres.size(); ++i) {
+    (bed.centres[i].z() < 0.0 ? lower : upper).push_back(bed.centres[i]);
+    (bed.centres[i].z() < 0.0 ? r_lower : r_upper).push_back(0.5 * bed.diameters[i]);
+  }
+  const BedContacts lo = bed_contacts(lower, r_lower, s.box, {true, true, false}, kD);
+  const BedContacts hi = bed_contacts(upper, r_upper, s.box, {true, true, false}, kD);
+  std::printf("mean overlap: lower half %.5f d_p, upper half %.5f d_p\n", lo.mean_overlap, hi.mean_overlap);
+  EXPECT_GT(lo.mean_overlap, 1.2 * hi.mean_overlap);
+
+  surface::Box above = s.box;  // a box reaching past the settled bed's surface
+  above.hi.z() = s.tall.hi.z();
+  EXPECT_THROW(settled_bed(one, s.tall_bed, above, Vec3::UnitZ()), Error);
+}
+
+TEST(GravitySettle, ASceneOfASettledBedAndWhatIsRefused) {
+  config::SceneConfig c = settling(0);
+  c.shell.cell_size = 12 * kD;
+  c.shell.thickness = 2 * kD;
+  const Scene s = make_scene(c, "test");
+  EXPECT_GT(s.bed.relax_steps, 15000);
+  EXPECT_GT(s.bed.packing_fraction, 0.60);
+  EXPECT_TRUE(s.v.empty());  // at rest
+  EXPECT_GT(s.counts.trapped, 0u);
+
+  config::SceneConfig tilted = c;
+  tilted.protocol.up = Vec3(1.0, 0.0, 1.0).normalized();
+  try {
+    config::validate(tilted);
+    ADD_FAILURE() << "a tilted up was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("allowed: up along"), std::string::npos) << e.what();
+  }
+  config::SceneConfig timed = c;
+  timed.relax_time = 1e-3;
+  EXPECT_THROW(config::validate(timed), Error);
+}
+
+}  // namespace
+}  // namespace tpms::packing
