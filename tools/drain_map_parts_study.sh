@@ -2,7 +2,7 @@
 # The drain map against DEM on parts with internal channels (docs/DRAIN_MAP.md; a study, not a
 # test): the blocks of data/parts/channels.scad (a straight vertical channel, a horizontal one, a
 # bend, a blind hole, a chamber behind a neck of 3 d_p and one of 5 d_p), made by OpenSCAD, each
-# at each k_c mapped by `tpms_dem drain-map` and run in DEM (`pack --stl` with the default
+# at each k_c mapped by `tpms_dem drain-map --band` and run in DEM (`pack --stl` with the default
 # scene's bed and material, `evacuate` until at rest or 0.4 s), then the table of both
 # (study.py drain-map-parts-table, OUT/drain_map_parts.csv). A finished run is skipped.
 # Environment: OUT (default out/drain_map_parts), KCS (default "0 20"), SEEDS (bed seeds, default
@@ -25,7 +25,7 @@ for p in $parts; do
   done
   for kc in ${KCS:-0 20}; do
     [ -f "$out/${p}_kc$kc.map/summary.json" ] ||
-      "$bin" drain-map --stl "$stl" --kc "$kc" --out "$out/${p}_kc$kc.map" > "$out/${p}_kc$kc.map.log" 2>&1
+      "$bin" drain-map --stl "$stl" --kc "$kc" --band --out "$out/${p}_kc$kc.map" > "$out/${p}_kc$kc.map.log" 2>&1
   done
 done
 for p in $parts; do

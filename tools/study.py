@@ -819,6 +819,7 @@ def cmd_drain_map_table(a):
 
 
 PARTS_HEADER = ["part", "kc", "seed", "map_percent", "pocket_percent", "throat_percent", "enclosed_percent",
+                "map_at_clog_width_percent", "map_at_flow_width_percent", "map_expected_percent",
                 "dem_percent", "dem_at_rest", "dem_end_t_norm"]
 
 
@@ -833,16 +834,31 @@ def cmd_drain_map_parts_table(a):
                 m = json.load(f)
         except OSError as e:
             raise RunError(f"cannot read '{path}': {e.strerror}")
-        c, s = m["classes"], run.summary
-        rows.append([part, float(kc), int(seed), m["retained_percent"], c["pocket"]["percent_of_void"],
+        c, s, b = m["classes"], run.summary, m.get("band", {})
+        r = m["retained_percent"]  # a map without --band: its value at both ends
+        rows.append([part, float(kc), int(seed), r, c["pocket"]["percent_of_void"],
                      c["throat"]["percent_of_void"], c["enclosed"]["percent_of_void"],
+                     b.get("retained_percent_at_clog_width", r), b.get("retained_percent_at_flow_width", r),
+                     b.get("expected_retained_percent", r),
                      float(s["final_retention_percent"]), bool(s["stopped_at_rest"]), float(s["t_norm_end"])])
-    print("| part | k_c | seed | map % | pocket | throat | enclosed | DEM final % | DEM ends at t* |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| part | k_c | seed | map % | pocket | throat | enclosed | band: clog–flow width % | expected % "
+          "| DEM final % | DEM ends at t* |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        rest = " (at rest)" if r[8] else ""
-        print(f"| {r[0]} | {r[1]:g} | {r[2]} | {r[3]:.1f} | {r[4]:.1f} | {r[5]:.1f} | {r[6]:.1f} | {r[7]:.1f} "
-              f"| {r[9]:.2f}{rest} |")
+        rest = " (at rest)" if r[11] else ""
+        print(f"| {r[0]} | {r[1]:g} | {r[2]} | {r[3]:.1f} | {r[4]:.1f} | {r[5]:.1f} | {r[6]:.1f} "
+              f"| {r[7]:.1f}–{r[8]:.1f} | {r[9]:.1f} | {r[10]:.1f} | {r[12]:.2f}{rest} |")
+    print()
+    print("| k_c | runs | jammed (≥ 50 %) right: map, expected | mean abs. error (points): map, expected "
+          "| coin tosses (the band spans 50 %) |")
+    print("|---|---|---|---|---|")
+    for kc in sorted({r[1] for r in rows}) + [None]:
+        sel = [r for r in rows if kc is None or r[1] == kc]
+        right = [sum((r[i] >= 50.0) == (r[10] >= 50.0) for r in sel) for i in (3, 9)]
+        error = [sum(abs(r[i] - r[10]) for r in sel) / len(sel) for i in (3, 9)]
+        tosses = sum(min(r[7], r[8]) < 50.0 <= max(r[7], r[8]) for r in sel)
+        print(f"| {'all' if kc is None else f'{kc:g}'} | {len(sel)} | {right[0]}, {right[1]} of {len(sel)} "
+              f"| {error[0]:.1f}, {error[1]:.1f} | {tosses} |")
     write_csv(os.path.join(a.out, "drain_map_parts.csv"), PARTS_HEADER, rows)
 
 

@@ -308,6 +308,28 @@ class StudyTables(Scratch):
         # band spans 50 %: a coin toss
         self.assertIn("| 20 | 2 | nan, 1.000 | 57.2, 43.7 | 1, 1 of 2 | 1 | 1 |", stdout)
 
+    def test_drain_map_parts_table_puts_the_band_beside_each_dem_run(self):
+        out = self.p("parts")
+        classes = {k: {"percent_of_void": v} for k, v in (("pocket", 0.4), ("throat", 0.0), ("enclosed", 0.0))}
+        write(os.path.join(out, "neck5_kc0.map", "summary.json"), json.dumps({
+            "retained_percent": 0.4, "classes": classes, "band": {"retained_percent_at_clog_width": 0.4,
+                                                                  "retained_percent_at_flow_width": 100.0,
+                                                                  "expected_retained_percent": 25.3}}))
+        write(os.path.join(out, "vertical_kc0.map", "summary.json"),
+              json.dumps({"retained_percent": 0.0, "classes": classes}))  # mapped without --band
+        for name, counts, rest in (("neck5_kc0_s1", [100, 3], True), ("neck5_kc0_s2", [100, 91], True),
+                                   ("vertical_kc0_s1", [100, 0], False)):
+            make_run(os.path.join(out, name), [0, 4.5], counts, summary={"stopped_at_rest": rest})
+        status, stdout, err = run_study("drain-map-parts-table", out)
+        self.assertEqual((status, err), (0, ""))
+        self.assertIn("| neck5 | 0 | 2 | 0.4 | 0.4 | 0.0 | 0.0 | 0.4–100.0 | 25.3 | 91.0 | 4.50 (at rest) |", stdout)
+        self.assertIn("| vertical | 0 | 1 | 0.0 | 0.4 | 0.0 | 0.0 | 0.0–0.0 | 0.0 | 0.0 | 4.50 |", stdout)
+        # the 91 % run is jammed, the map and its expected value say it drains; both neck5 runs are coin tosses
+        self.assertIn("| 0 | 3 | 2, 2 of 3 | 31.1, 29.3 | 2 |", stdout)
+        rows = read_csv(os.path.join(out, "drain_map_parts.csv"))
+        self.assertEqual(rows[0][7:10], ["map_at_clog_width_percent", "map_at_flow_width_percent", "map_expected_percent"])
+        self.assertEqual(len(rows), 4)
+
     def test_chart_band_table(self):
         chart, out = self.p("chart.md"), self.p("bands")
         write(chart, "| gyroid | 30 | 1x1x1 | 20 | - | - | 20.8 | - | - | - |\n"
