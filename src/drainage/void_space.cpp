@@ -22,7 +22,7 @@ std::vector<std::uint32_t> boundary_voxels(const voxel::VoxelGrid& grid, const s
 }  // namespace
 
 VoidSpace void_space(const config::SceneConfig& config, double voxel) {
-  VoidSpace s{voxel::VoxelGrid::centred(surface::clip_box(config.shell), voxel, "drain-map"), {}};
+  VoidSpace s{voxel::VoxelGrid::centred(surface::clip_box(config.shell), voxel, "drain-map"), {}, {}, {}};
   // The wall thickness does not matter here (wall and side B are both solid to the powder).
   std::unique_ptr<const surface::Regions> regions;
   if (config.shell.part) regions = std::make_unique<const surface::PartSolid>(*config.shell.part, voxel, voxel, voxel);
