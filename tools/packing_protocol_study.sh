@@ -7,9 +7,9 @@
 #                (bed.relax = "contact_law", packed with the run's k_c);
 #   law_moving   the same relaxation cut off after RELAX_TIME s, its velocities kept
 #                (bed.relax_time);
-#   gravity      packed taller, relaxed with the contact law, then settled under gravity on a
-#                floor of its own spheres and cut to the cell (bed.relax = "gravity", packed
-#                with the run's k_c).
+#   gravity      packed taller, settled under gravity with the contact law on a floor of its
+#                own spheres and cut to the cell (bed.relax = "gravity", packed with the run's
+#                k_c).
 # Each bed is run at each k_c to t* = 8.25 or to rest. Each scene is packed once; a run with
 # summary.json is skipped and one with a checkpoint is resumed (tools/study_run.sh), so the study
 # continues where it was stopped. Writes, through tools/study.py packing-protocol-table, a table

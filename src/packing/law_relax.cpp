@@ -83,10 +83,12 @@ LawRelaxed relax_with_contact_law(const Bed& bed, const surface::Box& box, const
   return out;
 }
 
-surface::Box settling_box(const surface::Box& box, const Vec3& up, double largest_diameter) {
+surface::Box settling_box(const surface::Box& box, const Vec3& up, double largest_diameter, double packing_fraction) {
   const int a = up_axis(up);
   const double below = 3.0 * largest_diameter;
-  const double above = 0.05 * box.size()[a] + 3.0 * largest_diameter;
+  // A bed cannot settle denser than random close packing (0.64): room for that compaction, and
+  // at least 5 % of the height.
+  const double above = std::max(0.05, 0.64 / packing_fraction - 1.0) * box.size()[a] + 3.0 * largest_diameter;
   surface::Box tall = box;
   if (up[a] > 0.0) {
     tall.lo[a] -= below, tall.hi[a] += above;
@@ -100,43 +102,40 @@ Settled settle_under_gravity(const Bed& tall_bed, const surface::Box& tall, cons
                              const std::function<void(double)>& progress) {
   const Vec3& up = c.protocol.up;
   const int a = up_axis(up);
-  const LawRelaxed relaxed = relax_with_contact_law(tall_bed, tall, c, [&](double f) {
-    if (progress) progress(0.5 * f);
-  });
+  const Vec3 g = Vec3::Zero() - dem::kGravity * up;  // 0 − 0: no −0 components
   dem::SimulationConfig sc = law_config(c);
-  sc.gravity = Vec3::Zero() - dem::kGravity * up;  // 0 − 0: no −0 components
+  sc.gravity = Vec3::Zero();  // switched on below
   sc.periodic = dem::PeriodicBox{{a != 0, a != 1, a != 2}, tall.lo, tall.hi};
   std::vector<dem::ParticleInit> init = particles(tall_bed);
   const double bottom = up[a] > 0.0 ? tall.lo[a] : -tall.hi[a];
-  for (std::size_t i = 0; i < init.size(); ++i) {
-    init[i].x = relaxed.centres[i];
-    init[i].frozen = up[a] * init[i].x[a] < bottom + tall_bed.largest_diameter;
-  }
+  for (dem::ParticleInit& p : init) p.frozen = up[a] * p.x[a] < bottom + tall_bed.largest_diameter;
   dem::Simulation sim(init, sc);
-  const auto report = [&](double f) {
-    if (progress) progress(0.5 + 0.5 * f);
+  const auto report = [&](double t) {
+    if (progress) progress(t / kLawRelaxMaxTime);
   };
   // Gravity switched on smoothly, g (1 − cos(π t/T))/2 over T = kGravityRamp, and the bed
-  // quenched (every velocity set to zero) whenever its kinetic energy, read every 10 steps, has
-  // fallen since the last reading, until kGravityRamp + kQuenchAfter: the bed's slowest elastic
-  // mode (a period of a few ms at L = 30–100 d_p, set ringing as gravity loads the column and as
-  // the column's top, free now, lets the FIRE bed's last overlaps go) is stopped at its fastest,
-  // where the column stands at its equilibrium; the contacts' damping would take ~0.1 s.
+  // quenched (every velocity and spin set to zero; the forces of the step before, their damping
+  // included, stay for the next half kick) whenever its kinetic energy, read every 10 steps, has
+  // fallen since the last reading, until kGravityRamp + kQuenchAfter. That stops the bed's
+  // slowest elastic mode (a period of a few ms at L = 30–100 d_p, set ringing as gravity loads
+  // the column and as the FIRE bed's last overlaps, free at the column's top now, let go) at its
+  // fastest, where the column stands at its equilibrium; the contacts' damping alone takes
+  // ~0.1 s to calm it.
   const auto ramp = static_cast<std::int64_t>(std::llround(kGravityRamp / c.run.time_step));
   const auto quenched = static_cast<std::int64_t>(std::llround((kGravityRamp + kQuenchAfter) / c.run.time_step));
   double before = 0.0;
   for (std::int64_t done = 0; done < quenched; done += 10) {
     const double f = std::min(1.0, static_cast<double>(done) / static_cast<double>(ramp));
-    sim.set_gravity(0.5 * (1.0 - std::cos(std::numbers::pi * f)) * sc.gravity);
+    sim.set_gravity(0.5 * (1.0 - std::cos(std::numbers::pi * f)) * g);
     sim.step(10);
     const double e = sim.kinetic_energy();
     if (e < before) sim.quench();
     before = e < before ? 0.0 : e;
-    if (done % 1000 == 0) report(sim.time() / kLawRelaxMaxTime);
+    if (done % 1000 == 0) report(sim.time());
   }
-  sim.set_gravity(sc.gravity);
+  sim.set_gravity(g);
   run_to_rest(sim, c, report);
-  return {relaxed.steps + sim.step_count(), std::move(sim)};
+  return {sim.step_count(), std::move(sim)};
 }
 
 Bed settled_bed(const Settled& settled, const Bed& tall_bed, const surface::Box& box, const Vec3& up) {

@@ -39,7 +39,7 @@ Scene make_scene(const config::SceneConfig& config, const std::string& provenanc
   const surface::Box box = surface::clip_box(config.shell);
   const bool settles = config.relax == config::BedRelax::Gravity;
   BedOptions o;
-  o.box = settles ? settling_box(box, config.protocol.up, config.largest_diameter()) : box;
+  o.box = settles ? settling_box(box, config.protocol.up, config.largest_diameter(), config.packing_fraction) : box;
   o.diameter = config.diameter;
   o.sizes = config.sizes;
   o.packing_fraction = config.packing_fraction;

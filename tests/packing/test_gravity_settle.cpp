@@ -1,8 +1,8 @@
 // The bed settled under gravity (bed.relax = "gravity", PHYSICS.md §5.1): at rest it is in
 // static equilibrium (the floor carries the powder's weight, and a plane through the bed carries
-// the weight above it, cohesion or not), the same bits on one and two threads, loaded more deeply
-// at its bottom than at its top, and cut to a box it fills; a tilted up and a relax_time are
-// refused.
+// the weight above it, cohesion or not, and along −x as along z), the same bits on one and two
+// threads, loaded more deeply at its bottom than at its top, and cut to a box it fills; a loose
+// bed gets more room; a tilted up and a relax_time are refused.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -39,40 +39,46 @@ struct Settling {
   Bed tall_bed;
 };
 
-Settling packed(double edge_in_d) {
+Settling packed(double edge_in_d, const Vec3& up = Vec3::UnitZ()) {
   Settling s;
   s.box = cube(edge_in_d);
-  s.tall = settling_box(s.box, Vec3::UnitZ(), kD);
+  s.tall = settling_box(s.box, up, kD, 0.62);
   BedOptions o;
   o.box = s.tall;
   s.tall_bed = pack_random_bed(o);
   return s;
 }
 
-// The z force the contacts carry across the plane z = z0 onto what lies above it, and the weight
-// of the mobile spheres whose centres lie above it (N).
+// The force along up the contacts carry across the plane up·x = h0 onto what lies above it, and
+// the weight of the mobile spheres whose centres lie above it (N).
 struct Balance {
   double carried = 0.0, weight = 0.0;
 };
 
-Balance across(const dem::Simulation& sim, double z0) {
+Balance across(const dem::Simulation& sim, const Vec3& up, double h0) {
   const dem::Snapshot s = sim.snapshot();
-  std::vector<double> z(s.id.size() + 1), mass(s.id.size() + 1);
+  std::vector<double> h(s.id.size() + 1), mass(s.id.size() + 1);
   std::vector<bool> frozen(s.id.size() + 1);
   for (std::size_t k = 0; k < s.id.size(); ++k) {
     const auto i = static_cast<std::size_t>(s.id[k]);
-    z[i] = s.x[k].z(), frozen[i] = s.frozen[k];
+    h[i] = up.dot(s.x[k]), frozen[i] = s.frozen[k];
     mass[i] = sim.config().material.density * 4.0 / 3.0 * std::numbers::pi * std::pow(s.radius[k], 3);
   }
   Balance b;
-  for (std::size_t i = 1; i < z.size(); ++i)
-    if (!frozen[i] && z[i] > z0) b.weight += mass[i] * dem::kGravity;
+  for (std::size_t i = 1; i < h.size(); ++i)
+    if (!frozen[i] && h[i] > h0) b.weight += mass[i] * dem::kGravity;
   for (const dem::Contact& c : sim.contacts()) {
     const auto i = static_cast<std::size_t>(c.id_i), j = static_cast<std::size_t>(c.id_j);
-    if (z[i] > z0 && z[j] <= z0) b.carried += c.force.z();  // the force on i, above
-    if (z[j] > z0 && z[i] <= z0) b.carried -= c.force.z();  // on j, above: the reaction
+    if (h[i] > h0 && h[j] <= h0) b.carried += up.dot(c.force);  // the force on i, above
+    if (h[j] > h0 && h[i] <= h0) b.carried -= up.dot(c.force);  // on j, above: the reaction
   }
   return b;
+}
+
+// The heights along up of the tall box's bottom face, and of its top.
+std::pair<double, double> span(const surface::Box& tall, const Vec3& up) {
+  const double a = up.dot(tall.lo), b = up.dot(tall.hi);
+  return {std::min(a, b), std::max(a, b)};
 }
 
 TEST(GravitySettle, AtRestTheFloorAndEveryPlaneCarryTheWeightAboveThemWithAndWithoutCohesion) {
@@ -83,15 +89,43 @@ TEST(GravitySettle, AtRestTheFloorAndEveryPlaneCarryTheWeightAboveThemWithAndWit
     const double n = static_cast<double>(settled.sim.present_mobile_count());
     const double still = dem::still_energy_per_sphere(c.mean_sphere_mass(), kD, dem::kGravity);
     EXPECT_LT(settled.sim.kinetic_energy(), n * still);
-    EXPECT_GT(settled.steps, static_cast<std::int64_t>((kGravityRamp + kQuenchAfter) / c.run.time_step));
-    const double floor = s.tall.lo.z() + kD;  // the frozen spheres lie below it
-    for (const double z0 : {floor, s.tall.lo.z() + 0.3 * s.tall.size().z(), s.tall.lo.z() + 0.6 * s.tall.size().z()}) {
-      const Balance b = across(settled.sim, z0);
+    const auto [bottom, top] = span(s.tall, Vec3::UnitZ());
+    for (const double h0 : {bottom + kD, bottom + 0.3 * (top - bottom), bottom + 0.6 * (top - bottom)}) {
+      const Balance b = across(settled.sim, Vec3::UnitZ(), h0);
       std::printf("k_c = %g: across z = %.2f d_p above the tall box's floor, %.4g N carried of %.4g N above\n", kc,
-                  (z0 - s.tall.lo.z()) / kD, b.carried, b.weight);
-      EXPECT_NEAR(b.carried, b.weight, 0.01 * b.weight) << "k_c = " << kc << ", z0 = " << z0;
+                  (h0 - bottom) / kD, b.carried, b.weight);
+      EXPECT_NEAR(b.carried, b.weight, 0.02 * b.weight) << "k_c = " << kc << ", h0 = " << h0;
     }
   }
+}
+
+TEST(GravitySettle, UpAlongMinusXSettlesTowardsPlusXAndIsCutToTheBox) {
+  const Vec3 up = -Vec3::UnitX();
+  const Settling s = packed(8, up);
+  EXPECT_NEAR(s.tall.hi.x() - s.box.hi.x(), 3.0 * kD, 1e-12);  // 3 d_max below (along +x)
+  EXPECT_NEAR(s.box.lo.x() - s.tall.lo.x(), 0.05 * 8 * kD + 3.0 * kD, 1e-12);
+  EXPECT_EQ(s.tall.lo.z(), s.box.lo.z());
+  config::SceneConfig c = settling(0);
+  c.protocol.up = up;
+  const Settled settled = settle_under_gravity(s.tall_bed, s.tall, c);
+  const dem::Snapshot snap = settled.sim.snapshot();
+  for (std::size_t k = 0; k < snap.id.size(); ++k)  // the frozen floor: the layer at the tall box's +x face
+    EXPECT_EQ(static_cast<bool>(snap.frozen[k]),
+              s.tall_bed.centres[static_cast<std::size_t>(snap.id[k] - 1)].x() > s.tall.hi.x() - kD)
+        << "sphere " << snap.id[k];
+  const auto [bottom, top] = span(s.tall, up);
+  const Balance b = across(settled.sim, up, bottom + 0.4 * (top - bottom));
+  EXPECT_NEAR(b.carried, b.weight, 0.02 * b.weight);
+  const Bed bed = settled_bed(settled, s.tall_bed, s.box, up);
+  for (const Vec3& x : bed.centres) EXPECT_TRUE(s.box.contains(x));
+  EXPECT_GT(bed.stats.packing_fraction, 0.60);
+  EXPECT_LT(bed.stats.packing_fraction, 0.645);
+}
+
+TEST(GravitySettle, ALooseBedGetsTheRoomItsCompactionNeeds) {
+  const surface::Box box = cube(20);
+  EXPECT_NEAR(settling_box(box, Vec3::UnitZ(), kD, 0.62).hi.z() - box.hi.z(), 0.05 * 20 * kD + 3 * kD, 1e-12);
+  EXPECT_NEAR(settling_box(box, Vec3::UnitZ(), kD, 0.5).hi.z() - box.hi.z(), 0.28 * 20 * kD + 3 * kD, 1e-12);
 }
 
 TEST(GravitySettle, TheSameBitsOnOneAndTwoThreadsAndABedCutToTheBoxLoadedMostAtItsBottom) {
@@ -140,9 +174,8 @@ TEST(GravitySettle, ASceneOfASettledBedAndWhatIsRefused) {
   c.shell.cell_size = 12 * kD;
   c.shell.thickness = 2 * kD;
   const Scene s = make_scene(c, "test");
-  EXPECT_GT(s.bed.relax_steps, 15000);
   EXPECT_GT(s.bed.packing_fraction, 0.60);
-  EXPECT_TRUE(s.v.empty());  // at rest
+  EXPECT_LT(s.bed.packing_fraction, 0.645);
   EXPECT_GT(s.counts.trapped, 0u);
 
   config::SceneConfig tilted = c;

@@ -31,7 +31,7 @@ packing::Scene pack_scene(const config::SceneConfig& poured_or_not, const std::s
                 static_cast<double>(b.relax_steps) * config.run.time_step,
                 config.relax_time > 0.0 ? ", its velocities kept" : ", to rest");
   if (config.relax == config::BedRelax::Gravity)
-    std::printf("settled under gravity along -up = -%s: %lld steps (%.4g s) with the contact law, to rest, cut to the box\n",
+    std::printf("settled under gravity (up %s): %lld steps (%.4g s) with the contact law, to rest, cut to the box\n",
                 config::direction_text(config.protocol.up).c_str(), static_cast<long long>(b.relax_steps),
                 static_cast<double>(b.relax_steps) * config.run.time_step);
   if (config.sizes) {
