@@ -171,7 +171,9 @@ void validate(const SceneConfig& config);
 
 // Throws Error where the config's box would hold more than kMaxBedSpheres spheres: checked
 // before a bed is packed (packing::make_scene), not on reading a config, which the drain map
-// reads at any size.
+// reads at any size. The second form for a box of that volume (m³): the taller box a settled
+// bed is packed in.
 void check_bed_size(const SceneConfig& config);
+void check_bed_size(const SceneConfig& config, double box_volume);
 
 }  // namespace tpms::config

@@ -106,8 +106,9 @@ void validate(const SceneConfig& c) {
 
 // A rough count (the box, φ of it solid) keeps a far-reaching distribution or a large part from
 // asking for more spheres than any machine holds.
-void check_bed_size(const SceneConfig& c) {
-  const double box = surface::clip_box(c.shell).volume();
+void check_bed_size(const SceneConfig& c) { check_bed_size(c, surface::clip_box(c.shell).volume()); }
+
+void check_bed_size(const SceneConfig& c, double box) {
   const double per_volume =
       c.sizes ? c.sizes->spheres_per_volume() : 6.0 / (std::numbers::pi * c.diameter * c.diameter * c.diameter);
   const double count = c.packing_fraction * box * per_volume;

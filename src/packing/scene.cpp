@@ -32,14 +32,14 @@ Scene make_scene(const config::SceneConfig& config, const std::string& provenanc
   validate(config);
   if (config.poured_packing)
     throw Error("bed.packing_fraction = \"poured\" is measured before a bed is packed (PHYSICS.md §10)");
-  config::check_bed_size(config);
-  const bool part = config.shell.part != nullptr;
-  std::optional<surface::Shell> shell;
-  if (!part) shell = surface::make_shell(config.shell);
   const surface::Box box = surface::clip_box(config.shell);
   const bool settles = config.relax == config::BedRelax::Gravity;
   BedOptions o;
   o.box = settles ? settling_box(box, config.protocol.up, config.largest_diameter(), config.packing_fraction) : box;
+  config::check_bed_size(config, o.box.volume());  // the box the bed is packed in
+  const bool part = config.shell.part != nullptr;
+  std::optional<surface::Shell> shell;
+  if (!part) shell = surface::make_shell(config.shell);
   o.diameter = config.diameter;
   o.sizes = config.sizes;
   o.packing_fraction = config.packing_fraction;
