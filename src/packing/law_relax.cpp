@@ -98,8 +98,8 @@ surface::Box settling_box(const surface::Box& box, const Vec3& up, double larges
   return tall;
 }
 
-Settled settle_under_gravity(const Bed& tall_bed, const surface::Box& tall, const config::SceneConfig& c,
-                             const std::function<void(double)>& progress) {
+dem::Simulation settle_under_gravity(const Bed& tall_bed, const surface::Box& tall, const config::SceneConfig& c,
+                                     const std::function<void(double)>& progress) {
   const Vec3& up = c.protocol.up;
   const int a = up_axis(up);
   const Vec3 g = Vec3::Zero() - dem::kGravity * up;  // 0 − 0: no −0 components
@@ -135,15 +135,15 @@ Settled settle_under_gravity(const Bed& tall_bed, const surface::Box& tall, cons
   }
   sim.set_gravity(g);
   run_to_rest(sim, c, report);
-  return {sim.step_count(), std::move(sim)};
+  return sim;
 }
 
-Bed settled_bed(const Settled& settled, const Bed& tall_bed, const surface::Box& box, const Vec3& up) {
+Bed settled_bed(const dem::Simulation& settled, const Bed& tall_bed, const surface::Box& box, const Vec3& up) {
   const int a = up_axis(up);
-  const dem::Snapshot s = settled.sim.snapshot();
+  const dem::Snapshot s = settled.snapshot();
   std::vector<Vec3> x(tall_bed.centres.size());
   for (std::size_t k = 0; k < s.id.size(); ++k)
-    x[static_cast<std::size_t>(s.id[k] - 1)] = settled.sim.config().periodic.wrapped(s.x[k]);
+    x[static_cast<std::size_t>(s.id[k] - 1)] = settled.config().periodic.wrapped(s.x[k]);
   // The surface: the height (along up) under which 98 % of the centres lie.
   std::vector<double> height(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) height[i] = up[a] * x[i][a];
@@ -170,7 +170,7 @@ Bed settled_bed(const Settled& settled, const Bed& tall_bed, const surface::Box&
   bed.stats.count = bed.centres.size();
   bed.stats.packing_fraction = volume / box.volume();
   bed.stats.set(bed_contacts(bed.centres, radius, box, {a != 0, a != 1, a != 2}, bed.diameter));
-  bed.stats.relax_steps = settled.steps;
+  bed.stats.relax_steps = settled.step_count();
   return bed;
 }
 

@@ -50,18 +50,14 @@ surface::Box settling_box(const surface::Box& box, const Vec3& up, double larges
 // smoothly over kGravityRamp with the bed's kinetic energy quenched at its peaks (law_relax.cpp)
 // until kQuenchAfter later; then it runs free until at rest by the rule of
 // relax_with_contact_law, within kLawRelaxMaxTime of simulated time from its start. Returned at
-// rest, with its steps. progress and the Error as there.
-struct Settled {
-  std::int64_t steps = 0;
-  dem::Simulation sim;
-};
-Settled settle_under_gravity(const Bed& tall_bed, const surface::Box& tall, const config::SceneConfig& c,
-                             const std::function<void(double)>& progress = {});
+// rest. progress and the Error as there.
+dem::Simulation settle_under_gravity(const Bed& tall_bed, const surface::Box& tall, const config::SceneConfig& c,
+                                     const std::function<void(double)>& progress = {});
 
 // The settled bed cut to `box`: the spheres whose centres lie in it, in the tall bed's order,
 // with their statistics (φ of their volume over the box's; contacts periodic across up) and
 // the settling run's steps. Throws Error when the settled bed's surface (the height under which
 // 98 % of its centres lie) is less than a largest diameter above the box's top face.
-Bed settled_bed(const Settled& settled, const Bed& tall_bed, const surface::Box& box, const Vec3& up);
+Bed settled_bed(const dem::Simulation& settled, const Bed& tall_bed, const surface::Box& box, const Vec3& up);
 
 }  // namespace tpms::packing

@@ -62,7 +62,7 @@ Scene make_scene(const config::SceneConfig& config, const std::string& provenanc
     bed.stats.relax_steps = relaxed.steps;
   }
   if (settles) {
-    const Settled settled = settle_under_gravity(bed, o.box, config, [&](double f) {
+    const dem::Simulation settled = settle_under_gravity(bed, o.box, config, [&](double f) {
       if (progress) progress("settling under gravity", f);
     });
     bed = settled_bed(settled, bed, box, config.protocol.up);

@@ -85,13 +85,13 @@ TEST(GravitySettle, AtRestTheFloorAndEveryPlaneCarryTheWeightAboveThemWithAndWit
   const Settling s = packed(10);
   for (const double kc : {0.0, 35.0}) {
     const config::SceneConfig c = settling(kc);
-    const Settled settled = settle_under_gravity(s.tall_bed, s.tall, c);
-    const double n = static_cast<double>(settled.sim.present_mobile_count());
+    const dem::Simulation settled = settle_under_gravity(s.tall_bed, s.tall, c);
+    const double n = static_cast<double>(settled.present_mobile_count());
     const double still = dem::still_energy_per_sphere(c.mean_sphere_mass(), kD, dem::kGravity);
-    EXPECT_LT(settled.sim.kinetic_energy(), n * still);
+    EXPECT_LT(settled.kinetic_energy(), n * still);
     const auto [bottom, top] = span(s.tall, Vec3::UnitZ());
     for (const double h0 : {bottom + kD, bottom + 0.3 * (top - bottom), bottom + 0.6 * (top - bottom)}) {
-      const Balance b = across(settled.sim, Vec3::UnitZ(), h0);
+      const Balance b = across(settled, Vec3::UnitZ(), h0);
       std::printf("k_c = %g: across z = %.2f d_p above the tall box's floor, %.4g N carried of %.4g N above\n", kc,
                   (h0 - bottom) / kD, b.carried, b.weight);
       EXPECT_NEAR(b.carried, b.weight, 0.02 * b.weight) << "k_c = " << kc << ", h0 = " << h0;
@@ -107,14 +107,14 @@ TEST(GravitySettle, UpAlongMinusXSettlesTowardsPlusXAndIsCutToTheBox) {
   EXPECT_EQ(s.tall.lo.z(), s.box.lo.z());
   config::SceneConfig c = settling(0);
   c.protocol.up = up;
-  const Settled settled = settle_under_gravity(s.tall_bed, s.tall, c);
-  const dem::Snapshot snap = settled.sim.snapshot();
+  const dem::Simulation settled = settle_under_gravity(s.tall_bed, s.tall, c);
+  const dem::Snapshot snap = settled.snapshot();
   for (std::size_t k = 0; k < snap.id.size(); ++k)  // the frozen floor: the layer at the tall box's +x face
     EXPECT_EQ(static_cast<bool>(snap.frozen[k]),
               s.tall_bed.centres[static_cast<std::size_t>(snap.id[k] - 1)].x() > s.tall.hi.x() - kD)
         << "sphere " << snap.id[k];
   const auto [bottom, top] = span(s.tall, up);
-  const Balance b = across(settled.sim, up, bottom + 0.4 * (top - bottom));
+  const Balance b = across(settled, up, bottom + 0.4 * (top - bottom));
   EXPECT_NEAR(b.carried, b.weight, 0.02 * b.weight);
   const Bed bed = settled_bed(settled, s.tall_bed, s.box, up);
   for (const Vec3& x : bed.centres) EXPECT_TRUE(s.box.contains(x));
@@ -133,12 +133,12 @@ TEST(GravitySettle, TheSameBitsOnOneAndTwoThreadsAndABedCutToTheBoxLoadedMostAtI
   const config::SceneConfig c = settling(0);
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
-  const Settled one = settle_under_gravity(s.tall_bed, s.tall, c);
+  const dem::Simulation one = settle_under_gravity(s.tall_bed, s.tall, c);
   omp_set_num_threads(2);
-  const Settled two = settle_under_gravity(s.tall_bed, s.tall, c);
+  const dem::Simulation two = settle_under_gravity(s.tall_bed, s.tall, c);
   omp_set_num_threads(threads);
-  EXPECT_EQ(one.steps, two.steps);
-  const dem::Snapshot a = one.sim.snapshot(), b = two.sim.snapshot();
+  EXPECT_EQ(one.step_count(), two.step_count());
+  const dem::Snapshot a = one.snapshot(), b = two.snapshot();
   ASSERT_EQ(a.id, b.id);
   for (std::size_t k = 0; k < a.id.size(); ++k) ASSERT_EQ(a.x[k], b.x[k]) << "sphere " << a.id[k];
 
@@ -150,7 +150,7 @@ TEST(GravitySettle, TheSameBitsOnOneAndTwoThreadsAndABedCutToTheBoxLoadedMostAtI
               bed.stats.contacts_per_sphere, bed.stats.mean_overlap, bed.stats.deepest_overlap);
   EXPECT_GT(bed.stats.packing_fraction, 0.60);
   EXPECT_LT(bed.stats.packing_fraction, 0.645);
-  EXPECT_EQ(bed.stats.relax_steps, one.steps);
+  EXPECT_EQ(bed.stats.relax_steps, one.step_count());
   EXPECT_GT(bed.stats.contacts_per_sphere, 3.0);
   // Hertz under a load growing with depth: the lower half's contacts are deeper.
   std::vector<Vec3> lower, upper;
